@@ -1,0 +1,20 @@
+cmake_minimum_required(VERSION 3.8)
+project(pam_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(builtin_interfaces REQUIRED)
+find_package(std_msgs REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/EncoderSample.msg"
+  "msg/ValveCommand.msg"
+  "msg/PositionTarget.msg"
+  "msg/ControllerState.msg"
+  "action/MoveTo.action"
+  "srv/ResetPlant.srv"
+  DEPENDENCIES builtin_interfaces std_msgs
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()

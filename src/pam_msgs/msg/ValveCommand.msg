@@ -1,0 +1,19 @@
+# Command to the 5/3 proportional servo valve (FESTO MPYE-5-1/8-LF).
+# Published by pam_controller (or a calibration/experiment tool) on
+# /pam/valve_command; executed by pam_driver or pam_sim, which hold the last
+# command until the next one and clamp it to their configured limits.
+
+# stamp: when the command was computed.
+std_msgs/Header header
+
+# Valve input u relative to the valve centre [V]. u > 0 fills muscle 1 and
+# vents muscle 2. The paper's rig saturates beyond about +/-1.2 V.
+float64 voltage
+
+# header.stamp of the EncoderSample this command answers; zero when it
+# answers none (open-loop tools). The difference to the receive time is the
+# command latency; in lockstep the simulator waits for this answer.
+builtin_interfaces/Time answered_stamp
+
+# sequence of the EncoderSample answered [1]; 0 when none.
+uint64 answered_sequence

@@ -1,0 +1,390 @@
+"""The nonlinear model of the paper's PAM rig (section 2.2, Fig. 2), compiled.
+
+One set of numba kernels serves the node (one sample at a time), a single
+offline run and a batch of runs, so a batch gives, run for run, the single-run
+result. Units are SI. The state of one run is a float64 vector (layout ``S_*``)
+plus a uint64 vector of two random streams: process noise (valve input,
+supply) and measurement noise (pressure sensors), kept apart so that the
+sample rate does not change the physics of a run.
+
+Pieces and where they come from:
+- valve: four effective areas Se14, Se12 (supply to muscle 1, 2) and Se45,
+  Se23 (muscle 1, 2 to exhaust) as smooth (softplus) edges of the spool
+  voltage, the spool a first-order lag of the command (~100 Hz);
+- flow: an ideal gas through a converging nozzle, choked and unchoked,
+  linearised very near pressure ratio 1 where the exact function's slope is
+  infinite;
+- pressure: the differentiated ideal-gas law with polytropic index n and the
+  muscle volume changing with contraction;
+- force: eq. (1) for each muscle, eps1 = x, eps2 = -x; motion: eq. (2);
+- friction: Fig. 3 -- at a stop the guide holds while |F_app| <= F_s; moving,
+  a Stribeck curve falls from F_s to the Coulomb level.
+Integration: second-order Runge-Kutta (Heun) at the fixed internal step, with
+the friction regime frozen over a step and velocity reversals located inside
+the step (the mover stops where v crosses zero, not a step later).
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .params import INDEX
+
+# --- parameter vector layout (see params.SPECS) ---
+MASS = INDEX['mass']
+DAMPING = INDEX['damping']
+END_STOP = INDEX['end_stop']
+A0 = INDEX['a0']
+A1 = INDEX['a1']
+B0 = INDEX['b0']
+B1 = INDEX['b1']
+B2 = INDEX['b2']
+V_MUSCLE = INDEX['muscle_volume']
+V_TUBE = INDEX['tube_volume']
+DV_DEPS = INDEX['volume_per_contraction']
+P_SUPPLY = INDEX['supply_pressure']
+P_ATM = INDEX['atmospheric_pressure']
+TEMP = INDEX['temperature']
+R_GAS = INDEX['gas_constant']
+KAPPA = INDEX['heat_capacity_ratio']
+N_POLY = INDEX['polytropic_index']
+R_LIN = INDEX['linear_flow_ratio']
+A_MAX = INDEX['valve_max_area']
+U_FULL = INDEX['valve_full_open_voltage']
+EDGE_W = INDEX['valve_edge_width']
+EX_RATIO = INDEX['valve_exhaust_ratio']
+VALVE_BW = INDEX['valve_bandwidth']
+U_LIMIT = INDEX['valve_voltage_limit']
+F_COULOMB = INDEX['coulomb_friction']
+F_STATIC = INDEX['static_friction']
+V_STRIBECK = INDEX['stribeck_velocity']
+V_STICK = INDEX['stick_velocity']
+ENC_RES = INDEX['encoder_resolution']
+P_RES = INDEX['pressure_resolution']
+P_NOISE = INDEX['pressure_noise']
+U_NOISE = INDEX['command_noise']
+RIPPLE = INDEX['supply_ripple']
+RIPPLE_BW = INDEX['supply_ripple_bandwidth']
+NOISE_DT = INDEX['noise_interval']
+TIME_STEP = INDEX['time_step']
+
+# --- state vector layout ---
+S_X = 0          # position [m]
+S_V = 1          # velocity [m/s]
+S_P1 = 2         # muscle 1 absolute pressure [Pa]
+S_P2 = 3         # muscle 2 absolute pressure [Pa]
+S_SPOOL = 4      # spool position in command units [V]
+S_STUCK = 5      # 1.0 while the guide holds the mover (static friction)
+S_TIME = 6       # simulated time [s]
+S_U_NOISE = 7    # current valve input noise [V]
+S_RIPPLE = 8     # current supply pressure deviation [Pa]
+S_NOISE_PHASE = 9   # internal steps since the last noise draw
+S_STEPS = 10     # internal steps since reset
+S_U_CLAMPED = 11  # commands clamped or replaced since reset
+N_STATE = 12
+
+RNG_PROCESS = 0
+RNG_MEASURE = 1
+
+# --- random numbers: splitmix64 seeding, xorshift64* streams -----------------
+_MASK = np.uint64(0xFFFFFFFFFFFFFFFF)
+
+
+@numba.njit(cache=True)
+def _splitmix64(z):
+    z = (z + np.uint64(0x9E3779B97F4A7C15)) & _MASK
+    z = ((z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)) & _MASK
+    z = ((z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)) & _MASK
+    return z ^ (z >> np.uint64(31))
+
+
+@numba.njit(cache=True)
+def seed_streams(rng, seed):
+    """Two independent, non-zero xorshift states from one integer seed."""
+    s = np.uint64(seed)
+    for k in range(rng.shape[0]):
+        s = _splitmix64(s + np.uint64(k))
+        rng[k] = s if s != np.uint64(0) else np.uint64(0x2545F4914F6CDD1D)
+
+
+@numba.njit(cache=True)
+def _uniform(rng, k):
+    x = rng[k]
+    x ^= x >> np.uint64(12)
+    x ^= (x << np.uint64(25)) & _MASK
+    x ^= x >> np.uint64(27)
+    rng[k] = x
+    r = (x * np.uint64(0x2545F4914F6CDD1D)) & _MASK
+    return (float(r >> np.uint64(11)) + 0.5) * (1.0 / 9007199254740992.0)
+
+
+@numba.njit(cache=True)
+def normal(rng, k):
+    """A standard normal draw from stream k (Box-Muller; one of the pair)."""
+    u1 = _uniform(rng, k)
+    u2 = _uniform(rng, k)
+    return math.sqrt(-2.0 * math.log(u1)) * math.cos(2.0 * math.pi * u2)
+
+
+# --- physics ------------------------------------------------------------------
+@numba.njit(cache=True)
+def edge_area(p, s):
+    """Effective area of a metering edge that opens for s > 0 [m^2].
+
+    A softplus edge: leakage at the centre (softplus(0) = ln 2), a near-linear
+    opening beyond about one edge width, full opening at valve_full_open_voltage.
+    """
+    w = p[EDGE_W]
+    z = s / w
+    soft = z + math.log1p(math.exp(-z)) if z > 0.0 else math.log1p(math.exp(z))
+    area = p[A_MAX] * w * soft / p[U_FULL]
+    return area if area < p[A_MAX] else p[A_MAX]
+
+
+@numba.njit(cache=True)
+def valve_areas(p, s):
+    """(Se14, Se45, Se12, Se23) for spool position s [V]. u > 0 fills muscle 1."""
+    open_pos = edge_area(p, s)
+    open_neg = edge_area(p, -s)
+    ex = p[EX_RATIO]
+    return open_pos, ex * open_neg, open_neg, ex * open_pos
+
+
+@numba.njit(cache=True)
+def nozzle_flow(p, area, p_up, p_down):
+    """Mass flow [kg/s] through a converging nozzle from p_up to p_down.
+
+    Negative when p_down > p_up (the flow reverses). Choked below the critical
+    pressure ratio, unchoked above; linearised in (1 - r) above linear_flow_ratio.
+    """
+    sign = 1.0
+    if p_down > p_up:
+        p_up, p_down = p_down, p_up
+        sign = -1.0
+    if area <= 0.0 or p_up <= 0.0:
+        return 0.0
+    k = p[KAPPA]
+    rt = p[R_GAS] * p[TEMP]
+    r = p_down / p_up
+    r_crit = (2.0 / (k + 1.0)) ** (k / (k - 1.0))
+    if r <= r_crit:
+        psi = math.sqrt(k * (2.0 / (k + 1.0)) ** ((k + 1.0) / (k - 1.0)))
+    else:
+        r_lin = p[R_LIN]
+        if r > r_lin:
+            psi_lin = math.sqrt(2.0 * k / (k - 1.0) * (r_lin ** (2.0 / k) - r_lin ** ((k + 1.0) / k)))
+            psi = psi_lin * (1.0 - r) / (1.0 - r_lin)
+        else:
+            psi = math.sqrt(2.0 * k / (k - 1.0) * (r ** (2.0 / k) - r ** ((k + 1.0) / k)))
+    return sign * area * p_up * psi / math.sqrt(rt)
+
+
+@numba.njit(cache=True)
+def muscle_force(p, eps, pressure):
+    """Eq. (1): pulling force of one muscle [N] at contraction eps [m], absolute pressure [Pa]."""
+    g = pressure - p[P_ATM]
+    return p[A1] * g + p[A0] + (p[B2] * g * g + p[B1] * g + p[B0]) * eps
+
+
+@numba.njit(cache=True)
+def applied_force(p, x, p1, p2):
+    """F1(eps1, P1) - F2(eps2, P2) with eps1 = x, eps2 = -x [N], eq. (2)."""
+    return muscle_force(p, x, p1) - muscle_force(p, -x, p2)
+
+
+@numba.njit(cache=True)
+def pressure_rates(p, x, v, p1, p2, spool, supply):
+    """dP1/dt, dP2/dt [Pa/s]: differentiated ideal-gas law, polytropic."""
+    se14, se45, se12, se23 = valve_areas(p, spool)
+    m1 = nozzle_flow(p, se14, supply, p1) - nozzle_flow(p, se45, p1, p[P_ATM])
+    m2 = nozzle_flow(p, se12, supply, p2) - nozzle_flow(p, se23, p2, p[P_ATM])
+    base = p[V_MUSCLE] + p[V_TUBE]
+    dv = p[DV_DEPS]
+    vol1 = base + dv * x      # muscle 1 contracts by x and grows
+    vol2 = base - dv * x
+    n = p[N_POLY]
+    rt = p[R_GAS] * p[TEMP]
+    dp1 = n / vol1 * (rt * m1 - p1 * dv * v)
+    dp2 = n / vol2 * (rt * m2 + p2 * dv * v)
+    return dp1, dp2
+
+
+@numba.njit(cache=True)
+def friction_magnitude(p, speed):
+    """Fig. 3(b): dynamic friction falling from F_s to the Coulomb level [N]."""
+    fc = p[F_COULOMB]
+    z = speed / p[V_STRIBECK]
+    return fc + (p[F_STATIC] - fc) * math.exp(-z * z)
+
+
+@numba.njit(cache=True)
+def _acceleration(p, x, v, p1, p2, direction):
+    f_app = applied_force(p, x, p1, p2)
+    return (f_app - p[DAMPING] * v - direction * friction_magnitude(p, abs(v))) / p[MASS]
+
+
+@numba.njit(cache=True)
+def _draw_process_noise(p, st, rng):
+    st[S_U_NOISE] = p[U_NOISE] * normal(rng, RNG_PROCESS)
+    # supply fluctuation: first-order (Ornstein-Uhlenbeck) process on the noise clock
+    a = math.exp(-2.0 * math.pi * p[RIPPLE_BW] * p[NOISE_DT])
+    st[S_RIPPLE] = a * st[S_RIPPLE] + math.sqrt(1.0 - a * a) * p[RIPPLE] * normal(rng, RNG_PROCESS)
+
+
+@numba.njit(cache=True)
+def step(p, st, rng, u_cmd):
+    """Advance one internal step with valve command u_cmd [V] (already clamped)."""
+    h = p[TIME_STEP]
+    steps_per_noise = int(p[NOISE_DT] / h + 0.5)
+    if st[S_NOISE_PHASE] <= 0.0:
+        _draw_process_noise(p, st, rng)
+        st[S_NOISE_PHASE] = steps_per_noise
+    st[S_NOISE_PHASE] -= 1.0
+
+    # spool: exact first-order lag over the step
+    u = u_cmd + st[S_U_NOISE]
+    a_sp = 1.0 - math.exp(-2.0 * math.pi * p[VALVE_BW] * h)
+    spool0 = st[S_SPOOL]
+    spool1 = spool0 + a_sp * (u - spool0)
+    spool_mid = 0.5 * (spool0 + spool1)
+    supply = p[P_SUPPLY] + st[S_RIPPLE]
+
+    x, v, p1, p2 = st[S_X], st[S_V], st[S_P1], st[S_P2]
+
+    if st[S_STUCK] > 0.5:
+        # At a stop: the guide holds while the applied force is within F_s.
+        if abs(applied_force(p, x, p1, p2)) <= p[F_STATIC]:
+            d1a, d2a = pressure_rates(p, x, 0.0, p1, p2, spool0, supply)
+            d1b, d2b = pressure_rates(p, x, 0.0, p1 + h * d1a, p2 + h * d2a, spool1, supply)
+            st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
+            st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
+            st[S_SPOOL] = spool1
+            st[S_TIME] += h
+            st[S_STEPS] += 1.0
+            return
+        st[S_STUCK] = 0.0
+
+    # Moving (or breaking away): the friction direction is that of v, or of
+    # the applied force when starting from rest; frozen over the step.
+    if v != 0.0:
+        direction = 1.0 if v > 0.0 else -1.0
+    else:
+        direction = 1.0 if applied_force(p, x, p1, p2) > 0.0 else -1.0
+
+    # Heun (RK2)
+    dx_a = v
+    dv_a = _acceleration(p, x, v, p1, p2, direction)
+    d1a, d2a = pressure_rates(p, x, v, p1, p2, spool0, supply)
+    xb = x + h * dx_a
+    vb = v + h * dv_a
+    d1b, d2b = pressure_rates(p, xb, vb, p1 + h * d1a, p2 + h * d2a, spool1, supply)
+    dv_b = _acceleration(p, xb, vb, p1 + h * d1a, p2 + h * d2a, direction)
+    v_new = v + 0.5 * h * (dv_a + dv_b)
+    x_new = x + 0.5 * h * (v + v_new)
+    p1_new = p1 + 0.5 * h * (d1a + d1b)
+    p2_new = p2 + 0.5 * h * (d2a + d2b)
+
+    if v_new * direction <= p[V_STICK]:
+        # The velocity reaches zero inside the step: stop where it crosses.
+        v0 = v * direction
+        frac = v0 / (v0 - v_new * direction) if v0 > 0.0 else 0.0
+        x_new = x + 0.5 * v * frac * h
+        v_new = 0.0
+        if abs(applied_force(p, x_new, p1_new, p2_new)) <= p[F_STATIC]:
+            st[S_STUCK] = 1.0
+
+    end = p[END_STOP]
+    if x_new > end or x_new < -end:
+        x_new = end if x_new > 0.0 else -end
+        v_new = 0.0
+
+    st[S_X] = x_new
+    st[S_V] = v_new
+    st[S_P1] = p1_new
+    st[S_P2] = p2_new
+    st[S_SPOOL] = spool1
+    st[S_TIME] += h
+    st[S_STEPS] += 1.0
+
+
+@numba.njit(cache=True)
+def clamp_command(p, st, u):
+    """The valve's input stage: non-finite -> 0 V (centre), else clamp to the range."""
+    lim = p[U_LIMIT]
+    if not math.isfinite(u):
+        st[S_U_CLAMPED] += 1.0
+        if math.isnan(u):
+            return 0.0
+        return lim if u > 0.0 else -lim
+    if u > lim:
+        st[S_U_CLAMPED] += 1.0
+        return lim
+    if u < -lim:
+        st[S_U_CLAMPED] += 1.0
+        return -lim
+    return u
+
+
+@numba.njit(cache=True)
+def advance(p, st, rng, u_cmd, n_steps):
+    """Hold command u_cmd [V] for n_steps internal steps."""
+    u = clamp_command(p, st, u_cmd)
+    for _ in range(n_steps):
+        step(p, st, rng, u)
+
+
+@numba.njit(cache=True)
+def encoder_counts(p, st):
+    """The encoder's reading of the true position [counts] (quantised)."""
+    return int(math.floor(st[S_X] / p[ENC_RES] + 0.5))
+
+
+@numba.njit(cache=True)
+def measure_pressure(p, st, rng, which):
+    """A pressure sensor reading [Pa abs]: noisy, quantised to its resolution."""
+    value = st[S_P1] if which == 1 else st[S_P2]
+    value += p[P_NOISE] * normal(rng, RNG_MEASURE)
+    q = p[P_RES]
+    if q > 0.0:
+        value = math.floor(value / q + 0.5) * q
+    return value
+
+
+@numba.njit(cache=True)
+def equilibrium_pressures(p, spool, supply):
+    """Pressures where each muscle's in- and outflow balance at rest [Pa] (bisection)."""
+    se14, se45, se12, se23 = valve_areas(p, spool)
+    out = np.empty(2)
+    for k in range(2):
+        a_in = se14 if k == 0 else se12
+        a_out = se45 if k == 0 else se23
+        lo, hi = p[P_ATM], supply
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            if nozzle_flow(p, a_in, supply, mid) - nozzle_flow(p, a_out, mid, p[P_ATM]) > 0.0:
+                lo = mid
+            else:
+                hi = mid
+        out[k] = 0.5 * (lo + hi)
+    return out
+
+
+@numba.njit(cache=True)
+def reset(p, st, rng, x0, u0, seed):
+    """At rest at x0 [m], spool at u0 [V], pressures balanced for u0 and held there.
+
+    Starting from the valve's static pressures (not from a force balance) is
+    what a rig does after it sat at u0; the mover is stuck at x0 and moves once
+    the loop drives it.
+    """
+    for k in range(N_STATE):
+        st[k] = 0.0
+    seed_streams(rng, seed)
+    pr = equilibrium_pressures(p, u0, p[P_SUPPLY])
+    st[S_X] = x0
+    st[S_P1] = pr[0]
+    st[S_P2] = pr[1]
+    st[S_SPOOL] = u0
+    st[S_STUCK] = 1.0
