@@ -21,7 +21,6 @@ setup(
     entry_points={
         'console_scripts': [
             'controller_node = pam_controller.controller_node:main',
-            'bench_controller = pam_controller.bench:main'
         ],
     },
 )

@@ -21,8 +21,6 @@ setup(
     entry_points={
         'console_scripts': [
             'sim_node = pam_sim.sim_node:main',
-            'calibrate_sim = pam_sim.openloop_report:main',
-            'bench_sim = pam_sim.bench:main'
         ],
     },
 )

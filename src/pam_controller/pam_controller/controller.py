@@ -1,0 +1,99 @@
+"""The controller for one loop, sample by sample (no rclpy).
+
+    ctrl = Controller(load_config('config/controller.yaml'), sample_period=1e-3)
+    ctrl.set_target(0.5e-3)        # raises TargetError with the reason if refused
+    u = ctrl.step(x_measured)      # one valve command [V] per encoder sample
+
+Wraps the compiled kernel in ``core``; the same kernel runs in the offline
+batch (``offline``), so the node and the batch give the same numbers.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import core
+from .config import ConfigError, ControllerConfig, Gains
+
+PHASE_NAMES = {core.PHASE_IDLE: 'idle', core.PHASE_REACHING: 'reaching',
+               core.PHASE_FOLLOWING: 'following', core.PHASE_FAULT: 'fault'}
+
+
+class TargetError(ValueError):
+    """A target the controller refuses."""
+
+
+class Controller:
+    def __init__(self, config: ControllerConfig, sample_period: float):
+        self.sample_period = float(sample_period)
+        self.state = np.zeros(core.N_STATE)
+        self.configure(config)
+
+    def configure(self, config: ControllerConfig) -> None:
+        """Take a new configuration. Tables may change only when not moving."""
+        if hasattr(self, 'config') and self.moving and (
+                any(not np.array_equal(a, b) for a, b in zip(config.tables(), self.config.tables()))):
+            raise ConfigError('the tables S, C_PV and D may not change during a motion '
+                              f'(phase {self.phase_name}); wait until idle')
+        self.config = config
+        self._cfg = config.vector(self.sample_period)
+        self._tables = config.tables()
+
+    def set_gains(self, gains: Gains) -> None:
+        """Change the gains at run time (the integrator state is kept)."""
+        for name in ('kp', 'ki', 'kd', 'ka'):
+            value = getattr(gains, name)
+            if not np.isfinite(value) or value < 0.0:
+                raise ConfigError(f'gain {name} = {value!r} must be finite and >= 0')
+        self.config = _replace(self.config, gains=gains)
+        self._cfg = self.config.vector(self.sample_period)
+
+    @property
+    def phase(self) -> int:
+        return int(self.state[core.K_PHASE])
+
+    @property
+    def phase_name(self) -> str:
+        return PHASE_NAMES[self.phase]
+
+    @property
+    def moving(self) -> bool:
+        return self.phase in (core.PHASE_REACHING, core.PHASE_FOLLOWING)
+
+    @property
+    def target(self) -> float:
+        return float(self.state[core.K_TARGET])
+
+    def set_target(self, target: float) -> None:
+        reason = self.config.check_target(target)
+        if reason:
+            raise TargetError(reason)
+        if self.phase == core.PHASE_FAULT:
+            raise TargetError('controller is in FAULT; clear the fault first')
+        core.set_target(self._cfg, self.state, float(target), self._tables[0], self._tables[1])
+
+    def step(self, position: float) -> float:
+        """One encoder sample [m] in, the valve command [V] out."""
+        return core.step(self._cfg, self.state, float(position), *self._tables)
+
+    def fault(self) -> None:
+        """Enter FAULT: from now on the safe valve command, until clear_fault()."""
+        self.state[core.K_PHASE] = core.PHASE_FAULT
+
+    def clear_fault(self) -> None:
+        """Back to IDLE (safe command) with a fresh state, waiting for a target."""
+        core.reset(self.state)
+
+    def parts(self) -> dict:
+        s = self.state
+        return dict(phase=self.phase, target=s[core.K_TARGET], error=s[core.K_ERROR],
+                    pressure_pd=s[core.K_P_PD], pressure_integral=s[core.K_P_I],
+                    pressure_acceleration=s[core.K_P_A], voltage_feedforward=s[core.K_U_FF],
+                    voltage_feedback=s[core.K_U_FB], voltage=s[core.K_U],
+                    saturated=bool(s[core.K_SATURATED] > 0.5))
+
+
+def _replace(config: ControllerConfig, **changes) -> ControllerConfig:
+    import dataclasses
+    new = dataclasses.replace(config, **changes)
+    object.__setattr__(new, '_source', getattr(config, '_source', {}))
+    return new

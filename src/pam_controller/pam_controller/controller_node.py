@@ -1,0 +1,356 @@
+"""controller_node: the paper's positioning controller on the topic contract.
+
+Answers each /pam/encoder sample with exactly one /pam/valve_command that
+carries the sample's stamp and sequence; targets come from /pam/target and
+the ``move_to`` action; state on /pam/controller_state; health on
+/diagnostics. The control law is pam_controller.controller / core; this node
+only wires it.
+
+Safety: a refused target (out of range, not finite) is logged, counted and
+shown; an encoder silent for ``encoder_timeout_periods`` periods (wall time)
+latches FAULT with the safe valve command until ``~/clear_fault``; a sample
+not newer than the last one is ignored and counted.
+"""
+from __future__ import annotations
+
+import collections
+import sys
+import threading
+import time
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_srvs.srv import Trigger
+import yaml
+
+from pam_msgs.action import MoveTo
+from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, ValveCommand
+
+from . import core
+from .config import ConfigError, default_config_file, flatten, load_config_dict, unflatten
+from .controller import Controller, TargetError
+
+PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                     history=HistoryPolicy.KEEP_LAST)
+DYNAMIC_PREFIXES = ('pid.', 'proposed.', 'tables.')
+
+
+class GoalTracker:
+    """Settling of one MoveTo goal, counted in samples (deterministic in lockstep)."""
+
+    def __init__(self, handle, target, tolerance, settle_samples, timeout_samples):
+        self.handle = handle
+        self.target = target
+        self.tolerance = tolerance
+        self.settle_samples = settle_samples
+        self.timeout_samples = timeout_samples
+        self.samples = 0
+        self.window = collections.deque()   # (index, |e|), decreasing |e|: sliding max
+        self.done = threading.Event()
+        self.outcome = None
+        self.result = MoveTo.Result()
+        self.started = time.monotonic()
+
+    def add(self, error: float) -> float:
+        i, a = self.samples, abs(error)
+        self.samples += 1
+        while self.window and self.window[-1][1] <= a:
+            self.window.pop()
+        self.window.append((i, a))
+        while self.window[0][0] <= i - self.settle_samples:
+            self.window.popleft()
+        return self.window[0][1]
+
+    def finish(self, outcome: str, error: float, message: str = ''):
+        if self.done.is_set():
+            return
+        r = self.result
+        r.max_abs_error = self.window[0][1] if self.window else float('nan')
+        r.final_error = error
+        r.settled = outcome == 'settled'
+        r.elapsed = time.monotonic() - self.started
+        r.message = message or outcome
+        self.outcome = outcome
+        self.done.set()
+
+
+class ControllerNode(Node):
+    def __init__(self):
+        super().__init__('controller_node')
+        self.declare_parameter('config_file', '', ParameterDescriptor(
+            description='controller YAML to take defaults from (empty: the installed config/controller.yaml)',
+            read_only=True))
+        self.declare_parameter('sample_rate', 1000.0, ParameterDescriptor(
+            description='encoder sample rate the controller is discretised for [Hz]', read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=1.0, to_value=20000.0)]))
+        source = self.get_parameter('config_file').value or str(default_config_file())
+        defaults = flatten(yaml.safe_load(open(source))['controller_node']['ros__parameters'])
+        self._names = []
+        for name, value in defaults.items():
+            if name.startswith('provenance.') or name == 'sample_rate':
+                continue
+            dynamic = name.startswith(DYNAMIC_PREFIXES)
+            desc = ParameterDescriptor(read_only=not dynamic, description=(
+                'may change at run time' if dynamic else 'fixed at start-up'))
+            if isinstance(value, list):
+                value = [float(v) for v in value]
+            elif isinstance(value, int) and not isinstance(value, bool) and name.startswith(DYNAMIC_PREFIXES):
+                value = float(value)
+            self.declare_parameter(name, value, desc)
+            self._names.append(name)
+
+        self.sample_rate = float(self.get_parameter('sample_rate').value)
+        self.period = 1.0 / self.sample_rate
+        config = load_config_dict(self._current_parameters())   # refuses a bad file
+        self.ctrl = Controller(config, self.period)
+        self.add_on_set_parameters_callback(self.on_set_parameters)
+
+        group = ReentrantCallbackGroup()
+        self.pub_cmd = self.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
+        self.pub_state = self.create_publisher(ControllerState, '/pam/controller_state', PAM_QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, PAM_QOS)
+        self.create_subscription(PositionTarget, '/pam/target', self.on_target, 10)
+        self.create_service(Trigger, '~/clear_fault', self.on_clear_fault)
+        self.action = ActionServer(
+            self, MoveTo, 'move_to', execute_callback=self.execute_goal,
+            goal_callback=self.on_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
+            handle_accepted_callback=self.on_goal_accepted, callback_group=group)
+
+        self.lock = threading.RLock()
+        self.last_sequence = 0
+        self.last_stamp_ns = -1
+        self.last_sample_wall = None
+        self.goal: GoalTracker | None = None
+        self.message = ''
+        self.stats = dict(samples_answered=0, stale_samples=0, rejected_targets=0, faults=0,
+                          saturated_samples=0)
+        self.create_timer(max(self.period, 0.001), self.encoder_watchdog, callback_group=group)
+        self.create_timer(1.0, self.publish_diagnostics, callback_group=group)
+        self.get_logger().info(f'controller_node: variant {config.variant}, '
+                               f'{self.sample_rate:g} Hz, config {source}')
+
+    # --- parameters ---
+    def _current_parameters(self, changes=None) -> dict:
+        flat = {n: self.get_parameter(n).value for n in self._names}
+        for p in changes or []:
+            flat[p.name] = p.value
+        return unflatten(flat)
+
+    def on_set_parameters(self, params):
+        if not any(p.name.startswith(DYNAMIC_PREFIXES) for p in params):
+            return SetParametersResult(successful=True)
+        try:
+            config = load_config_dict(self._current_parameters(params))
+            with self.lock:
+                self.ctrl.configure(config)
+        except ConfigError as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    # --- the loop ---
+    def on_sample(self, msg: EncoderSample):
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        with self.lock:
+            if stamp_ns <= self.last_stamp_ns:
+                self.stats['stale_samples'] += 1
+                return
+            self.last_sequence = msg.sequence
+            self.last_stamp_ns = stamp_ns
+            self.last_sample_wall = time.monotonic()
+            u = self.ctrl.step(msg.position)
+            parts = self.ctrl.parts()
+            self.stats['samples_answered'] += 1
+            self.stats['saturated_samples'] += int(parts['saturated'])
+            cmd = ValveCommand()
+            cmd.header.stamp = self.get_clock().now().to_msg()
+            cmd.header.frame_id = msg.header.frame_id
+            cmd.voltage = u
+            cmd.answered_stamp = msg.header.stamp
+            cmd.answered_sequence = msg.sequence
+            self.pub_cmd.publish(cmd)
+            self.publish_state(msg, parts)
+            self.track_goal(parts['error'])
+
+    def publish_state(self, sample: EncoderSample, parts: dict):
+        s = ControllerState()
+        s.header = sample.header
+        s.phase = parts['phase']
+        s.variant = self.ctrl.config.variant
+        s.target = parts['target']
+        s.position = sample.position
+        s.error = parts['error']
+        s.pressure_pd = parts['pressure_pd']
+        s.pressure_integral = parts['pressure_integral']
+        s.pressure_acceleration = parts['pressure_acceleration']
+        s.voltage_feedforward = parts['voltage_feedforward']
+        s.voltage_feedback = parts['voltage_feedback']
+        s.voltage = parts['voltage']
+        s.saturated = parts['saturated']
+        s.samples_answered = self.stats['samples_answered']
+        s.stale_samples = self.stats['stale_samples']
+        s.rejected_targets = self.stats['rejected_targets']
+        s.message = self.message
+        self.pub_state.publish(s)
+
+    def encoder_watchdog(self):
+        with self.lock:
+            if self.last_sample_wall is None or self.ctrl.phase == core.PHASE_FAULT:
+                return
+            silent = time.monotonic() - self.last_sample_wall
+            limit = self.ctrl.config.encoder_timeout_periods * self.period
+            if silent > max(limit, 0.005):
+                self.ctrl.fault()
+                self.stats['faults'] += 1
+                self.message = (f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
+                                f'(limit {limit * 1e3:.1f} ms); safe valve command')
+                self.get_logger().error(self.message)
+                cmd = ValveCommand()
+                cmd.header.stamp = self.get_clock().now().to_msg()
+                cmd.voltage = self.ctrl.config.safe_voltage
+                self.pub_cmd.publish(cmd)
+                if self.goal:
+                    self.goal.finish('fault', self.ctrl.parts()['error'], 'fault: ' + self.message)
+
+    def on_clear_fault(self, request, response):
+        with self.lock:
+            if self.ctrl.phase != core.PHASE_FAULT:
+                response.success, response.message = True, 'no fault'
+                return response
+            if self.last_sample_wall is None or time.monotonic() - self.last_sample_wall > \
+                    self.ctrl.config.encoder_timeout_periods * self.period:
+                response.success = False
+                response.message = 'encoder samples are still missing; fault kept'
+                return response
+            self.ctrl.clear_fault()
+            self.message = ''
+        response.success, response.message = True, 'fault cleared; idle, waiting for a target'
+        return response
+
+    # --- targets ---
+    def _accept_target(self, target: float) -> str | None:
+        with self.lock:
+            try:
+                self.ctrl.set_target(target)
+            except TargetError as exc:
+                self.stats['rejected_targets'] += 1
+                self.message = f'rejected target: {exc}'
+                self.get_logger().warn(self.message)
+                return str(exc)
+            self.message = ''
+        return None
+
+    def on_target(self, msg: PositionTarget):
+        if self._accept_target(msg.position) is None and self.goal:
+            self.goal.finish('preempted', self.ctrl.parts()['error'], 'preempted by /pam/target')
+
+    # --- action ---
+    def on_goal(self, goal):
+        reason = self.ctrl.config.check_target(goal.target_position)
+        if reason is None and self.ctrl.phase == core.PHASE_FAULT:
+            reason = 'controller is in FAULT'
+        if reason:
+            with self.lock:
+                self.stats['rejected_targets'] += 1
+                self.message = f'rejected goal: {reason}'
+            self.get_logger().warn(self.message)
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    def on_goal_accepted(self, handle):
+        with self.lock:
+            if self.goal:
+                self.goal.finish('preempted', self.ctrl.parts()['error'], 'preempted by a new goal')
+        handle.execute()
+
+    def execute_goal(self, handle):
+        g = handle.request
+        tolerance = g.tolerance if g.tolerance > 0 else 1e-6
+        settle = g.settle_time if g.settle_time > 0 else 2.0
+        timeout = g.timeout if g.timeout > 0 else 10.0
+        tracker = GoalTracker(handle, g.target_position, tolerance,
+                              max(1, round(settle * self.sample_rate)),
+                              max(1, round(timeout * self.sample_rate)))
+        with self.lock:
+            self.goal = tracker
+            reason = self._accept_target(g.target_position)
+        if reason:
+            tracker.finish('rejected', float('nan'), reason)
+        tracker.done.wait()
+        with self.lock:
+            if self.goal is tracker:
+                self.goal = None
+        if tracker.outcome == 'settled':
+            handle.succeed()
+        elif tracker.outcome == 'canceled':
+            handle.canceled()
+        else:
+            handle.abort()
+        return tracker.result
+
+    def track_goal(self, error: float):
+        t = self.goal
+        if t is None:
+            return
+        if t.handle.is_cancel_requested:
+            t.finish('canceled', error)
+            return
+        window_max = t.add(error)
+        if t.samples % 100 == 0:
+            fb = MoveTo.Feedback(error=error, window_max_abs_error=window_max,
+                                 phase=self.ctrl.phase, elapsed=t.samples * self.period)
+            t.handle.publish_feedback(fb)
+        if (self.ctrl.phase == core.PHASE_FOLLOWING and t.samples >= t.settle_samples
+                and len(t.window) and window_max <= t.tolerance):
+            t.finish('settled', error)
+        elif t.samples >= t.timeout_samples:
+            t.finish('timeout', error, f'timeout: max |error| {window_max:.3g} m over the last '
+                                       f'{t.settle_samples} samples > tolerance {t.tolerance:g} m')
+
+    # --- diagnostics ---
+    def publish_diagnostics(self):
+        with self.lock:
+            values = dict(self.stats, phase=self.ctrl.phase_name, variant=self.ctrl.config.variant,
+                          target_m=self.ctrl.target)
+            level = DiagnosticStatus.OK
+            if self.ctrl.phase == core.PHASE_FAULT:
+                level = DiagnosticStatus.ERROR
+            elif self.message:
+                level = DiagnosticStatus.WARN
+            message = self.message or self.ctrl.phase_name
+        status = DiagnosticStatus(level=level, name='pam_controller: loop',
+                                  hardware_id='pam_controller', message=message,
+                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+        arr = DiagnosticArray(status=[status])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(arr)
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = ControllerNode()
+    except (ConfigError, ValueError, OSError, KeyError) as exc:
+        print(f'controller_node: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    executor = MultiThreadedExecutor(num_threads=3)
+    executor.add_node(node)
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,209 @@
+"""The reaching/following controller of the paper (section 3, Fig. 9-11), compiled.
+
+One numba kernel runs the controller for the node (one sample at a time, in
+a few microseconds) and inside the offline closed-loop batch, so both give
+the same numbers. Configuration lives in a float64 vector (layout ``C_*``),
+the running state in another (``K_*``); the measured relations S, C_PV and D
+are piecewise-linear tables (see ``tables``). SI units: m, s, Pa, V.
+
+Structure (Fig. 11), per sample, e = x_r - x:
+  reaching  (phase 1): u = S(x_r)                                  open loop
+  following (phase 2): y   = Kp e - Kd v_f          PD, derivative on the
+                                                    measurement, low-passed at f_d
+                       p   = D(y) + I - Ka a_f      D = Compensator D (eq. 4);
+                                                    I = Ki sum(e) Ts bypasses D;
+                                                    acceleration joins at the
+                                                    pressure node
+                       u   = S(x_r) + C_PV(p)       then saturated, with
+                                                    conditional integration
+The conventional PID baseline uses the same kernel with D, C_PV, the
+acceleration feedback, S and the reaching phase switched off: u = Kp e + I -
+Kd v_f in volts.
+Switch (Fig. 10): from reaching to following when i Ts >= reach_time after the
+target change, i counted in samples, or earlier once |e| <= switch_band for
+switch_count consecutive samples. Bumpless: at the switch the integrator is
+set so that the first following output equals the last reaching output.
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+# --- configuration vector layout ---
+C_TS = 0            # sample period [s]
+C_KP = 1            # proportional gain: [1] (proposed) or [V/m] (pid)
+C_KI = 2            # integral gain: [Pa/(m s)] (proposed) or [V/(m s)] (pid)
+C_KD = 3            # derivative gain: [s] (proposed) or [V s/m] (pid)
+C_KA = 4            # acceleration feedback gain [Pa/(m/s^2)]
+C_DERIV_POLE = 5    # exp(-2 pi f_d Ts): first-order low-pass of the derivative
+C_ACCEL_POLE = 6    # exp(-2 pi f_a Ts): low-pass of the acceleration estimate
+C_U_LIMIT = 7       # output saturation [V]
+C_REACH_SAMPLES = 8   # samples of reaching after a target change
+C_SWITCH_BAND = 9     # [m]; <= 0 disables the early switch
+C_SWITCH_COUNT = 10   # consecutive samples inside the band
+C_USE_FEEDFORWARD = 11  # 1: add S(x_r); reaching phase enabled
+C_USE_COMPENSATOR = 12  # 1: PD through D, output through C_PV (proposed)
+C_SAFE_VOLTAGE = 13     # command in IDLE and FAULT [V]
+N_CONFIG = 14
+
+# --- state vector layout ---
+K_PHASE = 0         # 0 idle, 1 reaching, 2 following, 3 fault (= ControllerState.PHASE_*)
+K_TARGET = 1        # x_r [m]
+K_INTEGRAL = 2      # integrator output [Pa] (proposed) or [V] (pid)
+K_X_PREV = 3        # last measured position [m]
+K_V_FILT = 4        # low-passed velocity [m/s]
+K_A_FILT = 5        # low-passed acceleration [m/s^2]
+K_HAS_PREV = 6      # 1 once a sample was seen
+K_SAMPLES_IN_PHASE = 7
+K_BAND_COUNT = 8
+K_U_FF = 9          # S(x_r) [V]
+K_U_FB = 10         # C_PV(p) or the PID output [V]
+K_P_PD = 11         # D(y) [Pa]
+K_P_I = 12          # = K_INTEGRAL, as published [Pa]
+K_P_A = 13          # Ka a_f [Pa]
+K_U = 14            # the command, after saturation [V]
+K_SATURATED = 15
+K_ERROR = 16        # x_r - x [m]
+N_STATE = 17
+
+PHASE_IDLE = 0
+PHASE_REACHING = 1
+PHASE_FOLLOWING = 2
+PHASE_FAULT = 3
+
+
+@numba.njit(cache=True)
+def pwl(xs, ys, x):
+    """Piecewise-linear interpolation, extrapolated linearly beyond both ends."""
+    n = xs.shape[0]
+    if n == 1:
+        return ys[0]
+    i = np.searchsorted(xs, x) - 1
+    if i < 0:
+        i = 0
+    elif i > n - 2:
+        i = n - 2
+    x0 = xs[i]
+    return ys[i] + (ys[i + 1] - ys[i]) * (x - x0) / (xs[i + 1] - x0)
+
+
+@numba.njit(cache=True)
+def odd_pwl(xs, ys, x):
+    """An odd function given on x >= 0 by a table that starts at (0, 0)."""
+    if x >= 0.0:
+        return pwl(xs, ys, x)
+    return -pwl(xs, ys, -x)
+
+
+@numba.njit(cache=True)
+def reset(cs):
+    for k in range(N_STATE):
+        cs[k] = 0.0
+
+
+@numba.njit(cache=True)
+def set_target(cfg, cs, target, s_x, s_u):
+    """A new x_r: reaching phase (or straight to following for the PID baseline)."""
+    cs[K_TARGET] = target
+    cs[K_SAMPLES_IN_PHASE] = 0.0
+    cs[K_BAND_COUNT] = 0.0
+    if cfg[C_USE_FEEDFORWARD] > 0.5:
+        cs[K_U_FF] = pwl(s_x, s_u, target)
+        cs[K_PHASE] = PHASE_REACHING
+    else:
+        cs[K_U_FF] = 0.0
+        cs[K_PHASE] = PHASE_FOLLOWING
+
+
+@numba.njit(cache=True)
+def _pressure_node(cfg, cs, e, d_x, d_p):
+    """PD (through D for the proposed controller) and acceleration parts of p."""
+    y = cfg[C_KP] * e - cfg[C_KD] * cs[K_V_FILT]
+    if cfg[C_USE_COMPENSATOR] > 0.5:
+        p_pd = odd_pwl(d_x, d_p, y)
+        p_a = cfg[C_KA] * cs[K_A_FILT]
+    else:
+        p_pd = y
+        p_a = 0.0
+    return p_pd, p_a
+
+
+@numba.njit(cache=True)
+def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
+    """One sample: measured position x [m] in, valve command [V] out."""
+    ts = cfg[C_TS]
+    # velocity and acceleration estimates from the encoder (the only sensor)
+    if cs[K_HAS_PREV] < 0.5:
+        cs[K_X_PREV] = x
+        cs[K_HAS_PREV] = 1.0
+    ad = cfg[C_DERIV_POLE]
+    v_new = ad * cs[K_V_FILT] + (1.0 - ad) * (x - cs[K_X_PREV]) / ts
+    aa = cfg[C_ACCEL_POLE]
+    cs[K_A_FILT] = aa * cs[K_A_FILT] + (1.0 - aa) * (v_new - cs[K_V_FILT]) / ts
+    cs[K_V_FILT] = v_new
+    cs[K_X_PREV] = x
+
+    phase = int(cs[K_PHASE])
+    e = cs[K_TARGET] - x
+    cs[K_ERROR] = e
+    if phase == PHASE_IDLE or phase == PHASE_FAULT:
+        u = cfg[C_SAFE_VOLTAGE]
+        cs[K_U] = u
+        cs[K_U_FB] = 0.0
+        cs[K_SATURATED] = 0.0
+        return u
+
+    compensated = cfg[C_USE_COMPENSATOR] > 0.5
+    u_ff = cs[K_U_FF]
+    if phase == PHASE_REACHING:
+        cs[K_SAMPLES_IN_PHASE] += 1.0
+        band = cfg[C_SWITCH_BAND]
+        if band > 0.0 and abs(e) <= band:
+            cs[K_BAND_COUNT] += 1.0
+        else:
+            cs[K_BAND_COUNT] = 0.0
+        if (cs[K_SAMPLES_IN_PHASE] >= cfg[C_REACH_SAMPLES]
+                or (band > 0.0 and cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT])):
+            # bumpless: the integrator takes up what PD and acceleration add now
+            p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
+            cs[K_INTEGRAL] = -(p_pd - p_a)
+            cs[K_PHASE] = PHASE_FOLLOWING
+            cs[K_SAMPLES_IN_PHASE] = 0.0
+            phase = PHASE_FOLLOWING
+        else:
+            cs[K_U_FB] = 0.0
+            cs[K_P_PD] = 0.0
+            cs[K_P_A] = 0.0
+            cs[K_P_I] = 0.0
+            u = u_ff
+            lim = cfg[C_U_LIMIT]
+            cs[K_SATURATED] = 1.0 if abs(u) > lim else 0.0
+            u = min(max(u, -lim), lim)
+            cs[K_U] = u
+            return u
+
+    # following phase (Fig. 11)
+    cs[K_SAMPLES_IN_PHASE] += 1.0
+    p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
+    integral = cs[K_INTEGRAL] + cfg[C_KI] * e * ts
+    node = p_pd + integral - p_a
+    u_fb = pwl(cpv_p, cpv_u, node) if compensated else node
+    u = u_ff + u_fb
+    lim = cfg[C_U_LIMIT]
+    saturated = abs(u) > lim
+    if saturated:
+        u = lim if u > 0.0 else -lim
+        # conditional integration: keep the new integral only if it pulls out
+        if (integral - cs[K_INTEGRAL]) * u < 0.0:
+            cs[K_INTEGRAL] = integral
+    else:
+        cs[K_INTEGRAL] = integral
+    cs[K_P_PD] = p_pd
+    cs[K_P_I] = cs[K_INTEGRAL]
+    cs[K_P_A] = p_a
+    cs[K_U_FB] = u_fb
+    cs[K_SATURATED] = 1.0 if saturated else 0.0
+    cs[K_U] = u
+    return u

@@ -1,0 +1,257 @@
+"""sim_node: the simulated rig, a drop-in replacement for pam_driver.
+
+Publishes /pam/encoder, /pam/pressure_1, /pam/pressure_2 at ``rate``,
+subscribes /pam/valve_command and holds the last command between samples.
+Clock modes:
+- lockstep: publishes /clock; sample k+1 is computed only once the command
+  answering sample k has arrived (or ``lockstep_timeout`` of wall time
+  passed: counted, reported, the last command held). Deterministic for a
+  seed, and as fast as the graph answers.
+- realtime: paced by the wall clock in a dedicated thread; achieved rate,
+  jitter and overruns on /diagnostics.
+The physics is pam_sim.plant / pam_sim.model; this node only wires it.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+
+import rclpy
+from builtin_interfaces.msg import Time as TimeMsg
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import FluidPressure
+
+from pam_msgs.msg import EncoderSample, ValveCommand
+from pam_msgs.srv import ResetPlant
+
+from .params import SPECS, ParameterError, PlantParams, default_plant_file
+from .plant import Plant
+
+PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                     history=HistoryPolicy.KEEP_LAST)
+
+
+def stamp_of(t: float) -> TimeMsg:
+    sec = math.floor(t)
+    return TimeMsg(sec=int(sec), nanosec=int(round((t - sec) * 1e9)) % 1_000_000_000)
+
+
+class SimNode(Node):
+    def __init__(self):
+        super().__init__('sim_node')
+        ro = dict(read_only=True)
+        self.declare_parameter('rate', 1000.0, ParameterDescriptor(
+            description='sample rate [Hz]', floating_point_range=[FloatingPointRange(
+                from_value=1.0, to_value=20000.0)], **ro))
+        self.declare_parameter('clock_mode', 'lockstep', ParameterDescriptor(
+            description='"lockstep" or "realtime"', **ro))
+        self.declare_parameter('lockstep_timeout', 0.5, ParameterDescriptor(
+            description='wall time to wait for the answer to a sample [s]',
+            floating_point_range=[FloatingPointRange(from_value=0.001, to_value=60.0)]))
+        self.declare_parameter('seed', 1, ParameterDescriptor(
+            description='noise seed', integer_range=[IntegerRange(from_value=0, to_value=2**62)], **ro))
+        self.declare_parameter('initial_position', 1.0e-6, ParameterDescriptor(
+            description='mover position at start [m]', **ro))
+        self.declare_parameter('frame_id', 'pam_encoder', ParameterDescriptor(**ro))
+        self.declare_parameter('plant_file', '', ParameterDescriptor(
+            description='YAML file with the plant parameters; empty: the plant.* parameters', **ro))
+        defaults = PlantParams.default().as_dict()
+        for spec in SPECS:
+            self.declare_parameter(f'plant.{spec.name}', defaults[spec.name], ParameterDescriptor(
+                description=f'{spec.description} [{spec.unit}]', read_only=True,
+                floating_point_range=[FloatingPointRange(from_value=spec.low, to_value=spec.high)]))
+
+        # Validate as a whole; refuse to start on a bad file.
+        mode = self.get_parameter('clock_mode').value
+        if mode not in ('lockstep', 'realtime'):
+            raise ParameterError(f'clock_mode {mode!r} must be "lockstep" or "realtime"')
+        plant_file = self.get_parameter('plant_file').value
+        if plant_file:
+            params = PlantParams.from_yaml(plant_file)
+        else:
+            params = PlantParams({s.name: self.get_parameter(f'plant.{s.name}').value for s in SPECS})
+        self.rate = float(self.get_parameter('rate').value)
+        self.period = 1.0 / self.rate
+        self.plant = Plant(params, self.period, seed=int(self.get_parameter('seed').value),
+                           position=float(self.get_parameter('initial_position').value))
+        self.mode = mode
+        self.frame_id = self.get_parameter('frame_id').value
+
+        self.pub_encoder = self.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
+        self.pub_p1 = self.create_publisher(FluidPressure, '/pam/pressure_1', PAM_QOS)
+        self.pub_p2 = self.create_publisher(FluidPressure, '/pam/pressure_2', PAM_QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.pub_clock = self.create_publisher(Clock, '/clock', 10) if mode == 'lockstep' else None
+        self.create_subscription(ValveCommand, '/pam/valve_command', self.on_command, PAM_QOS)
+        self.create_service(ResetPlant, '~/reset', self.on_reset)
+
+        self.lock = threading.Lock()
+        self.command = 0.0
+        self.sequence = 0          # sequence of the last published sample
+        self.sim_time = 0.0        # lockstep: time of the last published sample
+        self.published_at = 0.0    # wall time the last sample went out
+        self.started = False
+        self.stats = dict(samples=0, commands=0, answered=0, late_answers=0, timeouts=0,
+                          invalid_commands=0, overruns=0)
+        self.intervals = []
+        self.create_timer(1.0, self.publish_diagnostics)
+        self.running = True
+        if mode == 'lockstep':
+            self.create_timer(0.002, self.lockstep_watchdog)
+        else:
+            self.thread = threading.Thread(target=self.realtime_loop, daemon=True)
+            self.thread.start()
+        self.get_logger().info(f'sim_node: {mode} at {self.rate:g} Hz, seed '
+                               f'{self.plant.seed}, plant {plant_file or "from parameters"}')
+
+    # --- samples ---
+    def publish_sample(self, stamp: TimeMsg):
+        self.sequence += 1
+        counts = self.plant.encoder_counts()
+        res = self.plant.params.encoder_resolution
+        msg = EncoderSample()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self.frame_id
+        msg.sequence = self.sequence
+        msg.counts = counts
+        msg.position = counts * res
+        msg.resolution = res
+        p1, p2 = self.plant.measured_pressures()
+        self.pub_encoder.publish(msg)
+        for pub, value in ((self.pub_p1, p1), (self.pub_p2, p2)):
+            fp = FluidPressure()
+            fp.header = msg.header
+            fp.fluid_pressure = value
+            fp.variance = self.plant.params.pressure_noise ** 2
+            pub.publish(fp)
+        self.published_at = time.monotonic()
+        self.stats['samples'] += 1
+
+    def on_command(self, msg: ValveCommand):
+        u = msg.voltage
+        if not math.isfinite(u) or abs(u) > self.plant.params.valve_voltage_limit:
+            self.stats['invalid_commands'] += 1
+            self.get_logger().warn(f'valve command {u!r} V outside +/-'
+                                   f'{self.plant.params.valve_voltage_limit} V: clamped '
+                                   '(NaN -> 0 V)', throttle_duration_sec=1.0)
+        with self.lock:
+            self.command = u
+            self.stats['commands'] += 1
+        if self.mode == 'lockstep' and self.started and msg.answered_sequence == self.sequence:
+            self.stats['answered'] += 1
+            self.lockstep_advance()
+        elif self.mode == 'lockstep' and msg.answered_sequence and msg.answered_sequence < self.sequence:
+            self.stats['late_answers'] += 1
+
+    # --- lockstep ---
+    def lockstep_advance(self):
+        if self.sequence > 0:
+            self.plant.step(self.command)   # the model clamps and counts bad commands
+            self.sim_time += self.period
+        stamp = stamp_of(self.sim_time)
+        self.pub_clock.publish(Clock(clock=stamp))
+        self.publish_sample(stamp)
+
+    def lockstep_watchdog(self):
+        if not self.started:
+            # Start once somebody listens to the samples and commands the valve,
+            # so that the first samples are not stepped over by timeouts.
+            if (self.count_subscribers('/pam/encoder') > 0
+                    and self.count_publishers('/pam/valve_command') > 0):
+                self.started = True
+                self.lockstep_advance()
+            return
+        if time.monotonic() - self.published_at > self.get_parameter('lockstep_timeout').value:
+            self.stats['timeouts'] += 1
+            self.lockstep_advance()
+
+    # --- realtime ---
+    def realtime_loop(self):
+        self.started = True
+        next_t = time.monotonic()
+        last = None
+        while self.running and rclpy.ok():
+            now = time.monotonic()
+            if now < next_t:
+                time.sleep(max(0.0, next_t - now - 2e-4))
+                while time.monotonic() < next_t:
+                    pass
+                now = time.monotonic()
+            if last is not None:
+                self.intervals.append(now - last)
+            last = now
+            with self.lock:
+                u = self.command
+            if self.sequence > 0:
+                self.plant.step(u)
+            self.publish_sample(self.get_clock().now().to_msg())
+            next_t += self.period
+            if time.monotonic() > next_t:
+                self.stats['overruns'] += 1
+                next_t = time.monotonic() + self.period if time.monotonic() > next_t + 10 * self.period else next_t
+
+    # --- service ---
+    def on_reset(self, request, response):
+        seed = None if request.seed < 0 else int(request.seed)
+        try:
+            with self.lock:
+                self.plant.reset(position=request.position, seed=seed)
+                self.command = 0.0
+        except ParameterError as exc:
+            response.success = False
+            response.message = str(exc)
+            return response
+        response.success = True
+        response.message = f'plant at rest at {request.position:g} m, seed {self.plant.seed}'
+        return response
+
+    # --- diagnostics ---
+    def publish_diagnostics(self):
+        status = DiagnosticStatus(name='pam_sim: plant', hardware_id='pam_sim')
+        values = dict(self.stats)
+        values['clamped_commands'] = self.plant.clamped_commands
+        intervals, self.intervals = self.intervals, []
+        if intervals:
+            intervals.sort()
+            mean = sum(intervals) / len(intervals)
+            values['achieved_rate_hz'] = round(1.0 / mean, 2)
+            values['jitter_p99_us'] = round((intervals[int(0.99 * (len(intervals) - 1))] - self.period) * 1e6, 1)
+            values['jitter_max_us'] = round((intervals[-1] - self.period) * 1e6, 1)
+        status.level = DiagnosticStatus.OK
+        status.message = f'{self.mode} {self.rate:g} Hz'
+        if self.stats['timeouts'] or self.stats['overruns'] or self.stats['invalid_commands']:
+            status.level = DiagnosticStatus.WARN
+            status.message += ': timeouts, overruns or invalid commands (see values)'
+        status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+        arr = DiagnosticArray(status=[status])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(arr)
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = SimNode()
+    except (ParameterError, ValueError) as exc:
+        print(f'sim_node: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.running = False
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,120 @@
+"""Test isolation for everything that starts ROS processes.
+
+Every test that touches ROS gets its own ROS_DOMAIN_ID, discovery limited
+to localhost, and a process group per started node that is always ended at
+teardown, even when the test fails. Waiting is on conditions (spinning the
+test's own node), never on fixed sleeps.
+"""
+import itertools
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / 'tests'))
+
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+os.environ.pop('ROS_STATIC_PEERS', None)
+_domain_ids = itertools.count((os.getpid() * 7) % 90 + 1)
+
+
+@pytest.fixture
+def domain_id():
+    """A ROS_DOMAIN_ID for this test alone (1..100, unlikely to be shared)."""
+    return (next(_domain_ids) - 1) % 100 + 1
+
+
+@pytest.fixture
+def ros_env(domain_id):
+    env = dict(os.environ)
+    env['ROS_DOMAIN_ID'] = str(domain_id)
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    env['PYTHONUNBUFFERED'] = '1'
+    return env
+
+
+class Processes:
+    def __init__(self, env, tmp_path):
+        self.env = env
+        self.tmp_path = tmp_path
+        self.procs = []
+
+    def start(self, name, argv, **kw):
+        log = open(self.tmp_path / f'{name}.log', 'w+')
+        proc = subprocess.Popen(argv, env=kw.pop('env', self.env), stdout=log,
+                                stderr=subprocess.STDOUT, start_new_session=True, **kw)
+        self.procs.append((name, proc, log))
+        return proc
+
+    def output(self, name):
+        for n, _, log in self.procs:
+            if n == name:
+                log.flush()
+                return (self.tmp_path / f'{name}.log').read_text()
+        raise KeyError(name)
+
+    def stop_all(self):
+        for name, proc, log in self.procs:
+            if proc.poll() is None:
+                try:
+                    os.killpg(proc.pid, signal.SIGINT)
+                    proc.wait(timeout=5)
+                except (subprocess.TimeoutExpired, ProcessLookupError):
+                    try:
+                        os.killpg(proc.pid, signal.SIGKILL)
+                    except ProcessLookupError:
+                        pass
+                    proc.wait(timeout=5)
+            log.close()
+
+
+@pytest.fixture
+def processes(ros_env, tmp_path, request):
+    procs = Processes(ros_env, tmp_path)
+    yield procs
+    procs.stop_all()
+    failed = getattr(request.node, 'rep_call', None)
+    if failed is not None and failed.failed:
+        for name, _, _ in procs.procs:
+            print(f'----- {name} output -----\n{procs.output(name)[-4000:]}')
+
+
+@pytest.hookimpl(hookwrapper=True, tryfirst=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    rep = outcome.get_result()
+    setattr(item, 'rep_' + rep.when, rep)
+
+
+@pytest.fixture
+def ros_node(domain_id):
+    """An rclpy node of the test process in the test's own domain."""
+    import rclpy
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=domain_id)
+    node = rclpy.create_node('pytest_probe', context=context)
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    node.executor_for_test = executor
+    yield node
+    executor.shutdown()
+    node.destroy_node()
+    rclpy.shutdown(context=context)
+
+
+def spin_until(node, predicate, timeout, what='condition'):
+    """Spin the test node until predicate() is true; fail after timeout [s]."""
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            pytest.fail(f'timed out after {timeout} s waiting for {what}')
+        node.executor_for_test.spin_once(timeout_sec=0.05)
+
+
+def ros2run(package, executable, *args):
+    return [sys.executable, str(ROOT / 'scripts' / 'ros2run'), package, executable, *args]
