@@ -15,15 +15,13 @@ from __future__ import annotations
 
 import collections
 import sys
-import threading
 import time
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
-from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import MultiThreadedExecutor
+from rclpy.task import Future
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
@@ -52,7 +50,7 @@ class GoalTracker:
         self.timeout_samples = timeout_samples
         self.samples = 0
         self.window = collections.deque()   # (index, |e|), decreasing |e|: sliding max
-        self.done = threading.Event()
+        self.done = Future()
         self.outcome = None
         self.result = MoveTo.Result()
         self.started = time.monotonic()
@@ -68,7 +66,7 @@ class GoalTracker:
         return self.window[0][1]
 
     def finish(self, outcome: str, error: float, message: str = ''):
-        if self.done.is_set():
+        if self.done.done():
             return
         r = self.result
         r.max_abs_error = self.window[0][1] if self.window else float('nan')
@@ -77,7 +75,7 @@ class GoalTracker:
         r.elapsed = time.monotonic() - self.started
         r.message = message or outcome
         self.outcome = outcome
-        self.done.set()
+        self.done.set_result(outcome)
 
 
 class ControllerNode(Node):
@@ -86,6 +84,9 @@ class ControllerNode(Node):
         self.declare_parameter('config_file', '', ParameterDescriptor(
             description='controller YAML to take defaults from (empty: the installed config/controller.yaml)',
             read_only=True))
+        self.declare_parameter('lockstep_encoder_timeout', 2.0, ParameterDescriptor(
+            description='with use_sim_time (lockstep): wall time without a sample before FAULT [s]',
+            read_only=True, floating_point_range=[FloatingPointRange(from_value=0.01, to_value=60.0)]))
         self.declare_parameter('sample_rate', 1000.0, ParameterDescriptor(
             description='encoder sample rate the controller is discretised for [Hz]', read_only=True,
             floating_point_range=[FloatingPointRange(from_value=1.0, to_value=20000.0)]))
@@ -109,9 +110,14 @@ class ControllerNode(Node):
         self.period = 1.0 / self.sample_rate
         config = load_config_dict(self._current_parameters())   # refuses a bad file
         self.ctrl = Controller(config, self.period)
+        # The watchdog runs on wall time. In lockstep (use_sim_time) samples come
+        # at the pace of the graph, so only a long silence means the source died.
+        if self.get_parameter('use_sim_time').value:
+            self.encoder_timeout = float(self.get_parameter('lockstep_encoder_timeout').value)
+        else:
+            self.encoder_timeout = config.encoder_timeout_periods * self.period
         self.add_on_set_parameters_callback(self.on_set_parameters)
 
-        group = ReentrantCallbackGroup()
         self.pub_cmd = self.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
         self.pub_state = self.create_publisher(ControllerState, '/pam/controller_state', PAM_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -121,9 +127,8 @@ class ControllerNode(Node):
         self.action = ActionServer(
             self, MoveTo, 'move_to', execute_callback=self.execute_goal,
             goal_callback=self.on_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
-            handle_accepted_callback=self.on_goal_accepted, callback_group=group)
+            handle_accepted_callback=self.on_goal_accepted)
 
-        self.lock = threading.RLock()
         self.last_sequence = 0
         self.last_stamp_ns = -1
         self.last_sample_wall = None
@@ -131,8 +136,8 @@ class ControllerNode(Node):
         self.message = ''
         self.stats = dict(samples_answered=0, stale_samples=0, rejected_targets=0, faults=0,
                           saturated_samples=0)
-        self.create_timer(max(self.period, 0.001), self.encoder_watchdog, callback_group=group)
-        self.create_timer(1.0, self.publish_diagnostics, callback_group=group)
+        self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
+        self.create_timer(1.0, self.publish_diagnostics)
         self.get_logger().info(f'controller_node: variant {config.variant}, '
                                f'{self.sample_rate:g} Hz, config {source}')
 
@@ -148,8 +153,7 @@ class ControllerNode(Node):
             return SetParametersResult(successful=True)
         try:
             config = load_config_dict(self._current_parameters(params))
-            with self.lock:
-                self.ctrl.configure(config)
+            self.ctrl.configure(config)
         except ConfigError as exc:
             return SetParametersResult(successful=False, reason=str(exc))
         return SetParametersResult(successful=True)
@@ -157,26 +161,25 @@ class ControllerNode(Node):
     # --- the loop ---
     def on_sample(self, msg: EncoderSample):
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        with self.lock:
-            if stamp_ns <= self.last_stamp_ns:
-                self.stats['stale_samples'] += 1
-                return
-            self.last_sequence = msg.sequence
-            self.last_stamp_ns = stamp_ns
-            self.last_sample_wall = time.monotonic()
-            u = self.ctrl.step(msg.position)
-            parts = self.ctrl.parts()
-            self.stats['samples_answered'] += 1
-            self.stats['saturated_samples'] += int(parts['saturated'])
-            cmd = ValveCommand()
-            cmd.header.stamp = self.get_clock().now().to_msg()
-            cmd.header.frame_id = msg.header.frame_id
-            cmd.voltage = u
-            cmd.answered_stamp = msg.header.stamp
-            cmd.answered_sequence = msg.sequence
-            self.pub_cmd.publish(cmd)
-            self.publish_state(msg, parts)
-            self.track_goal(parts['error'])
+        if stamp_ns <= self.last_stamp_ns:
+            self.stats['stale_samples'] += 1
+            return
+        self.last_sequence = msg.sequence
+        self.last_stamp_ns = stamp_ns
+        self.last_sample_wall = time.monotonic()
+        u = self.ctrl.step(msg.position)
+        parts = self.ctrl.parts()
+        self.stats['samples_answered'] += 1
+        self.stats['saturated_samples'] += int(parts['saturated'])
+        cmd = ValveCommand()
+        cmd.header.stamp = self.get_clock().now().to_msg()
+        cmd.header.frame_id = msg.header.frame_id
+        cmd.voltage = u
+        cmd.answered_stamp = msg.header.stamp
+        cmd.answered_sequence = msg.sequence
+        self.pub_cmd.publish(cmd)
+        self.publish_state(msg, parts)
+        self.track_goal(parts['error'])
 
     def publish_state(self, sample: EncoderSample, parts: dict):
         s = ControllerState()
@@ -200,50 +203,47 @@ class ControllerNode(Node):
         self.pub_state.publish(s)
 
     def encoder_watchdog(self):
-        with self.lock:
-            if self.last_sample_wall is None or self.ctrl.phase == core.PHASE_FAULT:
-                return
-            silent = time.monotonic() - self.last_sample_wall
-            limit = self.ctrl.config.encoder_timeout_periods * self.period
-            if silent > max(limit, 0.005):
-                self.ctrl.fault()
-                self.stats['faults'] += 1
-                self.message = (f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
-                                f'(limit {limit * 1e3:.1f} ms); safe valve command')
-                self.get_logger().error(self.message)
-                cmd = ValveCommand()
-                cmd.header.stamp = self.get_clock().now().to_msg()
-                cmd.voltage = self.ctrl.config.safe_voltage
-                self.pub_cmd.publish(cmd)
-                if self.goal:
-                    self.goal.finish('fault', self.ctrl.parts()['error'], 'fault: ' + self.message)
+        if self.last_sample_wall is None or self.ctrl.phase == core.PHASE_FAULT:
+            return
+        silent = time.monotonic() - self.last_sample_wall
+        limit = self.encoder_timeout
+        if silent > limit:
+            self.ctrl.fault()
+            self.stats['faults'] += 1
+            self.message = (f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
+                            f'(limit {limit * 1e3:.1f} ms); safe valve command')
+            self.get_logger().error(self.message)
+            cmd = ValveCommand()
+            cmd.header.stamp = self.get_clock().now().to_msg()
+            cmd.voltage = self.ctrl.config.safe_voltage
+            self.pub_cmd.publish(cmd)
+            if self.goal:
+                self.goal.finish('fault', self.ctrl.parts()['error'], 'fault: ' + self.message)
 
     def on_clear_fault(self, request, response):
-        with self.lock:
-            if self.ctrl.phase != core.PHASE_FAULT:
-                response.success, response.message = True, 'no fault'
-                return response
-            if self.last_sample_wall is None or time.monotonic() - self.last_sample_wall > \
-                    self.ctrl.config.encoder_timeout_periods * self.period:
-                response.success = False
-                response.message = 'encoder samples are still missing; fault kept'
-                return response
-            self.ctrl.clear_fault()
-            self.message = ''
+        if self.ctrl.phase != core.PHASE_FAULT:
+            response.success, response.message = True, 'no fault'
+            return response
+        if self.last_sample_wall is None or \
+                time.monotonic() - self.last_sample_wall > self.encoder_timeout:
+            response.success = False
+            response.message = 'encoder samples are still missing; fault kept'
+            return response
+        self.ctrl.clear_fault()
+        self.message = ''
         response.success, response.message = True, 'fault cleared; idle, waiting for a target'
         return response
 
     # --- targets ---
     def _accept_target(self, target: float) -> str | None:
-        with self.lock:
-            try:
-                self.ctrl.set_target(target)
-            except TargetError as exc:
-                self.stats['rejected_targets'] += 1
-                self.message = f'rejected target: {exc}'
-                self.get_logger().warn(self.message)
-                return str(exc)
-            self.message = ''
+        try:
+            self.ctrl.set_target(target)
+        except TargetError as exc:
+            self.stats['rejected_targets'] += 1
+            self.message = f'rejected target: {exc}'
+            self.get_logger().warn(self.message)
+            return str(exc)
+        self.message = ''
         return None
 
     def on_target(self, msg: PositionTarget):
@@ -256,20 +256,18 @@ class ControllerNode(Node):
         if reason is None and self.ctrl.phase == core.PHASE_FAULT:
             reason = 'controller is in FAULT'
         if reason:
-            with self.lock:
-                self.stats['rejected_targets'] += 1
-                self.message = f'rejected goal: {reason}'
+            self.stats['rejected_targets'] += 1
+            self.message = f'rejected goal: {reason}'
             self.get_logger().warn(self.message)
             return GoalResponse.REJECT
         return GoalResponse.ACCEPT
 
     def on_goal_accepted(self, handle):
-        with self.lock:
-            if self.goal:
-                self.goal.finish('preempted', self.ctrl.parts()['error'], 'preempted by a new goal')
+        if self.goal:
+            self.goal.finish('preempted', self.ctrl.parts()['error'], 'preempted by a new goal')
         handle.execute()
 
-    def execute_goal(self, handle):
+    async def execute_goal(self, handle):
         g = handle.request
         tolerance = g.tolerance if g.tolerance > 0 else 1e-6
         settle = g.settle_time if g.settle_time > 0 else 2.0
@@ -277,15 +275,13 @@ class ControllerNode(Node):
         tracker = GoalTracker(handle, g.target_position, tolerance,
                               max(1, round(settle * self.sample_rate)),
                               max(1, round(timeout * self.sample_rate)))
-        with self.lock:
-            self.goal = tracker
-            reason = self._accept_target(g.target_position)
+        self.goal = tracker
+        reason = self._accept_target(g.target_position)
         if reason:
             tracker.finish('rejected', float('nan'), reason)
-        tracker.done.wait()
-        with self.lock:
-            if self.goal is tracker:
-                self.goal = None
+        await tracker.done
+        if self.goal is tracker:
+            self.goal = None
         if tracker.outcome == 'settled':
             handle.succeed()
         elif tracker.outcome == 'canceled':
@@ -315,15 +311,14 @@ class ControllerNode(Node):
 
     # --- diagnostics ---
     def publish_diagnostics(self):
-        with self.lock:
-            values = dict(self.stats, phase=self.ctrl.phase_name, variant=self.ctrl.config.variant,
-                          target_m=self.ctrl.target)
-            level = DiagnosticStatus.OK
-            if self.ctrl.phase == core.PHASE_FAULT:
-                level = DiagnosticStatus.ERROR
-            elif self.message:
-                level = DiagnosticStatus.WARN
-            message = self.message or self.ctrl.phase_name
+        values = dict(self.stats, phase=self.ctrl.phase_name, variant=self.ctrl.config.variant,
+                      target_m=self.ctrl.target)
+        level = DiagnosticStatus.OK
+        if self.ctrl.phase == core.PHASE_FAULT:
+            level = DiagnosticStatus.ERROR
+        elif self.message:
+            level = DiagnosticStatus.WARN
+        message = self.message or self.ctrl.phase_name
         status = DiagnosticStatus(level=level, name='pam_controller: loop',
                                   hardware_id='pam_controller', message=message,
                                   values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
@@ -340,10 +335,8 @@ def main(args=None):
         print(f'controller_node: refusing to start: {exc}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
-    executor = MultiThreadedExecutor(num_threads=3)
-    executor.add_node(node)
     try:
-        executor.spin()
+        rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:

@@ -168,7 +168,7 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
                 or (band > 0.0 and cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT])):
             # bumpless: the integrator takes up what PD and acceleration add now
             p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
-            cs[K_INTEGRAL] = -(p_pd - p_a)
+            cs[K_INTEGRAL] = -(p_pd - p_a) - cfg[C_KI] * e * ts
             cs[K_PHASE] = PHASE_FOLLOWING
             cs[K_SAMPLES_IN_PHASE] = 0.0
             phase = PHASE_FOLLOWING

@@ -103,7 +103,7 @@ class SimNode(Node):
         self.create_timer(1.0, self.publish_diagnostics)
         self.running = True
         if mode == 'lockstep':
-            self.create_timer(0.002, self.lockstep_watchdog)
+            self.create_timer(0.01, self.lockstep_watchdog)
         else:
             self.thread = threading.Thread(target=self.realtime_loop, daemon=True)
             self.thread.start()
@@ -167,7 +167,13 @@ class SimNode(Node):
                 self.started = True
                 self.lockstep_advance()
             return
-        if time.monotonic() - self.published_at > self.get_parameter('lockstep_timeout').value:
+        silent = time.monotonic() - self.published_at
+        if self.stats['answered'] == 0:
+            # Until the first answer the controller's writer may not have matched
+            # our reader yet: keep offering samples, not counted as timeouts.
+            if silent > 0.05:
+                self.lockstep_advance()
+        elif silent > self.get_parameter('lockstep_timeout').value:
             self.stats['timeouts'] += 1
             self.lockstep_advance()
 

@@ -1,0 +1,136 @@
+"""pam_controller as a library: configuration checks, the switch, closed loop on pam_sim."""
+import numpy as np
+import pytest
+import yaml
+
+from pam_controller import core
+from pam_controller.config import ConfigError, default_config_file, load_config, load_config_dict
+from pam_controller.controller import Controller, TargetError
+from pam_controller.offline import run_positioning
+from pam_sim.params import PlantParams
+from pam_sim.plant import Plant
+
+TABLE2_TARGETS = np.array([-1.0, -0.5, 0.0, 0.3, 0.5, 0.7, 1.0]) * 1e-3
+
+
+@pytest.fixture(scope='module')
+def raw():
+    return yaml.safe_load(default_config_file().read_text())['controller_node']['ros__parameters']
+
+
+@pytest.fixture(scope='module')
+def plant():
+    return PlantParams.default()
+
+
+def test_the_three_variants_load(raw):
+    for v in ('pid', 'proposed', 'proposed_linear_d'):
+        assert load_config_dict(raw, v).variant == v
+
+
+def test_an_unknown_variant_is_refused(raw):
+    with pytest.raises(ConfigError, match=r"variant 'pd' is not one of"):
+        load_config_dict(raw, 'pd')
+
+
+def test_a_non_monotone_feedforward_table_is_refused_naming_the_entry(raw):
+    bad = {**raw, 'tables': {**raw['tables']}}
+    u = list(bad['tables']['feedforward_voltage'])
+    u[5] = u[4]
+    bad['tables']['feedforward_voltage'] = u
+    with pytest.raises(ConfigError, match=r'feedforward_voltage .* entry \[5\]'):
+        load_config_dict(bad)
+
+
+def test_a_non_finite_gain_is_refused(raw):
+    bad = {**raw, 'proposed': {**raw['proposed'], 'kd': float('nan')}}
+    with pytest.raises(ConfigError, match='proposed.kd'):
+        load_config_dict(bad)
+
+
+def test_a_file_error_names_the_file(tmp_path, raw):
+    bad = {**raw, 'voltage_limit': 50.0}
+    path = tmp_path / 'c.yaml'
+    path.write_text(yaml.safe_dump({'controller_node': {'ros__parameters': bad}}))
+    with pytest.raises(ConfigError, match=r'c.yaml: voltage_limit = 50.0 is outside'):
+        load_config(path)
+
+
+def test_compensator_d_follows_eq_4():
+    cfg = load_config(default_config_file())
+    d = cfg.compensator
+    mm, mpa = 1e-3, 1e6
+    assert core.odd_pwl(d.x, d.y, 0.00005 * mm) == pytest.approx(20.4 * 0.00005 * mpa, rel=1e-3)
+    assert core.odd_pwl(d.x, d.y, 0.5 * mm) == pytest.approx((0.4 * 0.5 + 0.002) * mpa)
+    assert core.odd_pwl(d.x, d.y, -0.5 * mm) == pytest.approx(-(0.4 * 0.5 + 0.002) * mpa)
+
+
+def test_targets_outside_the_range_or_not_finite_are_refused():
+    ctrl = Controller(load_config(default_config_file()), 1e-4)
+    for bad in (2e-3, -1.5e-3, float('nan'), float('inf')):
+        with pytest.raises(TargetError):
+            ctrl.set_target(bad)
+    assert ctrl.phase == core.PHASE_IDLE
+
+
+def test_reaching_is_open_loop_then_switches_bumplessly_after_reach_time():
+    cfg = load_config(default_config_file())
+    ts = 1e-3
+    ctrl = Controller(cfg, ts)
+    plant = Plant(PlantParams.default(), ts, seed=1)
+    ctrl.set_target(0.5e-3)
+    u_ff = cfg.feedforward(0.5e-3)
+    us, phases = [], []
+    for _ in range(int(cfg.reach_time / ts) + 50):
+        u = ctrl.step(plant.measured_position())
+        us.append(u)
+        phases.append(ctrl.phase)
+        plant.step(u)
+    n_reach = phases.count(core.PHASE_REACHING)
+    assert n_reach == round(cfg.reach_time / ts) - 1
+    assert all(u == pytest.approx(u_ff) for u in us[:n_reach])
+    # bumpless: the first following command equals the last reaching one
+    assert us[n_reach] == pytest.approx(us[n_reach - 1], abs=1e-9)
+
+
+def test_tables_cannot_change_during_a_motion_but_gains_can():
+    cfg = load_config(default_config_file())
+    ctrl = Controller(cfg, 1e-3)
+    ctrl.set_target(0.3e-3)
+    ctrl.step(0.0)
+    raw = dict(cfg._source)
+    raw['tables'] = {**raw['tables'], 'cpv_gain': 3e-6}
+    with pytest.raises(ConfigError, match='may not change during a motion'):
+        ctrl.configure(load_config_dict(raw))
+    raw2 = {**cfg._source, 'proposed': {**cfg._source['proposed'], 'kp': 5.0}}
+    ctrl.configure(load_config_dict(raw2))
+    assert ctrl.config.gains.kp == 5.0
+
+
+def test_batch_gives_the_single_run_result_run_for_run(plant):
+    cfg = load_config(default_config_file())
+    targets = np.array([0.5e-3, -0.5e-3, 0.3e-3])
+    seeds = np.array([11, 12, 13])
+    batch = run_positioning(plant, cfg, targets, seeds, sample_rate=1e4, duration=2.0,
+                            window=(1.5, 2.0))
+    for i in range(3):
+        single = run_positioning(plant, cfg, targets[i:i + 1], seeds[i:i + 1], sample_rate=1e4,
+                                 duration=2.0, window=(1.5, 2.0))
+        assert single.max_abs_error[0] == batch.max_abs_error[i]
+        assert single.final_true_error[0] == batch.final_true_error[i]
+
+
+def test_proposed_reaches_every_table2_target_within_1um_and_beats_pid(plant):
+    """Design section 6 protocol, 10 kHz, 3 seeds per target (the benchmark runs 20)."""
+    n = 3
+    targets = np.repeat(TABLE2_TARGETS, n)
+    seeds = np.tile(np.arange(n), TABLE2_TARGETS.size) + 1000
+    proposed = run_positioning(plant, load_config(default_config_file(), 'proposed'),
+                               targets, seeds, sample_rate=1e4)
+    pid = run_positioning(plant, load_config(default_config_file(), 'pid'), targets, seeds,
+                          sample_rate=1e4)
+    per_target_proposed = proposed.max_abs_error.reshape(-1, n).mean(axis=1)
+    per_target_pid = pid.max_abs_error.reshape(-1, n).mean(axis=1)
+    assert np.all(per_target_proposed < 1.5e-6), per_target_proposed
+    assert np.all(per_target_pid > per_target_proposed), (per_target_pid, per_target_proposed)
+    assert proposed.half_range.mean() < 0.75 * pid.half_range.mean()

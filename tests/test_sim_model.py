@@ -1,0 +1,120 @@
+"""pam_sim as a library: parameters, physics shape (T1, T2), sensors, repeatability."""
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from pam_sim.params import ParameterError, PlantParams, default_plant_file
+from pam_sim.plant import Plant
+
+
+@pytest.fixture(scope='module')
+def params():
+    return PlantParams.default()
+
+
+def settle(plant, u, seconds):
+    for _ in range(int(seconds / plant.period)):
+        plant.step(u)
+
+
+def test_default_file_loads_and_names_every_parameter(params):
+    doc = yaml.safe_load(default_plant_file().read_text())
+    assert set(doc['sim_node']['ros__parameters']['plant']) == set(params.as_dict())
+
+
+def test_out_of_range_parameter_is_refused_with_name_and_range(params):
+    with pytest.raises(ParameterError, match=r"'mass' = -1.0 kg is outside .*\[0.01, 100\] kg"):
+        params.replace(mass=-1.0)
+
+
+def test_unknown_and_missing_parameters_are_refused(params):
+    with pytest.raises(ParameterError, match='unknown plant parameter'):
+        PlantParams({**params.as_dict(), 'colour': 1.0})
+    values = params.as_dict()
+    del values['damping']
+    with pytest.raises(ParameterError, match="missing plant parameter.*damping"):
+        PlantParams(values)
+
+
+def test_a_bad_file_is_refused_naming_the_file(tmp_path, params):
+    doc = {'sim_node': {'ros__parameters': {'plant': {**params.as_dict(), 'static_friction': 1.0}}}}
+    path = tmp_path / 'plant.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ParameterError, match=r'plant.yaml: static_friction .* must be at least coulomb'):
+        PlantParams.from_yaml(path)
+
+
+def test_static_map_is_monotone_and_saturates_beyond_1_2_volts(params):
+    """T1 (Fig. 5a): x(u) monotone, nonlinear, flat beyond about +/-1.2 V."""
+    plant = Plant(params, 1e-3, seed=1)
+    xs = []
+    voltages = [-1.6, -1.2, -0.6, -0.3, 0.0, 0.3, 0.6, 1.2, 1.6]
+    for u in voltages:
+        plant.reset(0.0, seed=1)
+        settle(plant, u, 2.0)
+        xs.append(plant.position)
+    assert all(b > a for a, b in zip(xs, xs[1:]))
+    gain_centre = (xs[5] - xs[3]) / 0.6
+    gain_saturated = (xs[8] - xs[7]) / 0.4
+    assert gain_saturated < 0.1 * gain_centre
+    assert 0.9e-3 < xs[-1] < 1.5e-3 and -1.5e-3 < xs[0] < -0.9e-3
+
+
+@pytest.mark.parametrize('u', [0.3, 0.8, -0.5])
+def test_open_loop_steps_do_not_overshoot(params, u):
+    """T2 (Fig. 4): open-loop steps are smooth, no overshoot, no vibration."""
+    plant = Plant(params, 1e-4, seed=2)
+    plant.reset(0.0, seed=2)
+    trace = []
+    for _ in range(20000):
+        plant.step(u)
+        trace.append(plant.position)
+    trace = np.array(trace) * np.sign(u)
+    final = trace[-1]
+    assert final > 1e-4
+    assert trace.max() <= final + 0.2e-6     # no overshoot beyond 0.2 um
+    assert np.all(np.diff(trace) >= -1e-9)   # monotone approach: no vibration
+
+
+def test_sensors_are_quantised_like_the_rig(params):
+    plant = Plant(params, 1e-4, seed=3)
+    settle(plant, 0.2, 0.5)
+    assert plant.measured_position() == pytest.approx(round(plant.position / 1e-7) * 1e-7)
+    p1, p2 = plant.measured_pressures()
+    assert (p1 / 1200.0) == pytest.approx(round(p1 / 1200.0)) and abs(p1 - plant.pressures[0]) < 3000
+
+
+def test_same_seed_repeats_exactly_and_another_seed_differs(params):
+    def run(seed):
+        plant = Plant(params, 1e-4, seed=seed)
+        out = []
+        for k in range(3000):
+            plant.step(0.3 + 0.01 * math.sin(k * 0.01))
+            out.append((plant.position, plant.measured_pressures()))
+        return out
+    assert run(5) == run(5)
+    assert run(5) != run(6)
+
+
+@pytest.mark.parametrize('bad', [float('nan'), float('inf'), -float('inf'), 50.0])
+def test_a_bad_command_is_clamped_and_counted_never_integrated(params, bad):
+    plant = Plant(params, 1e-4, seed=4)
+    for _ in range(100):
+        plant.step(bad)
+    assert plant.clamped_commands == 100
+    assert all(math.isfinite(v) for v in (plant.position, plant.velocity, *plant.pressures))
+    if math.isnan(bad):   # NaN -> valve centre: the mover stays put
+        assert abs(plant.position - 1e-6) < 1e-6
+
+
+def test_reset_refuses_a_position_beyond_the_end_stops(params):
+    plant = Plant(params, 1e-4)
+    with pytest.raises(ParameterError, match='inside the end stops'):
+        plant.reset(position=0.01)
+
+
+def test_period_must_be_a_multiple_of_the_internal_step(params):
+    with pytest.raises(ParameterError, match='whole multiple'):
+        Plant(params, 1.1e-4)
