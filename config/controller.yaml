@@ -13,9 +13,9 @@ controller_node:
     voltage_limit: 2.0         # [V] output saturation (anti-windup by conditional integration)
     safe_voltage: 0.0          # [V] command in IDLE and FAULT (valve centre)
     encoder_timeout_periods: 20  # [samples] no encoder sample for this many periods -> FAULT
-    reach_time: 0.3            # [s] reaching phase length after a target change (Fig. 10: i Ts >= reach_time)
-    switch_band: 0.0           # [m] switch earlier once |e| <= band for switch_count samples; 0 disables
-    switch_count: 10           # [samples]
+    reach_time: 0.6            # [s] reaching phase length after a target change (Fig. 10: i Ts >= reach_time)
+    switch_band: 2.0e-6        # [m] switch earlier once |e| <= band for switch_count samples; 0 disables
+    switch_count: 50           # [samples]
     derivative_cutoff: 300.0   # [Hz] f_d, low-pass of the derivative (paper 3.2)
     acceleration_cutoff: 300.0 # [Hz] low-pass of the acceleration estimate
     pid:                       # conventional PID baseline, u = Kp e + Ki int(e) - Kd v   (Table 1)

@@ -1,0 +1,57 @@
+"""Benchmarks that print figures (never asserted): controller step, offline batch.
+
+    python -m pam_controller.bench
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from pam_sim.params import PlantParams
+from pam_sim.plant import Plant
+
+from .config import default_config_file, load_config
+from .controller import Controller
+from .offline import run_positioning
+from .table2 import TARGETS_MM
+
+
+def controller_step_times(n=20000):
+    ctrl = Controller(load_config(default_config_file()), 1e-4)
+    ctrl.set_target(0.5e-3)
+    xs = 0.5e-3 + 1e-7 * np.round(np.sin(np.arange(n) * 0.01) * 5)
+    times = np.empty(n)
+    step = ctrl.step
+    for i in range(n):
+        t = time.perf_counter_ns()
+        step(float(xs[i]))
+        times[i] = time.perf_counter_ns() - t
+    return times * 1e-3
+
+
+def main():
+    step = controller_step_times()
+    print(f'controller step (Python call into the compiled kernel): median {np.median(step):.2f} us, '
+          f'p99 {np.percentile(step, 99):.2f} us over {step.size} steps')
+    plant = Plant(PlantParams.default(), 1e-4, seed=1)
+    t = time.perf_counter()
+    for _ in range(50000):
+        plant.step(0.3)
+    print(f'plant alone: one 5 s run at 10 kHz (4 internal steps per sample): {time.perf_counter() - t:.3f} s')
+    cfg = load_config(default_config_file())
+    pp = PlantParams.default()
+    run_positioning(pp, cfg, np.array([0.5e-3]), np.array([0]), duration=0.01)   # warm the JIT
+    t = time.perf_counter()
+    run_positioning(pp, cfg, np.array([0.5e-3]), np.array([0]))
+    print(f'closed loop: one 5 s run at 10 kHz: {time.perf_counter() - t:.3f} s')
+    targets = np.repeat(np.array(TARGETS_MM) * 1e-3, 20)
+    seeds = np.tile(np.arange(20), len(TARGETS_MM))
+    t = time.perf_counter()
+    run_positioning(pp, cfg, targets, seeds)
+    print(f'closed loop: Table 2 protocol, {targets.size} runs x 5 s at 10 kHz, batch on all cores: '
+          f'{time.perf_counter() - t:.2f} s')
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,108 @@
+"""sim_node and controller_node as separate processes, in lockstep."""
+import math
+
+import numpy as np
+import pytest
+from rclpy.action import ActionClient
+
+from conftest import ROOT, ros2run, spin_until
+from pam_msgs.action import MoveTo
+from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
+from pam_msgs.msg import EncoderSample
+
+CONTROLLER_ARGS = ['--ros-args', '-p', 'use_sim_time:=true']
+
+
+def start_graph(processes, sim_args=(), controller_args=()):
+    processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', *sim_args))
+    processes.start('controller', ros2run('pam_controller', 'controller_node',
+                                          *CONTROLLER_ARGS, *controller_args))
+
+
+def collect_states(node):
+    states = []
+    node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    return states
+
+
+def test_a_target_over_the_topic_settles_within_1um(processes, ros_node):
+    start_graph(processes)
+    states = collect_states(ros_node)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(ros_node, lambda: len(states) > 5 and pub.get_subscription_count() > 0, 60,
+               'the graph to run')
+    pub.publish(PositionTarget(position=0.5e-3))
+    spin_until(ros_node, lambda: states and states[-1].target == 0.5e-3, 10, 'the target')
+    start = states[-1].header.stamp.sec + states[-1].header.stamp.nanosec * 1e-9
+    # 3 s of simulated time after the step, like the protocol's 3-5 s window
+    spin_until(ros_node, lambda: states[-1].header.stamp.sec + states[-1].header.stamp.nanosec
+               * 1e-9 > start + 3.0, 60, '3 s of sim time')
+    window = [s for s in states if s.header.stamp.sec + s.header.stamp.nanosec * 1e-9 > start + 2.0]
+    errors = np.array([s.error for s in window])
+    assert window[-1].phase == ControllerState.PHASE_FOLLOWING
+    assert np.abs(errors).max() <= 1.0e-6 + 1e-12, np.abs(errors).max()
+
+
+def test_move_to_action_settles_and_reports_its_error(processes, ros_node):
+    start_graph(processes)
+    client = ActionClient(ros_node, MoveTo, 'move_to')
+    spin_until(ros_node, lambda: client.server_is_ready(), 60, 'the move_to server')
+    goal = MoveTo.Goal(target_position=-0.5e-3, tolerance=1.0e-6, settle_time=0.5, timeout=20.0)
+    feedback = []
+    send = client.send_goal_async(goal, feedback_callback=lambda f: feedback.append(f.feedback))
+    spin_until(ros_node, send.done, 20, 'goal acceptance')
+    handle = send.result()
+    assert handle.accepted
+    result = handle.get_result_async()
+    spin_until(ros_node, result.done, 120, 'the result')
+    r = result.result().result
+    assert r.settled, r.message
+    assert r.max_abs_error <= 1.0e-6 and abs(r.final_error) <= 1.0e-6
+    assert feedback, 'no feedback was published'
+
+
+def test_a_target_out_of_range_is_rejected_and_reported(processes, ros_node):
+    start_graph(processes)
+    states = collect_states(ros_node)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(ros_node, lambda: len(states) > 5 and pub.get_subscription_count() > 0, 60, 'graph')
+    pub.publish(PositionTarget(position=5e-3))
+    spin_until(ros_node, lambda: states[-1].rejected_targets == 1, 10, 'the rejection')
+    assert 'outside the working range' in states[-1].message
+    assert states[-1].phase == ControllerState.PHASE_IDLE
+    pub.publish(PositionTarget(position=math.nan))
+    spin_until(ros_node, lambda: states[-1].rejected_targets == 2, 10, 'the second rejection')
+    assert 'not a finite number' in states[-1].message
+
+
+def test_every_sample_is_answered_with_its_stamp(processes, ros_node):
+    start_graph(processes)
+    samples, commands = {}, {}
+    ros_node.create_subscription(EncoderSample, '/pam/encoder',
+                                 lambda m: samples.setdefault(m.sequence, m.header.stamp), 1000)
+    ros_node.create_subscription(ValveCommand, '/pam/valve_command',
+                                 lambda m: commands.setdefault(m.answered_sequence, m.answered_stamp), 1000)
+    spin_until(ros_node, lambda: len(commands) > 500, 60, '500 commands')
+    common = sorted(set(samples) & set(commands))
+    assert len(common) > 400
+    assert all(samples[k] == commands[k] for k in common)
+
+
+def test_a_bad_parameter_file_stops_the_node_at_start_up(processes, tmp_path):
+    bad = tmp_path / 'plant.yaml'
+    bad.write_text((ROOT / 'config/plant.yaml').read_text().replace('mass: 1.75', 'mass: -1.75'))
+    proc = processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p',
+                                          f'plant_file:={bad}'))
+    assert proc.wait(timeout=60) == 2
+    out = processes.output('sim')
+    assert "refusing to start" in out and "'mass'" in out and 'physical range' in out
+
+
+def test_a_bad_controller_file_stops_the_node_at_start_up(processes, tmp_path):
+    bad = tmp_path / 'controller.yaml'
+    bad.write_text((ROOT / 'config/controller.yaml').read_text()
+                   .replace('voltage_limit: 2.0', 'voltage_limit: 20.0'))
+    proc = processes.start('controller', ros2run('pam_controller', 'controller_node',
+                                                 '--ros-args', '--params-file', str(bad)))
+    assert proc.wait(timeout=60) == 2
+    assert 'voltage_limit = 20.0 is outside' in processes.output('controller')
