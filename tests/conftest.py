@@ -54,7 +54,8 @@ class Processes:
     def output(self, name):
         for n, _, log in self.procs:
             if n == name:
-                log.flush()
+                if not log.closed:
+                    log.flush()
                 return (self.tmp_path / f'{name}.log').read_text()
         raise KeyError(name)
 
