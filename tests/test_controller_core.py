@@ -98,11 +98,11 @@ def test_tables_cannot_change_during_a_motion_but_gains_can():
     ctrl = Controller(cfg, 1e-3)
     ctrl.set_target(0.3e-3)
     ctrl.step(0.0)
-    raw = dict(cfg._source)
+    raw = dict(cfg.source)
     raw['tables'] = {**raw['tables'], 'cpv_gain': 3e-6}
     with pytest.raises(ConfigError, match='may not change during a motion'):
         ctrl.configure(load_config_dict(raw))
-    raw2 = {**cfg._source, 'proposed': {**cfg._source['proposed'], 'kp': 5.0}}
+    raw2 = {**cfg.source, 'proposed': {**cfg.source['proposed'], 'kp': 5.0}}
     ctrl.configure(load_config_dict(raw2))
     assert ctrl.config.gains.kp == 5.0
 

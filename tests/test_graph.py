@@ -2,7 +2,6 @@
 import math
 
 import numpy as np
-import pytest
 from rclpy.action import ActionClient
 
 from conftest import ROOT, ros2run, spin_until

@@ -67,7 +67,10 @@ class Table:
     y: np.ndarray
 
     def __call__(self, value):
-        return np.interp(value, self.x, self.y) if np.ndim(value) else core.pwl(self.x, self.y, float(value))
+        if np.ndim(value) == 0:
+            return core.pwl(self.x, self.y, float(value))
+        flat = [core.pwl(self.x, self.y, float(v)) for v in np.ravel(value)]
+        return np.reshape(flat, np.shape(value))
 
 
 @dataclass(frozen=True)
@@ -96,6 +99,8 @@ class ControllerConfig:
     acceleration_cutoff: float = 300.0
     encoder_timeout_periods: int = 20
     provenance: dict = field(default_factory=dict)
+    # the validated ros__parameters mapping it came from (for variants and edits)
+    source: dict = field(default_factory=dict, repr=False, compare=False)
 
     # --- the kernel's view ---
     def vector(self, sample_period: float) -> np.ndarray:
@@ -125,7 +130,7 @@ class ControllerConfig:
                 self.cpv.x, self.cpv.y)
 
     def with_variant(self, variant: str) -> 'ControllerConfig':
-        return load_config_dict(self._source, variant=variant)
+        return load_config_dict(self.source, variant=variant)
 
     def check_target(self, target: float) -> str | None:
         """None if the target is acceptable, else the reason it is refused."""
@@ -233,8 +238,8 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
         encoder_timeout_periods=int(_number('encoder_timeout_periods',
                                             p.get('encoder_timeout_periods', 20), 1, 1e6)),
         provenance=dict(p.get('provenance', {}) or {}),
+        source=p,
     )
-    object.__setattr__(cfg, '_source', p)
     return cfg
 
 

@@ -9,6 +9,8 @@ batch (``offline``), so the node and the batch give the same numbers.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from . import core
@@ -44,7 +46,7 @@ class Controller:
             value = getattr(gains, name)
             if not np.isfinite(value) or value < 0.0:
                 raise ConfigError(f'gain {name} = {value!r} must be finite and >= 0')
-        self.config = _replace(self.config, gains=gains)
+        self.config = dataclasses.replace(self.config, gains=gains)
         self._cfg = self.config.vector(self.sample_period)
 
     @property
@@ -91,9 +93,3 @@ class Controller:
                     voltage_feedback=s[core.K_U_FB], voltage=s[core.K_U],
                     saturated=bool(s[core.K_SATURATED] > 0.5))
 
-
-def _replace(config: ControllerConfig, **changes) -> ControllerConfig:
-    import dataclasses
-    new = dataclasses.replace(config, **changes)
-    object.__setattr__(new, '_source', getattr(config, '_source', {}))
-    return new

@@ -13,12 +13,10 @@ not newer than the last one is ignored and counted.
 """
 from __future__ import annotations
 
-import collections
 import sys
 import time
 
-import rclpy
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.task import Future
@@ -29,10 +27,12 @@ import yaml
 
 from pam_msgs.action import MoveTo
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, ValveCommand
+from pam_sim.node_tools import diagnostics, run_node
 
 from . import core
 from .config import ConfigError, default_config_file, flatten, load_config_dict, unflatten
 from .controller import Controller, TargetError
+from .settle import SettleWindow
 
 PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                      history=HistoryPolicy.KEEP_LAST)
@@ -40,36 +40,24 @@ DYNAMIC_PREFIXES = ('pid.', 'proposed.', 'tables.')
 
 
 class GoalTracker:
-    """Settling of one MoveTo goal, counted in samples (deterministic in lockstep)."""
+    """One MoveTo goal: its settle window and its outcome (deterministic in lockstep)."""
 
     def __init__(self, handle, target, tolerance, settle_samples, timeout_samples):
         self.handle = handle
         self.target = target
         self.tolerance = tolerance
-        self.settle_samples = settle_samples
+        self.window = SettleWindow(settle_samples)
         self.timeout_samples = timeout_samples
-        self.samples = 0
-        self.window = collections.deque()   # (index, |e|), decreasing |e|: sliding max
         self.done = Future()
         self.outcome = None
         self.result = MoveTo.Result()
         self.started = time.monotonic()
 
-    def add(self, error: float) -> float:
-        i, a = self.samples, abs(error)
-        self.samples += 1
-        while self.window and self.window[-1][1] <= a:
-            self.window.pop()
-        self.window.append((i, a))
-        while self.window[0][0] <= i - self.settle_samples:
-            self.window.popleft()
-        return self.window[0][1]
-
     def finish(self, outcome: str, error: float, message: str = ''):
         if self.done.done():
             return
         r = self.result
-        r.max_abs_error = self.window[0][1] if self.window else float('nan')
+        r.max_abs_error = self.window.max_abs_error
         r.final_error = error
         r.settled = outcome == 'settled'
         r.elapsed = time.monotonic() - self.started
@@ -297,17 +285,16 @@ class ControllerNode(Node):
         if t.handle.is_cancel_requested:
             t.finish('canceled', error)
             return
-        window_max = t.add(error)
-        if t.samples % 100 == 0:
+        window_max = t.window.add(error)
+        if t.window.count % 100 == 0:
             fb = MoveTo.Feedback(error=error, window_max_abs_error=window_max,
-                                 phase=self.ctrl.phase, elapsed=t.samples * self.period)
+                                 phase=self.ctrl.phase, elapsed=t.window.count * self.period)
             t.handle.publish_feedback(fb)
-        if (self.ctrl.phase == core.PHASE_FOLLOWING and t.samples >= t.settle_samples
-                and len(t.window) and window_max <= t.tolerance):
+        if self.ctrl.phase == core.PHASE_FOLLOWING and t.window.settled(t.tolerance):
             t.finish('settled', error)
-        elif t.samples >= t.timeout_samples:
+        elif t.window.count >= t.timeout_samples:
             t.finish('timeout', error, f'timeout: max |error| {window_max:.3g} m over the last '
-                                       f'{t.settle_samples} samples > tolerance {t.tolerance:g} m')
+                                       f'{t.window.samples} samples > tolerance {t.tolerance:g} m')
 
     # --- diagnostics ---
     def publish_diagnostics(self):
@@ -318,31 +305,12 @@ class ControllerNode(Node):
             level = DiagnosticStatus.ERROR
         elif self.message:
             level = DiagnosticStatus.WARN
-        message = self.message or self.ctrl.phase_name
-        status = DiagnosticStatus(level=level, name='pam_controller: loop',
-                                  hardware_id='pam_controller', message=message,
-                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
-        arr = DiagnosticArray(status=[status])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+        self.pub_diag.publish(diagnostics(self, 'pam_controller: loop', level,
+                                          self.message or self.ctrl.phase_name, values))
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = ControllerNode()
-    except (ConfigError, ValueError, OSError, KeyError) as exc:
-        print(f'controller_node: refusing to start: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node('controller_node', ControllerNode, (ConfigError, ValueError, OSError, KeyError), args)
 
 
 if __name__ == '__main__':

@@ -26,7 +26,6 @@ set so that the first following output equals the last reaching output.
 """
 from __future__ import annotations
 
-import math
 
 import numba
 import numpy as np

@@ -21,7 +21,7 @@ from .config import ControllerConfig
 
 @numba.njit(cache=True)
 def _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u,
-             x0, target, seed, n_samples, step_sample, win_start, decimate, trace):
+             x0, target, seed, n_samples, step_sample, win_start, win_end, decimate, trace):
     st = np.zeros(plant_model.N_STATE)
     rng = np.zeros(2, dtype=np.uint64)
     plant_model.reset(p, st, rng, x0, 0.0, seed)
@@ -37,7 +37,7 @@ def _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u,
             core.set_target(cfg, cs, target, s_x, s_u)
         x_meas = plant_model.encoder_counts(p, st) * res
         u = core.step(cfg, cs, x_meas, s_x, s_u, d_x, d_p, cpv_p, cpv_u)
-        if k >= win_start:
+        if win_start <= k < win_end:
             e = target - x_meas
             if abs(e) > max_err:
                 max_err = abs(e)
@@ -58,10 +58,11 @@ def _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u,
 
 @numba.njit(cache=True, parallel=True)
 def _run_batch(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, x0, targets, seeds,
-               n_samples, step_sample, win_start, decimate, traces, out):
+               n_samples, step_sample, win_start, win_end, decimate, traces, out):
     for r in numba.prange(targets.shape[0]):
         a, b, c = _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, x0, targets[r],
-                           seeds[r], n_samples, step_sample, win_start, decimate, traces[r])
+                           seeds[r], n_samples, step_sample, win_start, win_end, decimate,
+                           traces[r])
         out[r, 0] = a
         out[r, 1] = b
         out[r, 2] = c
@@ -100,11 +101,14 @@ def run_positioning(plant: PlantParams, controller: ControllerConfig, targets, s
     n_samples = int(round(duration / period))
     step_sample = int(round(step_time / period))
     win_start = int(round(window[0] / period))
+    win_end = int(round(window[1] / period))
+    if not 0 <= win_start < win_end <= n_samples:
+        raise ValueError(f'window {window} s must lie inside the run (0, {duration}] s')
     n_trace = (n_samples + trace_decimate - 1) // trace_decimate if trace_decimate > 0 else 1
     traces = np.zeros((targets.size, n_trace, 5))
     out = np.zeros((targets.size, 3))
     _run_batch(plant.vector(), n_sub, controller.vector(period), *controller.tables(),
                float(start_position), targets, seeds, n_samples, step_sample, win_start,
-               int(trace_decimate), traces, out)
+               win_end, int(trace_decimate), traces, out)
     return PositioningResult(targets, seeds, out[:, 0], out[:, 1], out[:, 2],
                              traces if trace_decimate > 0 else None, period, trace_decimate)

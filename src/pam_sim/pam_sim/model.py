@@ -248,7 +248,6 @@ def step(p, st, rng, u_cmd):
     a_sp = 1.0 - math.exp(-2.0 * math.pi * p[VALVE_BW] * h)
     spool0 = st[S_SPOOL]
     spool1 = spool0 + a_sp * (u - spool0)
-    spool_mid = 0.5 * (spool0 + spool1)
     supply = p[P_SUPPLY] + st[S_RIPPLE]
 
     x, v, p1, p2 = st[S_X], st[S_V], st[S_P1], st[S_P2]

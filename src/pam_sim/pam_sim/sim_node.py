@@ -20,7 +20,7 @@ import time
 
 import rclpy
 from builtin_interfaces.msg import Time as TimeMsg
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy
@@ -30,7 +30,8 @@ from sensor_msgs.msg import FluidPressure
 from pam_msgs.msg import EncoderSample, ValveCommand
 from pam_msgs.srv import ResetPlant
 
-from .params import SPECS, ParameterError, PlantParams, default_plant_file
+from .node_tools import diagnostics, run_node
+from .params import SPECS, ParameterError, PlantParams
 from .plant import Plant
 
 PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
@@ -198,9 +199,11 @@ class SimNode(Node):
                 self.plant.step(u)
             self.publish_sample(self.get_clock().now().to_msg())
             next_t += self.period
-            if time.monotonic() > next_t:
+            late = time.monotonic() - next_t
+            if late > 0.0:
                 self.stats['overruns'] += 1
-                next_t = time.monotonic() + self.period if time.monotonic() > next_t + 10 * self.period else next_t
+                if late > 10 * self.period:   # far behind: re-sync instead of bursting
+                    next_t = time.monotonic() + self.period
 
     # --- service ---
     def on_reset(self, request, response):
@@ -219,7 +222,6 @@ class SimNode(Node):
 
     # --- diagnostics ---
     def publish_diagnostics(self):
-        status = DiagnosticStatus(name='pam_sim: plant', hardware_id='pam_sim')
         values = dict(self.stats)
         values['clamped_commands'] = self.plant.clamped_commands
         intervals, self.intervals = self.intervals, []
@@ -229,34 +231,17 @@ class SimNode(Node):
             values['achieved_rate_hz'] = round(1.0 / mean, 2)
             values['jitter_p99_us'] = round((intervals[int(0.99 * (len(intervals) - 1))] - self.period) * 1e6, 1)
             values['jitter_max_us'] = round((intervals[-1] - self.period) * 1e6, 1)
-        status.level = DiagnosticStatus.OK
-        status.message = f'{self.mode} {self.rate:g} Hz'
+        level, message = DiagnosticStatus.OK, f'{self.mode} {self.rate:g} Hz'
         if self.stats['timeouts'] or self.stats['overruns'] or self.stats['invalid_commands']:
-            status.level = DiagnosticStatus.WARN
-            status.message += ': timeouts, overruns or invalid commands (see values)'
-        status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        arr = DiagnosticArray(status=[status])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+            level = DiagnosticStatus.WARN
+            message += ': timeouts, overruns or invalid commands (see values)'
+        self.pub_diag.publish(diagnostics(self, 'pam_sim: plant', level, message, values))
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = SimNode()
-    except (ParameterError, ValueError) as exc:
-        print(f'sim_node: refusing to start: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
+    def stop(node):
         node.running = False
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node('sim_node', SimNode, (ParameterError, ValueError), args, on_shutdown=stop)
 
 
 if __name__ == '__main__':

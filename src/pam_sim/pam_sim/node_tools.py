@@ -1,0 +1,44 @@
+"""What every node of the graph shares: its /diagnostics message and its main().
+
+Used by sim_node and controller_node (and the driver), so that start-up
+refusal, shutdown and diagnostics look the same for every node.
+"""
+from __future__ import annotations
+
+import sys
+from typing import Callable, Mapping
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+
+
+def diagnostics(node, name: str, level: int, message: str, values: Mapping) -> DiagnosticArray:
+    """One DiagnosticArray with one status, stamped with the node's clock."""
+    status = DiagnosticStatus(level=level, name=name, hardware_id=node.get_name(),
+                              message=message,
+                              values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+    arr = DiagnosticArray(status=[status])
+    arr.header.stamp = node.get_clock().now().to_msg()
+    return arr
+
+
+def run_node(name: str, factory: Callable, refused: tuple, args=None,
+             on_shutdown: Callable | None = None) -> int:
+    """rclpy.init, build the node (exit 2 with the reason if it refuses), spin, clean up."""
+    rclpy.init(args=args)
+    try:
+        node = factory()
+    except refused as exc:
+        print(f'{name}: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        if on_shutdown:
+            on_shutdown(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
