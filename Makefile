@@ -5,11 +5,12 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build test bench positioning clean lock
+.PHONY: help setup build test bench calibrate-sim positioning clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build) and run the tests"
 	@echo "make positioning   the main job: the positioning protocol on the simulator graph (offline until the graph runner lands)"
+	@echo "make calibrate-sim open-loop experiments on the sim beside the paper's T1-T3, Fig. 4-8 PNGs"
 	@echo "make bench         benchmarks (print figures; never asserted)"
 	@echo "make build         set up and build only"
 	@echo "make clean         remove build/ install/ log/ (the venv stays)"
@@ -23,6 +24,9 @@ test: build
 bench: build
 	@$(IN_ENV) python -m pam_controller.bench
 
+
+calibrate-sim: build
+	@$(IN_ENV) python -m pam_sim.openloop_report --out results/sim_calibration
 
 positioning: build
 	@$(IN_ENV) python -m pam_controller.table2 $(ARGS)

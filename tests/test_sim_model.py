@@ -118,3 +118,30 @@ def test_reset_refuses_a_position_beyond_the_end_stops(params):
 def test_period_must_be_a_multiple_of_the_internal_step(params):
     with pytest.raises(ParameterError, match='whole multiple'):
         Plant(params, 1.1e-4)
+
+
+def test_amplitude_relation_has_the_papers_dead_zone_and_slope(params):
+    """T3 (Fig. 8, eq. 3): small sinusoids show a dead zone, then a line."""
+    from pam_sim.openloop import (fit_amplitude_relation, fundamental_amplitude, run_open_loop,
+                                  sinusoid)
+    rate, f = 1e4, 5.0
+    xa, pa = [], []
+    for a in (0.002, 0.005, 0.01, 0.02, 0.03, 0.05):
+        rec = run_open_loop(params, sinusoid(0.0, a, f, 2.0, rate), rate, seed=1)
+        xa.append(fundamental_amplitude(rec.x[-10000:], f, rate))
+        pa.append(fundamental_amplitude(rec.dp[-10000:], f, rate))
+    assert xa[0] == 0.0 and pa[0] > 500.0          # pressure moves, the mover does not
+    fit = fit_amplitude_relation(xa, pa, 3e-7)
+    assert 0.3e9 < fit.slope < 0.5e9                 # 0.3 .. 0.5 MPa/mm
+    assert 0.001e6 < fit.dead_zone < 0.003e6         # 0.001 .. 0.003 MPa
+
+
+def test_step_metrics_see_overshoot_and_vibration():
+    from pam_sim.openloop import step_metrics
+    t = np.linspace(0, 1, 1000)
+    ringing = 1e-4 * (1 - np.exp(-5 * t) * np.cos(60 * t))
+    m = step_metrics(ringing, 1e-7)
+    assert m['overshoot'] > 0.1 and m['reversals'] >= 4
+    smooth = 1e-4 * (1 - np.exp(-5 * t))
+    m = step_metrics(smooth, 1e-7)
+    assert m['overshoot'] == 0.0 and m['reversals'] == 0

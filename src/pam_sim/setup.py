@@ -21,6 +21,7 @@ setup(
     entry_points={
         'console_scripts': [
             'sim_node = pam_sim.sim_node:main',
+            'calibrate_sim = pam_sim.openloop_report:main',
         ],
     },
 )

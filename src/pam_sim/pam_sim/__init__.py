@@ -13,11 +13,11 @@ from pathlib import Path
 
 
 def _kernel_cache_dir() -> str:
-    files = [Path(__file__).with_name('model.py'), Path(__file__).with_name('params.py')]
+    here = Path(__file__).parent
+    files = sorted(here.glob('*.py'))
     spec = importlib.util.find_spec('pam_controller')
     if spec is not None and spec.origin:
-        ctrl = Path(spec.origin).parent
-        files += [ctrl / 'core.py', ctrl / 'offline.py']
+        files += sorted(Path(spec.origin).parent.glob('*.py'))
     digest = hashlib.sha256()
     for f in files:
         if f.is_file():

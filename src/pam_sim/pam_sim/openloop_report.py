@@ -1,0 +1,250 @@
+"""Calibration of the simulator against the paper's open-loop observations.
+
+    ros2 run pam_sim calibrate_sim [--out DIR] [--plant FILE]     (make calibrate-sim)
+
+Runs the open-loop experiments of section 2.3 on the model and prints each
+observation beside the paper's (design brief section 5):
+  T1  static x-u map: monotone, nonlinear, saturating beyond |u| ~ 1.2 V (Fig. 5a)
+  T2  open-loop steps: smooth, no overshoot, no vibration (Fig. 4)
+  T3  amplitude relation x vs P1-P2 (Fig. 8, eq. 3): dead zone ~0.002 MPa,
+      slope ~0.4 MPa/mm, independent of position and frequency
+and writes PNG figures like the paper's Fig. 4-8 plus a JSON of the figures.
+The closed-loop targets T4-T6 are printed by ``make positioning``.
+Units at this edge are the paper's (mm, MPa, um); the library is SI.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .openloop import (fit_amplitude_relation, fundamental_amplitude, run_open_loop, sinusoid,
+                       static_map, staircase, step_metrics)
+from .params import PlantParams, default_plant_file
+
+MM, MPA, UM = 1e-3, 1e6, 1e-6
+
+# Fig. 8 sweep: offsets [V], frequencies [Hz], amplitudes [V]
+SWEEP_OFFSETS = (-0.5, 0.0, 0.5)
+SWEEP_FREQUENCIES = (2.0, 5.0, 10.0)
+SWEEP_AMPLITUDES = (0.002, 0.005, 0.01, 0.02, 0.03, 0.05)
+STEP_VOLTAGES = (0.2, 0.5, 0.8, 1.2, -0.3, -0.8)
+
+
+def t1_static(params, rate=1000.0, dwell=1.0):
+    levels = np.round(np.arange(-1.5, 1.5001, 0.1), 3)
+    rec = run_open_loop(params, staircase(levels, dwell, rate), rate, seed=1,
+                        start_position=0.0)
+    u, x, dp = static_map(rec, dwell)
+    n = levels.size
+    up = slice(0, n)
+    down = slice(n - 1, None)
+    # both branches over increasing u
+    u_up, x_up, dp_up = u[up], x[up], dp[up]
+    u_dn, x_dn, dp_dn = u[down][::-1], x[down][::-1], dp[down][::-1]
+    x_mean = 0.5 * (x_up + x_dn)
+    centre = np.abs(u_up) <= 0.3
+    sat = np.abs(u_up) >= 1.2
+    gain_centre = np.polyfit(u_up[centre], x_mean[centre], 1)[0]
+    gain_sat = np.mean(np.abs(np.diff(x_mean[sat][u_up[sat] > 0]))) / 0.1 if np.any(u_up[sat] > 0) else 0.0
+    return dict(
+        record=rec, u=u_up, x_up=x_up, x_down=x_dn, dp_up=dp_up, dp_down=dp_dn,
+        monotone=bool(np.all(np.diff(x_mean) >= -1e-7)),
+        x_range_mm=(float(x_mean[np.argmin(np.abs(u_up + 1.2))] / MM),
+                    float(x_mean[np.argmin(np.abs(u_up - 1.2))] / MM)),
+        gain_centre_mm_per_v=float(gain_centre / MM),
+        gain_saturated_mm_per_v=float(gain_sat / MM),
+        hysteresis_um=float(np.max(np.abs(x_up - x_dn)) / UM),
+    )
+
+
+def t2_steps(params, rate=10000.0, duration=2.0):
+    out = []
+    for u1 in STEP_VOLTAGES:
+        u = np.concatenate([np.zeros(int(0.1 * rate)), np.full(int(duration * rate), u1)])
+        rec = run_open_loop(params, u, rate, seed=2, start_position=0.0)
+        m = step_metrics(rec.x[int(0.1 * rate) - 1:], params.encoder_resolution)
+        out.append(dict(u=u1, record=rec, step_mm=m['step'] / MM,
+                        overshoot_percent=100 * m['overshoot'], reversals=m['reversals']))
+    return out
+
+
+def t3_amplitude(params, rate=10000.0, duration=3.0):
+    rows = []
+    for f in SWEEP_FREQUENCIES:
+        for off in SWEEP_OFFSETS:
+            for a in SWEEP_AMPLITUDES:
+                rec = run_open_loop(params, sinusoid(off, a, f, duration, rate), rate, seed=1)
+                n = int(rate * duration / 2)   # the second half: past the transient
+                rows.append((f, off, a, fundamental_amplitude(rec.x[-n:], f, rate),
+                             fundamental_amplitude(rec.dp[-n:], f, rate)))
+    rows = np.array(rows)
+    moving = 3 * params.encoder_resolution
+    fit_all = fit_amplitude_relation(rows[:, 3], rows[:, 4], moving)
+    by_freq = {f: fit_amplitude_relation(rows[rows[:, 0] == f, 3], rows[rows[:, 0] == f, 4], moving)
+               for f in SWEEP_FREQUENCIES}
+    by_offset = {o: fit_amplitude_relation(rows[rows[:, 1] == o, 3], rows[rows[:, 1] == o, 4], moving)
+                 for o in SWEEP_OFFSETS}
+    return dict(rows=rows, fit=fit_all, by_frequency=by_freq, by_offset=by_offset)
+
+
+def fig7_record(params, rate=10000.0):
+    return run_open_loop(params, sinusoid(0.5, 0.01, 5.0, 2.0, rate), rate, seed=1)
+
+
+def fig6_record(params, rate=2000.0):
+    return run_open_loop(params, sinusoid(0.0, 1.0, 1.0, 3.0, rate), rate, seed=1)
+
+
+def write_figures(out: Path, t1, t2, t3, fig6, fig7):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    files = []
+
+    def save(fig, name):
+        path = out / name
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        files.append(path)
+
+    rec = t1['record']
+    fig, ax = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    ax[0].plot(rec.t, rec.dp / MPA)
+    ax[0].set_ylabel('P1 - P2 [MPa]')
+    ax[1].plot(rec.t, rec.x / MM)
+    ax[1].set_ylabel('x [mm]')
+    ax[1].set_xlabel('t [s]')
+    ax[0].set_title('Fig. 4 (sim): open-loop staircase of u, 0.1 V per s, up and down')
+    save(fig, 'fig4_staircase.png')
+
+    fig, ax = plt.subplots(1, 2, figsize=(9, 4))
+    ax[0].plot(t1['u'], t1['x_up'] / MM, 'o-', ms=3, label='u increasing')
+    ax[0].plot(t1['u'], t1['x_down'] / MM, 's-', ms=3, label='u decreasing')
+    ax[0].set_xlabel('u [V]')
+    ax[0].set_ylabel('x [mm]')
+    ax[0].set_title('Fig. 5a (sim): static x-u')
+    ax[0].legend()
+    ax[1].plot(t1['u'], t1['dp_up'] / MPA, 'o-', ms=3, label='u increasing')
+    ax[1].plot(t1['u'], t1['dp_down'] / MPA, 's-', ms=3, label='u decreasing')
+    ax[1].set_xlabel('u [V]')
+    ax[1].set_ylabel('P1 - P2 [MPa]')
+    ax[1].set_title('Fig. 5b (sim): static (P1-P2)-u')
+    for a in ax:
+        a.axvline(1.2, color='grey', lw=0.5)
+        a.axvline(-1.2, color='grey', lw=0.5)
+        a.grid(alpha=0.3)
+    save(fig, 'fig5_static.png')
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for s in t2:
+        r = s['record']
+        ax.plot(r.t, r.x / MM, label=f"u = {s['u']:+.1f} V")
+    ax.set_xlabel('t [s]')
+    ax.set_ylabel('x [mm]')
+    ax.set_title('Fig. 4 (sim): open-loop step responses (T2)')
+    ax.legend(fontsize=8)
+    save(fig, 'fig4_steps.png')
+
+    fig, ax = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    ax[0].plot(fig6.t, fig6.u)
+    ax[0].set_ylabel('u [V]')
+    ax[1].plot(fig6.t, fig6.x / MM)
+    ax[1].set_ylabel('x [mm]')
+    ax[1].set_xlabel('t [s]')
+    ax[0].set_title('Fig. 6 (sim): sinusoid 1 V, 1 Hz, offset 0 V')
+    save(fig, 'fig6_sinusoid.png')
+
+    fig, ax = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    ax[0].plot(fig7.t, fig7.dp / MPA)
+    ax[0].set_ylabel('P1 - P2 [MPa]')
+    ax[1].plot(fig7.t, fig7.x / MM, label='encoder')
+    ax[1].plot(fig7.t, fig7.x_true / MM, lw=0.8, label='model truth')
+    ax[1].set_ylabel('x [mm]')
+    ax[1].set_xlabel('t [s]')
+    ax[1].legend(fontsize=8)
+    ax[0].set_title('Fig. 7 (sim): sinusoid 0.01 V, 5 Hz, offset 0.5 V')
+    save(fig, 'fig7_small_sinusoid.png')
+
+    rows, fit = t3['rows'], t3['fit']
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for f in SWEEP_FREQUENCIES:
+        for o, marker in zip(SWEEP_OFFSETS, 'o^s'):
+            sel = (rows[:, 0] == f) & (rows[:, 1] == o)
+            ax.plot(rows[sel, 3] / MM, rows[sel, 4] / MPA, marker, ms=4,
+                    label=f'{f:g} Hz, offset {o:+.1f} V')
+    xs = np.linspace(0, rows[:, 3].max(), 10)
+    ax.plot(xs / MM, (fit.slope * xs + fit.dead_zone) / MPA, 'k-',
+            label=f'fit: {fit.slope / (MPA / MM):.3f} x + {fit.dead_zone / MPA:.4f}')
+    ax.plot(xs / MM, 0.4 * xs / MM + 0.002, 'r--', label='paper eq. (3): 0.4 x + 0.002')
+    ax.set_xlabel('amplitude of x [mm]')
+    ax.set_ylabel('amplitude of P1 - P2 [MPa]')
+    ax.set_title('Fig. 8 (sim): amplitude relation')
+    ax.legend(fontsize=6)
+    ax.grid(alpha=0.3)
+    save(fig, 'fig8_amplitude_relation.png')
+    return files
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--out', default='results/sim_calibration', help='folder for PNG and JSON')
+    ap.add_argument('--plant', default=None, help='plant YAML (default: config/plant.yaml)')
+    args = ap.parse_args(argv)
+    params = PlantParams.from_yaml(args.plant or default_plant_file())
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    t1 = t1_static(params)
+    t2 = t2_steps(params)
+    t3 = t3_amplitude(params)
+    files = write_figures(out, t1, t2, t3, fig6_record(params), fig7_record(params))
+
+    fit = t3['fit']
+    k = MPA / MM
+    print(f'Simulator calibration against the paper (plant: {args.plant or default_plant_file()})')
+    print(f'{"id":<4}{"observation":<46}{"paper":<26}{"simulator"}')
+    print(f'{"T1":<4}{"static x-u monotone":<46}{"yes":<26}{"yes" if t1["monotone"] else "NO"}')
+    print(f'{"":<4}{"x at u = -1.2 / +1.2 V [mm]":<46}{"about -1.5 / +1.5 (Fig. 4)":<26}'
+          f'{t1["x_range_mm"][0]:+.3f} / {t1["x_range_mm"][1]:+.3f}')
+    print(f'{"":<4}{"gain |u|<=0.3 V / beyond 1.2 V [mm/V]":<46}{"saturates beyond 1.2 V":<26}'
+          f'{t1["gain_centre_mm_per_v"]:.3f} / {t1["gain_saturated_mm_per_v"]:.3f}')
+    print(f'{"":<4}{"up/down hysteresis of x [um]":<46}{"(not given)":<26}{t1["hysteresis_um"]:.1f}')
+    worst_os = max(s['overshoot_percent'] for s in t2)
+    worst_rev = max(s['reversals'] for s in t2)
+    print(f'{"T2":<4}{"open-loop steps: max overshoot [%]":<46}{"0 (no overshoot)":<26}{worst_os:.2f}')
+    print(f'{"":<4}{"open-loop steps: direction reversals":<46}{"0 (no vibration)":<26}{worst_rev}')
+    print(f'{"T3":<4}{"amplitude relation slope [MPa/mm]":<46}{"0.4":<26}'
+          f'{fit.slope / k:.3f} +/- {fit.slope_stderr / k:.3f}')
+    print(f'{"":<4}{"dead zone [MPa]":<46}{"0.002":<26}'
+          f'{fit.dead_zone / MPA:.4f} +/- {fit.dead_zone_stderr / MPA:.4f}')
+    freq = ', '.join(f'{f:g} Hz {t3["by_frequency"][f].slope / k:.3f}' for f in SWEEP_FREQUENCIES)
+    offs = ', '.join(f'{o:+.1f} V {t3["by_offset"][o].slope / k:.3f}' for o in SWEEP_OFFSETS)
+    print(f'{"":<4}{"slope by frequency [MPa/mm]":<46}{"independent":<26}{freq}')
+    print(f'{"":<4}{"slope by offset (position) [MPa/mm]":<46}{"independent":<26}{offs}')
+    print('T4-T6 (closed loop): make positioning')
+    print('figures: ' + ', '.join(str(f) for f in files))
+
+    summary = dict(
+        T1=dict(monotone=t1['monotone'], x_range_mm=t1['x_range_mm'],
+                gain_centre_mm_per_v=t1['gain_centre_mm_per_v'],
+                gain_saturated_mm_per_v=t1['gain_saturated_mm_per_v'],
+                hysteresis_um=t1['hysteresis_um']),
+        T2=[dict(u=s['u'], step_mm=s['step_mm'], overshoot_percent=s['overshoot_percent'],
+                 reversals=s['reversals']) for s in t2],
+        T3=dict(slope_mpa_per_mm=fit.slope / k, dead_zone_mpa=fit.dead_zone / MPA,
+                slope_by_frequency={str(f): v.slope / k for f, v in t3['by_frequency'].items()},
+                slope_by_offset={str(o): v.slope / k for o, v in t3['by_offset'].items()},
+                dead_zone_by_frequency={str(f): v.dead_zone / MPA for f, v in t3['by_frequency'].items()}),
+    )
+    (out / 'calibration.json').write_text(json.dumps(summary, indent=2))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
