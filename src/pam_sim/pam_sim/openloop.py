@@ -103,16 +103,17 @@ def static_map(rec: Recording, dwell: float, settle_fraction: float = 0.5):
 def step_metrics(x: np.ndarray, resolution: float) -> dict:
     """Overshoot and reversals of one step response, x from before the step onwards.
 
-    overshoot: how far x goes beyond its final value, as a fraction of the
-    step; reversals: changes of direction larger than two encoder counts
+    overshoot: how far x goes beyond its last value (by more than one count),
+    as a fraction of the step; reversals: changes of direction larger than two encoder counts
     (vibration shows as many).
     """
-    x0, xf = x[0], np.mean(x[-max(1, x.size // 20):])
+    x0, xf = x[0], x[-1]
     span = xf - x0
     if abs(span) < 3 * resolution:
         return dict(step=span, overshoot=0.0, reversals=0)
     s = np.sign(span)
-    overshoot = max(0.0, (np.max(s * x) - s * xf) / abs(span))
+    # beyond the final value by more than one count (the encoder's own jitter)
+    overshoot = max(0.0, (np.max(s * x) - s * xf - resolution) / abs(span))
     # reversals with hysteresis of two counts
     reversals, direction, extreme = 0, 0, x[0]
     for v in x:
