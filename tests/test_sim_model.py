@@ -145,3 +145,15 @@ def test_step_metrics_see_overshoot_and_vibration():
     smooth = 1e-4 * (1 - np.exp(-5 * t))
     m = step_metrics(smooth, 1e-7)
     assert m['overshoot'] == 0.0 and m['reversals'] == 0
+
+
+def test_a_force_just_above_static_friction_never_freezes_the_physics(params):
+    """Regression: with 6.25 us steps this run once stuck at 291 um for good, the
+    spool and pressures frozen, while the controller drove u to its limit."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.offline import run_positioning
+    fine = params.replace(time_step=6.25e-6)
+    r = run_positioning(fine, load_config(default_config_file()), np.array([0.3e-3]),
+                        np.array([0]), trace_decimate=1)
+    assert r.max_abs_error[0] < 2e-6
+    assert np.abs(r.traces[0, -10000:, 2]).max() < 1.0    # the command never ran away

@@ -51,6 +51,12 @@ def main():
     run_positioning(pp, cfg, targets, seeds)
     print(f'closed loop: Table 2 protocol, {targets.size} runs x 5 s at 10 kHz, batch on all cores: '
           f'{time.perf_counter() - t:.2f} s')
+    print('convergence of the Table 2 statistics with the plant step (mean max|e| per target, um):')
+    for h in (5e-5, 2.5e-5, 1.25e-5):
+        r = run_positioning(pp.replace(time_step=h), cfg, targets, seeds)
+        m = r.max_abs_error.reshape(len(TARGETS_MM), -1).mean(axis=1) * 1e6
+        print(f'  step {h * 1e6:5.2f} us: ' + ' '.join(f'{v:.3f}' for v in m)
+              + f'   overall {r.max_abs_error.mean() * 1e6:.3f}')
 
 
 if __name__ == '__main__':

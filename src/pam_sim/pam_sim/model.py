@@ -20,8 +20,9 @@ Pieces and where they come from:
 - friction: Fig. 3 -- at a stop the guide holds while |F_app| <= F_s; moving,
   a Stribeck curve falls from F_s to the Coulomb level.
 Integration: second-order Runge-Kutta (Heun) at the fixed internal step, with
-the friction regime frozen over a step and velocity reversals located inside
-the step (the mover stops where v crosses zero, not a step later).
+the friction regime frozen over a step and both friction events located
+inside the step: a stop where v crosses zero, a breakaway where |F1 - F2|
+crosses F_s. This keeps the stick-slip timing from depending on the step.
 """
 from __future__ import annotations
 
@@ -234,76 +235,121 @@ def _draw_process_noise(p, st, rng):
 
 
 @numba.njit(cache=True)
-def step(p, st, rng, u_cmd):
-    """Advance one internal step with valve command u_cmd [V] (already clamped)."""
-    h = p[TIME_STEP]
-    steps_per_noise = int(p[NOISE_DT] / h + 0.5)
-    if st[S_NOISE_PHASE] <= 0.0:
-        _draw_process_noise(p, st, rng)
-        st[S_NOISE_PHASE] = steps_per_noise
-    st[S_NOISE_PHASE] -= 1.0
+def _spool_after(p, spool, u, h):
+    """Exact first-order spool lag over a time h."""
+    return spool + (1.0 - math.exp(-2.0 * math.pi * p[VALVE_BW] * h)) * (u - spool)
 
-    # spool: exact first-order lag over the step
-    u = u_cmd + st[S_U_NOISE]
-    a_sp = 1.0 - math.exp(-2.0 * math.pi * p[VALVE_BW] * h)
-    spool0 = st[S_SPOOL]
-    spool1 = spool0 + a_sp * (u - spool0)
-    supply = p[P_SUPPLY] + st[S_RIPPLE]
 
-    x, v, p1, p2 = st[S_X], st[S_V], st[S_P1], st[S_P2]
+@numba.njit(cache=True)
+def _stuck_part(p, st, u, supply, h):
+    """Integrate a held mover for h: pressures (Heun) and spool move, x does not."""
+    x, p1, p2, spool0 = st[S_X], st[S_P1], st[S_P2], st[S_SPOOL]
+    spool1 = _spool_after(p, spool0, u, h)
+    d1a, d2a = pressure_rates(p, x, 0.0, p1, p2, spool0, supply)
+    d1b, d2b = pressure_rates(p, x, 0.0, p1 + h * d1a, p2 + h * d2a, spool1, supply)
+    st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
+    st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
+    st[S_SPOOL] = spool1
+    st[S_V] = 0.0
 
-    if st[S_STUCK] > 0.5:
-        # At a stop: the guide holds while the applied force is within F_s.
-        if abs(applied_force(p, x, p1, p2)) <= p[F_STATIC]:
-            d1a, d2a = pressure_rates(p, x, 0.0, p1, p2, spool0, supply)
-            d1b, d2b = pressure_rates(p, x, 0.0, p1 + h * d1a, p2 + h * d2a, spool1, supply)
-            st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
-            st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
-            st[S_SPOOL] = spool1
-            st[S_TIME] += h
-            st[S_STEPS] += 1.0
-            return
-        st[S_STUCK] = 0.0
 
-    # Moving (or breaking away): the friction direction is that of v, or of
-    # the applied force when starting from rest; frozen over the step.
+@numba.njit(cache=True)
+def _slip_part(p, st, u, supply, h, to_stop):
+    """Integrate a moving mover for h (Heun, friction direction frozen).
+
+    Returns the fraction of h after which the velocity reaches zero (1.0 if it
+    does not), leaving the state untouched then: the caller integrates up to the
+    stop with to_stop=True, which ends the part at v = 0.
+    """
+    x, v, p1, p2, spool0 = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL]
+    spool1 = _spool_after(p, spool0, u, h)
+    # friction opposes v, or, breaking away from rest, the applied force
     if v != 0.0:
         direction = 1.0 if v > 0.0 else -1.0
     else:
         direction = 1.0 if applied_force(p, x, p1, p2) > 0.0 else -1.0
-
-    # Heun (RK2)
-    dx_a = v
     dv_a = _acceleration(p, x, v, p1, p2, direction)
     d1a, d2a = pressure_rates(p, x, v, p1, p2, spool0, supply)
-    xb = x + h * dx_a
+    xb = x + h * v
     vb = v + h * dv_a
     d1b, d2b = pressure_rates(p, xb, vb, p1 + h * d1a, p2 + h * d2a, spool1, supply)
     dv_b = _acceleration(p, xb, vb, p1 + h * d1a, p2 + h * d2a, direction)
     v_new = v + 0.5 * h * (dv_a + dv_b)
-    x_new = x + 0.5 * h * (v + v_new)
-    p1_new = p1 + 0.5 * h * (d1a + d1b)
-    p2_new = p2 + 0.5 * h * (d2a + d2b)
-
-    if v_new * direction <= p[V_STICK]:
-        # The velocity reaches zero inside the step: stop where it crosses.
-        v0 = v * direction
-        frac = v0 / (v0 - v_new * direction) if v0 > 0.0 else 0.0
-        x_new = x + 0.5 * v * frac * h
+    if to_stop:
         v_new = 0.0
-        if abs(applied_force(p, x_new, p1_new, p2_new)) <= p[F_STATIC]:
-            st[S_STUCK] = 1.0
-
+    elif v_new * direction <= p[V_STICK]:
+        v0 = v * direction
+        return v0 / (v0 - v_new * direction) if v0 > 0.0 else 0.0
+    x_new = x + 0.5 * h * (v + v_new)
     end = p[END_STOP]
     if x_new > end or x_new < -end:
         x_new = end if x_new > 0.0 else -end
         v_new = 0.0
-
     st[S_X] = x_new
     st[S_V] = v_new
-    st[S_P1] = p1_new
-    st[S_P2] = p2_new
+    st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
+    st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
     st[S_SPOOL] = spool1
+    return 1.0
+
+
+@numba.njit(cache=True)
+def _stop(p, st, u, supply, h, frac):
+    """The velocity crosses zero after frac * h: move up to the stop, then hold
+    (or carry on the other way if the force exceeds F_s) for the rest."""
+    if frac > 1e-6:
+        _slip_part(p, st, u, supply, frac * h, True)
+    st[S_V] = 0.0
+    if abs(applied_force(p, st[S_X], st[S_P1], st[S_P2])) <= p[F_STATIC]:
+        st[S_STUCK] = 1.0
+        _stuck_part(p, st, u, supply, (1.0 - frac) * h)
+    elif _slip_part(p, st, u, supply, (1.0 - frac) * h, False) < 1.0:
+        # F_s is exceeded but too little to get the mover going within the
+        # step: it is held for the rest of it (the pressures must go on).
+        st[S_STUCK] = 1.0
+        _stuck_part(p, st, u, supply, (1.0 - frac) * h)
+
+
+@numba.njit(cache=True)
+def step(p, st, rng, u_cmd):
+    """Advance one internal step with valve command u_cmd [V] (already clamped).
+
+    The events of Fig. 3 are located inside the step, so that the result does
+    not depend on where the step boundaries fall: a breakaway happens where
+    |F1 - F2| crosses F_s, a stop where v crosses zero.
+    """
+    h = p[TIME_STEP]
+    if st[S_NOISE_PHASE] <= 0.0:
+        _draw_process_noise(p, st, rng)
+        st[S_NOISE_PHASE] = int(p[NOISE_DT] / h + 0.5)
+    st[S_NOISE_PHASE] -= 1.0
+    u = u_cmd + st[S_U_NOISE]
+    supply = p[P_SUPPLY] + st[S_RIPPLE]
+    fs = p[F_STATIC]
+
+    if st[S_STUCK] > 0.5:
+        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2])
+        p1, p2, spool = st[S_P1], st[S_P2], st[S_SPOOL]
+        _stuck_part(p, st, u, supply, h)
+        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2])
+        if abs(f1) > fs:
+            # breakaway inside the step: hold until |F| reaches F_s, then slip
+            target = fs if f1 > 0.0 else -fs
+            frac = (target - f0) / (f1 - f0) if abs(f0) < fs and f1 != f0 else 0.0
+            frac = min(max(frac, 0.0), 1.0)
+            st[S_P1], st[S_P2], st[S_SPOOL] = p1, p2, spool
+            if frac > 0.0:
+                _stuck_part(p, st, u, supply, frac * h)
+            st[S_STUCK] = 0.0
+            rest = _slip_part(p, st, u, supply, (1.0 - frac) * h, False)
+            if rest < 1.0:
+                _stop(p, st, u, supply, (1.0 - frac) * h, rest)
+    else:
+        x, v, p1, p2, spool = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL]
+        frac = _slip_part(p, st, u, supply, h, False)
+        if frac < 1.0:
+            st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL] = x, v, p1, p2, spool
+            _stop(p, st, u, supply, h, frac)
     st[S_TIME] += h
     st[S_STEPS] += 1.0
 
