@@ -22,7 +22,9 @@ test: build
 	@$(IN_ENV) python -m pytest tests $(PYTEST_ARGS)
 
 bench: build
-	@$(IN_ENV) python -m pam_controller.bench
+	@$(IN_ENV) python -m pam_controller.bench && \
+	  python -m pam_controller.bench_graph --mode lockstep --seconds 20 && \
+	  python -m pam_controller.bench_graph --mode realtime --seconds 60
 
 
 calibrate-sim: build

@@ -29,6 +29,10 @@ class Controller:
         self.sample_period = float(sample_period)
         self.state = np.zeros(core.N_STATE)
         self.configure(config)
+        # load the compiled kernels now, not on the first sample of a loop
+        scratch = np.zeros(core.N_STATE)
+        core.set_target(self._cfg, scratch, 0.0, self._tables[0], self._tables[1])
+        core.step(self._cfg, scratch, 0.0, *self._tables)
 
     def configure(self, config: ControllerConfig) -> None:
         """Take a new configuration. Tables may change only when not moving."""

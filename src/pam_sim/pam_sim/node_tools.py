@@ -5,6 +5,7 @@ refusal, shutdown and diagnostics look the same for every node.
 """
 from __future__ import annotations
 
+import gc
 import sys
 from typing import Callable, Mapping
 
@@ -32,6 +33,10 @@ def run_node(name: str, factory: Callable, refused: tuple, args=None,
         print(f'{name}: refusing to start: {exc}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    # Everything built at start-up is permanent: move it out of the collector's
+    # reach, so that a full collection cannot stall the loop for tens of ms.
+    gc.collect()
+    gc.freeze()
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):

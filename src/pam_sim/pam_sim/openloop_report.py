@@ -44,7 +44,7 @@ def t1_static(params, rate=1000.0, dwell=1.0):
     down = slice(n - 1, None)
     # both branches over increasing u
     u_up, x_up, dp_up = u[up], x[up], dp[up]
-    u_dn, x_dn, dp_dn = u[down][::-1], x[down][::-1], dp[down][::-1]
+    x_dn, dp_dn = x[down][::-1], dp[down][::-1]   # same u as the up branch
     x_mean = 0.5 * (x_up + x_dn)
     centre = np.abs(u_up) <= 0.3
     sat = np.abs(u_up) >= 1.2

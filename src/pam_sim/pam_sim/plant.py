@@ -29,6 +29,11 @@ class Plant:
         self.state = np.zeros(model.N_STATE)
         self.rng = np.zeros(2, dtype=np.uint64)
         self.reset(position=position, seed=seed, voltage=voltage)
+        # load the compiled kernels now, not inside somebody's real-time loop
+        scratch, scratch_rng = self.state.copy(), self.rng.copy()
+        model.advance(self._p, scratch, scratch_rng, 0.0, 1)
+        model.encoder_counts(self._p, scratch)
+        model.measure_pressure(self._p, scratch, scratch_rng, 1)
 
     def reset(self, position: float = 1.0e-6, seed: int | None = None, voltage: float = 0.0):
         """Back to rest at ``position`` [m]; ``seed`` None keeps the noise stream going."""

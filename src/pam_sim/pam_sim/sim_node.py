@@ -26,11 +26,13 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure
+from std_srvs.srv import Trigger
 
 from pam_msgs.msg import EncoderSample, ValveCommand
 from pam_msgs.srv import ResetPlant
 
 from .node_tools import diagnostics, run_node
+from .timing import Histogram
 from .params import SPECS, ParameterError, PlantParams
 from .plant import Plant
 
@@ -91,6 +93,7 @@ class SimNode(Node):
         self.pub_clock = self.create_publisher(Clock, '/clock', 10) if mode == 'lockstep' else None
         self.create_subscription(ValveCommand, '/pam/valve_command', self.on_command, PAM_QOS)
         self.create_service(ResetPlant, '~/reset', self.on_reset)
+        self.create_service(Trigger, '~/reset_statistics', self.on_reset_statistics)
 
         self.lock = threading.Lock()
         self.command = 0.0
@@ -100,7 +103,12 @@ class SimNode(Node):
         self.started = False
         self.stats = dict(samples=0, commands=0, answered=0, late_answers=0, timeouts=0,
                           invalid_commands=0, overruns=0)
-        self.intervals = []
+        # wall time each recent sample went out, to time the answers
+        self.sent_at = [(0, 0.0)] * 4096
+        self.latency = Histogram()          # sample out -> its command in, whole run
+        self.latency_window = Histogram()   # the same since the last diagnostics
+        self.intervals = Histogram()        # realtime: sample-to-sample wall time
+        self.window_start = (time.monotonic(), 0)
         self.create_timer(1.0, self.publish_diagnostics)
         self.running = True
         if mode == 'lockstep':
@@ -132,6 +140,7 @@ class SimNode(Node):
             fp.variance = self.plant.params.pressure_noise ** 2
             pub.publish(fp)
         self.published_at = time.monotonic()
+        self.sent_at[self.sequence % len(self.sent_at)] = (self.sequence, self.published_at)
         self.stats['samples'] += 1
 
     def on_command(self, msg: ValveCommand):
@@ -144,6 +153,11 @@ class SimNode(Node):
         with self.lock:
             self.command = u
             self.stats['commands'] += 1
+        seq, sent = self.sent_at[msg.answered_sequence % len(self.sent_at)]
+        if msg.answered_sequence and seq == msg.answered_sequence:
+            delay = time.monotonic() - sent
+            self.latency.add(delay)
+            self.latency_window.add(delay)
         if self.mode == 'lockstep' and self.started and msg.answered_sequence == self.sequence:
             self.stats['answered'] += 1
             self.lockstep_advance()
@@ -184,14 +198,14 @@ class SimNode(Node):
         next_t = time.monotonic()
         last = None
         while self.running and rclpy.ok():
+            # sleep, never spin: a busy wait would hold the GIL and delay the
+            # executor thread that receives the commands
             now = time.monotonic()
             if now < next_t:
-                time.sleep(max(0.0, next_t - now - 2e-4))
-                while time.monotonic() < next_t:
-                    pass
+                time.sleep(next_t - now)
                 now = time.monotonic()
             if last is not None:
-                self.intervals.append(now - last)
+                self.intervals.add(now - last)
             last = now
             with self.lock:
                 u = self.command
@@ -220,17 +234,33 @@ class SimNode(Node):
         response.message = f'plant at rest at {request.position:g} m, seed {self.plant.seed}'
         return response
 
+    def on_reset_statistics(self, request, response):
+        """Start the timing statistics afresh (e.g. after start-up, before a benchmark)."""
+        self.latency = Histogram()
+        self.latency_window = Histogram()
+        self.intervals = Histogram()
+        for key in ('overruns', 'timeouts', 'late_answers'):
+            self.stats[key] = 0
+        response.success, response.message = True, 'timing statistics reset'
+        return response
+
     # --- diagnostics ---
     def publish_diagnostics(self):
         values = dict(self.stats)
         values['clamped_commands'] = self.plant.clamped_commands
-        intervals, self.intervals = self.intervals, []
-        if intervals:
-            intervals.sort()
-            mean = sum(intervals) / len(intervals)
-            values['achieved_rate_hz'] = round(1.0 / mean, 2)
-            values['jitter_p99_us'] = round((intervals[int(0.99 * (len(intervals) - 1))] - self.period) * 1e6, 1)
-            values['jitter_max_us'] = round((intervals[-1] - self.period) * 1e6, 1)
+        now = time.monotonic()
+        t0, n0 = self.window_start
+        self.window_start = (now, self.stats['samples'])
+        values['achieved_rate_hz'] = round((self.stats['samples'] - n0) / (now - t0), 1)
+        # an answer is in time when it arrives before the next sample is due
+        values['answered_within_period'] = round(self.latency.fraction_within(self.period), 5)
+        values['answered_within_period_window'] = round(
+            self.latency_window.fraction_within(self.period), 5)
+        values.update(self.latency.summary('latency'))
+        values.update(self.latency_window.summary('latency_window'))
+        self.latency_window = Histogram()
+        if self.mode == 'realtime':
+            values.update(self.intervals.summary('interval'))
         level, message = DiagnosticStatus.OK, f'{self.mode} {self.rate:g} Hz'
         if self.stats['timeouts'] or self.stats['overruns'] or self.stats['invalid_commands']:
             level = DiagnosticStatus.WARN

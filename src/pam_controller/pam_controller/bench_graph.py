@@ -1,0 +1,144 @@
+"""Benchmark of the graph: sim_node and controller_node as processes.
+
+    python -m pam_controller.bench_graph [--mode realtime|lockstep] [--seconds 60] [--rate 1000]
+
+Starts both nodes in a domain of its own (localhost discovery), commands a
+target, runs for the given wall time and prints what sim_node measured at
+the plant: achieved sample rate, the fraction of samples whose command
+arrived before the next sample was due, and the command latency (sample out
+-> its command in). Figures only; nothing is asserted.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import rclpy
+from ament_index_python.packages import get_package_prefix
+from diagnostic_msgs.msg import DiagnosticArray
+
+from pam_msgs.msg import PositionTarget
+from std_srvs.srv import Trigger
+
+
+def executable(package: str, name: str) -> str:
+    return os.path.join(get_package_prefix(package), 'lib', package, name)
+
+
+def start(argv, env, log):
+    return subprocess.Popen(argv, env=env, stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+
+
+def stop(proc):
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+
+
+def platform_wakeup_lateness(seconds: float = 5.0, period: float = 1e-3):
+    """How late a bare 1 ms sleep loop wakes on this machine [s]: the floor
+    under any real-time figure of the graph."""
+    import numpy as np
+    late = []
+    next_t = time.monotonic()
+    end = next_t + seconds
+    while next_t < end:
+        next_t += period
+        now = time.monotonic()
+        if now < next_t:
+            time.sleep(next_t - now)
+        late.append(time.monotonic() - next_t)
+    late = np.array(late)
+    return np.median(late), np.percentile(late, 99), late.max()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--mode', choices=('realtime', 'lockstep'), default='realtime')
+    ap.add_argument('--seconds', type=float, default=60.0, help='wall time of the measurement')
+    ap.add_argument('--rate', type=float, default=1000.0, help='sample rate [Hz]')
+    ap.add_argument('--domain', type=int, default=(os.getpid() % 80) + 120)
+    ap.add_argument('--fifo', type=int, default=0, metavar='PRIO',
+                    help='run both nodes under SCHED_FIFO at this priority (needs root; 0: off)')
+    args = ap.parse_args(argv)
+
+    if args.mode == 'realtime':
+        p50, p99, worst = platform_wakeup_lateness()
+        print(f'platform: a bare 1 ms sleep loop wakes late by median {p50 * 1e6:.0f} us, '
+              f'p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us')
+    env = dict(os.environ, ROS_DOMAIN_ID=str(args.domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    os.environ.update(ROS_DOMAIN_ID=env['ROS_DOMAIN_ID'], ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    sim_time = 'true' if args.mode == 'lockstep' else 'false'
+    log = open(os.devnull, 'w')
+    rt = ['chrt', '-f', str(args.fifo)] if args.fifo > 0 else []
+    procs = [
+        start(rt + [executable('pam_sim', 'sim_node'), '--ros-args', '-p', f'clock_mode:={args.mode}',
+               '-p', f'rate:={args.rate}'], env, log),
+        start(rt + [executable('pam_controller', 'controller_node'), '--ros-args',
+               '-p', f'use_sim_time:={sim_time}', '-p', f'sample_rate:={args.rate}'], env, log),
+    ]
+    rclpy.init()
+    node = rclpy.create_node('bench_graph')
+    last = {}
+
+    def on_diag(msg):
+        for s in msg.status:
+            last[s.name] = {kv.key: kv.value for kv in s.values}
+    node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 50)
+    pub = node.create_publisher(PositionTarget, '/pam/target', 10)
+    try:
+        deadline = time.monotonic() + 60
+        while 'pam_sim: plant' not in last or pub.get_subscription_count() == 0:
+            rclpy.spin_once(node, timeout_sec=0.1)
+            if time.monotonic() > deadline:
+                sys.exit('bench_graph: the graph did not come up within 60 s')
+        pub.publish(PositionTarget(position=0.5e-3))
+        # warm-up over: measure from here on
+        reset = node.create_client(Trigger, '/sim_node/reset_statistics')
+        reset.wait_for_service(timeout_sec=10)
+        done = reset.call_async(Trigger.Request())
+        rclpy.spin_until_future_complete(node, done, timeout_sec=10)
+        last.clear()
+        while 'pam_sim: plant' not in last:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        first = last['pam_sim: plant']
+        end = time.monotonic() + args.seconds
+        while time.monotonic() < end:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        sim = last['pam_sim: plant']
+        ctrl = last.get('pam_controller: loop', {})
+    finally:
+        for p in procs:
+            stop(p)
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+    samples = int(sim['samples']) - int(first['samples'])
+    print(f'graph benchmark: {args.mode}, {args.rate:g} Hz, {args.seconds:g} s wall, '
+          f'{"SCHED_FIFO " + str(args.fifo) if args.fifo else "normal scheduling"}, '
+          f'{samples} samples ({samples / args.seconds:.1f} per s)')
+    print(f"  answered within the period: {float(sim['answered_within_period']) * 100:.3f} % "
+          f"of {sim.get('latency_count')} answers")
+    print(f"  command latency (sample out -> command in): median {sim.get('latency_p50_us')} us, "
+          f"p99 {sim.get('latency_p99_us')} us, max {sim.get('latency_max_us')} us")
+    if args.mode == 'realtime':
+        print(f"  sample interval: median {sim.get('interval_p50_us')} us, p99 {sim.get('interval_p99_us')}"
+              f" us, max {sim.get('interval_max_us')} us; overruns {sim['overruns']}")
+    else:
+        print(f"  lockstep timeouts {sim['timeouts']}, late answers {sim['late_answers']}")
+    print(f"  controller: phase {ctrl.get('phase')}, stale samples {ctrl.get('stale_samples')}, "
+          f"faults {ctrl.get('faults')}")
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

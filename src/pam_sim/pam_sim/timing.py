@@ -1,0 +1,47 @@
+"""Loop timing statistics with bounded memory (no rclpy).
+
+A histogram of 1 us bins up to 50 ms (longer values land in the last bin, and
+the maximum is kept exactly), so a node can report medians and tails of its
+loop over hours without keeping every sample.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+BIN = 1e-6
+N_BINS = 50_000
+
+
+class Histogram:
+    def __init__(self):
+        self.counts = np.zeros(N_BINS, dtype=np.int64)
+        self.n = 0
+        self.max = 0.0
+
+    def add(self, seconds: float) -> None:
+        k = int(seconds / BIN) if seconds > 0.0 else 0
+        self.counts[k if k < N_BINS else N_BINS - 1] += 1
+        self.n += 1
+        if seconds > self.max:
+            self.max = seconds
+
+    def quantile(self, q: float) -> float:
+        """Upper edge of the bin holding the q-quantile [s]; nan when empty."""
+        if self.n == 0:
+            return float('nan')
+        k = int(np.searchsorted(np.cumsum(self.counts), q * self.n, side='left'))
+        return min((k + 1) * BIN, self.max)
+
+    def fraction_within(self, limit: float) -> float:
+        """Fraction of the values <= limit [s] (to the bin)."""
+        if self.n == 0:
+            return float('nan')
+        return float(self.counts[:int(limit / BIN)].sum()) / self.n
+
+    def summary(self, prefix: str, unit_scale: float = 1e6) -> dict:
+        if self.n == 0:
+            return {f'{prefix}_count': 0}
+        return {f'{prefix}_count': self.n,
+                f'{prefix}_p50_us': round(self.quantile(0.5) * unit_scale, 1),
+                f'{prefix}_p99_us': round(self.quantile(0.99) * unit_scale, 1),
+                f'{prefix}_max_us': round(self.max * unit_scale, 1)}
