@@ -5,11 +5,13 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build test bench calibrate-sim positioning clean lock
+.PHONY: help setup build test bench calibrate-sim positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build) and run the tests"
-	@echo "make positioning   the main job: the positioning protocol on the simulator graph (offline until the graph runner lands)"
+	@echo "make positioning   the main job: a positioning experiment on the simulator graph, recorded, Table 2 and figures"
+	@echo "                   (ARGS=--full: the paper protocol, 7 targets x 20 runs; ARGS=--help for the options)"
+	@echo "make table2        the same protocol offline on the compiled sim and controller (ARGS=--runs 20 --rates 10000,1000 --set mass=2.0)"
 	@echo "make calibrate-sim open-loop experiments on the sim beside the paper's T1-T3, Fig. 4-8 PNGs"
 	@echo "make bench         benchmarks (print figures; never asserted)"
 	@echo "make build         set up and build only"
@@ -31,6 +33,9 @@ calibrate-sim: build
 	@$(IN_ENV) python -m pam_sim.openloop_report --out results/sim_calibration
 
 positioning: build
+	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)
+
+table2: build
 	@$(IN_ENV) python -m pam_controller.table2 $(ARGS)
 
 clean:

@@ -108,3 +108,16 @@ def test_a_bad_controller_file_stops_the_node_at_start_up(processes, tmp_path):
                                                  '--ros-args', '--params-file', str(bad)))
     assert proc.wait(timeout=60) == 2
     assert 'voltage_limit = 20.0 is outside' in processes.output('controller')
+
+
+def test_sim_stamps_never_round_back_a_second():
+    """Regression: 10.9999999 s was stamped 10.000 s, a sample 'older' than the last."""
+    from pam_sim.sim_node import stamp_of
+    ns = 0
+    last = -1
+    for _ in range(12000):
+        ns += 1_000_000
+        s = stamp_of(ns)
+        t = s.sec * 1_000_000_000 + s.nanosec
+        assert t > last and t == ns
+        last = t

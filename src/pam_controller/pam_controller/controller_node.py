@@ -21,21 +21,18 @@ from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParam
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.task import Future
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 import yaml
 
 from pam_msgs.action import MoveTo
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, ValveCommand
-from pam_sim.node_tools import diagnostics, run_node
+from pam_sim.node_tools import PAM_QOS, diagnostics, run_node
 
 from . import core
 from .config import ConfigError, default_config_file, flatten, load_config_dict, unflatten
 from .controller import Controller, TargetError
 from .settle import SettleWindow
 
-PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                     history=HistoryPolicy.KEEP_LAST)
 DYNAMIC_PREFIXES = ('pid.', 'proposed.', 'tables.')
 
 

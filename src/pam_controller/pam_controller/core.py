@@ -15,7 +15,10 @@ Structure (Fig. 11), per sample, e = x_r - x:
                                                     acceleration joins at the
                                                     pressure node
                        u   = S(x_r) + C_PV(p)       then saturated, with
-                                                    conditional integration
+                                                    conditional integration;
+                                                    C_PV a gain, or a measured
+                                                    table used at the operating
+                                                    point S(x_r)
 The conventional PID baseline uses the same kernel with D, C_PV, the
 acceleration feedback, S and the reaching phase switched off: u = Kp e + I -
 Kd v_f in volts.
@@ -188,8 +191,15 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
     p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
     integral = cs[K_INTEGRAL] + cfg[C_KI] * e * ts
     node = p_pd + integral - p_a
-    u_fb = pwl(cpv_p, cpv_u, node) if compensated else node
-    u = u_ff + u_fb
+    if compensated:
+        # C_PV at the operating point: u = U(U^-1(S(x_r)) + p), U the measured
+        # pressure-difference -> voltage relation; a gain is the 2-point table
+        # through the origin, for which this is u_ff + C_PV p exactly.
+        u = pwl(cpv_p, cpv_u, pwl(cpv_u, cpv_p, u_ff) + node)
+        u_fb = u - u_ff
+    else:
+        u_fb = node
+        u = u_ff + u_fb
     lim = cfg[C_U_LIMIT]
     saturated = abs(u) > lim
     if saturated:

@@ -1,10 +1,14 @@
 """The paper's positioning protocol offline (section 4, Table 2), printed beside the paper.
 
-    python -m pam_controller.table2 [--runs N] [--rate HZ] [--variants proposed,pid] [--json F]
+    python -m pam_controller.table2 [--runs N] [--rates 10000,1000] [--variants proposed,pid]
+                                    [--set mass=2.0 --set static_friction=3.2] [--json F]
 
 5 s runs, the step at 1 s from 1 um, the figure per run is max |error| over
-3-5 s; mean and standard deviation per target, for each controller variant,
-on the default simulated plant with seeds 0..N-1 per target.
+3-5 s; mean and standard deviation per target, for each controller variant
+and sample rate, on the simulated plant (config/plant.yaml with --set
+overrides, SI units) with seeds seed..seed+N-1 per target. Vectorised over
+runs (pam_controller.offline): Monte Carlo studies, and the paper's open
+question of how low the sampling rate can go (--rates).
 """
 from __future__ import annotations
 
@@ -25,17 +29,32 @@ PAPER_MEAN_UM = (0.880, 0.625, 0.655, 0.485, 0.640, 0.800, 0.850)
 PAPER_STD_UM = (0.062, 0.043, 0.059, 0.035, 0.049, 0.032, 0.045)
 
 
-def table2(variant: str, runs: int, rate: float, config_file=None):
-    plant = PlantParams.default()
+def parse_overrides(items) -> dict:
+    """['mass=2.0', ...] -> {'mass': 2.0}; the plant validates names and ranges."""
+    out = {}
+    for item in items or []:
+        key, sep, value = item.partition('=')
+        if not sep:
+            raise ValueError(f'override {item!r} must be KEY=VALUE (e.g. mass=2.0)')
+        try:
+            out[key.strip()] = float(value)
+        except ValueError:
+            raise ValueError(f'override {item!r}: {value!r} is not a number') from None
+    return out
+
+
+def table2(variant: str, runs: int, rate: float, config_file=None, plant=None, seed=0,
+           targets_mm=TARGETS_MM):
+    plant = plant or PlantParams.default()
     cfg = load_config(config_file or default_config_file(), variant)
-    targets = np.repeat(np.array(TARGETS_MM) * 1e-3, runs)
-    seeds = np.tile(np.arange(runs), len(TARGETS_MM))
+    targets = np.repeat(np.array(targets_mm) * 1e-3, runs)
+    seeds = np.tile(np.arange(runs), len(targets_mm)) + seed
     t0 = time.perf_counter()
     res = run_positioning(plant, cfg, targets, seeds, sample_rate=rate)
     wall = time.perf_counter() - t0
-    m = res.max_abs_error.reshape(len(TARGETS_MM), runs) * 1e6
-    h = res.half_range.reshape(len(TARGETS_MM), runs) * 1e6
-    return dict(variant=variant, runs=runs, rate_hz=rate, wall_s=wall,
+    m = res.max_abs_error.reshape(len(targets_mm), runs) * 1e6
+    h = res.half_range.reshape(len(targets_mm), runs) * 1e6
+    return dict(variant=variant, runs=runs, rate_hz=rate, wall_s=wall, targets_mm=list(targets_mm),
                 mean_um=m.mean(axis=1).tolist(), std_um=m.std(axis=1, ddof=1 if runs > 1 else 0).tolist(),
                 residual_half_range_um=h.mean(axis=1).tolist())
 
@@ -43,27 +62,49 @@ def table2(variant: str, runs: int, rate: float, config_file=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--runs', type=int, default=5, help='runs per target (paper: 20)')
-    ap.add_argument('--rate', type=float, default=1e4, help='controller sample rate [Hz] (paper: 10 kHz)')
+    ap.add_argument('--rates', default='10000', help='controller sample rates [Hz], comma separated '
+                    '(paper: 10 kHz); each must be a whole number of plant time steps')
     ap.add_argument('--variants', default='proposed,pid,proposed_linear_d')
+    ap.add_argument('--targets', default=None, help='targets [mm], comma separated (default: Table 2)')
+    ap.add_argument('--seed', type=int, default=0, help='seed of the first run of each target')
+    ap.add_argument('--set', action='append', metavar='KEY=VALUE', default=[],
+                    help='plant parameter override in SI units, e.g. --set mass=2.0 (repeatable)')
     ap.add_argument('--json', help='also write the figures to this JSON file')
     args = ap.parse_args(argv)
     if args.runs < 1:
         ap.error('--runs must be at least 1')
+    try:
+        overrides = parse_overrides(args.set)
+        plant = PlantParams.default().replace(**overrides) if overrides else PlantParams.default()
+        rates = [float(r) for r in args.rates.split(',')]
+        targets = tuple(float(t) for t in args.targets.split(',')) if args.targets else TARGETS_MM
+    except ValueError as exc:      # ParameterError is a ValueError
+        print(f'table2: {exc}', file=sys.stderr)
+        return 2
     results = []
-    print(f'Table 2 protocol offline: {args.runs} runs per target, {args.rate:g} Hz, '
-          f'default simulated plant (config/plant.yaml)')
-    header = 'target [mm]        ' + ''.join(f'{t:>8.1f}' for t in TARGETS_MM)
-    print(header)
-    print('paper mean [um]    ' + ''.join(f'{v:8.3f}' for v in PAPER_MEAN_UM))
-    print('paper std  [um]    ' + ''.join(f'{v:8.3f}' for v in PAPER_STD_UM))
-    for variant in args.variants.split(','):
-        r = table2(variant.strip(), args.runs, args.rate)
-        results.append(r)
-        print(f'{variant:<10} mean   ' + ''.join(f'{v:8.3f}' for v in r['mean_um']))
-        print(f'{"":<10} std    ' + ''.join(f'{v:8.3f}' for v in r['std_um']))
-        print(f'{"":<10} resid. ' + ''.join(f'{v:8.3f}' for v in r['residual_half_range_um'])
-              + f'   ({r["wall_s"]:.1f} s)')
-    print('mean/std: max |x_r - x| over 3-5 s per run; resid.: half the peak-to-peak error over 3-5 s')
+    print(f'Table 2 protocol offline: {args.runs} runs per target, simulated plant '
+          f'(config/plant.yaml{", " + ", ".join(args.set) if args.set else ""})')
+    print('target [mm]             ' + ''.join(f'{t:>8.1f}' for t in targets))
+    if targets == TARGETS_MM:
+        print('paper mean [um]         ' + ''.join(f'{v:8.3f}' for v in PAPER_MEAN_UM))
+        print('paper std  [um]         ' + ''.join(f'{v:8.3f}' for v in PAPER_STD_UM))
+    for rate in rates:
+        for variant in args.variants.split(','):
+            try:
+                r = table2(variant.strip(), args.runs, rate, plant=plant, seed=args.seed,
+                           targets_mm=targets)
+            except ValueError as exc:
+                print(f'table2: {exc}', file=sys.stderr)
+                return 2
+            r['plant_overrides'] = overrides
+            results.append(r)
+            label = f'{variant} {rate:g}Hz'
+            print(f'{label:<17}mean   ' + ''.join(f'{v:8.3f}' for v in r['mean_um']))
+            print(f'{"":<17}std    ' + ''.join(f'{v:8.3f}' for v in r['std_um']))
+            print(f'{"":<17}resid. ' + ''.join(f'{v:8.3f}' for v in r['residual_half_range_um'])
+                  + f'   ({r["wall_s"]:.1f} s)')
+    print('mean/std: max |x_r - x| over 3-5 s per run [um]; resid.: half the peak-to-peak error '
+          'over 3-5 s [um]')
     if args.json:
         with open(args.json, 'w') as f:
             json.dump(results, f, indent=2)

@@ -1,4 +1,4 @@
-"""What every node of the graph shares: its /diagnostics message and its main().
+"""What every node of the graph shares: the /pam QoS, its /diagnostics message, its main().
 
 Used by sim_node and controller_node (and the driver), so that start-up
 refusal, shutdown and diagnostics look the same for every node.
@@ -11,6 +11,12 @@ from typing import Callable, Mapping
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+# QoS of the /pam topics on every node: reliable, so that lockstep never waits
+# for a lost sample and the recorder sees every message; keep last 100.
+PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                     history=HistoryPolicy.KEEP_LAST)
 
 
 def diagnostics(node, name: str, level: int, message: str, values: Mapping) -> DiagnosticArray:

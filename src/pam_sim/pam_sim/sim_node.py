@@ -23,7 +23,6 @@ from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure
 from std_srvs.srv import Trigger
@@ -31,18 +30,17 @@ from std_srvs.srv import Trigger
 from pam_msgs.msg import EncoderSample, ValveCommand
 from pam_msgs.srv import ResetPlant
 
-from .node_tools import diagnostics, run_node
+from .node_tools import PAM_QOS, diagnostics, run_node
 from .timing import Histogram
 from .params import SPECS, ParameterError, PlantParams
 from .plant import Plant
 
-PAM_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                     history=HistoryPolicy.KEEP_LAST)
 
 
-def stamp_of(t: float) -> TimeMsg:
-    sec = math.floor(t)
-    return TimeMsg(sec=int(sec), nanosec=int(round((t - sec) * 1e9)) % 1_000_000_000)
+def stamp_of(nanoseconds: int) -> TimeMsg:
+    """A stamp from integer nanoseconds (floats would round 10.9999999 s to 10 s)."""
+    sec, nsec = divmod(int(nanoseconds), 1_000_000_000)
+    return TimeMsg(sec=sec, nanosec=nsec)
 
 
 class SimNode(Node):
@@ -98,7 +96,8 @@ class SimNode(Node):
         self.lock = threading.Lock()
         self.command = 0.0
         self.sequence = 0          # sequence of the last published sample
-        self.sim_time = 0.0        # lockstep: time of the last published sample
+        self.sim_time_ns = 0       # lockstep: time of the last published sample [ns]
+        self.period_ns = round(self.period * 1e9)
         self.published_at = 0.0    # wall time the last sample went out
         self.started = False
         self.stats = dict(samples=0, commands=0, answered=0, late_answers=0, timeouts=0,
@@ -168,8 +167,8 @@ class SimNode(Node):
     def lockstep_advance(self):
         if self.sequence > 0:
             self.plant.step(self.command)   # the model clamps and counts bad commands
-            self.sim_time += self.period
-        stamp = stamp_of(self.sim_time)
+            self.sim_time_ns += self.period_ns
+        stamp = stamp_of(self.sim_time_ns)
         self.pub_clock.publish(Clock(clock=stamp))
         self.publish_sample(stamp)
 
@@ -231,6 +230,7 @@ class SimNode(Node):
             response.message = str(exc)
             return response
         response.success = True
+        response.first_sequence = self.sequence + 1   # the next sample is the reset state's
         response.message = f'plant at rest at {request.position:g} m, seed {self.plant.seed}'
         return response
 

@@ -1,0 +1,46 @@
+"""analyze: Table 2, residual vibration and figures from experiment bags.
+
+    ros2 run pam_experiments analyze BAG [BAG ...] [--out DIR]
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .analysis import format_table, runs_from_bag, table2, write_report
+from .bag import read_bag, typestore
+
+
+def analyze(bags, out: Path | None, note: str = ''):
+    store = typestore()
+    results = []
+    for bag in bags:
+        data = read_bag(bag, store)
+        runs = runs_from_bag(data)
+        if not runs:
+            raise ValueError(f'{bag}: no complete run (no run_start/run_end events) in the bag')
+        results += runs
+    rows = table2(results)
+    files = write_report(out, results, [Path(b) for b in bags], note) if out else []
+    return results, rows, files
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('bags', nargs='+', help='bag folders written by the recorder or ros2 bag')
+    ap.add_argument('--out', type=Path, default=None, help='folder for report.md, CSV and PNG')
+    args = ap.parse_args(argv)
+    try:
+        _, rows, files = analyze(args.bags, args.out)
+    except (ValueError, FileNotFoundError) as exc:
+        print(f'analyze: {exc}', file=sys.stderr)
+        return 2
+    print(format_table(rows))
+    for f in files:
+        print(f'wrote {f}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

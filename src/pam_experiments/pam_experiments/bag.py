@@ -1,0 +1,170 @@
+"""rosbag2 bags of the graph: writing raw CDR messages, reading them back (no rclpy).
+
+Built on ``rosbags`` (pure Python). The bags are ordinary rosbag2 bags
+(metadata.yaml version 9, mcap by default or sqlite3) that ``ros2 bag info``
+and ``ros2 bag play`` on a full ROS 2 install read: each connection carries
+the message definition and the RIHS01 type hash, which for pam_msgs are
+computed from the installed interface files and equal those ROS generates.
+"""
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
+from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+# What the recorder records by default: every /pam topic of the contract, the
+# experiment's events and parameters, and /diagnostics.
+TOPICS = {
+    '/pam/encoder': 'pam_msgs/msg/EncoderSample',
+    '/pam/pressure_1': 'sensor_msgs/msg/FluidPressure',
+    '/pam/pressure_2': 'sensor_msgs/msg/FluidPressure',
+    '/pam/valve_command': 'pam_msgs/msg/ValveCommand',
+    '/pam/target': 'pam_msgs/msg/PositionTarget',
+    '/pam/controller_state': 'pam_msgs/msg/ControllerState',
+    '/pam/experiment/events': 'std_msgs/msg/String',
+    '/pam/experiment/parameters': 'std_msgs/msg/String',
+    '/diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
+}
+STORAGE = {'mcap': StoragePlugin.MCAP, 'sqlite3': StoragePlugin.SQLITE3}
+
+
+def pam_msgs_dir() -> Path:
+    """Folder of the installed pam_msgs .msg files."""
+    env = os.environ.get('PAM_MSGS_DIR')
+    if env:
+        return Path(env)
+    from ament_index_python.packages import get_package_share_directory
+    return Path(get_package_share_directory('pam_msgs')) / 'msg'
+
+
+def typestore(msg_dir: Path | None = None):
+    """The ROS 2 Jazzy types plus pam_msgs."""
+    store = get_typestore(Stores.ROS2_JAZZY)
+    types = {}
+    for f in sorted((msg_dir or pam_msgs_dir()).glob('*.msg')):
+        types.update(get_types_from_msg(f.read_text(), f'pam_msgs/msg/{f.stem}'))
+    store.register(types)
+    return store
+
+
+def qos(reliable: bool = True, depth: int = 100) -> Qos:
+    never = QosTime(sec=0x7FFFFFFF, nsec=0xFFFFFFFF)
+    return Qos(history=QosHistory.KEEP_LAST, depth=depth,
+               reliability=QosReliability.RELIABLE if reliable else QosReliability.BEST_EFFORT,
+               durability=QosDurability.VOLATILE, deadline=never, lifespan=never,
+               liveliness=QosLiveliness.AUTOMATIC, liveliness_lease_duration=never,
+               avoid_ros_namespace_conventions=False)
+
+
+class BagWriter:
+    """Writes raw (CDR) messages to a new rosbag2 bag."""
+
+    def __init__(self, path: str | os.PathLike, topics: dict[str, str] | None = None,
+                 storage: str = 'mcap', store=None):
+        if storage not in STORAGE:
+            raise ValueError(f'storage {storage!r} is not one of {sorted(STORAGE)}')
+        self.path = Path(path)
+        if self.path.exists():
+            raise FileExistsError(f'bag {self.path} exists already; choose a new path')
+        self.store = store or typestore()
+        self.topics = dict(topics or TOPICS)
+        self._writer = Writer(self.path, version=9, storage_plugin=STORAGE[storage])
+        self._writer.open()
+        self._connections = {
+            topic: self._writer.add_connection(topic, msgtype, typestore=self.store,
+                                               offered_qos_profiles=[qos()])
+            for topic, msgtype in self.topics.items()}
+        self.written = {topic: 0 for topic in self.topics}
+
+    def write(self, topic: str, timestamp_ns: int, data: bytes) -> None:
+        self._writer.write(self._connections[topic], int(timestamp_ns), data)
+        self.written[topic] += 1
+
+    def write_message(self, topic: str, timestamp_ns: int, message) -> None:
+        """Serialise a rosbags message object (for events written by tools)."""
+        self.write(topic, timestamp_ns, self.store.serialize_cdr(message, self.topics[topic]))
+
+    def set_custom_data(self, key: str, value: str) -> None:
+        self._writer.set_custom_data(key, value)
+
+    def close(self) -> None:
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+
+
+@dataclass
+class BagData:
+    """What the analysis needs from a bag, as arrays (SI, time in s)."""
+    path: Path
+    encoder_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    encoder_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    encoder_seq: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    command_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    command_u: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pressure_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pressure_1: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pressure_2: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    events: list = field(default_factory=list)
+    parameters: dict = field(default_factory=dict)
+    counts: dict = field(default_factory=dict)
+    variant: str = ''
+
+
+def _stamp(header) -> float:
+    return header.stamp.sec + header.stamp.nanosec * 1e-9
+
+
+def read_bag(path: str | os.PathLike, store=None) -> BagData:
+    """Read one experiment bag into arrays (stamps are the messages' own)."""
+    from rosbags.highlevel import AnyReader
+    path = Path(path)
+    store = store or typestore()
+    data = BagData(path)
+    enc, cmd, p1, p2 = [], [], {}, {}
+    with AnyReader([path], default_typestore=store) as reader:
+        data.counts = {c.topic: c.msgcount for c in reader.connections}
+        wanted = [c for c in reader.connections if c.topic in (
+            '/pam/encoder', '/pam/valve_command', '/pam/pressure_1', '/pam/pressure_2',
+            '/pam/experiment/events', '/pam/experiment/parameters', '/pam/controller_state')]
+        seen_variant = False
+        for conn, _, raw in reader.messages(connections=wanted):
+            topic = conn.topic
+            if topic == '/pam/controller_state':
+                if not seen_variant:
+                    data.variant = reader.deserialize(raw, conn.msgtype).variant
+                    seen_variant = True
+                continue
+            msg = reader.deserialize(raw, conn.msgtype)
+            if topic == '/pam/encoder':
+                enc.append((_stamp(msg.header), msg.position, msg.sequence))
+            elif topic == '/pam/valve_command':
+                cmd.append((msg.answered_stamp.sec + msg.answered_stamp.nanosec * 1e-9, msg.voltage))
+            elif topic == '/pam/pressure_1':
+                p1[_stamp(msg.header)] = msg.fluid_pressure
+            elif topic == '/pam/pressure_2':
+                p2[_stamp(msg.header)] = msg.fluid_pressure
+            elif topic == '/pam/experiment/events':
+                data.events.append(json.loads(msg.data))
+            elif topic == '/pam/experiment/parameters':
+                data.parameters.update(json.loads(msg.data))
+    if enc:
+        a = np.array(enc)
+        order = np.argsort(a[:, 0], kind='stable')
+        data.encoder_t, data.encoder_x = a[order, 0], a[order, 1]
+        data.encoder_seq = a[order, 2].astype(np.int64)
+    if cmd:
+        a = np.array(cmd)
+        data.command_t, data.command_u = a[:, 0], a[:, 1]
+    common = sorted(set(p1) & set(p2))
+    if common:
+        data.pressure_t = np.array(common)
+        data.pressure_1 = np.array([p1[t] for t in common])
+        data.pressure_2 = np.array([p2[t] for t in common])
+    return data

@@ -1,0 +1,49 @@
+"""Counting lost messages from the sequence numbers the graph's messages carry (no rclpy).
+
+EncoderSample.sequence counts the samples a source published, and
+ControllerState.samples_answered the samples the controller answered (one
+state message each): between the first and the last number seen, a missing
+one is a message that was published and not recorded. A ValveCommand
+carries the sequence of the sample it answers; encoder samples with no
+recorded command are reported apart, as unanswered: a sample the controller
+never answered (e.g. while it started) is not a lost message.
+"""
+from __future__ import annotations
+
+from .bag import TOPICS, typestore
+
+SEQUENCE_FIELDS = {
+    '/pam/encoder': 'sequence',
+    '/pam/valve_command': 'answered_sequence',
+    '/pam/controller_state': 'samples_answered',
+}
+
+
+class LossCounter:
+    def __init__(self, store=None):
+        self.store = store or typestore()
+        self.seen = {t: set() for t in SEQUENCE_FIELDS}
+
+    def observe(self, topic: str, raw: bytes) -> None:
+        name = SEQUENCE_FIELDS.get(topic)
+        if name is None:
+            return
+        number = getattr(self.store.deserialize_cdr(bytes(raw), TOPICS[topic]), name)
+        if number:
+            self.seen[topic].add(int(number))
+
+    def summary(self) -> dict:
+        published, lost = {}, {}
+        for topic, numbers in self.seen.items():
+            if topic == '/pam/valve_command':
+                continue
+            if numbers:
+                expected = max(numbers) - min(numbers) + 1
+                published[topic] = expected
+                lost[topic] = expected - len(numbers)
+            else:
+                published[topic] = 0
+                lost[topic] = 0
+        samples, answers = self.seen['/pam/encoder'], self.seen['/pam/valve_command']
+        return dict(published=published, lost=lost,
+                    unanswered_samples=len(samples - answers) if samples else 0)

@@ -1,0 +1,208 @@
+"""positioning: run the paper's positioning protocol through the graph.
+
+    ros2 run pam_experiments positioning --ros-args -p runs_per_target:=20
+
+For each run: command the start position, reset the simulated plant there
+with the run's seed (on a rig, with reset_service "", wait settle_time
+instead), step to the target at step_time, end at run_length. Time is the
+stamp of the encoder samples, so the schedule is the same in lockstep, in
+real time and on the rig. Events (run start, step, end) go to
+/pam/experiment/events and the parameters of the experiment and of the
+nodes to /pam/experiment/parameters, both as JSON, for the recorder and the
+analysis. The schedule is pam_experiments.protocol; this node only wires it.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
+from rcl_interfaces.srv import GetParameters, ListParameters
+from rclpy.duration import Duration
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import String
+
+from pam_msgs.msg import EncoderSample, PositionTarget
+from pam_msgs.srv import ResetPlant
+from pam_sim.node_tools import PAM_QOS
+
+from .protocol import PAPER_TARGETS, Protocol, RunSequencer
+
+# events are kept for late joiners: a recorder whose subscription matches a
+# moment after the first event still gets it
+EVENTS_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                        history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                     history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def _stamp(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+class PositioningRunner(Node):
+    def __init__(self):
+        super().__init__('positioning')
+        ro = dict(read_only=True)
+        self.declare_parameter('targets', list(PAPER_TARGETS), ParameterDescriptor(
+            description='targets [m], in order', **ro))
+        self.declare_parameter('runs_per_target', 20, ParameterDescriptor(**ro))
+        self.declare_parameter('run_length', 5.0, ParameterDescriptor(description='[s]', **ro))
+        self.declare_parameter('step_time', 1.0, ParameterDescriptor(description='[s]', **ro))
+        self.declare_parameter('window', [3.0, 5.0], ParameterDescriptor(
+            description='[s] after the run start: the figure window', **ro))
+        self.declare_parameter('start_position', 1.0e-6, ParameterDescriptor(description='[m]', **ro))
+        self.declare_parameter('seed_base', 0, ParameterDescriptor(**ro))
+        self.declare_parameter('reset_service', '/sim_node/reset', ParameterDescriptor(
+            description='plant reset service; "" on a rig (then settle_time is waited)', **ro))
+        self.declare_parameter('settle_time', 3.0, ParameterDescriptor(
+            description='[s] on a rig: time at the start position before each run', **ro))
+        self.declare_parameter('min_recorders', 0, ParameterDescriptor(
+            description='wait until this many subscribers listen to the events before starting', **ro))
+        self.declare_parameter('describe_nodes', ['sim_node', 'controller_node'], ParameterDescriptor(
+            description='nodes whose parameters are recorded with the experiment', **ro))
+        g = lambda n: self.get_parameter(n).value   # noqa: E731
+        self.protocol = Protocol(targets=tuple(g('targets')), runs_per_target=int(g('runs_per_target')),
+                                 run_length=float(g('run_length')), step_time=float(g('step_time')),
+                                 window=tuple(g('window')), start_position=float(g('start_position')),
+                                 seed_base=int(g('seed_base')))
+        self.sequencer = RunSequencer(self.protocol)
+        self.reset_name = g('reset_service')
+        self.settle_time = float(g('settle_time'))
+
+        self.pub_target = self.create_publisher(PositionTarget, '/pam/target', 10)
+        self.pub_events = self.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
+        self.pub_params = self.create_publisher(String, '/pam/experiment/parameters', LATCHED)
+        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, PAM_QOS)
+        self.reset = self.create_client(ResetPlant, self.reset_name) if self.reset_name else None
+        self.pending = None            # future of the reset, or the rig's settle deadline
+        self.wall_start = time.monotonic()
+        self.done = rclpy.task.Future()
+        self.described = False
+
+    # --- parameters of the experiment and the nodes, recorded once ---
+    def describe(self):
+        record = {'protocol': {k: getattr(self.protocol, k) for k in (
+            'targets', 'runs_per_target', 'run_length', 'step_time', 'window', 'start_position',
+            'seed_base')}}
+        for name in self.get_parameter('describe_nodes').value:
+            record[name] = self.node_parameters(name)
+        self.pub_params.publish(String(data=json.dumps(record)))
+        self.described = True
+
+    def node_parameters(self, name: str) -> dict:
+        lister = self.create_client(ListParameters, f'/{name}/list_parameters')
+        getter = self.create_client(GetParameters, f'/{name}/get_parameters')
+        if not (lister.wait_for_service(timeout_sec=5.0) and getter.wait_for_service(timeout_sec=5.0)):
+            return {'error': f'node {name} did not answer'}
+        names = self._call(lister, ListParameters.Request()).result.names
+        values = self._call(getter, GetParameters.Request(names=names)).values
+        from rclpy.parameter import parameter_value_to_python
+        return {n: parameter_value_to_python(v) for n, v in zip(names, values)}
+
+    def _call(self, client, request):
+        future = client.call_async(request)
+        rclpy.spin_until_future_complete(self, future, timeout_sec=5.0)
+        return future.result()
+
+    def event(self, kind: str, t: float, run=None, **extra):
+        data = dict(event=kind, t=t, **extra)
+        if run is not None:
+            data.update(run=run.index, target=run.target, seed=run.seed)
+        self.pub_events.publish(String(data=json.dumps(data)))
+
+    # --- the schedule, clocked by the samples ---
+    def on_sample(self, msg: EncoderSample):
+        t = _stamp(msg)
+        if self.pending is not None:
+            if hasattr(self.pending, 'done'):
+                # the run starts at the first sample published from the reset
+                # state; samples still in flight from before it do not count
+                if not self.pending.done():
+                    return
+                result = self.pending.result()
+                if not result.success:
+                    self.get_logger().error(f'reset refused: {result.message}')
+                    self.done.set_result(False)
+                    return
+                if msg.sequence < result.first_sequence:
+                    return
+            elif time.monotonic() < self.pending:
+                return
+            self.pending = None
+            self.sequencer.begin(t)
+            self.event('run_start', t, self.sequencer.current)
+            return
+        action = self.sequencer.update(t)
+        if action is None:
+            return
+        kind, run = action
+        if kind == 'start':
+            self.pub_target.publish(PositionTarget(position=self.protocol.start_position))
+            if self.reset is not None:
+                self.pending = self.reset.call_async(
+                    ResetPlant.Request(position=self.protocol.start_position, seed=run.seed))
+            else:
+                self.pending = time.monotonic() + self.settle_time
+        elif kind == 'step':
+            msg_t = PositionTarget(position=run.target)
+            msg_t.header.stamp = msg.header.stamp
+            self.pub_target.publish(msg_t)
+            self.event('step', t, run)
+        elif kind == 'end':
+            self.event('run_end', t, run)
+            n = len(self.sequencer.runs)
+            done = run.index + 1
+            wall = time.monotonic() - self.wall_start
+            self.get_logger().info(f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm); '
+                                   f'{wall:.0f} s so far, about {wall / done * (n - done):.0f} s left')
+        elif kind == 'done':
+            self.event('done', t)
+            if not self.done.done():
+                self.done.set_result(True)
+
+    def start(self):
+        """Wait for the graph, record the parameters, then let the samples drive."""
+        if self.reset is not None and not self.reset.wait_for_service(timeout_sec=30.0):
+            raise RuntimeError(f'reset service {self.reset_name} is not available')
+        # a target lost to discovery would spoil a run: start once the
+        # controller listens to the targets (and the recorders to the events)
+        wanted = int(self.get_parameter('min_recorders').value)
+        deadline = time.monotonic() + 30.0
+        while (self.pub_events.get_subscription_count() < wanted
+               or self.pub_target.get_subscription_count() < 1):
+            if time.monotonic() > deadline:
+                raise RuntimeError('within 30 s, no controller subscribed to /pam/target or fewer '
+                                   f'than {wanted} recorder(s) to /pam/experiment/events')
+            rclpy.spin_once(self, timeout_sec=0.05)
+        self.describe()
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = PositioningRunner()
+        node.start()
+    except (ValueError, RuntimeError) as exc:
+        print(f'positioning: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    ok = False
+    try:
+        rclpy.spin_until_future_complete(node, node.done)
+        ok = bool(node.done.result())
+        # the last events must reach the recorder before this process goes
+        node.pub_events.wait_for_all_acked(Duration(seconds=5.0))
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0 if ok else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())

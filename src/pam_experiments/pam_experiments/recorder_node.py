@@ -1,0 +1,97 @@
+"""recorder: a rosbag2 recorder for the graph, for machines without `ros2 bag`.
+
+    ros2 run pam_experiments recorder --ros-args -p bag:=bags/run1 [-p storage:=sqlite3]
+
+Subscribes raw (serialized CDR, as the bag stores it) to every /pam topic,
+/diagnostics and the experiment's events and parameters, and writes them
+with the receive time of the node's clock (sim time under use_sim_time).
+On exit it says what it received and what is missing: for the encoder and
+the controller state, the sequence numbers the publishers put in every
+message give the count that was published, so a gap is a lost message;
+samples with no recorded command are counted apart (see loss.py).
+The same summary goes into the bag's custom data and beside it as JSON.
+"""
+from __future__ import annotations
+
+import importlib
+import json
+import sys
+from pathlib import Path
+
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+
+from pam_sim.node_tools import diagnostics, run_node
+
+from .bag import TOPICS, BagWriter
+from .loss import LossCounter
+
+RELIABLE = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                      history=HistoryPolicy.KEEP_LAST)
+LATCHED = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                     history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def ros_type(name: str):
+    pkg, kind, cls = name.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), cls)
+
+
+class Recorder(Node):
+    def __init__(self):
+        super().__init__('recorder')
+        self.declare_parameter('bag', '', ParameterDescriptor(
+            description='path of the new bag (a folder); required', read_only=True))
+        self.declare_parameter('storage', 'mcap', ParameterDescriptor(
+            description='"mcap" or "sqlite3"', read_only=True))
+        path = self.get_parameter('bag').value
+        if not path:
+            raise ValueError('parameter "bag" (the path of the new bag) is required')
+        storage = self.get_parameter('storage').value
+        self.writer = BagWriter(path, TOPICS, storage=storage)
+        self.loss = LossCounter()
+        self.received = {t: 0 for t in TOPICS}
+        for topic, type_name in TOPICS.items():
+            qos = LATCHED if topic.startswith('/pam/experiment/') else RELIABLE
+            self.create_subscription(ros_type(type_name), topic,
+                                     lambda data, t=topic: self.on_message(t, data), qos, raw=True)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_timer(0.5, self.publish_diagnostics)
+        self.get_logger().info(f'recording {len(TOPICS)} topics to {path} ({storage})')
+
+    def publish_diagnostics(self):
+        values = {f'received {t}': n for t, n in self.received.items()}
+        values.update({f'lost {t}': n for t, n in self.loss.summary()['lost'].items()})
+        level = DiagnosticStatus.WARN if any(self.loss.summary()['lost'].values()) else DiagnosticStatus.OK
+        self.pub_diag.publish(diagnostics(self, 'pam_experiments: recorder', level,
+                                          str(self.writer.path), values))
+
+    def on_message(self, topic: str, data: bytes):
+        self.received[topic] += 1
+        self.writer.write(topic, self.get_clock().now().nanoseconds, data)
+        self.loss.observe(topic, data)
+
+    def close(self):
+        summary = dict(received=self.received, written=dict(self.writer.written),
+                       **self.loss.summary())
+        self.writer.set_custom_data('pam_recording_summary', json.dumps(summary))
+        self.writer.close()
+        Path(str(self.writer.path) + '.summary.json').write_text(json.dumps(summary, indent=2))
+        lost = summary['lost']
+        print(f"recorder: {self.writer.path}: received {sum(self.received.values())} messages, "
+              f"wrote {sum(self.writer.written.values())}; lost (sequence gaps): "
+              + ', '.join(f'{t} {n} of {summary["published"][t]}' for t, n in lost.items())
+              + f"; encoder samples without a recorded answer: {summary['unanswered_samples']}",
+              file=sys.stderr)
+
+
+def main(args=None):
+    return run_node('recorder', Recorder, (ValueError, FileExistsError), args,
+                    on_shutdown=lambda node: node.close())
+
+
+if __name__ == '__main__':
+    sys.exit(main())
