@@ -21,6 +21,7 @@ setup(
     entry_points={
         'console_scripts': [
             'controller_node = pam_controller.controller_node:main',
+            'calibrate = pam_controller.calibrate:main',
         ],
     },
 )

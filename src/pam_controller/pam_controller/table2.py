@@ -69,6 +69,7 @@ def main(argv=None):
     ap.add_argument('--seed', type=int, default=0, help='seed of the first run of each target')
     ap.add_argument('--set', action='append', metavar='KEY=VALUE', default=[],
                     help='plant parameter override in SI units, e.g. --set mass=2.0 (repeatable)')
+    ap.add_argument('--config', default=None, help='controller YAML (default: config/controller.yaml)')
     ap.add_argument('--json', help='also write the figures to this JSON file')
     args = ap.parse_args(argv)
     if args.runs < 1:
@@ -92,8 +93,8 @@ def main(argv=None):
         for variant in args.variants.split(','):
             try:
                 r = table2(variant.strip(), args.runs, rate, plant=plant, seed=args.seed,
-                           targets_mm=targets)
-            except ValueError as exc:
+                           targets_mm=targets, config_file=args.config)
+            except (ValueError, OSError) as exc:   # ConfigError is a ValueError
                 print(f'table2: {exc}', file=sys.stderr)
                 return 2
             r['plant_overrides'] = overrides

@@ -1,0 +1,128 @@
+"""The design procedure (section 3.2): fits, the plan, offline and through the graph."""
+import numpy as np
+import pytest
+
+from conftest import ros2run
+from pam_controller.calibration import CalibrationPlan, PlanPlayer, analyse, controller_yaml, run_offline
+from pam_controller.calibrate import QUICK, base_parameters
+from pam_controller.config import load_config
+from pam_controller.fitting import (FitError, fit_compensator, fit_cpv, fit_feedforward,
+                                    isotonic_increasing)
+from pam_controller.offline import run_positioning
+from pam_sim.params import PlantParams
+
+TARGETS = np.array([-1.0, -0.5, 0.0, 0.3, 0.5, 0.7, 1.0]) * 1e-3
+
+
+def test_isotonic_fit_is_monotone_and_keeps_a_monotone_input():
+    y = np.array([0.0, 2.0, 1.0, 3.0, 2.5, 4.0])
+    fit = isotonic_increasing(y)
+    assert np.all(np.diff(fit) >= 0) and fit.sum() == pytest.approx(y.sum())
+    assert np.array_equal(isotonic_increasing(np.arange(5.0)), np.arange(5.0))
+
+
+def test_feedforward_drops_saturated_ends_and_refuses_a_flat_map():
+    u = np.linspace(-1.5, 1.5, 31)
+    x = 1e-3 * np.tanh(2 * u)                      # saturating both ways
+    fit = fit_feedforward(u, x, x, 1e-7)
+    assert fit.voltage.min() > -1.5 and fit.voltage.max() < 1.5
+    assert np.all(np.diff(fit.position) > 0)
+    with pytest.raises(FitError, match='saturated'):
+        fit_feedforward(u, np.sign(u) * 1e-3, np.sign(u) * 1e-3, 1e-7)
+    with pytest.raises(FitError, match='at least'):
+        fit_feedforward(u[:3], x[:3], x[:3], 1e-7)
+
+
+def test_feedforward_warns_when_the_map_is_not_monotone():
+    u = np.linspace(-1.0, 1.0, 21)
+    x = 1e-3 * u
+    x[10] = x[9] - 5e-6      # 50 counts below the stair before
+    fit = fit_feedforward(u, x, x, 1e-7)
+    assert any('not monotone' in w for w in fit.warnings)
+
+
+def test_cpv_refuses_crossed_valves():
+    u = np.linspace(-1, 1, 11)
+    with pytest.raises(FitError, match='crossed'):
+        fit_cpv(u, -4e5 * u, (-1, 1))
+    g = fit_cpv(u, 4e5 * u, (-1, 1))
+    assert g.gain == pytest.approx(2.5e-6) and g.residual_rms == pytest.approx(0.0, abs=1e-6)
+
+
+def test_compensator_refuses_sinusoids_that_never_moved_the_mover():
+    with pytest.raises(FitError, match='larger amplitudes'):
+        fit_compensator([0.0, 0.0, 1e-7, 0.0], [500.0, 900.0, 1500.0, 1900.0], 1e-7)
+    x = np.array([0.0, 5e-6, 10e-6, 20e-6, 40e-6])
+    d = fit_compensator(x, 4e8 * x + 2000.0, 1e-7)
+    assert d.slope == pytest.approx(4e8) and d.dead_zone == pytest.approx(2000.0)
+
+
+def test_a_plan_beyond_its_voltage_limit_is_refused():
+    with pytest.raises(ValueError, match='beyond its voltage_limit'):
+        CalibrationPlan(max_voltage=2.5, voltage_limit=2.0)
+
+
+def test_the_player_stops_at_the_position_limit_safe_and_keeps_what_it_measured():
+    plan = CalibrationPlan(**{**QUICK, 'position_limit': 0.5e-3})
+    player = PlanPlayer(plan, 100.0)
+    x = 0.0
+    us = []
+    while not player.finished:
+        u = player.command(x)
+        us.append(u)
+        x = 1e-3 * u             # a rig that follows the command at once
+    assert 'beyond the limit' in player.stopped
+    assert player.command(x) == 0.0                     # the safe command from now on
+    assert player.recordings() == [] or all(e.kind for e, _ in player.recordings())
+
+
+def calibrated(plant, quick=True):
+    plan = CalibrationPlan(**QUICK) if quick else CalibrationPlan()
+    result = analyse(plan, run_offline(plant, plan), plant.encoder_resolution)
+    return result, plan
+
+
+def table2_means(plant, config, targets=TARGETS, n=3):
+    r = run_positioning(plant, config, np.repeat(targets, n), np.tile(np.arange(n), targets.size))
+    return r.max_abs_error.reshape(-1, n).mean(axis=1)
+
+
+def test_calibrating_the_default_sim_gives_a_controller_that_positions(tmp_path):
+    plant = PlantParams.default()
+    result, plan = calibrated(plant, quick=False)
+    assert 0.3e9 < result.compensator_slope < 0.5e9 and 1000 < result.compensator_step < 3000
+    path = tmp_path / 'controller.yaml'
+    path.write_text(controller_yaml(result, base_parameters(), 'test', plan, 1000.0))
+    cfg = load_config(path)                              # loads unchanged
+    assert cfg.provenance['source'] == 'test' and 'compensator' in cfg.provenance['fits']
+    means = table2_means(plant, cfg)
+    assert np.all(means < 1.25e-6), means
+
+
+@pytest.mark.parametrize('change', [dict(mass=2.5),
+                                    dict(coulomb_friction=2.5, static_friction=4.4),
+                                    dict(supply_pressure=4.5e5)])
+def test_a_perturbed_plant_recalibrated_untouched_still_positions(tmp_path, change):
+    plant = PlantParams.default().replace(**change)
+    result, plan = calibrated(plant)
+    path = tmp_path / 'controller.yaml'
+    path.write_text(controller_yaml(result, base_parameters(), str(change), plan, 1000.0))
+    cfg = load_config(path)
+    # the measured S bounds the working range (a lower supply shortens the stroke)
+    targets = np.clip(TARGETS, cfg.position_min, cfg.position_max)
+    means = table2_means(plant, cfg, targets)
+    assert np.all(means < 1.5e-6), (change, means)
+
+
+def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp_path):
+    out = tmp_path / 'cal' / 'controller.yaml'
+    processes.start('sim', ros2run('pam_sim', 'sim_node'))
+    cal = processes.start('calibrate', ros2run('pam_controller', 'calibrate', '--ros-args',
+                                               '-p', 'quick:=true', '-p', f'output:={out}',
+                                               '-p', f'report:={tmp_path / "cal"}', '-p', 'source:=sim graph'))
+    assert cal.wait(timeout=240) == 0, processes.output('calibrate')
+    cfg = load_config(out)
+    assert cfg.provenance['source'] == 'sim graph'
+    assert 0.3e9 < cfg.compensator.y[-1] / cfg.compensator.x[-1] < 0.6e9
+    assert (tmp_path / 'cal' / 'controller.measurements.npz').is_file()
+    assert (tmp_path / 'cal' / 'fig8_amplitude.png').is_file()
