@@ -5,14 +5,16 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build test bench calibrate-sim positioning table2 clean lock
+.PHONY: help setup build test bench calibrate-sim calibrate positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build) and run the tests"
 	@echo "make positioning   the main job: a positioning experiment on the simulator graph, recorded, Table 2 and figures"
 	@echo "                   (ARGS=--full: the paper protocol, 7 targets x 20 runs; ARGS=--help for the options)"
 	@echo "make table2        the same protocol offline on the compiled sim and controller (ARGS=--runs 20 --rates 10000,1000 --set mass=2.0)"
-	@echo "make calibrate-sim open-loop experiments on the sim beside the paper's T1-T3, Fig. 4-8 PNGs"
+	@echo "make calibrate-sim the sim beside the paper: open-loop T1-T3 (Fig. 4-8 PNGs) and closed-loop T4-T6"
+	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, write results/calibration/controller.yaml"
+	@echo "                   (ARGS=\"--set mass=2.5\" for a perturbed plant; on a rig: ros2 run pam_controller calibrate)"
 	@echo "make bench         benchmarks (print figures; never asserted)"
 	@echo "make build         set up and build only"
 	@echo "make clean         remove build/ install/ log/ (the venv stays)"
@@ -30,7 +32,11 @@ bench: build
 
 
 calibrate-sim: build
-	@$(IN_ENV) python -m pam_sim.openloop_report --out results/sim_calibration
+	@$(IN_ENV) python -m pam_sim.openloop_report --out results/sim_calibration && \
+	  python -m pam_controller.closed_loop_targets
+
+calibrate: build
+	@$(IN_ENV) python -m pam_controller.calibrate --offline $(ARGS)
 
 positioning: build
 	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)

@@ -9,7 +9,8 @@ observation beside the paper's (design brief section 5):
   T3  amplitude relation x vs P1-P2 (Fig. 8, eq. 3): dead zone ~0.002 MPa,
       slope ~0.4 MPa/mm, independent of position and frequency
 and writes PNG figures like the paper's Fig. 4-8 plus a JSON of the figures.
-The closed-loop targets T4-T6 are printed by ``make positioning``.
+The closed-loop targets T4-T6 are printed by pam_controller.closed_loop_targets
+(``make calibrate-sim`` runs both).
 Units at this edge are the paper's (mm, MPa, um); the library is SI.
 """
 from __future__ import annotations
@@ -227,7 +228,7 @@ def main(argv=None):
     offs = ', '.join(f'{o:+.1f} V {t3["by_offset"][o].slope / k:.3f}' for o in SWEEP_OFFSETS)
     print(f'{"":<4}{"slope by frequency [MPa/mm]":<46}{"independent":<26}{freq}')
     print(f'{"":<4}{"slope by offset (position) [MPa/mm]":<46}{"independent":<26}{offs}')
-    print('T4-T6 (closed loop): make positioning')
+    print('T4-T6 (closed loop, needs the controller): python -m pam_controller.closed_loop_targets')
     print('figures: ' + ', '.join(str(f) for f in files))
 
     summary = dict(
