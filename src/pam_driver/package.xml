@@ -3,7 +3,7 @@
 <package format="3">
   <name>pam_driver</name>
   <version>0.1.0</version>
-  <description>The rig driver: unit conversions between the I/O board and SI, and (with its backend) the driver node that owns the rig's safety.</description>
+  <description>The rig driver: the I/O board protocol, unit conversions, a serial backend, the driver node that owns the rig's safety, and a board emulator backed by pam_sim for hardware-in-the-loop tests.</description>
   <maintainer email="maintainers@pam-positioning.org">PAM positioning maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -12,6 +12,8 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>pam_sim</exec_depend>
   <exec_depend>python3-serial</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

@@ -18,7 +18,8 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            
+            'driver_node = pam_driver.driver_node:main',
+            'board_emulator = pam_driver.board_emulator:main',
         ],
     },
 )

@@ -1,0 +1,100 @@
+"""The interface between the driver node and the hardware, and the serial board backend.
+
+A backend delivers board samples and takes valve commands; the node never
+sees bytes. ``SerialBoard`` speaks pam_driver.protocol over pyserial (a USB
+serial port, or the emulator's pty) and reopens the port after a
+disconnect. No rclpy.
+"""
+from __future__ import annotations
+
+import abc
+from dataclasses import dataclass
+
+import serial
+
+from . import protocol as proto
+
+
+@dataclass(frozen=True)
+class BoardSample:
+    counter: int          # board sample counter
+    encoder: int          # raw counts
+    adc1: int
+    adc2: int
+    flags: int
+
+
+class Backend(abc.ABC):
+    @abc.abstractmethod
+    def open(self) -> None: ...
+
+    @abc.abstractmethod
+    def read(self, timeout: float) -> list[BoardSample]:
+        """Samples received within timeout [s]; raises ConnectionError if the link is gone."""
+
+    @abc.abstractmethod
+    def command(self, dac: int, answered: int) -> None: ...
+
+    @abc.abstractmethod
+    def configure(self, rate: float, watchdog: float, safe_mode: int) -> None: ...
+
+    @abc.abstractmethod
+    def safe(self) -> None: ...
+
+    @abc.abstractmethod
+    def close(self) -> None: ...
+
+
+class SerialBoard(Backend):
+    def __init__(self, port: str, baud: int = 1_000_000):
+        self.port_name, self.baud = port, baud
+        self.port = None
+        self.decoder = proto.Decoder()
+        self.seq = 0
+        self.disconnects = 0
+
+    def open(self):
+        self.port = serial.Serial(self.port_name, self.baud, timeout=0)
+        self.decoder = proto.Decoder() if self.port is None else self.decoder
+
+    def _send(self, frame_type, *fields):
+        if self.port is None:
+            raise ConnectionError(f'{self.port_name} is not open')
+        try:
+            self.port.write(proto.encode(frame_type, self.seq, *fields))
+        except (serial.SerialException, OSError) as exc:
+            self._lost(exc)
+        self.seq = (self.seq + 1) & 0xFFFF
+
+    def _lost(self, exc):
+        self.close()
+        self.disconnects += 1
+        raise ConnectionError(f'{self.port_name}: {exc}') from exc
+
+    def read(self, timeout: float) -> list[BoardSample]:
+        if self.port is None:
+            raise ConnectionError(f'{self.port_name} is not open')
+        try:
+            self.port.timeout = timeout
+            first = self.port.read(1)
+            data = first + (self.port.read(self.port.in_waiting) if self.port.in_waiting else b'')
+        except (serial.SerialException, OSError, TypeError) as exc:
+            self._lost(exc)
+        return [BoardSample(*f.fields) for f in self.decoder.feed(data) if f.type == proto.SAMPLE]
+
+    def command(self, dac: int, answered: int):
+        self._send(proto.COMMAND, dac, answered & 0xFFFFFFFF)
+
+    def configure(self, rate: float, watchdog: float, safe_mode: int):
+        self._send(proto.CONFIG, int(round(rate)), int(round(watchdog * 1000)), safe_mode)
+
+    def safe(self):
+        self._send(proto.SAFE)
+
+    def close(self):
+        if self.port is not None:
+            try:
+                self.port.close()
+            except (serial.SerialException, OSError):
+                pass
+        self.port = None

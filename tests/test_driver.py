@@ -1,0 +1,210 @@
+"""pam_driver: protocol, conversions, safety, and the driver against the emulated board over a pty."""
+import json
+import math
+import os
+import signal
+import socket
+import time
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from conftest import ros2run, spin_until
+from pam_driver import protocol as proto
+from pam_driver.conversions import Encoder, PressureSensor, ValveDac
+from pam_driver.safety import Limits, Supervisor
+
+u32 = st.integers(0, 2**32 - 1)
+i32 = st.integers(-2**31, 2**31 - 1)
+u16 = st.integers(0, 2**16 - 1)
+u8 = st.integers(0, 255)
+
+
+def test_crc_is_ccitt_false():
+    assert proto.crc16(b'123456789') == 0x29B1
+
+
+@given(seq=u16, counter=u32, enc=i32, a1=u16, a2=u16, flags=u8)
+def test_sample_frames_round_trip(seq, counter, enc, a1, a2, flags):
+    frames = proto.Decoder().feed(proto.encode(proto.SAMPLE, seq, counter, enc, a1, a2, flags))
+    assert frames == [proto.Frame(proto.SAMPLE, seq, (counter, enc, a1, a2, flags))]
+
+
+@settings(max_examples=50)
+@given(cuts=st.lists(st.integers(0, 200), max_size=6), dac=u16, answered=u32)
+def test_a_stream_split_anywhere_decodes_the_same(cuts, dac, answered):
+    stream = b''.join(proto.encode(proto.COMMAND, k, dac, answered) for k in range(10))
+    d = proto.Decoder()
+    out, last = [], 0
+    for c in sorted(min(c, len(stream)) for c in cuts) + [len(stream)]:
+        out += d.feed(stream[last:c])
+        last = c
+    assert [f.sequence for f in out] == list(range(10)) and d.crc_errors == 0
+
+
+@settings(max_examples=50)
+@given(garbage=st.binary(max_size=40), flip=st.integers(0, 15))
+def test_garbage_and_corruption_are_counted_and_the_next_frame_is_found(garbage, flip):
+    good = proto.encode(proto.SAMPLE, 1, 7, -3, 100, 200, 0)
+    bad = bytearray(proto.encode(proto.SAMPLE, 2, 8, -3, 100, 200, 0))
+    bad[2 + flip % (len(bad) - 2)] ^= 0x40
+    d = proto.Decoder()
+    frames = d.feed(garbage + bytes(bad) + good)
+    assert frames[-1] == proto.Frame(proto.SAMPLE, 1, (7, -3, 100, 200, 0))
+    assert d.crc_errors + d.bad_frames >= 1
+
+
+def test_sequence_gaps_count_lost_frames():
+    d = proto.Decoder()
+    d.feed(b''.join(proto.encode(proto.SAMPLE, s, s, 0, 0, 0, 0) for s in (65534, 65535, 2, 3)))
+    assert d.lost_frames == 2      # 0 and 1, across the wrap
+
+
+def test_unknown_type_or_wrong_fields_are_refused():
+    with pytest.raises(proto.ProtocolError, match='unknown frame type'):
+        proto.encode(0x7F, 0)
+    with pytest.raises(proto.ProtocolError, match='do not fit'):
+        proto.encode(proto.COMMAND, 0, 70000, 1)
+
+
+def test_conversions():
+    enc = Encoder(resolution=1e-7, sign=-1, zero_offset=1000)
+    assert enc.position(990) == pytest.approx(1e-6) and enc.raw(1e-6) == 990
+    p = PressureSensor()                         # 1-5 V for 0..1 MPa
+    assert p.pascal(p.adc(5e5)) == pytest.approx(5e5, abs=p.resolution)
+    assert p.pascal(round(p.full_scale / 5)) == pytest.approx(0.0, abs=p.resolution)
+    dac = ValveDac(limit=2.0)
+    assert dac.volts(dac.counts(0.0)) == pytest.approx(0.0, abs=2e-4)
+    for bad, expected in ((math.nan, 0.0), (math.inf, 2.0), (-math.inf, -2.0), (50.0, 2.0)):
+        assert dac.clamp(bad) == (expected, True)
+        assert dac.volts(dac.counts(bad)) == pytest.approx(expected, abs=2e-4)
+    with pytest.raises(ValueError, match='sign'):
+        Encoder(sign=2)
+
+
+def test_supervisor_watchdog_limits_estop_and_clear():
+    dac = ValveDac(limit=2.0)
+    sup = Supervisor(Limits(command_timeout=0.05))
+    assert sup.check(0.0, 0.0, 3e5, 3e5) == 0.0 and sup.safe            # no command yet
+    assert sup.on_command(0.5, 0.0, dac.clamp) == 0.5
+    assert sup.check(0.01, 0.0, 3e5, 3e5) == 0.5
+    assert sup.check(0.2, 0.0, 3e5, 3e5) == 0.0 and sup.watchdog        # watchdog
+    sup.on_command(0.4, 0.21, dac.clamp)
+    assert sup.check(0.22, 0.0, 3e5, 3e5) == 0.4                        # recovers by itself
+    assert sup.on_command(math.nan, 0.23, dac.clamp) is None and sup.counts['invalid_commands'] == 1
+    sup.check(0.24, 2e-3, 3e5, 3e5)                                     # beyond the soft limit
+    assert 'soft limits' in sup.latched and sup.on_command(0.3, 0.25, dac.clamp) is None
+    assert 'still outside' in sup.clear(2e-3, 3e5, 3e5)
+    assert sup.clear(0.0, 3e5, 3e5) == '' and sup.safe                   # until a fresh command
+    sup.estop()
+    assert sup.latched == 'e-stop'
+
+
+# --- the driver against the emulated board, over a pty -------------------------
+class Board:
+    def __init__(self, processes, tmp_path, *extra):
+        self.link, self.ctl = str(tmp_path / 'board'), str(tmp_path / 'board.ctl')
+        self.proc = processes.start('board', ros2run('pam_driver', 'board_emulator', '--link', self.link,
+                                                     '--control', self.ctl, *extra))
+        deadline = time.monotonic() + 30
+        while not os.path.exists(self.ctl):
+            assert self.proc.poll() is None and time.monotonic() < deadline, processes.output('board')
+            time.sleep(0.05)
+
+    def ask(self, line):
+        with socket.socket(socket.AF_UNIX) as c:
+            c.connect(self.ctl)
+            c.sendall(line.encode() + b'\n')
+            return json.loads(c.makefile().readline())
+
+
+def driver_diagnostics(ros_node):
+    values = {}
+
+    def on_diag(msg):
+        for s in msg.status:
+            if s.name == 'pam_driver: board':
+                values.update({kv.key: kv.value for kv in s.values})
+    from diagnostic_msgs.msg import DiagnosticArray
+    ros_node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
+    return values
+
+
+def wait_board(board, predicate, timeout, what):
+    deadline = time.monotonic() + timeout
+    while True:
+        status = board.ask('status')
+        if predicate(status):
+            return status, time.monotonic()
+        if time.monotonic() > deadline:
+            pytest.fail(f'timed out waiting for the board: {what}; status {status}')
+        time.sleep(0.01)
+
+
+def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(processes, ros_node, tmp_path):
+    from pam_msgs.msg import ControllerState, PositionTarget
+    board = Board(processes, tmp_path)
+    processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}'))
+    # the PID baseline: the proposed gains need under ~1 ms of command latency,
+    # more than this machine's Python and DDS chain gives (see the closing notes)
+    processes.start('controller', ros2run('pam_controller', 'controller_node', '--ros-args',
+                                          '-p', 'variant:=pid', '-p', 'encoder_timeout_periods:=200'))
+    states = []
+    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(ros_node, lambda: len(states) > 10 and pub.get_subscription_count() > 0, 60, 'the loop')
+    pub.publish(PositionTarget(position=0.3e-3))
+    start = len(states)
+    spin_until(ros_node, lambda: len(states) > start + 4000, 60, '4 s of samples')
+    errors = np.abs([s.error for s in states[-1000:]])
+    # in real time on this machine the loop sees stalls of tens of ms: the
+    # median says it holds the target, the bound that no stall ran it away
+    assert states[-1].target == 0.3e-3
+    assert np.median(errors) < 3e-6 and errors.max() < 15e-6, (np.median(errors), errors.max())
+
+
+@pytest.mark.parametrize('fault, counter', [('corrupt', 'crc_errors'), ('drop', 'timeouts'),
+                                            ('stall', 'timeouts'), ('disconnect', 'disconnects')])
+def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(processes, ros_node, tmp_path,
+                                                                    fault, counter):
+    from pam_msgs.msg import ValveCommand
+    from pam_sim.node_tools import PAM_QOS
+    board = Board(processes, tmp_path)
+    processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}'))
+    diag = driver_diagnostics(ros_node)
+    pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
+    ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.1)))   # a live host
+    spin_until(ros_node, lambda: diag.get('safe') == 'False', 60, 'the driver to drive the valve')
+    wait_board(board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'commanded')
+    before = int(diag[counter])
+    t0 = time.monotonic()
+    board.ask(f'{fault} 0.6')
+    # safe within the watchdog time (0.1 s) plus the detection of the fault
+    status, t_safe = wait_board(board, lambda s: s['safe'], 2.0, 'the safe state')
+    assert status['valve_voltage'] == 0.0
+    detected_after = t_safe - t0
+    spin_until(ros_node, lambda: int(diag.get(counter, 0)) > before, 10, f'{counter} to count the fault')
+    # recovery: the fault ends after 0.6 s, the board is commanded again
+    wait_board(board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'recovery')
+    print(f'fault table: {fault}: safe after {detected_after * 1e3:.0f} ms, {counter} counted, recovered')
+    assert detected_after < 1.0
+
+
+def test_a_killed_driver_leaves_the_emulated_valve_safe(processes, ros_node, tmp_path):
+    from pam_msgs.msg import ValveCommand
+    from pam_sim.node_tools import PAM_QOS
+    board = Board(processes, tmp_path)
+    driver = processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args',
+                                               '-p', f'port:={board.link}'))
+    pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
+    ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.3)))
+    deadline = time.monotonic() + 60
+    while not (lambda s: not s['safe'] and s['valve_voltage'] > 0.29)(board.ask('status')):
+        ros_node.executor_for_test.spin_once(timeout_sec=0.01)
+        assert time.monotonic() < deadline, 'the valve was never driven'
+    os.killpg(driver.pid, signal.SIGKILL)
+    t0 = time.monotonic()
+    status, t = wait_board(board, lambda s: s['safe'] and s['watchdog_tripped'], 2.0, 'the board watchdog')
+    assert status['valve_voltage'] == 0.0 and t - t0 < 0.5
