@@ -28,7 +28,8 @@ test: build
 bench: build
 	@$(IN_ENV) python -m pam_controller.bench && \
 	  python -m pam_controller.bench_graph --mode lockstep --seconds 20 && \
-	  python -m pam_controller.bench_graph --mode realtime --seconds 60
+	  python -m pam_controller.bench_graph --mode realtime --seconds 60 && \
+	  python -m pam_driver.bench --seconds 30
 
 
 calibrate-sim: build

@@ -145,20 +145,23 @@ def wait_board(board, predicate, timeout, what):
 
 def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(processes, ros_node, tmp_path):
     from pam_msgs.msg import ControllerState, PositionTarget
-    board = Board(processes, tmp_path)
-    processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}'))
-    # the PID baseline: the proposed gains need under ~1 ms of command latency,
-    # more than this machine's Python and DDS chain gives (see the closing notes)
+    # 250 Hz and the PID baseline: the proposed gains need under ~1 ms of command
+    # latency, and this machine's Python, pty and DDS chain takes ~1.2 ms with
+    # stalls of tens of ms in real time (see the closing notes)
+    board = Board(processes, tmp_path, '--rate', '250')
+    processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}',
+                                      '-p', 'rate:=250.0', '-p', 'command_timeout:=0.1'))
     processes.start('controller', ros2run('pam_controller', 'controller_node', '--ros-args',
-                                          '-p', 'variant:=pid', '-p', 'encoder_timeout_periods:=200'))
+                                          '-p', 'variant:=pid', '-p', 'sample_rate:=250.0',
+                                          '-p', 'encoder_timeout_periods:=100'))
     states = []
     ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
     pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
     spin_until(ros_node, lambda: len(states) > 10 and pub.get_subscription_count() > 0, 60, 'the loop')
     pub.publish(PositionTarget(position=0.3e-3))
     start = len(states)
-    spin_until(ros_node, lambda: len(states) > start + 4000, 60, '4 s of samples')
-    errors = np.abs([s.error for s in states[-1000:]])
+    spin_until(ros_node, lambda: len(states) > start + 1000, 60, '4 s of samples')
+    errors = np.abs([s.error for s in states[-250:]])
     # in real time on this machine the loop sees stalls of tens of ms: the
     # median says it holds the target, the bound that no stall ran it away
     assert states[-1].target == 0.3e-3

@@ -1,0 +1,87 @@
+"""Benchmark: the driver's loop over the pty at 1 kHz (figures only, nothing asserted).
+
+    python -m pam_driver.bench [--seconds 30] [--rate 1000]
+
+Starts the board emulator, driver_node and an answering controller
+(controller_node, PID baseline) in a domain of their own, and prints what
+the board measured: samples sent, commands received, and the command
+latency from a sample leaving the board to its answer arriving there, in
+board periods; plus the driver's rate, CRC errors, lost frames and timeouts.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import socket
+import sys
+import tempfile
+import time
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+
+from pam_controller.bench_graph import executable, start, stop
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--seconds', type=float, default=30.0)
+    ap.add_argument('--rate', type=float, default=1000.0)
+    args = ap.parse_args(argv)
+    tmp = tempfile.mkdtemp(prefix='pam_bench_')
+    link, ctl = os.path.join(tmp, 'board'), os.path.join(tmp, 'board.ctl')
+    domain = str((os.getpid() % 80) + 20)
+    env = dict(os.environ, ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    os.environ.update(ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    log = open(os.devnull, 'w')
+    procs = [start([executable('pam_driver', 'board_emulator'), '--link', link, '--control', ctl,
+                    '--rate', str(args.rate)], env, log)]
+    while not os.path.exists(ctl):
+        time.sleep(0.05)
+    procs += [start([executable('pam_driver', 'driver_node'), '--ros-args', '-p', f'port:={link}',
+                     '-p', f'rate:={args.rate}'], env, log),
+              start([executable('pam_controller', 'controller_node'), '--ros-args', '-p', 'variant:=pid',
+                     '-p', f'sample_rate:={args.rate}', '-p', 'encoder_timeout_periods:=1000'], env, log)]
+
+    def status():
+        with socket.socket(socket.AF_UNIX) as c:
+            c.connect(ctl)
+            c.sendall(b'status\n')
+            return json.loads(c.makefile().readline())
+    rclpy.init()
+    node = rclpy.create_node('bench_driver')
+    diag = {}
+    node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: [
+        diag.__setitem__(s.name, {kv.key: kv.value for kv in s.values}) for s in m.status], 10)
+    try:
+        deadline = time.monotonic() + 60
+        while status()['commands'] < 100:
+            rclpy.spin_once(node, timeout_sec=0.1)
+            if time.monotonic() > deadline:
+                sys.exit('bench: the loop did not start within 60 s')
+        first = status()      # also resets the board's latency window
+        end = time.monotonic() + args.seconds
+        while time.monotonic() < end:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        last = status()
+    finally:
+        for p in procs:
+            stop(p)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    d = diag.get('pam_driver: board', {})
+    sent = last['frames_sent'] - first['frames_sent']
+    answered = last['commands'] - first['commands']
+    print(f'driver over the pty, {args.rate:g} Hz, {args.seconds:g} s: board sent {sent} samples '
+          f'({sent / args.seconds:.1f}/s), received {answered} commands ({100 * answered / max(1, sent):.2f} %)')
+    print(f"  command latency at the board (sample out -> answer in): median "
+          f"{last.get('latency_p50_periods', float('nan')) * 1e3 / args.rate:.2f} ms, p99 "
+          f"{last.get('latency_p99_periods', float('nan')) * 1e3 / args.rate:.2f} ms")
+    print(f"  driver: rate {d.get('rate_hz')} Hz, crc errors {d.get('crc_errors')}, lost frames "
+          f"{d.get('lost_frames')}, timeouts {d.get('timeouts')}, watchdog trips {d.get('watchdog_trips')}")
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
