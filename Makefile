@@ -5,7 +5,7 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build test bench calibrate-sim calibrate positioning table2 clean lock
+.PHONY: help setup build test bench calibrate-sim calibrate resolution positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build) and run the tests"
@@ -13,6 +13,7 @@ help:
 	@echo "                   (ARGS=--full: the paper protocol, 7 targets x 20 runs; ARGS=--help for the options)"
 	@echo "make table2        the same protocol offline on the compiled sim and controller (ARGS=--runs 20 --rates 10000,1000 --set mass=2.0)"
 	@echo "make calibrate-sim the sim beside the paper: open-loop T1-T3 (Fig. 4-8 PNGs) and closed-loop T4-T6"
+	@echo "make resolution    the resolution test of Fig. 18 (0.5 um stairs near 0, +/-0.5, +/-1 mm) on the sim"
 	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, write results/calibration/controller.yaml"
 	@echo "                   (ARGS=\"--set mass=2.5\" for a perturbed plant; on a rig: ros2 run pam_controller calibrate)"
 	@echo "make bench         benchmarks (print figures; never asserted)"
@@ -28,7 +29,7 @@ test: build
 bench: build
 	@$(IN_ENV) python -m pam_controller.bench && \
 	  python -m pam_controller.bench_graph --mode lockstep --seconds 20 && \
-	  python -m pam_controller.bench_graph --mode realtime --seconds 60 && \
+	  python -m pam_controller.bench_graph --mode realtime --seconds 60 --record && \
 	  python -m pam_driver.bench --seconds 30
 
 
@@ -41,6 +42,9 @@ calibrate: build
 
 positioning: build
 	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)
+
+resolution: build
+	@$(IN_ENV) python -m pam_experiments.resolution --out results/resolution $(ARGS)
 
 table2: build
 	@$(IN_ENV) python -m pam_controller.table2 $(ARGS)

@@ -194,8 +194,20 @@ def test_launch_files_name_installed_executables_and_existing_files():
         for call in ast.walk(tree):
             if isinstance(call, ast.Call) and getattr(call.func, 'id', '') == 'PathJoinSubstitution':
                 parts = call.args[0].elts
+                if not all(isinstance(p, ast.Constant) for p in parts[1:]):
+                    continue
                 pkg = parts[0].args[0].value          # FindPackageShare('<pkg>')
                 rest = [p.value for p in parts[1:]]
                 path = share / pkg / 'share' / pkg / '/'.join(rest)
                 assert path.is_file(), f'{f.name}: {path} does not exist'
         assert (share / 'pam_experiments/share/pam_experiments/launch' / f.name).exists()
+
+
+def test_half_micrometre_stairs_are_resolved_near_the_centre():
+    """Fig. 18: 0.5 um resolution (near 0 mm here; +/-1 mm is not, see the notes)."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_experiments.resolution import staircase
+    from pam_sim.params import PlantParams
+    r = staircase(PlantParams.default(), load_config(default_config_file()), 0.0, stairs=4)
+    assert r.resolved, r.rises
+    assert np.all(np.abs(r.rises - 0.5e-6) < 0.25e-6)

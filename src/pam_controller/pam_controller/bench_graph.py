@@ -11,6 +11,7 @@ arrived before the next sample was due, and the command latency (sample out
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import signal
 import subprocess
@@ -67,6 +68,8 @@ def main(argv=None):
     ap.add_argument('--seconds', type=float, default=60.0, help='wall time of the measurement')
     ap.add_argument('--rate', type=float, default=1000.0, help='sample rate [Hz]')
     ap.add_argument('--domain', type=int, default=(os.getpid() % 80) + 120)
+    ap.add_argument('--record', action='store_true',
+                    help='also run the recorder and print what it lost (pam_experiments)')
     ap.add_argument('--fifo', type=int, default=0, metavar='PRIO',
                     help='run both nodes under SCHED_FIFO at this priority (needs root; 0: off)')
     args = ap.parse_args(argv)
@@ -86,6 +89,13 @@ def main(argv=None):
         start(rt + [executable('pam_controller', 'controller_node'), '--ros-args',
                '-p', f'use_sim_time:={sim_time}', '-p', f'sample_rate:={args.rate}'], env, log),
     ]
+    bag = None
+    if args.record:
+        import tempfile
+        bag = os.path.join(tempfile.mkdtemp(prefix='pam_bench_'), 'bag')
+        rec_log = open(bag + '.log', 'w')
+        procs.append(start([executable('pam_experiments', 'recorder'), '--ros-args',
+                            '-p', f'bag:={bag}'], env, rec_log))
     rclpy.init()
     node = rclpy.create_node('bench_graph')
     last = {}
@@ -137,6 +147,10 @@ def main(argv=None):
         print(f"  lockstep timeouts {sim['timeouts']}, late answers {sim['late_answers']}")
     print(f"  controller: phase {ctrl.get('phase')}, stale samples {ctrl.get('stale_samples')}, "
           f"faults {ctrl.get('faults')}")
+    if bag:
+        summary = json.loads(open(bag + '.summary.json').read())
+        print(f"  recorder: {sum(summary['written'].values())} messages written; lost (sequence gaps): "
+              + ', '.join(f'{t} {n} of {summary["published"][t]}' for t, n in summary['lost'].items()))
     return 0
 
 
