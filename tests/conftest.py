@@ -119,3 +119,16 @@ def spin_until(node, predicate, timeout, what='condition'):
 
 def ros2run(package, executable, *args):
     return [sys.executable, str(ROOT / 'scripts' / 'ros2run'), package, executable, *args]
+
+
+def collect_diagnostics(node, status_name):
+    """A dict kept up to date with the values of one /diagnostics status."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    values = {}
+
+    def on_diag(msg):
+        for status in msg.status:
+            if status.name == status_name:
+                values.update({kv.key: kv.value for kv in status.values})
+    node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
+    return values

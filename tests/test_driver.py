@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from conftest import ros2run, spin_until
+from conftest import collect_diagnostics, ros2run, spin_until
 from pam_driver import protocol as proto
 from pam_driver.conversions import Encoder, PressureSensor, ValveDac
 from pam_driver.safety import Limits, Supervisor
@@ -121,15 +121,7 @@ class Board:
 
 
 def driver_diagnostics(ros_node):
-    values = {}
-
-    def on_diag(msg):
-        for s in msg.status:
-            if s.name == 'pam_driver: board':
-                values.update({kv.key: kv.value for kv in s.values})
-    from diagnostic_msgs.msg import DiagnosticArray
-    ros_node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
-    return values
+    return collect_diagnostics(ros_node, 'pam_driver: board')
 
 
 def wait_board(board, predicate, timeout, what):

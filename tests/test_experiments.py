@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT, ros2run, spin_until
+from conftest import ROOT, collect_diagnostics, ros2run, spin_until
 from pam_experiments.analysis import runs_from_bag, table2
 from pam_experiments.bag import TOPICS, BagWriter, read_bag, typestore
 from pam_experiments.protocol import Protocol, RunSequencer
@@ -110,16 +110,9 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     bag = tmp_path / 'bag'
     rec = processes.start('recorder', ros2run('pam_experiments', 'recorder', '--ros-args',
                                               '-p', f'bag:={bag}', '-p', f'storage:={storage}'))
-    from diagnostic_msgs.msg import DiagnosticArray
     from pam_msgs.msg import PositionTarget
     pub = ros_node.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
-    counts = {}
-
-    def on_diag(msg):
-        for st in msg.status:
-            if st.name == 'pam_experiments: recorder':
-                counts.update({kv.key: kv.value for kv in st.values})
-    ros_node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
+    counts = collect_diagnostics(ros_node, 'pam_experiments: recorder')
     # warm up on another topic until the recorder has matched and received
     warm = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
     warm_timer = ros_node.create_timer(0.01, lambda: warm.publish(PositionTarget(position=0.0)))

@@ -43,6 +43,10 @@ class CalibrateNode(Node):
         self.create_subscription(FluidPressure, '/pam/pressure_1', lambda m: self.on_p(1, m), PAM_QOS)
         self.create_subscription(FluidPressure, '/pam/pressure_2', lambda m: self.on_p(2, m), PAM_QOS)
         self.last_report = -1
+        self.last_sample_wall = None
+        self.declare_parameter('encoder_timeout', 1.0, ParameterDescriptor(
+            description='[s] wall time without a sample (after the first) that stops the procedure', **ro))
+        self.create_timer(0.1, self.watch_encoder)
         self.done = rclpy.task.Future()
         self.get_logger().info(f'calibrate: {len(self.player.experiments)} experiments, '
                                f'{self.plan.duration():.0f} s of rig time at {self.rate:g} Hz')
@@ -51,7 +55,17 @@ class CalibrateNode(Node):
         key = (msg.header.stamp.sec, msg.header.stamp.nanosec)
         self.pressures.setdefault(key, [math.nan, math.nan])[which - 1] = msg.fluid_pressure
 
+    def watch_encoder(self):
+        limit = self.get_parameter('encoder_timeout').value
+        if self.last_sample_wall is not None and not self.player.finished \
+                and time.monotonic() - self.last_sample_wall > limit:
+            self.player.stop(f'no encoder sample for {limit:g} s (fault)')
+            self.pub.publish(ValveCommand(voltage=0.0))
+            if not self.done.done():
+                self.done.set_result(False)
+
     def on_sample(self, msg: EncoderSample):
+        self.last_sample_wall = time.monotonic()
         self.resolution = msg.resolution
         u = self.player.command(msg.position, (msg.header.stamp.sec, msg.header.stamp.nanosec))
         cmd = ValveCommand(voltage=u, answered_stamp=msg.header.stamp, answered_sequence=msg.sequence)
