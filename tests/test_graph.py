@@ -121,3 +121,44 @@ def test_sim_stamps_never_round_back_a_second():
         t = s.sec * 1_000_000_000 + s.nanosec
         assert t > last and t == ns
         last = t
+
+
+def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, domain_id, tmp_path):
+    """Same seed, same stamped target: the same run, sample for sample."""
+    import os
+    runs = []
+    for k in range(2):
+        env = {**processes.env, 'ROS_DOMAIN_ID': str((domain_id + 50 + k) % 100 + 1)}
+        # a node of the test in each run's domain
+        import rclpy
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx, domain_id=int(env['ROS_DOMAIN_ID']))
+        node = rclpy.create_node('probe', context=ctx)
+        ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+        ex.add_node(node)
+        node.executor_for_test = ex
+        states = []
+        node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+        pub = node.create_publisher(PositionTarget, '/pam/target', 10)
+        sim = processes.start(f'sim{k}', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'seed:=7'),
+                              env=env)
+        ctl = processes.start(f'ctl{k}', ros2run('pam_controller', 'controller_node', *CONTROLLER_ARGS),
+                              env=env)
+        spin_until(node, lambda: pub.get_subscription_count() > 0, 60, 'the controller')
+        target = PositionTarget(position=0.4e-3)
+        target.header.stamp.sec = 2          # at sim time 2.000 s
+        pub.publish(target)
+        spin_until(node, lambda: states and states[-1].header.stamp.sec >= 3, 120, '3 s of sim time')
+        runs.append({(s.header.stamp.sec, s.header.stamp.nanosec): (s.position, s.voltage)
+                     for s in states if 1 <= s.header.stamp.sec < 3})
+        for p in (sim, ctl):
+            os.killpg(p.pid, 2)
+            p.wait(timeout=20)
+        ex.shutdown()
+        node.destroy_node()
+        rclpy.shutdown(context=ctx)
+    common = sorted(set(runs[0]) & set(runs[1]))
+    assert len(common) > 1500
+    moved = [k for k in common if abs(runs[0][k][0]) > 0.3e-3]
+    assert moved, 'the stamped target never took effect'
+    assert all(runs[0][k] == runs[1][k] for k in common)

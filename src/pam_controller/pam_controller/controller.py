@@ -85,6 +85,12 @@ class Controller:
         """Enter FAULT: from now on the safe valve command, until clear_fault()."""
         self.state[core.K_PHASE] = core.PHASE_FAULT
 
+    def restart(self) -> None:
+        """Forget the motion so far (filters, integrator, phase): a new run."""
+        if self.phase == core.PHASE_FAULT:
+            raise TargetError('controller is in FAULT; clear the fault first')
+        core.reset(self.state)
+
     def clear_fault(self) -> None:
         """Back to IDLE (safe command) with a fresh state, waiting for a target."""
         core.reset(self.state)

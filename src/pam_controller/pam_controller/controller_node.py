@@ -118,6 +118,7 @@ class ControllerNode(Node):
         self.last_stamp_ns = -1
         self.last_sample_wall = None
         self.goal: GoalTracker | None = None
+        self.pending_targets = []      # (stamp [ns], position) of targets stamped ahead
         self.message = ''
         self.stats = dict(samples_answered=0, stale_samples=0, rejected_targets=0, faults=0,
                           saturated_samples=0)
@@ -152,6 +153,9 @@ class ControllerNode(Node):
         self.last_sequence = msg.sequence
         self.last_stamp_ns = stamp_ns
         self.last_sample_wall = time.monotonic()
+        while self.pending_targets and self.pending_targets[0][0] <= stamp_ns:
+            _, position, restart = self.pending_targets.pop(0)
+            self.apply_target(position, restart)
         u = self.ctrl.step(msg.position)
         parts = self.ctrl.parts()
         self.stats['samples_answered'] += 1
@@ -232,7 +236,27 @@ class ControllerNode(Node):
         return None
 
     def on_target(self, msg: PositionTarget):
-        if self._accept_target(msg.position) is None and self.goal:
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if stamp_ns > self.last_stamp_ns and stamp_ns > 0:
+            # stamped ahead of the samples: take effect exactly at that sample
+            # time (deterministic in lockstep); refused at once if invalid
+            reason = self.ctrl.config.check_target(msg.position)
+            if reason:
+                self._accept_target(msg.position)       # logs, counts and reports it
+                return
+            self.pending_targets.append((stamp_ns, msg.position, msg.restart))
+            self.pending_targets.sort()
+            return
+        if stamp_ns > 0 and stamp_ns <= self.last_stamp_ns - 1_000_000:
+            self.get_logger().warn(f'target stamped {stamp_ns * 1e-9:.6f} s came after the sample of '
+                                   f'{self.last_stamp_ns * 1e-9:.6f} s: applied late')
+        self.apply_target(msg.position, msg.restart)
+
+    def apply_target(self, position: float, restart: bool = False):
+        if restart and self.ctrl.phase != core.PHASE_FAULT \
+                and self.ctrl.config.check_target(position) is None:
+            self.ctrl.restart()       # a new run: filters and integrator start afresh
+        if self._accept_target(position) is None and self.goal:
             self.goal.finish('preempted', self.ctrl.parts()['error'], 'preempted by /pam/target')
 
     # --- action ---

@@ -64,7 +64,7 @@ def runs_from_bag(data: BagData, window: tuple | None = None) -> list[RunResult]
         x = data.encoder_x[sel]
         target = np.where(t < step_time, start_position, ev['target'])
         err = target - x
-        win = (t >= window[0]) & (t <= window[1])
+        win = (t >= window[0] - 1e-9) & (t < window[1] - 1e-9)   # [3 s, 5 s): the end sample is the next run's
         if not win.any():
             raise ValueError(f'{data.path}: run {ev["run"]} has no encoder samples in its window {window} s')
         ew, tw = err[win], t[win]

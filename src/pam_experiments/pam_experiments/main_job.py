@@ -98,6 +98,10 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
                 print(f'  {variant}: {done}/{n_runs} runs, about {left:.0f} s left', flush=True)
         if runner.returncode != 0:
             raise RuntimeError(f'the runner failed ({runner.returncode}):\n{graph.output("runner")[-3000:]}')
+        # no new samples, then let the recorder take what is still in flight
+        graph.stop('sim')
+        graph.stop('controller')
+        time.sleep(1.0)
         graph.stop('recorder')
         print('  ' + next(line for line in graph.output('recorder').splitlines()
                           if line.startswith('recorder: ')), flush=True)

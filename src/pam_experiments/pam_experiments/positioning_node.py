@@ -25,7 +25,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
 
-from pam_msgs.msg import EncoderSample, PositionTarget
+from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
 from pam_sim.node_tools import PAM_QOS
 
@@ -72,13 +72,23 @@ class PositioningRunner(Node):
         self.sequencer = RunSequencer(self.protocol)
         self.reset_name = g('reset_service')
         self.settle_time = float(g('settle_time'))
+        # [s] of sample time between arming a run and its start: enough for the
+        # reset request and the stamped targets to arrive first, stalls included
+        self.arm_delay = 0.5
+        self.reset_future = None
 
         self.pub_target = self.create_publisher(PositionTarget, '/pam/target', 10)
         self.pub_events = self.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
         self.pub_params = self.create_publisher(String, '/pam/experiment/parameters', LATCHED)
         self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, PAM_QOS)
+        # the controller's own account of its target: a target is only taken as
+        # sent once the controller shows it (discovery can lose the first ones)
+        self.create_subscription(ControllerState, '/pam/controller_state', self.on_state, PAM_QOS)
+        self.controller_target = None
+        self.awaiting = None          # (target, wall time to publish it again)
+        self.step_check = None        # (sample time by which the step must show, run)
         self.reset = self.create_client(ResetPlant, self.reset_name) if self.reset_name else None
-        self.pending = None            # future of the reset, or the rig's settle deadline
+        self.pending = None            # sample time at which the armed run starts
         self.wall_start = time.monotonic()
         self.done = rclpy.task.Future()
         self.described = False
@@ -115,43 +125,80 @@ class PositioningRunner(Node):
         self.pub_events.publish(String(data=json.dumps(data)))
 
     # --- the schedule, clocked by the samples ---
+    def on_state(self, msg: ControllerState):
+        self.controller_target = msg.target
+        if self.step_check is not None and _stamp(msg) >= self.step_check[0]:
+            due, run = self.step_check
+            self.step_check = None
+            if msg.target != run.target:
+                self.get_logger().warn(f'run {run.index}: the stamped step did not arrive in time; '
+                                       'sent again (the step is late in this run)')
+                self.pub_target.publish(PositionTarget(position=run.target))
+
+    def arm(self, t: float):
+        """Schedule the run from sample time t. On the sim: the plant reset, the
+        controller restart and the step all at given sample times, so that a
+        lockstep run repeats exactly; on a rig: the run starts after
+        settle_time at the start position."""
+        run = self.sequencer.current
+        if self.reset is None:
+            t0 = t + self.settle_time
+        else:
+            t0 = round((t + self.arm_delay) * 1000.0) / 1000.0
+            start = PositionTarget(position=self.protocol.start_position, restart=True)
+            start.header.stamp.sec, start.header.stamp.nanosec = divmod(int(round(t0 * 1e9)),
+                                                                        1_000_000_000)
+            req = ResetPlant.Request(position=self.protocol.start_position, seed=run.seed)
+            req.at = start.header.stamp
+            self.reset_future = self.reset.call_async(req)
+            self.pub_target.publish(start)
+        step = PositionTarget(position=run.target)
+        step.header.stamp.sec, step.header.stamp.nanosec = divmod(
+            int(round((t0 + self.protocol.step_time) * 1e9)), 1_000_000_000)
+        self.pub_target.publish(step)
+        self.step_check = (t0 + self.protocol.step_time + 0.05, run)
+        self.pending = t0
+
     def on_sample(self, msg: EncoderSample):
         t = _stamp(msg)
-        if self.pending is not None:
-            if hasattr(self.pending, 'done'):
-                # the run starts at the first sample published from the reset
-                # state; samples still in flight from before it do not count
-                if not self.pending.done():
-                    return
-                result = self.pending.result()
-                if not result.success:
-                    self.get_logger().error(f'reset refused: {result.message}')
-                    self.done.set_result(False)
-                    return
-                if msg.sequence < result.first_sequence:
-                    return
-            elif time.monotonic() < self.pending:
+        if self.awaiting is not None:
+            # the start target must have reached the controller before the run is armed
+            target, retry = self.awaiting
+            if self.controller_target != target:
+                if time.monotonic() > retry:
+                    self.pub_target.publish(PositionTarget(position=target))
+                    self.awaiting = (target, time.monotonic() + 0.1)
                 return
-            self.pending = None
-            self.sequencer.begin(t)
-            self.event('run_start', t, self.sequencer.current)
+            self.awaiting = None
+            self.arm(t)
+            return
+        if self.pending is not None:
+            if self.reset_future is not None and self.reset_future.done() \
+                    and not self.reset_future.result().success:
+                self.get_logger().error(f'reset refused: {self.reset_future.result().message}')
+                self.done.set_result(False)
+                return
+            if t + 1e-9 < self.pending:
+                return
+            t0, self.pending = self.pending, None
+            if self.reset is not None and abs(msg.position - self.protocol.start_position) > \
+                    0.5 * msg.resolution:
+                self.get_logger().warn(f'run {self.sequencer.current.index}: the plant was at '
+                                       f'{msg.position * 1e6:.1f} um, not reset to the start, at '
+                                       f'{t0:.3f} s (the reset came late): this run will not repeat')
+            self.sequencer.begin(t0)
+            self.event('run_start', t0, self.sequencer.current)
             return
         action = self.sequencer.update(t)
         if action is None:
             return
         kind, run = action
         if kind == 'start':
+            # to the start position; the reset follows once the controller shows it
             self.pub_target.publish(PositionTarget(position=self.protocol.start_position))
-            if self.reset is not None:
-                self.pending = self.reset.call_async(
-                    ResetPlant.Request(position=self.protocol.start_position, seed=run.seed))
-            else:
-                self.pending = time.monotonic() + self.settle_time
+            self.awaiting = (self.protocol.start_position, time.monotonic() + 0.1)
         elif kind == 'step':
-            msg_t = PositionTarget(position=run.target)
-            msg_t.header.stamp = msg.header.stamp
-            self.pub_target.publish(msg_t)
-            self.event('step', t, run)
+            self.event('step', t, run)      # the target itself went out stamped at the start
         elif kind == 'end':
             self.event('run_end', t, run)
             n = len(self.sequencer.runs)

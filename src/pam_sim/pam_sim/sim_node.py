@@ -97,6 +97,7 @@ class SimNode(Node):
         self.command = 0.0
         self.sequence = 0          # sequence of the last published sample
         self.sim_time_ns = 0       # lockstep: time of the last published sample [ns]
+        self.pending_reset = None  # (stamp [ns], position, seed) of a reset at a sample
         self.period_ns = round(self.period * 1e9)
         self.published_at = 0.0    # wall time the last sample went out
         self.started = False
@@ -168,6 +169,7 @@ class SimNode(Node):
         if self.sequence > 0:
             self.plant.step(self.command)   # the model clamps and counts bad commands
             self.sim_time_ns += self.period_ns
+        self.apply_pending_reset(self.sim_time_ns)
         stamp = stamp_of(self.sim_time_ns)
         self.pub_clock.publish(Clock(clock=stamp))
         self.publish_sample(stamp)
@@ -210,7 +212,9 @@ class SimNode(Node):
                 u = self.command
             if self.sequence > 0:
                 self.plant.step(u)
-            self.publish_sample(self.get_clock().now().to_msg())
+            stamp = self.get_clock().now()
+            self.apply_pending_reset(stamp.nanoseconds)
+            self.publish_sample(stamp.to_msg())
             next_t += self.period
             late = time.monotonic() - next_t
             if late > 0.0:
@@ -220,10 +224,35 @@ class SimNode(Node):
 
     # --- service ---
     def on_reset(self, request, response):
-        seed = None if request.seed < 0 else int(request.seed)
+        at_ns = request.at.sec * 1_000_000_000 + request.at.nanosec
+        now_ns = self.sim_time_ns if self.mode == 'lockstep' else self.get_clock().now().nanoseconds
+        if 0 < at_ns <= now_ns:
+            self.get_logger().warn(f'reset scheduled for {at_ns * 1e-9:.6f} s came at '
+                                   f'{now_ns * 1e-9:.6f} s: applied late, at the next sample')
+        if at_ns > 0:
+            if not (math.isfinite(request.position) and abs(request.position) < self.plant.params.end_stop):
+                response.success = False
+                response.message = f'reset position {request.position!r} m is outside the end stops'
+                return response
+            # at a given sample: exact in lockstep, whatever the service's timing
+            self.pending_reset = (at_ns, request.position, request.seed)
+            response.success = True
+            response.message = f'reset scheduled at {at_ns * 1e-9:.6f} s'
+            return response
+        return self.reset_now(request.position, request.seed, response)
+
+    def apply_pending_reset(self, stamp_ns: int):
+        if self.pending_reset is not None and stamp_ns >= self.pending_reset[0]:
+            _, position, seed = self.pending_reset
+            self.pending_reset = None
+            self.reset_now(position, seed, ResetPlant.Response())
+
+    def reset_now(self, position, seed_value, response):
+        request_position = position
+        seed = None if seed_value < 0 else int(seed_value)
         try:
             with self.lock:
-                self.plant.reset(position=request.position, seed=seed)
+                self.plant.reset(position=request_position, seed=seed)
                 self.command = 0.0
         except ParameterError as exc:
             response.success = False
@@ -231,7 +260,7 @@ class SimNode(Node):
             return response
         response.success = True
         response.first_sequence = self.sequence + 1   # the next sample is the reset state's
-        response.message = f'plant at rest at {request.position:g} m, seed {self.plant.seed}'
+        response.message = f'plant at rest at {request_position:g} m, seed {self.plant.seed}'
         return response
 
     def on_reset_statistics(self, request, response):
