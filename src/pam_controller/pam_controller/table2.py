@@ -85,10 +85,10 @@ def main(argv=None):
     results = []
     print(f'Table 2 protocol offline: {args.runs} runs per target, simulated plant '
           f'(config/plant.yaml{", " + ", ".join(args.set) if args.set else ""})')
-    print('target [mm]             ' + ''.join(f'{t:>8.1f}' for t in targets))
+    print(f'{"target [mm]":<24}' + ''.join(f'{t:>8.1f}' for t in targets))
     if targets == TARGETS_MM:
-        print('paper mean [um]         ' + ''.join(f'{v:8.3f}' for v in PAPER_MEAN_UM))
-        print('paper std  [um]         ' + ''.join(f'{v:8.3f}' for v in PAPER_STD_UM))
+        print(f'{"paper mean [um]":<24}' + ''.join(f'{v:8.3f}' for v in PAPER_MEAN_UM))
+        print(f'{"paper std  [um]":<24}' + ''.join(f'{v:8.3f}' for v in PAPER_STD_UM))
     for rate in rates:
         for variant in args.variants.split(','):
             try:
@@ -99,10 +99,10 @@ def main(argv=None):
                 return 2
             r['plant_overrides'] = overrides
             results.append(r)
-            label = f'{variant} {rate:g}Hz'
-            print(f'{label:<17}mean   ' + ''.join(f'{v:8.3f}' for v in r['mean_um']))
-            print(f'{"":<17}std    ' + ''.join(f'{v:8.3f}' for v in r['std_um']))
-            print(f'{"":<17}resid. ' + ''.join(f'{v:8.3f}' for v in r['residual_half_range_um'])
+            print(f'{variant} at {rate:g} Hz')
+            print(f'{"  mean":<24}' + ''.join(f'{v:8.3f}' for v in r['mean_um']))
+            print(f'{"  std":<24}' + ''.join(f'{v:8.3f}' for v in r['std_um']))
+            print(f'{"  resid.":<24}' + ''.join(f'{v:8.3f}' for v in r['residual_half_range_um'])
                   + f'   ({r["wall_s"]:.1f} s)')
     print('mean/std: max |x_r - x| over 3-5 s per run [um]; resid.: half the peak-to-peak error '
           'over 3-5 s [um]')
