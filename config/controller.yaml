@@ -3,7 +3,9 @@
 # paper's values in its own units are in the comments.
 # The tables S, C_PV and D are measured relations (section 3.2), not a model.
 # These were measured on the default simulated plant (config/plant.yaml) by
-# the open-loop staircase of u, 1 s dwell per 0.05 V, up and down, averaged.
+# `make calibrate` (pam_controller calibrate --offline: staircase of u in
+# 0.1 V stairs of 1 s, up and down; sinusoids at -0.5/0/+0.5 V, 5 and 10 Hz,
+# 5-50 mV); the full provenance is in the file that command writes.
 controller_node:
   ros__parameters:
     sample_rate: 1000.0         # [Hz] encoder rate the controller is discretised for (the source's rate)
@@ -26,17 +28,20 @@ controller_node:
       kp: 4.0                  # [1]         (4: position amplitude per error)
       ki: 4.0e+10              # [Pa/(m s)]  (40 MPa/(mm s)), bypasses D
       kd: 0.15                 # [s]         (0.15)
-      ka: 0.0                  # [Pa/(m/s^2)] acceleration feedback at the pressure node
+      ka: 1.5e+5               # [Pa/(m/s^2)] acceleration feedback at the pressure node (step 3 of 3.2,
+                               # tuned on the sim: 1.5e5 takes ~0.3 um off Table 2; 2e5 is unstable at 1 kHz)
     tables:
       # Feed-forward element S (Fig. 5a inverted): position [m] -> voltage [V]
-      feedforward_position: [-1.05796e-03, -1.04865e-03, -1.03896e-03, -1.02697e-03, -1.01294e-03, -9.94279e-04, -9.73043e-04, -9.49098e-04, -9.18735e-04, -8.82890e-04, -8.39136e-04, -7.87826e-04, -7.28149e-04, -6.63606e-04, -5.91463e-04, -5.13611e-04, -4.35923e-04, -3.58771e-04, -2.84436e-04, -2.10837e-04, -1.39238e-04, -6.97301e-05, 5.12349e-08, 6.96754e-05, 1.39254e-04, 2.10861e-04, 2.84425e-04, 3.58788e-04, 4.35918e-04, 5.13602e-04, 5.91450e-04, 6.63607e-04, 7.28150e-04, 7.87780e-04, 8.39147e-04, 8.82888e-04, 9.18735e-04, 9.49101e-04, 9.73044e-04, 9.94279e-04, 1.01294e-03, 1.02697e-03, 1.03909e-03, 1.04865e-03, 1.05795e-03]
-      feedforward_voltage: [-1.100, -1.050, -1.000, -0.950, -0.900, -0.850, -0.800, -0.750, -0.700, -0.650, -0.600, -0.550, -0.500, -0.450, -0.400, -0.350, -0.300, -0.250, -0.200, -0.150, -0.100, -0.050, 0.000, 0.050, 0.100, 0.150, 0.200, 0.250, 0.300, 0.350, 0.400, 0.450, 0.500, 0.550, 0.600, 0.650, 0.700, 0.750, 0.800, 0.850, 0.900, 0.950, 1.000, 1.050, 1.100]
+      # (up and down branches averaged; fitted monotone)
+      feedforward_position: [-1.41979e-03, -1.39127e-03, -1.34230e-03, -1.27695e-03, -1.17971e-03, -1.04130e-03, -8.62548e-04, -6.49816e-04, -4.32009e-04, -2.14412e-04, 5.12000e-08, 2.14674e-04, 4.31363e-04, 6.48865e-04, 8.62719e-04, 1.04126e-03, 1.18235e-03, 1.27660e-03, 1.34191e-03, 1.38753e-03, 1.41981e-03]
+      feedforward_voltage: [-1.000, -0.900, -0.800, -0.700, -0.600, -0.500, -0.400, -0.300, -0.200, -0.100, 0.000, 0.100, 0.200, 0.300, 0.400, 0.500, 0.600, 0.700, 0.800, 0.900, 1.000]
       # C_PV (Fig. 13): linearised pressure-to-voltage gain [V/Pa]
-      # (least squares of P1-P2 against u over |u| <= 0.9 V: 0.483 MPa/V)
-      cpv_gain: 2.07e-6
+      # (least squares of P1-P2 against u over |u| <= 1 V: 0.452 MPa/V)
+      cpv_gain: 2.21474e-06
       # Compensator D (eq. 4): inside +/-band slope (step/band + slope),
-      # outside slope with the dead-zone step; paper: 0.4 MPa/mm, 0.002 MPa, 0.1 um
+      # outside slope with the dead-zone step. Measured (eq. 3 fit):
+      # 0.402 MPa/mm and 0.0014 MPa; paper: 0.4 MPa/mm, 0.002 MPa, 0.1 um
       compensator_band: 1.0e-7   # [m]   (0.0001 mm)
-      compensator_slope: 4.0e+8  # [Pa/m] (0.4 MPa/mm)
-      compensator_step: 2000.0   # [Pa]  (0.002 MPa)
-      compensator_span: 1.0e-3   # [m] end of the table (linear beyond)
+      compensator_slope: 4.0198e+08  # [Pa/m]
+      compensator_step: 1396.3   # [Pa]
+      compensator_span: 1.420e-03   # [m] end of the table (linear beyond)

@@ -22,9 +22,12 @@ sim_node:
       # --- muscle force, eq. (1), per muscle, P in gauge [Pa], eps in [m] ---
       a0: 0.0                     # [N]
       a1: 1.05e-3                 # [N/Pa]      (1050 N/MPa)
-      b0: -1.40e+5                 # [N/m]       (-140 N/mm)
-      b1: -0.25                   # [N/(Pa m)]  (-250 N/(MPa mm))
+      b0: -1.40e+5                # [N/m]       (-140 N/mm per muscle: the pair's static stiffness 280 N/mm)
+      b1: 0.0                     # [N/(Pa m)]  (stiffness independent of pressure: eq. 3's slope independent of position)
       b2: 0.0                     # [N/(Pa^2 m)]
+      # --- creep of the rubber: a stiffness that relaxes (standard linear solid) ---
+      creep_stiffness: 1.40e+5    # [N/m] pair stiffness seen by fast motion only (140 N/mm: 2-10 Hz sees 420 N/mm = 0.4 MPa/mm x a1)
+      creep_time: 0.2             # [s] its relaxation time (static map: 280 N/mm, stroke +/-1.46 mm)
       # --- muscle volume V = V0 + V_tube + dV/deps * eps ---
       muscle_volume: 7.9e-6       # [m^3] V0, 10 mm bore x 100 mm (paper 2.1)
       tube_volume: 3.0e-6         # [m^3] dead volume of tube and fittings
@@ -46,7 +49,7 @@ sim_node:
       valve_voltage_limit: 5.0    # [V] command clamp (the valve's input range)
       # --- friction of the linear guide, Fig. 3 ---
       coulomb_friction: 2.1       # [N] dynamic friction level (= a1 x 0.002 MPa, the dead zone of eq. 3)
-      static_friction: 3.75       # [N] breakaway force while stuck
+      static_friction: 3.2        # [N] breakaway force while stuck
       stribeck_velocity: 2.0e-5   # [m/s] decay of friction from static to Coulomb
       stick_velocity: 1.0e-9      # [m/s] |v| below which the mover is at a stop (paper 2.2)
       # --- sensors and noise (seeded) ---
@@ -54,7 +57,7 @@ sim_node:
       pressure_resolution: 1200.0 # [Pa] (paper 2.1: 0.0012 MPa)
       pressure_noise: 300.0       # [Pa] standard deviation of the pressure sensors' noise
       command_noise: 2.0e-4       # [V] standard deviation of the valve's input noise
-      supply_ripple: 500.0        # [Pa] standard deviation of supply pressure fluctuation
+      supply_ripple: 1500.0       # [Pa] standard deviation of supply pressure fluctuation
       supply_ripple_bandwidth: 5.0  # [Hz] bandwidth of that fluctuation
       noise_interval: 1.0e-4      # [s] noise is redrawn on this fixed clock, whatever the step
       # --- integration ---

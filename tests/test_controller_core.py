@@ -4,7 +4,8 @@ import pytest
 import yaml
 
 from pam_controller import core
-from pam_controller.config import ConfigError, default_config_file, load_config, load_config_dict
+from pam_controller.config import (ConfigError, compensator_table, default_config_file, load_config,
+                                   load_config_dict)
 from pam_controller.controller import Controller, TargetError
 from pam_controller.offline import run_positioning
 from pam_sim.params import PlantParams
@@ -57,8 +58,8 @@ def test_a_file_error_names_the_file(tmp_path, raw):
 
 
 def test_compensator_d_follows_eq_4():
-    cfg = load_config(default_config_file())
-    d = cfg.compensator
+    # eq. (4) with the paper's numbers, SI: 0.4 MPa/mm, 0.002 MPa, +/-0.1 um
+    d = compensator_table(band=1e-7, slope=4e8, step=2000.0, span=1e-3)
     mm, mpa = 1e-3, 1e6
     assert core.odd_pwl(d.x, d.y, 0.00005 * mm) == pytest.approx(20.4 * 0.00005 * mpa, rel=1e-3)
     assert core.odd_pwl(d.x, d.y, 0.5 * mm) == pytest.approx((0.4 * 0.5 + 0.002) * mpa)
@@ -120,8 +121,8 @@ def test_batch_gives_the_single_run_result_run_for_run(plant):
         assert single.final_true_error[0] == batch.final_true_error[i]
 
 
-def test_proposed_reaches_every_table2_target_near_1um_and_beats_pid(plant):
-    """Design section 6 protocol, 10 kHz, 3 seeds per target (the benchmark runs 20)."""
+def test_proposed_reaches_every_table2_target_below_1um_and_beats_pid(plant):
+    """Design section 6 protocol, 10 kHz, 3 seeds per target (`make table2` runs 20)."""
     n = 3
     targets = np.repeat(TABLE2_TARGETS, n)
     seeds = np.tile(np.arange(n), TABLE2_TARGETS.size) + 1000
@@ -131,6 +132,8 @@ def test_proposed_reaches_every_table2_target_near_1um_and_beats_pid(plant):
                           sample_rate=1e4)
     per_target_proposed = proposed.max_abs_error.reshape(-1, n).mean(axis=1)
     per_target_pid = pid.max_abs_error.reshape(-1, n).mean(axis=1)
-    assert np.all(per_target_proposed < 1.25e-6), per_target_proposed
+    # every run, not only the mean: max |error| over 3-5 s below 1 um (issue 4)
+    assert proposed.max_abs_error.max() < 1e-6, proposed.max_abs_error.reshape(-1, n)
     assert np.all(per_target_pid > per_target_proposed), (per_target_pid, per_target_proposed)
-    assert proposed.half_range.mean() < 0.75 * pid.half_range.mean()
+    # design section 8: residual vibration at most half the PID baseline's
+    assert proposed.half_range.mean() < 0.5 * pid.half_range.mean()

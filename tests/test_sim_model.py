@@ -59,13 +59,18 @@ def test_static_map_is_monotone_and_saturates_beyond_1_2_volts(params):
     gain_centre = (xs[5] - xs[3]) / 0.6
     gain_saturated = (xs[8] - xs[7]) / 0.4
     assert gain_saturated < 0.1 * gain_centre
-    assert 0.9e-3 < xs[-1] < 1.5e-3 and -1.5e-3 < xs[0] < -0.9e-3
+    # the paper's stroke: saturating near +/-1.5 mm (section 2.3.1)
+    assert 1.3e-3 < xs[-1] < 1.6e-3 and -1.6e-3 < xs[0] < -1.3e-3
 
 
 @pytest.mark.parametrize('u', [0.3, 0.8, -0.5])
 def test_open_loop_steps_do_not_overshoot(params, u):
-    """T2 (Fig. 4): open-loop steps are smooth, no overshoot, no vibration."""
-    plant = Plant(params, 1e-4, seed=2)
+    """T2 (Fig. 4): open-loop steps are smooth, no overshoot, no vibration.
+
+    The supply is held steady: its fluctuation moves a mover at rest by a few
+    um near the stroke end (muscle 1 near supply pressure), which is not the
+    step response."""
+    plant = Plant(params.replace(supply_ripple=0.0), 1e-4, seed=2)
     plant.reset(0.0, seed=2)
     trace = []
     for _ in range(20000):
@@ -157,3 +162,22 @@ def test_a_force_just_above_static_friction_never_freezes_the_physics(params):
                         np.array([0]), trace_decimate=1)
     assert r.max_abs_error[0] < 2e-6
     assert np.abs(r.traces[0, -10000:, 2]).max() < 1.0    # the command never ran away
+
+
+def test_amplitude_slope_is_independent_of_position(params):
+    """T3: eq. (3)'s slope holds at every offset (the paper measured it at 0.5 V),
+    although the static stroke is +/-1.5 mm: the pair is stiffer to a 5 Hz
+    sinusoid than to a static change (the creep element, docs/plant.md)."""
+    from pam_sim.openloop import (fit_amplitude_relation, fundamental_amplitude, run_open_loop,
+                                  sinusoid)
+    rate, f = 1e4, 5.0
+    slopes = []
+    for offset in (-0.5, 0.0, 0.5):
+        xa, pa = [], []
+        for a in (0.01, 0.02, 0.03, 0.05):
+            rec = run_open_loop(params, sinusoid(offset, a, f, 2.0, rate), rate, seed=1)
+            xa.append(fundamental_amplitude(rec.x[-10000:], f, rate))
+            pa.append(fundamental_amplitude(rec.dp[-10000:], f, rate))
+        slopes.append(fit_amplitude_relation(xa, pa, 3e-7).slope)
+    assert all(0.33e9 < s < 0.47e9 for s in slopes), slopes
+    assert max(slopes) < 1.15 * min(slopes), slopes

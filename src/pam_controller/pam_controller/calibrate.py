@@ -89,13 +89,19 @@ def offline(argv) -> int:
     ap.add_argument('--rate', type=float, default=1000.0)
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--quick', action='store_true', help='a shorter plan')
+    ap.add_argument('--position-limit', type=float, default=CalibrationPlan.position_limit,
+                    help='[m] a measured |x| beyond this stops the procedure (default %(default)g)')
     args = ap.parse_args(argv)
     try:
         plant = PlantParams.default().replace(**parse_overrides(args.set))
     except ValueError as exc:
         print(f'calibrate: {exc}', file=sys.stderr)
         return 2
-    plan = CalibrationPlan(**QUICK) if args.quick else CalibrationPlan()
+    try:
+        plan = CalibrationPlan(**{**(QUICK if args.quick else {}), 'position_limit': args.position_limit})
+    except ValueError as exc:
+        print(f'calibrate: {exc}', file=sys.stderr)
+        return 2
     recs = run_offline(plant, plan, args.rate, args.seed)
     source = 'library simulator' + (f' ({", ".join(args.set)})' if args.set else ' (config/plant.yaml)')
     return finish(recs, plan, args.rate, plant.encoder_resolution, source, args.output, args.report)

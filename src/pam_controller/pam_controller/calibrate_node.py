@@ -27,7 +27,7 @@ class CalibrateNode(Node):
             description='rate of /pam/encoder [Hz]', **ro))
         self.declare_parameter('quick', False, ParameterDescriptor(description='a shorter plan', **ro))
         self.declare_parameter('voltage_limit', 2.0, ParameterDescriptor(description='[V]', **ro))
-        self.declare_parameter('position_limit', 1.4e-3, ParameterDescriptor(description='[m]', **ro))
+        self.declare_parameter('position_limit', 2.0e-3, ParameterDescriptor(description='[m]', **ro))
         self.declare_parameter('source', 'graph', ParameterDescriptor(
             description='what was calibrated, for the provenance (e.g. "rig 2" or "sim")', **ro))
         g = lambda n: self.get_parameter(n).value   # noqa: E731

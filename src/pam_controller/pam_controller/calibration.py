@@ -44,7 +44,7 @@ class CalibrationPlan:
     sine_amplitudes: tuple = (0.005, 0.01, 0.02, 0.03, 0.05)   # [V]
     sine_duration: float = 2.0           # [s]; the second half is analysed
     voltage_limit: float = 2.0           # [V] no experiment commands beyond
-    position_limit: float = 1.4e-3       # [m] a measured |x| beyond stops the procedure
+    position_limit: float = 2.0e-3       # [m] a measured |x| beyond stops the procedure (stroke ~1.5 mm, stops 3 mm)
 
     def __post_init__(self):
         if not 0.0 < self.step <= self.max_voltage:

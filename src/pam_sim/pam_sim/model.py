@@ -16,7 +16,11 @@ Pieces and where they come from:
   infinite;
 - pressure: the differentiated ideal-gas law with polytropic index n and the
   muscle volume changing with contraction;
-- force: eq. (1) for each muscle, eps1 = x, eps2 = -x; motion: eq. (2);
+- force: eq. (1) for each muscle, eps1 = x, eps2 = -x, plus the creep of the
+  rubber (introduction, [11]): a stiffness creep_stiffness that relaxes with
+  creep_time (a standard linear solid, state z), so that the pair is stiffer
+  to a 2-10 Hz sinusoid (eq. 3's 0.4 MPa/mm) than to a static change (the
+  +/-1.5 mm stroke of Fig. 5a); motion: eq. (2);
 - friction: Fig. 3 -- at a stop the guide holds while |F_app| <= F_s; moving,
   a Stribeck curve falls from F_s to the Coulomb level.
 Integration: second-order Runge-Kutta (Heun) at the fixed internal step, with
@@ -42,6 +46,8 @@ A1 = INDEX['a1']
 B0 = INDEX['b0']
 B1 = INDEX['b1']
 B2 = INDEX['b2']
+K_CREEP = INDEX['creep_stiffness']
+T_CREEP = INDEX['creep_time']
 V_MUSCLE = INDEX['muscle_volume']
 V_TUBE = INDEX['tube_volume']
 DV_DEPS = INDEX['volume_per_contraction']
@@ -84,7 +90,8 @@ S_RIPPLE = 8     # current supply pressure deviation [Pa]
 S_NOISE_PHASE = 9   # internal steps since the last noise draw
 S_STEPS = 10     # internal steps since reset
 S_U_CLAMPED = 11  # commands clamped or replaced since reset
-N_STATE = 12
+S_CREEP = 12     # relaxed position z of the creep element [m]
+N_STATE = 13
 
 RNG_PROCESS = 0
 RNG_MEASURE = 1
@@ -190,9 +197,10 @@ def muscle_force(p, eps, pressure):
 
 
 @numba.njit(cache=True)
-def applied_force(p, x, p1, p2):
-    """F1(eps1, P1) - F2(eps2, P2) with eps1 = x, eps2 = -x [N], eq. (2)."""
-    return muscle_force(p, x, p1) - muscle_force(p, -x, p2)
+def applied_force(p, x, p1, p2, z):
+    """F1(eps1, P1) - F2(eps2, P2) with eps1 = x, eps2 = -x [N], eq. (2), and the
+    creep force of the pair, -K_c (x - z)."""
+    return muscle_force(p, x, p1) - muscle_force(p, -x, p2) - p[K_CREEP] * (x - z)
 
 
 @numba.njit(cache=True)
@@ -221,8 +229,8 @@ def friction_magnitude(p, speed):
 
 
 @numba.njit(cache=True)
-def _acceleration(p, x, v, p1, p2, direction):
-    f_app = applied_force(p, x, p1, p2)
+def _acceleration(p, x, v, p1, p2, z, direction):
+    f_app = applied_force(p, x, p1, p2, z)
     return (f_app - p[DAMPING] * v - direction * friction_magnitude(p, abs(v))) / p[MASS]
 
 
@@ -250,6 +258,7 @@ def _stuck_part(p, st, u, supply, h):
     st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
     st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
     st[S_SPOOL] = spool1
+    st[S_CREEP] = x + (st[S_CREEP] - x) * math.exp(-h / p[T_CREEP])   # exact: x is held
     st[S_V] = 0.0
 
 
@@ -261,19 +270,22 @@ def _slip_part(p, st, u, supply, h, to_stop):
     does not), leaving the state untouched then: the caller integrates up to the
     stop with to_stop=True, which ends the part at v = 0.
     """
-    x, v, p1, p2, spool0 = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL]
+    x, v, p1, p2, spool0, z = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
     spool1 = _spool_after(p, spool0, u, h)
     # friction opposes v, or, breaking away from rest, the applied force
     if v != 0.0:
         direction = 1.0 if v > 0.0 else -1.0
     else:
-        direction = 1.0 if applied_force(p, x, p1, p2) > 0.0 else -1.0
-    dv_a = _acceleration(p, x, v, p1, p2, direction)
+        direction = 1.0 if applied_force(p, x, p1, p2, z) > 0.0 else -1.0
+    dv_a = _acceleration(p, x, v, p1, p2, z, direction)
     d1a, d2a = pressure_rates(p, x, v, p1, p2, spool0, supply)
+    tau = p[T_CREEP]
+    dz_a = (x - z) / tau
     xb = x + h * v
     vb = v + h * dv_a
+    zb = z + h * dz_a
     d1b, d2b = pressure_rates(p, xb, vb, p1 + h * d1a, p2 + h * d2a, spool1, supply)
-    dv_b = _acceleration(p, xb, vb, p1 + h * d1a, p2 + h * d2a, direction)
+    dv_b = _acceleration(p, xb, vb, p1 + h * d1a, p2 + h * d2a, zb, direction)
     v_new = v + 0.5 * h * (dv_a + dv_b)
     if to_stop:
         v_new = 0.0
@@ -290,6 +302,7 @@ def _slip_part(p, st, u, supply, h, to_stop):
     st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
     st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
     st[S_SPOOL] = spool1
+    st[S_CREEP] = z + 0.5 * h * (dz_a + (xb - zb) / tau)
     return 1.0
 
 
@@ -300,7 +313,7 @@ def _stop(p, st, u, supply, h, frac):
     if frac > 1e-6:
         _slip_part(p, st, u, supply, frac * h, True)
     st[S_V] = 0.0
-    if abs(applied_force(p, st[S_X], st[S_P1], st[S_P2])) <= p[F_STATIC]:
+    if abs(applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP])) <= p[F_STATIC]:
         st[S_STUCK] = 1.0
         _stuck_part(p, st, u, supply, (1.0 - frac) * h)
     elif _slip_part(p, st, u, supply, (1.0 - frac) * h, False) < 1.0:
@@ -328,16 +341,16 @@ def step(p, st, rng, u_cmd):
     fs = p[F_STATIC]
 
     if st[S_STUCK] > 0.5:
-        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2])
-        p1, p2, spool = st[S_P1], st[S_P2], st[S_SPOOL]
+        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP])
+        p1, p2, spool, z = st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
         _stuck_part(p, st, u, supply, h)
-        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2])
+        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP])
         if abs(f1) > fs:
             # breakaway inside the step: hold until |F| reaches F_s, then slip
             target = fs if f1 > 0.0 else -fs
             frac = (target - f0) / (f1 - f0) if abs(f0) < fs and f1 != f0 else 0.0
             frac = min(max(frac, 0.0), 1.0)
-            st[S_P1], st[S_P2], st[S_SPOOL] = p1, p2, spool
+            st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP] = p1, p2, spool, z
             if frac > 0.0:
                 _stuck_part(p, st, u, supply, frac * h)
             st[S_STUCK] = 0.0
@@ -345,10 +358,10 @@ def step(p, st, rng, u_cmd):
             if rest < 1.0:
                 _stop(p, st, u, supply, (1.0 - frac) * h, rest)
     else:
-        x, v, p1, p2, spool = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL]
+        x, v, p1, p2, spool, z = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
         frac = _slip_part(p, st, u, supply, h, False)
         if frac < 1.0:
-            st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL] = x, v, p1, p2, spool
+            st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP] = x, v, p1, p2, spool, z
             _stop(p, st, u, supply, h, frac)
     st[S_TIME] += h
     st[S_STEPS] += 1.0
@@ -429,6 +442,7 @@ def reset(p, st, rng, x0, u0, seed):
     seed_streams(rng, seed)
     pr = equilibrium_pressures(p, u0, p[P_SUPPLY])
     st[S_X] = x0
+    st[S_CREEP] = x0          # relaxed
     st[S_P1] = pr[0]
     st[S_P2] = pr[1]
     st[S_SPOOL] = u0

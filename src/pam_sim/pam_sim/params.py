@@ -37,6 +37,8 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec('b0', 'N/m', -1.0e8, 1.0e8, 'force per contraction, eq. (1)'),
     ParamSpec('b1', 'N/(Pa m)', -1.0e3, 1.0e3, 'force per contraction and pressure, eq. (1)'),
     ParamSpec('b2', 'N/(Pa^2 m)', -1.0e-2, 1.0e-2, 'force per contraction and pressure squared, eq. (1)'),
+    ParamSpec('creep_stiffness', 'N/m', 0.0, 1.0e8, 'pair stiffness that relaxes (rubber creep); 0 = eq. (1) alone'),
+    ParamSpec('creep_time', 's', 1.0e-3, 1.0e3, 'relaxation time of creep_stiffness'),
     ParamSpec('muscle_volume', 'm^3', 1.0e-7, 1.0e-2, 'muscle volume V0 at zero contraction'),
     ParamSpec('tube_volume', 'm^3', 0.0, 1.0e-2, 'dead volume of tubes and fittings'),
     ParamSpec('volume_per_contraction', 'm^2', 0.0, 1.0e-1, 'dV/deps of one muscle'),
