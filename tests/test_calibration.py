@@ -82,9 +82,10 @@ def calibrated(plant, quick=True):
     return result, plan
 
 
-def table2_means(plant, config, targets=TARGETS, n=3):
+def table2_errors(plant, config, targets=TARGETS, n=3):
+    """max |error| over 3-5 s, runs (n per target) x targets, 10 kHz."""
     r = run_positioning(plant, config, np.repeat(targets, n), np.tile(np.arange(n), targets.size))
-    return r.max_abs_error.reshape(-1, n).mean(axis=1)
+    return r.max_abs_error.reshape(-1, n)
 
 
 def test_calibrating_the_default_sim_gives_a_controller_that_positions(tmp_path):
@@ -95,8 +96,8 @@ def test_calibrating_the_default_sim_gives_a_controller_that_positions(tmp_path)
     path.write_text(controller_yaml(result, base_parameters(), 'test', plan, 1000.0))
     cfg = load_config(path)                              # loads unchanged
     assert cfg.provenance['source'] == 'test' and 'compensator' in cfg.provenance['fits']
-    means = table2_means(plant, cfg)
-    assert np.all(means < 1.25e-6), means
+    errors = table2_errors(plant, cfg)
+    assert np.all(errors < 1e-6), errors                 # every run below 1 um (issue 5)
 
 
 @pytest.mark.parametrize('change', [dict(mass=2.5),
@@ -110,8 +111,10 @@ def test_a_perturbed_plant_recalibrated_untouched_still_positions(tmp_path, chan
     cfg = load_config(path)
     # the measured S bounds the working range (a lower supply shortens the stroke)
     targets = np.clip(TARGETS, cfg.position_min, cfg.position_max)
-    means = table2_means(plant, cfg, targets)
-    assert np.all(means < 1.5e-6), (change, means)
+    errors = table2_errors(plant, cfg, targets)
+    # the Table 2 figure (mean of the runs) below 1 um at every target; single
+    # runs reach 1.0-1.1 um on the larger-stiction and heavier plants
+    assert np.all(errors.mean(axis=1) < 1e-6), (change, errors)
 
 
 def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp_path):

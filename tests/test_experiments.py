@@ -156,7 +156,7 @@ def test_main_job_runs_the_graph_records_and_reports(tmp_path):
                           env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': '199'})
     assert proc.returncode == 0, proc.stdout + proc.stderr
     line = next(l for l in proc.stdout.splitlines() if l.startswith('proposed '))
-    assert float(line.split()[3]) < 1.5       # mean max |error| [um] through the graph
+    assert float(line.split()[3]) < 1.0       # mean max |error| [um] through the graph (design goal)
     assert 'lost (sequence gaps): /pam/encoder 0 of' in proc.stdout
     assert '/pam/controller_state 0 of' in proc.stdout
     for f in ('report.md', 'table2.csv', 'runs.csv', 'fig14_controllers.png',

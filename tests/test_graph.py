@@ -24,7 +24,7 @@ def collect_states(node):
     return states
 
 
-def test_a_target_over_the_topic_settles_within_1_5um(processes, ros_node):
+def test_a_target_over_the_topic_settles_within_1um(processes, ros_node):
     start_graph(processes)
     states = collect_states(ros_node)
     pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
@@ -39,15 +39,15 @@ def test_a_target_over_the_topic_settles_within_1_5um(processes, ros_node):
     window = [s for s in states if s.header.stamp.sec + s.header.stamp.nanosec * 1e-9 > start + 2.0]
     errors = np.array([s.error for s in window])
     assert window[-1].phase == ControllerState.PHASE_FOLLOWING
-    # 1 kHz through the graph: offline the proposed mean is 0.83-1.14 um (issue 4 note)
-    assert np.abs(errors).max() <= 1.5e-6 + 1e-12, np.abs(errors).max()
+    # 1 kHz through the graph (offline at 1 kHz, 0.5 mm: 0.63 um mean, 0.9 um worst of 20)
+    assert np.abs(errors).max() < 1e-6, np.abs(errors).max()
 
 
 def test_move_to_action_settles_and_reports_its_error(processes, ros_node):
     start_graph(processes)
     client = ActionClient(ros_node, MoveTo, 'move_to')
     spin_until(ros_node, lambda: client.server_is_ready(), 60, 'the move_to server')
-    goal = MoveTo.Goal(target_position=-0.5e-3, tolerance=1.5e-6, settle_time=0.5, timeout=20.0)
+    goal = MoveTo.Goal(target_position=-0.5e-3, tolerance=1.0e-6, settle_time=0.5, timeout=20.0)
     feedback = []
     send = client.send_goal_async(goal, feedback_callback=lambda f: feedback.append(f.feedback))
     spin_until(ros_node, send.done, 20, 'goal acceptance')
@@ -57,7 +57,7 @@ def test_move_to_action_settles_and_reports_its_error(processes, ros_node):
     spin_until(ros_node, result.done, 120, 'the result')
     r = result.result().result
     assert r.settled, r.message
-    assert r.max_abs_error <= 1.5e-6 and abs(r.final_error) <= 1.5e-6
+    assert r.max_abs_error <= 1.0e-6 and abs(r.final_error) <= 1.0e-6
     assert feedback, 'no feedback was published'
 
 
