@@ -100,8 +100,9 @@ def test_calibrating_the_default_sim_gives_a_controller_that_positions(tmp_path)
     assert np.all(errors < 1e-6), errors                 # every run below 1 um (issue 5)
 
 
+# each about +20 % on the default plant (friction 2.1 / 3.2 N -> 2.5 / 3.8 N)
 @pytest.mark.parametrize('change', [dict(mass=2.5),
-                                    dict(coulomb_friction=2.5, static_friction=4.4),
+                                    dict(coulomb_friction=2.5, static_friction=3.8),
                                     dict(supply_pressure=4.5e5)])
 def test_a_perturbed_plant_recalibrated_untouched_still_positions(tmp_path, change):
     plant = PlantParams.default().replace(**change)

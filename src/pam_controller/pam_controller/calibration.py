@@ -32,6 +32,7 @@ class Experiment:
     frequency: float = 0.0     # [Hz] sines
     dwell: float = 0.0         # [s] staircase
     levels: tuple = ()         # [V] staircase, increasing
+    lead_in: int = 0           # staircase: unmeasured stairs at the first level
 
 
 @dataclass(frozen=True)
@@ -44,6 +45,8 @@ class CalibrationPlan:
     sine_amplitudes: tuple = (0.005, 0.01, 0.02, 0.03, 0.05)   # [V]
     sine_duration: float = 2.0           # [s]; the second half is analysed
     voltage_limit: float = 2.0           # [V] no experiment commands beyond
+    lead_in: int = 2                     # [stairs] held at the first level before the
+                                         # measured ones: the rig creeps to that end first
     position_limit: float = 2.0e-3       # [m] a measured |x| beyond stops the procedure (stroke ~1.5 mm, stops 3 mm)
 
     def __post_init__(self):
@@ -56,6 +59,8 @@ class CalibrationPlan:
         if top > self.voltage_limit:
             raise ValueError(f'the plan commands up to {top:g} V, beyond its voltage_limit '
                              f'{self.voltage_limit:g} V')
+        if self.lead_in < 0:
+            raise ValueError(f'lead_in {self.lead_in} must be a number of stairs >= 0')
         if self.dwell <= 0 or self.sine_duration <= 0:
             raise ValueError('dwell and sine_duration must be positive')
 
@@ -65,8 +70,9 @@ class CalibrationPlan:
 
     def experiments(self, rate: float) -> list[Experiment]:
         levels = self.levels()
-        out = [Experiment('staircase', 'staircase', staircase(levels, self.dwell, rate),
-                          dwell=self.dwell, levels=levels)]
+        out = [Experiment('staircase', 'staircase',
+                          staircase(levels, self.dwell, rate, lead_in=self.lead_in),
+                          dwell=self.dwell, levels=levels, lead_in=self.lead_in)]
         for f in self.sine_frequencies:
             for off in self.sine_offsets:
                 for a in self.sine_amplitudes:
@@ -76,7 +82,7 @@ class CalibrationPlan:
         return out
 
     def duration(self) -> float:
-        return (len(self.levels()) * 2 - 1) * self.dwell + len(self.sine_frequencies) * len(
+        return (len(self.levels()) * 2 - 1 + self.lead_in) * self.dwell + len(self.sine_frequencies) * len(
             self.sine_offsets) * len(self.sine_amplitudes) * self.sine_duration
 
 
@@ -105,7 +111,7 @@ def analyse(plan: CalibrationPlan, recordings: list[tuple[Experiment, Recording]
             raise FitError(f'{missing} of {r.dp.size} pressure readings of "{e.name}" are missing')
     recordings = [(e, _fill(r)) for e, r in recordings]
     exp, rec = stairs[0]
-    u, x, dp = static_map(rec, exp.dwell)
+    u, x, dp = static_map(rec, exp.dwell, lead_in=exp.lead_in)
     n = len(exp.levels)
     if u.size < 2 * n - 1:
         raise FitError(f'the staircase recorded {u.size} of {2 * n - 1} stairs')

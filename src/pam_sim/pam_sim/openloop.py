@@ -43,11 +43,18 @@ class Recording:
 
 
 # --- inputs -------------------------------------------------------------------
-def staircase(levels, dwell: float, rate: float, both_ways: bool = True) -> np.ndarray:
-    """u holding each level for ``dwell`` s; up then back down when both_ways."""
+def staircase(levels, dwell: float, rate: float, both_ways: bool = True,
+              lead_in: int = 0) -> np.ndarray:
+    """u holding each level for ``dwell`` s; up then back down when both_ways.
+
+    lead_in extra stairs at the first level come first, so that a rig that
+    creeps has reached that end of its stroke before the first measured stair
+    (static_map(..., lead_in) drops them).
+    """
     levels = np.asarray(levels, dtype=float)
     if both_ways:
         levels = np.concatenate([levels, levels[-2::-1]])
+    levels = np.concatenate([np.repeat(levels[:1], lead_in), levels])
     n = int(round(dwell * rate))
     return np.repeat(levels, n)
 
@@ -89,14 +96,15 @@ def run_open_loop(params: PlantParams, u, rate: float, seed: int = 0,
 
 
 # --- analysis -----------------------------------------------------------------
-def static_map(rec: Recording, dwell: float, settle_fraction: float = 0.5):
-    """(u, x, P1-P2) per stair, averaged over the last part of each dwell."""
+def static_map(rec: Recording, dwell: float, settle_fraction: float = 0.5, lead_in: int = 0):
+    """(u, x, P1-P2) per stair, averaged over the last part of each dwell;
+    the first lead_in stairs (see staircase) are dropped."""
     n = int(round(dwell * rec.rate))
     stairs = rec.u.size // n
     keep = max(1, int(n * (1.0 - settle_fraction)))
-    u = rec.u[:stairs * n].reshape(stairs, n)[:, 0]
-    x = rec.x[:stairs * n].reshape(stairs, n)[:, -keep:].mean(axis=1)
-    dp = rec.dp[:stairs * n].reshape(stairs, n)[:, -keep:].mean(axis=1)
+    u = rec.u[:stairs * n].reshape(stairs, n)[lead_in:, 0]
+    x = rec.x[:stairs * n].reshape(stairs, n)[lead_in:, -keep:].mean(axis=1)
+    dp = rec.dp[:stairs * n].reshape(stairs, n)[lead_in:, -keep:].mean(axis=1)
     return u, x, dp
 
 

@@ -37,9 +37,10 @@ STEP_VOLTAGES = (0.2, 0.5, 0.8, 1.2, -0.3, -0.8)
 
 def t1_static(params, rate=1000.0, dwell=1.0):
     levels = np.round(np.arange(-1.5, 1.5001, 0.1), 3)
-    rec = run_open_loop(params, staircase(levels, dwell, rate), rate, seed=1,
+    # two lead-in stairs at -1.5 V: the mover creeps to the end of its stroke first
+    rec = run_open_loop(params, staircase(levels, dwell, rate, lead_in=2), rate, seed=1,
                         start_position=0.0)
-    u, x, dp = static_map(rec, dwell)
+    u, x, dp = static_map(rec, dwell, lead_in=2)
     n = levels.size
     up = slice(0, n)
     down = slice(n - 1, None)
