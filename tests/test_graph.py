@@ -126,6 +126,7 @@ def test_sim_stamps_never_round_back_a_second():
 def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, domain_id, tmp_path):
     """Same seed, same stamped target: the same run, sample for sample."""
     import os
+    STEP_AT = 8    # [s] sim time of the step; the runs are compared 7-9 s
     runs = []
     for k in range(2):
         env = {**processes.env, 'ROS_DOMAIN_ID': str((domain_id + 50 + k) % 100 + 1)}
@@ -144,13 +145,16 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
                               env=env)
         ctl = processes.start(f'ctl{k}', ros2run('pam_controller', 'controller_node', *CONTROLLER_ARGS),
                               env=env)
-        spin_until(node, lambda: pub.get_subscription_count() > 0, 60, 'the controller')
+        # the probe must see states before the window opens (discovery takes
+        # seconds on a loaded machine, and lockstep does not wait for it)
+        spin_until(node, lambda: pub.get_subscription_count() > 0 and states, 60, 'the controller')
+        assert states[0].header.stamp.sec < STEP_AT - 1, 'the probe joined after the window opened'
         target = PositionTarget(position=0.4e-3)
-        target.header.stamp.sec = 2          # at sim time 2.000 s
+        target.header.stamp.sec = STEP_AT     # applied at that sample, whenever it arrives
         pub.publish(target)
-        spin_until(node, lambda: states and states[-1].header.stamp.sec >= 3, 120, '3 s of sim time')
+        spin_until(node, lambda: states[-1].header.stamp.sec >= STEP_AT + 1, 120, 'the window')
         runs.append({(s.header.stamp.sec, s.header.stamp.nanosec): (s.position, s.voltage)
-                     for s in states if 1 <= s.header.stamp.sec < 3})
+                     for s in states if STEP_AT - 1 <= s.header.stamp.sec < STEP_AT + 1})
         for p in (sim, ctl):
             os.killpg(p.pid, 2)
             p.wait(timeout=20)
