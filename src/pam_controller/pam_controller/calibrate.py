@@ -111,6 +111,13 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if '--offline' in argv:
         return offline(argv)
+    if '-h' in argv or '--help' in argv:
+        # without --offline this is a ROS node: its options are --ros-args -p name:=value
+        print(__doc__.strip())
+        print('\nnode parameters: output, report, source, sample_rate, quick, voltage_limit, '
+              'position_limit, encoder_timeout '
+              '(ros2 param describe calibrate <name>); offline options: calibrate --offline --help')
+        return 0
     from .calibrate_node import run
     return run(argv)
 
