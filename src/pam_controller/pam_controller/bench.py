@@ -41,7 +41,8 @@ def main():
     print(f'plant alone: one 5 s run at 10 kHz (4 internal steps per sample): {time.perf_counter() - t:.3f} s')
     cfg = load_config(default_config_file())
     pp = PlantParams.default()
-    run_positioning(pp, cfg, np.array([0.5e-3]), np.array([0]), duration=0.01)   # warm the JIT
+    run_positioning(pp, cfg, np.array([0.5e-3]), np.array([0]), duration=0.01, step_time=0.005,
+                    window=(0.0, 0.01))   # warm the JIT
     t = time.perf_counter()
     run_positioning(pp, cfg, np.array([0.5e-3]), np.array([0]))
     print(f'closed loop: one 5 s run at 10 kHz: {time.perf_counter() - t:.3f} s')

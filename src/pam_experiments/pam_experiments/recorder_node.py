@@ -29,6 +29,9 @@ from pam_sim.node_tools import diagnostics, run_node
 from .bag import TOPICS, BagWriter
 from .loss import LossCounter
 
+# 10 s of history at 1 kHz on the reading side: with 1000 the recorder lost
+# 120-900 samples while a lockstep run outpaced it on 2 loaded cores (its
+# queue stayed full and dropped the oldest); with 10000 it lost none.
 RELIABLE = QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE,
                       history=HistoryPolicy.KEEP_LAST)
 LATCHED = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,

@@ -14,10 +14,10 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 # QoS of the /pam topics on every node: reliable, so that lockstep never waits
-# for a lost sample and the recorder sees every message; keep last 10000 (10 s
-# at 1 kHz). With 1000, the recorder lost 120-900 samples in bursts while a
-# lockstep run outpaced it on 2 loaded cores; the deeper history absorbs them.
-PAM_QOS = QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE,
+# for a lost sample and the recorder sees every message; keep last 1000 (1 s at
+# 1 kHz). The recorder reads with a deeper history of its own (recorder_node);
+# 10000 here cost the real-time loop about 10 % of its in-period answers.
+PAM_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                      history=HistoryPolicy.KEEP_LAST)
 
 
