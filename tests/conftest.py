@@ -117,6 +117,14 @@ def spin_until(node, predicate, timeout, what='condition'):
         node.executor_for_test.spin_once(timeout_sec=0.05)
 
 
+def spin_for(node, seconds):
+    """Spin the test node for a fixed wall time: only to show that something
+    does not happen (for anything that should happen, use spin_until)."""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        node.executor_for_test.spin_once(timeout_sec=0.05)
+
+
 def ros2run(package, executable, *args):
     return [sys.executable, str(ROOT / 'scripts' / 'ros2run'), package, executable, *args]
 

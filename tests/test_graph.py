@@ -4,7 +4,7 @@ import math
 import numpy as np
 from rclpy.action import ActionClient
 
-from conftest import ROOT, ros2run, spin_until
+from conftest import ROOT, ros2run, spin_for, spin_until
 from pam_msgs.action import MoveTo
 from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
 from pam_msgs.msg import EncoderSample
@@ -166,3 +166,61 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
     moved = [k for k in common if abs(runs[0][k][0]) > 0.3e-3]
     assert moved, 'the stamped target never took effect'
     assert all(runs[0][k] == runs[1][k] for k in common)
+
+
+def test_lockstep_waits_for_a_recorder_that_falls_behind(processes, ros_node):
+    """A recorder that reports its progress holds the lockstep sim within
+    lockstep_max_lead samples of it; when it catches up, the sim steps on."""
+    from pam_msgs.msg import EncoderSample
+    from std_msgs.msg import UInt64
+    start_graph(processes, sim_args=('-p', 'lockstep_max_lead:=200', '-p', 'recorder_timeout:=60.0'))
+    samples = []
+    ros_node.create_subscription(EncoderSample, '/pam/encoder', lambda m: samples.append(m.sequence),
+                                 1000)
+    progress = ros_node.create_publisher(UInt64, '/pam/recorder/progress', 10)
+    spin_until(ros_node, lambda: len(samples) > 50 and progress.get_subscription_count() > 0, 60,
+               'the graph to run')
+    stuck_at = samples[-1]
+    progress.publish(UInt64(data=stuck_at))          # the "recorder" got this far and stalls
+    # the sim publishes up to 201 samples past the report (the lead is checked
+    # when an answer comes in), then waits
+    spin_until(ros_node, lambda: samples[-1] >= stuck_at + 201, 30, 'the sim to reach its lead')
+    held = samples[-1]
+    spin_for(ros_node, 1.0)
+    assert samples[-1] == held == stuck_at + 201, (stuck_at, held, samples[-1])
+    progress.publish(UInt64(data=held))               # caught up: the sim steps on,
+    spin_until(ros_node, lambda: samples[-1] == held + 201, 30, 'the sim to step on')
+    spin_for(ros_node, 0.5)                           # up to the lead past the new report
+    assert samples[-1] == held + 201
+
+
+def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(processes, ros_node):
+    from pam_msgs.msg import EncoderSample
+    from pam_msgs.srv import ResetPlant
+    start_graph(processes)
+    samples = []
+    ros_node.create_subscription(EncoderSample, '/pam/encoder', samples.append, 1000)
+    client = ros_node.create_client(ResetPlant, '/sim_node/reset')
+    spin_until(ros_node, lambda: client.service_is_ready() and len(samples) > 500, 60, 'the sim')
+
+    def call(position, at_s):
+        req = ResetPlant.Request(position=position, seed=3)
+        req.at.sec, req.at.nanosec = divmod(int(round(at_s * 1e9)), 1_000_000_000)
+        future = client.call_async(req)
+        spin_until(ros_node, future.done, 20, 'the reset answer')
+        return future.result()
+
+    def stamp(m):
+        return m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
+
+    now = stamp(samples[-1])
+    late = call(0.2e-3, now - 0.1)             # its sample is past: refused, nothing moves
+    assert not late.success and late.message.startswith('late'), late.message
+    at = round(stamp(samples[-1]) + 2.0, 3)    # 2 s of sample time ahead
+    ok = call(0.2e-3, at)
+    assert ok.success, ok.message
+    spin_until(ros_node, lambda: stamp(samples[-1]) >= at, 60, 'the reset sample')
+    first = next(m for m in samples if stamp(m) >= at - 1e-9)
+    before = [m for m in samples if stamp(m) < at - 1e-9]
+    assert abs(first.position - 0.2e-3) < 1e-9 and abs(stamp(first) - at) < 1e-6
+    assert all(abs(m.position) < 0.1e-3 for m in before[-200:])   # no earlier jump

@@ -24,13 +24,15 @@ class LossCounter:
         self.store = store or typestore()
         self.seen = {t: set() for t in SEQUENCE_FIELDS}
 
-    def observe(self, topic: str, raw: bytes) -> None:
+    def observe(self, topic: str, raw: bytes) -> int:
+        """Note the message's sequence number; returns it (0 if it has none)."""
         name = SEQUENCE_FIELDS.get(topic)
         if name is None:
-            return
-        number = getattr(self.store.deserialize_cdr(bytes(raw), TOPICS[topic]), name)
+            return 0
+        number = int(getattr(self.store.deserialize_cdr(bytes(raw), TOPICS[topic]), name))
         if number:
-            self.seen[topic].add(int(number))
+            self.seen[topic].add(number)
+        return number
 
     def summary(self) -> dict:
         published, lost = {}, {}

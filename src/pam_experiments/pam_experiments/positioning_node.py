@@ -135,7 +135,7 @@ class PositioningRunner(Node):
                                        'sent again (the step is late in this run)')
                 self.pub_target.publish(PositionTarget(position=run.target))
 
-    def arm(self, t: float):
+    def arm(self, t: float, delay: float | None = None):
         """Schedule the run from sample time t. On the sim: the plant reset, the
         controller restart and the step all at given sample times, so that a
         lockstep run repeats exactly; on a rig: the run starts after
@@ -144,7 +144,7 @@ class PositioningRunner(Node):
         if self.reset is None:
             t0 = t + self.settle_time
         else:
-            t0 = round((t + self.arm_delay) * 1000.0) / 1000.0
+            t0 = round((t + (self.arm_delay if delay is None else delay)) * 1000.0) / 1000.0
             start = PositionTarget(position=self.protocol.start_position, restart=True)
             start.header.stamp.sec, start.header.stamp.nanosec = divmod(int(round(t0 * 1e9)),
                                                                         1_000_000_000)
@@ -175,11 +175,23 @@ class PositioningRunner(Node):
         if self.pending is not None:
             if self.reset_future is not None and self.reset_future.done() \
                     and not self.reset_future.result().success:
-                self.get_logger().error(f'reset refused: {self.reset_future.result().message}')
+                message = self.reset_future.result().message
+                self.reset_future = None
+                if message.startswith('late'):
+                    # The arming messages reached the graph after their sample
+                    # (a stall). Arm the run again, later than the step already
+                    # sent, whose stamp then falls before the new reset.
+                    self.get_logger().warn(f'run {self.sequencer.current.index}: {message}; '
+                                           'armed again')
+                    self.arm(t, self.protocol.step_time + self.arm_delay)
+                    return
+                self.get_logger().error(f'reset refused: {message}')
                 self.done.set_result(False)
                 return
             if t + 1e-9 < self.pending:
                 return
+            if self.reset_future is not None and not self.reset_future.done():
+                return      # the run begins at t0 all the same, once the sim has answered
             t0, self.pending = self.pending, None
             if self.reset is not None and abs(msg.position - self.protocol.start_position) > \
                     0.5 * msg.resolution:

@@ -10,6 +10,12 @@ the controller state, the sequence numbers the publishers put in every
 message give the count that was published, so a gap is a lost message;
 samples with no recorded command are counted apart (see loss.py).
 The same summary goes into the bag's custom data and beside it as JSON.
+
+It publishes the last encoder sequence it has received on
+/pam/recorder/progress (std_msgs/UInt64), so that a lockstep sim_node does
+not run further ahead of it than its lockstep_max_lead: on 2 cores a
+lockstep loop that runs flat out starves the recorder, which then loses
+samples however deep its queue (a 23 min run lost 35 % of them).
 """
 from __future__ import annotations
 
@@ -23,6 +29,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from std_msgs.msg import UInt64
 
 from pam_sim.node_tools import diagnostics, run_node
 
@@ -62,7 +69,10 @@ class Recorder(Node):
             self.create_subscription(ros_type(type_name), topic,
                                      lambda data, t=topic: self.on_message(t, data), qos, raw=True)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.pub_progress = self.create_publisher(UInt64, '/pam/recorder/progress', 10)
+        self.last_encoder = 0
         self.create_timer(0.5, self.publish_diagnostics)
+        self.create_timer(0.1, self.publish_progress)
         self.get_logger().info(f'recording {len(TOPICS)} topics to {path} ({storage})')
 
     def publish_diagnostics(self):
@@ -75,7 +85,15 @@ class Recorder(Node):
     def on_message(self, topic: str, data: bytes):
         self.received[topic] += 1
         self.writer.write(topic, self.get_clock().now().nanoseconds, data)
-        self.loss.observe(topic, data)
+        number = self.loss.observe(topic, data)
+        if topic == '/pam/encoder' and number > self.last_encoder:
+            self.last_encoder = number
+            if number % 100 == 0:
+                self.publish_progress()
+
+    def publish_progress(self):
+        if self.last_encoder:
+            self.pub_progress.publish(UInt64(data=self.last_encoder))
 
     def close(self):
         summary = dict(received=self.received, written=dict(self.writer.written),

@@ -6,7 +6,9 @@ Clock modes:
 - lockstep: publishes /clock; sample k+1 is computed only once the command
   answering sample k has arrived (or ``lockstep_timeout`` of wall time
   passed: counted, reported, the last command held). Deterministic for a
-  seed, and as fast as the graph answers.
+  seed, and as fast as the graph answers, but never more than
+  ``lockstep_max_lead`` samples ahead of a recorder that reports its
+  progress on /pam/recorder/progress (pam_experiments' recorder does).
 - realtime: paced by the wall clock in a dedicated thread; achieved rate,
   jitter and overruns on /diagnostics.
 The physics is pam_sim.plant / pam_sim.model; this node only wires it.
@@ -25,6 +27,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure
+from std_msgs.msg import UInt64
 from std_srvs.srv import Trigger
 
 from pam_msgs.msg import EncoderSample, ValveCommand
@@ -55,6 +58,13 @@ class SimNode(Node):
         self.declare_parameter('lockstep_timeout', 0.5, ParameterDescriptor(
             description='wall time to wait for the answer to a sample [s]',
             floating_point_range=[FloatingPointRange(from_value=0.001, to_value=60.0)]))
+        self.declare_parameter('lockstep_max_lead', 2000, ParameterDescriptor(
+            description='lockstep: samples the sim may run ahead of a recorder that reports its '
+                        'progress on /pam/recorder/progress (0: never wait for it)',
+            integer_range=[IntegerRange(from_value=0, to_value=1000000)]))
+        self.declare_parameter('recorder_timeout', 5.0, ParameterDescriptor(
+            description='lockstep: wall time to wait for the recorder before stepping on [s]',
+            floating_point_range=[FloatingPointRange(from_value=0.01, to_value=600.0)]))
         self.declare_parameter('seed', 1, ParameterDescriptor(
             description='noise seed', integer_range=[IntegerRange(from_value=0, to_value=2**62)], **ro))
         self.declare_parameter('initial_position', 1.0e-6, ParameterDescriptor(
@@ -90,6 +100,8 @@ class SimNode(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.pub_clock = self.create_publisher(Clock, '/clock', 10) if mode == 'lockstep' else None
         self.create_subscription(ValveCommand, '/pam/valve_command', self.on_command, PAM_QOS)
+        if mode == 'lockstep':
+            self.create_subscription(UInt64, '/pam/recorder/progress', self.on_recorder_progress, 10)
         self.create_service(ResetPlant, '~/reset', self.on_reset)
         self.create_service(Trigger, '~/reset_statistics', self.on_reset_statistics)
 
@@ -102,7 +114,9 @@ class SimNode(Node):
         self.published_at = 0.0    # wall time the last sample went out
         self.started = False
         self.stats = dict(samples=0, commands=0, answered=0, late_answers=0, timeouts=0,
-                          invalid_commands=0, overruns=0)
+                          invalid_commands=0, overruns=0, recorder_waits=0, recorder_timeouts=0)
+        self.recorder_sequence = None   # last encoder sequence a recorder reported
+        self.waiting_since = None       # lockstep: wall time we began to wait for the recorder
         # wall time each recent sample went out, to time the answers
         self.sent_at = [(0, 0.0)] * 4096
         self.latency = Histogram()          # sample out -> its command in, whole run
@@ -160,11 +174,28 @@ class SimNode(Node):
             self.latency_window.add(delay)
         if self.mode == 'lockstep' and self.started and msg.answered_sequence == self.sequence:
             self.stats['answered'] += 1
-            self.lockstep_advance()
+            if self.recorder_behind(self.get_parameter('lockstep_max_lead').value):
+                self.stats['recorder_waits'] += 1
+                self.waiting_since = time.monotonic()   # on_recorder_progress steps on
+            else:
+                self.lockstep_advance()
         elif self.mode == 'lockstep' and msg.answered_sequence and msg.answered_sequence < self.sequence:
             self.stats['late_answers'] += 1
 
     # --- lockstep ---
+    def recorder_behind(self, lead: int) -> bool:
+        """A recorder reports its progress and lags more than ``lead`` samples."""
+        return (lead > 0 and self.recorder_sequence is not None
+                and self.sequence - self.recorder_sequence > lead)
+
+    def on_recorder_progress(self, msg: UInt64):
+        self.recorder_sequence = int(msg.data)
+        # hysteresis: step on once the recorder is within half the lead
+        lead = self.get_parameter('lockstep_max_lead').value
+        if self.waiting_since is not None and not self.recorder_behind(lead // 2):
+            self.waiting_since = None
+            self.lockstep_advance()
+
     def lockstep_advance(self):
         if self.sequence > 0:
             self.plant.step(self.command)   # the model clamps and counts bad commands
@@ -181,6 +212,14 @@ class SimNode(Node):
             if (self.count_subscribers('/pam/encoder') > 0
                     and self.count_publishers('/pam/valve_command') > 0):
                 self.started = True
+                self.lockstep_advance()
+            return
+        if self.waiting_since is not None:
+            # a recorder that stopped reporting (gone, or stalled) must not hang the graph
+            if time.monotonic() - self.waiting_since > self.get_parameter('recorder_timeout').value:
+                self.stats['recorder_timeouts'] += 1
+                self.recorder_sequence = None      # until it reports again
+                self.waiting_since = None
                 self.lockstep_advance()
             return
         silent = time.monotonic() - self.published_at
@@ -227,8 +266,13 @@ class SimNode(Node):
         at_ns = request.at.sec * 1_000_000_000 + request.at.nanosec
         now_ns = self.sim_time_ns if self.mode == 'lockstep' else self.get_clock().now().nanoseconds
         if 0 < at_ns <= now_ns:
-            self.get_logger().warn(f'reset scheduled for {at_ns * 1e-9:.6f} s came at '
-                                   f'{now_ns * 1e-9:.6f} s: applied late, at the next sample')
+            # refused, not applied late: a run that starts from a late reset
+            # would not repeat; the caller schedules it again
+            response.success = False
+            response.message = (f'late: the reset for {at_ns * 1e-9:.6f} s came at '
+                                 f'{now_ns * 1e-9:.6f} s; not applied')
+            self.get_logger().warn(response.message)
+            return response
         if at_ns > 0:
             if not (math.isfinite(request.position) and abs(request.position) < self.plant.params.end_stop):
                 response.success = False
