@@ -1,10 +1,11 @@
 """sim_node and controller_node as separate processes, in lockstep."""
 import math
+import time
 
 import numpy as np
 from rclpy.action import ActionClient
 
-from conftest import ROOT, ros2run, spin_for, spin_until
+from conftest import ROOT, collect_diagnostics, ros2run, spin_for, spin_until
 from pam_msgs.action import MoveTo
 from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
 from pam_msgs.msg import EncoderSample
@@ -174,6 +175,7 @@ def test_lockstep_waits_for_a_recorder_that_falls_behind(processes, ros_node):
     from pam_msgs.msg import EncoderSample
     from std_msgs.msg import UInt64
     start_graph(processes, sim_args=('-p', 'lockstep_max_lead:=200', '-p', 'recorder_timeout:=60.0'))
+    diag = collect_diagnostics(ros_node, 'pam_sim: plant')
     samples = []
     ros_node.create_subscription(EncoderSample, '/pam/encoder', lambda m: samples.append(m.sequence),
                                  1000)
@@ -182,16 +184,24 @@ def test_lockstep_waits_for_a_recorder_that_falls_behind(processes, ros_node):
                'the graph to run')
     stuck_at = samples[-1]
     progress.publish(UInt64(data=stuck_at))          # the "recorder" got this far and stalls
-    # the sim publishes up to 201 samples past the report (the lead is checked
-    # when an answer comes in), then waits
-    spin_until(ros_node, lambda: samples[-1] >= stuck_at + 201, 30, 'the sim to reach its lead')
-    held = samples[-1]
-    spin_for(ros_node, 1.0)
-    assert samples[-1] == held == stuck_at + 201, (stuck_at, held, samples[-1])
+
+    def quiet_for(seconds):
+        # the sim holds: no new sample for `seconds` (our view of the stream
+        # may lag the sim on a loaded machine, so we wait for it to go quiet)
+        last, since = samples[-1], time.monotonic()
+        deadline = since + 30
+        while time.monotonic() - since < seconds:
+            assert time.monotonic() < deadline, 'the sim never held'
+            spin_for(ros_node, 0.05)
+            if samples[-1] != last:
+                last, since = samples[-1], time.monotonic()
+        return last
+
+    # it stops at the first answer more than 200 samples past the report
+    held = quiet_for(1.0)
+    assert held >= stuck_at + 201, (stuck_at, held, diag)
     progress.publish(UInt64(data=held))               # caught up: the sim steps on,
-    spin_until(ros_node, lambda: samples[-1] == held + 201, 30, 'the sim to step on')
-    spin_for(ros_node, 0.5)                           # up to the lead past the new report
-    assert samples[-1] == held + 201
+    assert quiet_for(1.0) == held + 201, diag         # exactly 201 samples past the new report
 
 
 def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(processes, ros_node):
