@@ -58,9 +58,12 @@ class SimNode(Node):
         self.declare_parameter('lockstep_timeout', 0.5, ParameterDescriptor(
             description='wall time to wait for the answer to a sample [s]',
             floating_point_range=[FloatingPointRange(from_value=0.001, to_value=60.0)]))
-        self.declare_parameter('lockstep_max_lead', 2000, ParameterDescriptor(
+        # below the publishers' history (PAM_QOS, 1000): a reliable writer keeps
+        # only that many samples for a reader that has not taken them yet
+        self.declare_parameter('lockstep_max_lead', 500, ParameterDescriptor(
             description='lockstep: samples the sim may run ahead of a recorder that reports its '
-                        'progress on /pam/recorder/progress (0: never wait for it)',
+                        'progress on /pam/recorder/progress (0: never wait for it); keep it '
+                        'below the topics\' history depth (1000)',
             integer_range=[IntegerRange(from_value=0, to_value=1000000)]))
         self.declare_parameter('recorder_timeout', 5.0, ParameterDescriptor(
             description='lockstep: wall time to wait for the recorder before stepping on [s]',
