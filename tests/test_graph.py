@@ -225,7 +225,7 @@ def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(proce
 
     now = stamp(samples[-1])
     late = call(0.2e-3, now - 0.1)             # its sample is past: refused, nothing moves
-    assert not late.success and late.message.startswith('late'), late.message
+    assert not late.success and late.late and late.message.startswith('late'), late.message
     at = round(stamp(samples[-1]) + 2.0, 3)    # 2 s of sample time ahead
     ok = call(0.2e-3, at)
     assert ok.success, ok.message

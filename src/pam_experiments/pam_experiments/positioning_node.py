@@ -175,9 +175,9 @@ class PositioningRunner(Node):
         if self.pending is not None:
             if self.reset_future is not None and self.reset_future.done() \
                     and not self.reset_future.result().success:
-                message = self.reset_future.result().message
-                self.reset_future = None
-                if message.startswith('late'):
+                result, self.reset_future = self.reset_future.result(), None
+                message = result.message
+                if result.late:
                     # The arming messages reached the graph after their sample
                     # (a stall). Arm the run again, later than the step already
                     # sent, whose stamp then falls before the new reset.

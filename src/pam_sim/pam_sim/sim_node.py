@@ -64,10 +64,10 @@ class SimNode(Node):
             description='lockstep: samples the sim may run ahead of a recorder that reports its '
                         'progress on /pam/recorder/progress (0: never wait for it); keep it '
                         'below the topics\' history depth (1000)',
-            integer_range=[IntegerRange(from_value=0, to_value=1000000)]))
+            integer_range=[IntegerRange(from_value=0, to_value=1000000)], **ro))
         self.declare_parameter('recorder_timeout', 5.0, ParameterDescriptor(
             description='lockstep: wall time to wait for the recorder before stepping on [s]',
-            floating_point_range=[FloatingPointRange(from_value=0.01, to_value=600.0)]))
+            floating_point_range=[FloatingPointRange(from_value=0.01, to_value=600.0)], **ro))
         self.declare_parameter('seed', 1, ParameterDescriptor(
             description='noise seed', integer_range=[IntegerRange(from_value=0, to_value=2**62)], **ro))
         self.declare_parameter('initial_position', 1.0e-6, ParameterDescriptor(
@@ -96,6 +96,9 @@ class SimNode(Node):
                            position=float(self.get_parameter('initial_position').value))
         self.mode = mode
         self.frame_id = self.get_parameter('frame_id').value
+        # read once: they are read-only, and the lockstep path runs per sample
+        self.max_lead = int(self.get_parameter('lockstep_max_lead').value)
+        self.recorder_timeout = float(self.get_parameter('recorder_timeout').value)
 
         self.pub_encoder = self.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
         self.pub_p1 = self.create_publisher(FluidPressure, '/pam/pressure_1', PAM_QOS)
@@ -177,7 +180,7 @@ class SimNode(Node):
             self.latency_window.add(delay)
         if self.mode == 'lockstep' and self.started and msg.answered_sequence == self.sequence:
             self.stats['answered'] += 1
-            if self.recorder_behind(self.get_parameter('lockstep_max_lead').value):
+            if self.recorder_behind(self.max_lead):
                 self.stats['recorder_waits'] += 1
                 self.waiting_since = time.monotonic()   # on_recorder_progress steps on
             else:
@@ -194,8 +197,7 @@ class SimNode(Node):
     def on_recorder_progress(self, msg: UInt64):
         self.recorder_sequence = int(msg.data)
         # hysteresis: step on once the recorder is within half the lead
-        lead = self.get_parameter('lockstep_max_lead').value
-        if self.waiting_since is not None and not self.recorder_behind(lead // 2):
+        if self.waiting_since is not None and not self.recorder_behind(self.max_lead // 2):
             self.waiting_since = None
             self.lockstep_advance()
 
@@ -219,7 +221,7 @@ class SimNode(Node):
             return
         if self.waiting_since is not None:
             # a recorder that stopped reporting (gone, or stalled) must not hang the graph
-            if time.monotonic() - self.waiting_since > self.get_parameter('recorder_timeout').value:
+            if time.monotonic() - self.waiting_since > self.recorder_timeout:
                 self.stats['recorder_timeouts'] += 1
                 self.recorder_sequence = None      # until it reports again
                 self.waiting_since = None
@@ -271,7 +273,7 @@ class SimNode(Node):
         if 0 < at_ns <= now_ns:
             # refused, not applied late: a run that starts from a late reset
             # would not repeat; the caller schedules it again
-            response.success = False
+            response.success, response.late = False, True
             response.message = (f'late: the reset for {at_ns * 1e-9:.6f} s came at '
                                  f'{now_ns * 1e-9:.6f} s; not applied')
             self.get_logger().warn(response.message)
