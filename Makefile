@@ -5,10 +5,11 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build test bench calibrate-sim calibrate resolution positioning table2 clean lock
+.PHONY: help setup build lint test bench calibrate-sim calibrate resolution positioning table2 clean lock
 
 help:
-	@echo "make test          set up (venv, wheels, colcon build) and run the tests"
+	@echo "make test          set up (venv, wheels, colcon build), lint, and run the tests"
+	@echo "make lint          ruff (E, F, I, B; line length 99, as ament_flake8)"
 	@echo "make positioning   the main job: a positioning experiment on the simulator graph, recorded, Table 2 and figures"
 	@echo "                   (ARGS=--full: the paper protocol, 7 targets x 20 runs; ARGS=--help for the options)"
 	@echo "make table2        the same protocol offline on the compiled sim and controller (ARGS=--runs 20 --rates 10000,1000 --set mass=2.0)"
@@ -23,22 +24,25 @@ help:
 setup build:
 	@scripts/bootstrap.sh
 
-test: build
+lint: build
+	@$(IN_ENV) ruff check src tests scripts && echo "lint: ruff check clean"
+
+test: build lint
 	@$(IN_ENV) python -m pytest tests $(PYTEST_ARGS)
 
 bench: build
-	@$(IN_ENV) python -m pam_controller.bench && \
-	  python -m pam_controller.bench_graph --mode lockstep --seconds 20 && \
-	  python -m pam_controller.bench_graph --mode realtime --seconds 60 --record && \
-	  python -m pam_driver.bench --seconds 30
+	@$(IN_ENV) python -m pam_experiments.bench && \
+	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 && \
+	  python -m pam_experiments.bench_graph --mode realtime --seconds 60 --record && \
+	  python -m pam_experiments.bench_driver --seconds 30
 
 
 calibrate-sim: build
-	@$(IN_ENV) python -m pam_sim.openloop_report --out results/sim_calibration && \
-	  python -m pam_controller.closed_loop_targets
+	@$(IN_ENV) python -m pam_experiments.openloop_report --out results/sim_calibration && \
+	  python -m pam_experiments.closed_loop_targets
 
 calibrate: build
-	@$(IN_ENV) python -m pam_controller.calibrate --offline $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.calibrate_offline $(ARGS)
 
 positioning: build
 	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)
@@ -47,7 +51,7 @@ resolution: build
 	@$(IN_ENV) python -m pam_experiments.resolution --out results/resolution $(ARGS)
 
 table2: build
-	@$(IN_ENV) python -m pam_controller.table2 $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.table2 $(ARGS)
 
 clean:
 	rm -rf build install log

@@ -15,6 +15,7 @@ that a silent wheel upgrade cannot leave a workspace that builds by accident.
 Usage: fix_wheel_cmake.py PREFIX        (PREFIX = the venv)
        fix_wheel_cmake.py --check PREFIX (verify only; exit 1 if not repaired)
 """
+
 import argparse
 import re
 import sys
@@ -68,8 +69,13 @@ def main() -> int:
     found = scan(prefix)
     unknown = {p for paths in found.values() for p in paths} - set(KNOWN_PATHS)
     if unknown:
-        print('fix_wheel_cmake: the wheels export build-container paths this script does not know:',
-              *sorted(unknown), 'Inspect them and extend KNOWN_PATHS.', sep='\n  ', file=sys.stderr)
+        print(
+            'fix_wheel_cmake: the wheels export build-container paths this script does not know:',
+            *sorted(unknown),
+            'Inspect them and extend KNOWN_PATHS.',
+            sep='\n  ',
+            file=sys.stderr,
+        )
         return 2
 
     # Files already repaired carry the local paths in the exported target.
@@ -78,20 +84,27 @@ def main() -> int:
 
     if args.check:
         if found:
-            print(f'fix_wheel_cmake: {len(found)} files still name {BUILD_PREFIX}', file=sys.stderr)
+            print(
+                f'fix_wheel_cmake: {len(found)} files still name {BUILD_PREFIX}', file=sys.stderr
+            )
             return 1
         if len(repaired) < EXPECTED_MIN_FILES:
-            print(f'fix_wheel_cmake: only {len(repaired)} repaired files found, expected at least '
-                  f'{EXPECTED_MIN_FILES}: the wheels changed', file=sys.stderr)
+            print(
+                f'fix_wheel_cmake: only {len(repaired)} repaired files found, expected at least '
+                f'{EXPECTED_MIN_FILES}: the wheels changed',
+                file=sys.stderr,
+            )
             return 1
         print(f'fix_wheel_cmake: ok, {len(repaired)} exported targets point at {local["python"]}')
         return 0
 
     total = len(found) + len(repaired)
     if total < EXPECTED_MIN_FILES:
-        print(f'fix_wheel_cmake: found {total} exported python targets under {prefix}, expected at '
-              f'least {EXPECTED_MIN_FILES}; are the ROS wheels installed in this prefix?',
-              file=sys.stderr)
+        print(
+            f'fix_wheel_cmake: found {total} exported python targets under {prefix}, expected at '
+            f'least {EXPECTED_MIN_FILES}; are the ROS wheels installed in this prefix?',
+            file=sys.stderr,
+        )
         return 2
     for f in found:
         text = f.read_text()
@@ -100,8 +113,10 @@ def main() -> int:
         f.write_text(text)
     left = scan(prefix)
     if left:
-        print(f'fix_wheel_cmake: {len(left)} files still name {BUILD_PREFIX} after the repair',
-              file=sys.stderr)
+        print(
+            f'fix_wheel_cmake: {len(left)} files still name {BUILD_PREFIX} after the repair',
+            file=sys.stderr,
+        )
         return 2
     print(f'fix_wheel_cmake: repaired {len(found)} files ({len(repaired)} were already repaired)')
     return 0

@@ -5,6 +5,7 @@ to localhost, and a process group per started node that is always ended at
 teardown, even when the test fails. Waiting is on conditions (spinning the
 test's own node), never on fixed sleeps.
 """
+
 import itertools
 import os
 import signal
@@ -46,8 +47,14 @@ class Processes:
 
     def start(self, name, argv, **kw):
         log = open(self.tmp_path / f'{name}.log', 'w+')
-        proc = subprocess.Popen(argv, env=kw.pop('env', self.env), stdout=log,
-                                stderr=subprocess.STDOUT, start_new_session=True, **kw)
+        proc = subprocess.Popen(
+            argv,
+            env=kw.pop('env', self.env),
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            **kw,
+        )
         self.procs.append((name, proc, log))
         return proc
 
@@ -60,7 +67,7 @@ class Processes:
         raise KeyError(name)
 
     def stop_all(self):
-        for name, proc, log in self.procs:
+        for _name, proc, log in self.procs:
             if proc.poll() is None:
                 try:
                     os.killpg(proc.pid, signal.SIGINT)
@@ -96,6 +103,7 @@ def pytest_runtest_makereport(item, call):
 def ros_node(domain_id):
     """An rclpy node of the test process in the test's own domain."""
     import rclpy
+
     context = rclpy.Context()
     rclpy.init(context=context, domain_id=domain_id)
     node = rclpy.create_node('pytest_probe', context=context)
@@ -132,11 +140,13 @@ def ros2run(package, executable, *args):
 def collect_diagnostics(node, status_name):
     """A dict kept up to date with the values of one /diagnostics status."""
     from diagnostic_msgs.msg import DiagnosticArray
+
     values = {}
 
     def on_diag(msg):
         for status in msg.status:
             if status.name == status_name:
                 values.update({kv.key: kv.value for kv in status.values})
+
     node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
     return values

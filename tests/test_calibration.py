@@ -1,14 +1,21 @@
 """The design procedure (section 3.2): fits, the plan, offline and through the graph."""
+
 import numpy as np
 import pytest
-
 from conftest import ros2run
-from pam_controller.calibration import CalibrationPlan, PlanPlayer, analyse, controller_yaml, run_offline
-from pam_controller.calibrate import QUICK, base_parameters
+
+from pam_controller.calibration.design import analyse, base_parameters, controller_yaml
+from pam_controller.calibration.fitting import (
+    FitError,
+    fit_compensator,
+    fit_cpv,
+    fit_feedforward,
+    isotonic_increasing,
+)
+from pam_controller.calibration.plan import QUICK, CalibrationPlan, PlanPlayer
 from pam_controller.config import load_config
-from pam_controller.fitting import (FitError, fit_compensator, fit_cpv, fit_feedforward,
-                                    isotonic_increasing)
-from pam_controller.offline import run_positioning
+from pam_experiments.calibrate_offline import run_offline
+from pam_experiments.offline import run_positioning
 from pam_sim.params import PlantParams
 
 TARGETS = np.array([-1.0, -0.5, 0.0, 0.3, 0.5, 0.7, 1.0]) * 1e-3
@@ -23,7 +30,7 @@ def test_isotonic_fit_is_monotone_and_keeps_a_monotone_input():
 
 def test_feedforward_drops_saturated_ends_and_refuses_a_flat_map():
     u = np.linspace(-1.5, 1.5, 31)
-    x = 1e-3 * np.tanh(2 * u)                      # saturating both ways
+    x = 1e-3 * np.tanh(2 * u)  # saturating both ways
     fit = fit_feedforward(u, x, x, 1e-7)
     assert fit.voltage.min() > -1.5 and fit.voltage.max() < 1.5
     assert np.all(np.diff(fit.position) > 0)
@@ -36,7 +43,7 @@ def test_feedforward_drops_saturated_ends_and_refuses_a_flat_map():
 def test_feedforward_warns_when_the_map_is_not_monotone():
     u = np.linspace(-1.0, 1.0, 21)
     x = 1e-3 * u
-    x[10] = x[9] - 5e-6      # 50 counts below the stair before
+    x[10] = x[9] - 5e-6  # 50 counts below the stair before
     fit = fit_feedforward(u, x, x, 1e-7)
     assert any('not monotone' in w for w in fit.warnings)
 
@@ -66,14 +73,19 @@ def test_the_player_stops_at_the_position_limit_safe_and_keeps_what_it_measured(
     plan = CalibrationPlan(**{**QUICK, 'position_limit': 0.5e-3})
     player = PlanPlayer(plan, 100.0)
     x = 0.0
-    us = []
     while not player.finished:
         u = player.command(x)
-        us.append(u)
-        x = 1e-3 * u             # a rig that follows the command at once
-    assert 'beyond the limit' in player.stopped
-    assert player.command(x) == 0.0                     # the safe command from now on
-    assert player.recordings() == [] or all(e.kind for e, _ in player.recordings())
+        # a rig that follows the staircase within the limit (0.3 mm at 1.5 V),
+        # then runs away in the first sinusoid
+        x = 0.2e-3 * u if player.k == 0 else 1e-3
+    assert 'beyond the limit' in player.stopped and '"sine' in player.stopped
+    assert player.command(x) == 0.0  # the safe command from now on
+    kept = player.recordings()
+    staircase = player.experiments[0]
+    assert [e.name for e, _ in kept] == [staircase.name]  # the complete experiment, only
+    rec = kept[0][1]
+    assert rec.x.size == staircase.u.size
+    assert np.allclose(rec.x[:-1], 0.2e-3 * staircase.u[:-1])  # each sample answers its command
 
 
 def calibrated(plant, quick=True):
@@ -94,16 +106,17 @@ def test_calibrating_the_default_sim_gives_a_controller_that_positions(tmp_path)
     assert 0.3e9 < result.compensator_slope < 0.5e9 and 1000 < result.compensator_step < 3000
     path = tmp_path / 'controller.yaml'
     path.write_text(controller_yaml(result, base_parameters(), 'test', plan, 1000.0))
-    cfg = load_config(path)                              # loads unchanged
+    cfg = load_config(path)  # loads unchanged
     assert cfg.provenance['source'] == 'test' and 'compensator' in cfg.provenance['fits']
     errors = table2_errors(plant, cfg)
-    assert np.all(errors < 1e-6), errors                 # every run below 1 um (issue 5)
+    assert np.all(errors < 1e-6), errors  # every run below 1 um (issue 5)
 
 
 # each about +20 % on the default plant (friction 2.1 / 3.2 N -> 2.5 / 3.8 N)
-@pytest.mark.parametrize('change', [dict(mass=2.5),
-                                    dict(coulomb_friction=2.5, static_friction=3.8),
-                                    dict(supply_pressure=4.5e5)])
+@pytest.mark.parametrize(
+    'change',
+    [dict(mass=2.5), dict(coulomb_friction=2.5, static_friction=3.8), dict(supply_pressure=4.5e5)],
+)
 def test_a_perturbed_plant_recalibrated_untouched_still_positions(tmp_path, change):
     plant = PlantParams.default().replace(**change)
     result, plan = calibrated(plant)
@@ -121,9 +134,22 @@ def test_a_perturbed_plant_recalibrated_untouched_still_positions(tmp_path, chan
 def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp_path):
     out = tmp_path / 'cal' / 'controller.yaml'
     processes.start('sim', ros2run('pam_sim', 'sim_node'))
-    cal = processes.start('calibrate', ros2run('pam_controller', 'calibrate', '--ros-args',
-                                               '-p', 'quick:=true', '-p', f'output:={out}',
-                                               '-p', f'report:={tmp_path / "cal"}', '-p', 'source:=sim graph'))
+    cal = processes.start(
+        'calibrate',
+        ros2run(
+            'pam_controller',
+            'calibrate',
+            '--ros-args',
+            '-p',
+            'quick:=true',
+            '-p',
+            f'output:={out}',
+            '-p',
+            f'report:={tmp_path / "cal"}',
+            '-p',
+            'source:=sim graph',
+        ),
+    )
     assert cal.wait(timeout=240) == 0, processes.output('calibrate')
     cfg = load_config(out)
     assert cfg.provenance['source'] == 'sim graph'

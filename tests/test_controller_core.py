@@ -1,13 +1,19 @@
 """pam_controller as a library: configuration checks, the switch, closed loop on pam_sim."""
+
 import numpy as np
 import pytest
 import yaml
 
 from pam_controller import core
-from pam_controller.config import (ConfigError, compensator_table, default_config_file, load_config,
-                                   load_config_dict)
+from pam_controller.config import (
+    ConfigError,
+    compensator_table,
+    default_config_file,
+    load_config,
+    load_config_dict,
+)
 from pam_controller.controller import Controller, TargetError
-from pam_controller.offline import run_positioning
+from pam_experiments.offline import run_positioning
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
 
@@ -53,7 +59,7 @@ def test_a_file_error_names_the_file(tmp_path, raw):
     bad = {**raw, 'voltage_limit': 50.0}
     path = tmp_path / 'c.yaml'
     path.write_text(yaml.safe_dump({'controller_node': {'ros__parameters': bad}}))
-    with pytest.raises(ConfigError, match=r'c.yaml: voltage_limit = 50.0 is outside'):
+    with pytest.raises(ConfigError, match=r'c.yaml: voltage_limit = 50.0 V is outside \[0.01, 10'):
         load_config(path)
 
 
@@ -112,11 +118,19 @@ def test_batch_gives_the_single_run_result_run_for_run(plant):
     cfg = load_config(default_config_file())
     targets = np.array([0.5e-3, -0.5e-3, 0.3e-3])
     seeds = np.array([11, 12, 13])
-    batch = run_positioning(plant, cfg, targets, seeds, sample_rate=1e4, duration=2.0,
-                            window=(1.5, 2.0))
+    batch = run_positioning(
+        plant, cfg, targets, seeds, sample_rate=1e4, duration=2.0, window=(1.5, 2.0)
+    )
     for i in range(3):
-        single = run_positioning(plant, cfg, targets[i:i + 1], seeds[i:i + 1], sample_rate=1e4,
-                                 duration=2.0, window=(1.5, 2.0))
+        single = run_positioning(
+            plant,
+            cfg,
+            targets[i : i + 1],
+            seeds[i : i + 1],
+            sample_rate=1e4,
+            duration=2.0,
+            window=(1.5, 2.0),
+        )
         assert single.max_abs_error[0] == batch.max_abs_error[i]
         assert single.final_true_error[0] == batch.final_true_error[i]
 
@@ -126,10 +140,12 @@ def test_proposed_reaches_every_table2_target_below_1um_and_beats_pid(plant):
     n = 3
     targets = np.repeat(TABLE2_TARGETS, n)
     seeds = np.tile(np.arange(n), TABLE2_TARGETS.size) + 1000
-    proposed = run_positioning(plant, load_config(default_config_file(), 'proposed'),
-                               targets, seeds, sample_rate=1e4)
-    pid = run_positioning(plant, load_config(default_config_file(), 'pid'), targets, seeds,
-                          sample_rate=1e4)
+    proposed = run_positioning(
+        plant, load_config(default_config_file(), 'proposed'), targets, seeds, sample_rate=1e4
+    )
+    pid = run_positioning(
+        plant, load_config(default_config_file(), 'pid'), targets, seeds, sample_rate=1e4
+    )
     per_target_proposed = proposed.max_abs_error.reshape(-1, n).mean(axis=1)
     per_target_pid = pid.max_abs_error.reshape(-1, n).mean(axis=1)
     # every run, not only the mean: max |error| over 3-5 s below 1 um (issue 4)

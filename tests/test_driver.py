@@ -1,4 +1,5 @@
-"""pam_driver: protocol, conversions, safety, and the driver against the emulated board over a pty."""
+"""pam_driver: protocol, conversions, safety, and the driver against the emulated board (pty)."""
+
 import json
 import math
 import os
@@ -8,16 +9,16 @@ import time
 
 import numpy as np
 import pytest
+from conftest import collect_diagnostics, ros2run, spin_until
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from conftest import collect_diagnostics, ros2run, spin_until
-from pam_driver import protocol as proto
+from pam_driver import board_protocol as proto
 from pam_driver.conversions import Encoder, PressureSensor, ValveDac
 from pam_driver.safety import Limits, Supervisor
 
 u32 = st.integers(0, 2**32 - 1)
-i32 = st.integers(-2**31, 2**31 - 1)
+i32 = st.integers(-(2**31), 2**31 - 1)
 u16 = st.integers(0, 2**16 - 1)
 u8 = st.integers(0, 255)
 
@@ -59,7 +60,7 @@ def test_garbage_and_corruption_are_counted_and_the_next_frame_is_found(garbage,
 def test_sequence_gaps_count_lost_frames():
     d = proto.Decoder()
     d.feed(b''.join(proto.encode(proto.SAMPLE, s, s, 0, 0, 0, 0) for s in (65534, 65535, 2, 3)))
-    assert d.lost_frames == 2      # 0 and 1, across the wrap
+    assert d.lost_frames == 2  # 0 and 1, across the wrap
 
 
 def test_unknown_type_or_wrong_fields_are_refused():
@@ -72,7 +73,7 @@ def test_unknown_type_or_wrong_fields_are_refused():
 def test_conversions():
     enc = Encoder(resolution=1e-7, sign=-1, zero_offset=1000)
     assert enc.position(990) == pytest.approx(1e-6) and enc.raw(1e-6) == 990
-    p = PressureSensor()                         # 1-5 V for 0..1 MPa
+    p = PressureSensor()  # 1-5 V for 0..1 MPa
     assert p.pascal(p.adc(5e5)) == pytest.approx(5e5, abs=p.resolution)
     assert p.pascal(round(p.full_scale / 5)) == pytest.approx(0.0, abs=p.resolution)
     dac = ValveDac(limit=2.0)
@@ -87,17 +88,19 @@ def test_conversions():
 def test_supervisor_watchdog_limits_estop_and_clear():
     dac = ValveDac(limit=2.0)
     sup = Supervisor(Limits(command_timeout=0.05))
-    assert sup.check(0.0, 0.0, 3e5, 3e5) == 0.0 and sup.safe            # no command yet
+    assert sup.check(0.0, 0.0, 3e5, 3e5) == 0.0 and sup.safe  # no command yet
     assert sup.on_command(0.5, 0.0, dac.clamp) == 0.5
     assert sup.check(0.01, 0.0, 3e5, 3e5) == 0.5
-    assert sup.check(0.2, 0.0, 3e5, 3e5) == 0.0 and sup.watchdog        # watchdog
+    assert sup.check(0.2, 0.0, 3e5, 3e5) == 0.0 and sup.watchdog  # watchdog
     sup.on_command(0.4, 0.21, dac.clamp)
-    assert sup.check(0.22, 0.0, 3e5, 3e5) == 0.4                        # recovers by itself
-    assert sup.on_command(math.nan, 0.23, dac.clamp) is None and sup.counts['invalid_commands'] == 1
-    sup.check(0.24, 2e-3, 3e5, 3e5)                                     # beyond the soft limit
+    assert sup.check(0.22, 0.0, 3e5, 3e5) == 0.4  # recovers by itself
+    assert (
+        sup.on_command(math.nan, 0.23, dac.clamp) is None and sup.counts['invalid_commands'] == 1
+    )
+    sup.check(0.24, 2e-3, 3e5, 3e5)  # beyond the soft limit
     assert 'soft limits' in sup.latched and sup.on_command(0.3, 0.25, dac.clamp) is None
     assert 'still outside' in sup.clear(2e-3, 3e5, 3e5)
-    assert sup.clear(0.0, 3e5, 3e5) == '' and sup.safe                   # until a fresh command
+    assert sup.clear(0.0, 3e5, 3e5) == '' and sup.safe  # until a fresh command
     sup.estop()
     assert sup.latched == 'e-stop'
 
@@ -106,11 +109,17 @@ def test_supervisor_watchdog_limits_estop_and_clear():
 class Board:
     def __init__(self, processes, tmp_path, *extra):
         self.link, self.ctl = str(tmp_path / 'board'), str(tmp_path / 'board.ctl')
-        self.proc = processes.start('board', ros2run('pam_driver', 'board_emulator', '--link', self.link,
-                                                     '--control', self.ctl, *extra))
+        self.proc = processes.start(
+            'board',
+            ros2run(
+                'pam_driver', 'board_emulator', '--link', self.link, '--control', self.ctl, *extra
+            ),
+        )
         deadline = time.monotonic() + 30
         while not os.path.exists(self.ctl):
-            assert self.proc.poll() is None and time.monotonic() < deadline, processes.output('board')
+            assert self.proc.poll() is None and time.monotonic() < deadline, processes.output(
+                'board'
+            )
             time.sleep(0.05)
 
     def ask(self, line):
@@ -135,21 +144,49 @@ def wait_board(board, predicate, timeout, what):
         time.sleep(0.01)
 
 
-def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(processes, ros_node, tmp_path):
+def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
+    processes, ros_node, tmp_path
+):
     from pam_msgs.msg import ControllerState, PositionTarget
+
     # 250 Hz and the PID baseline: the proposed gains need under ~1 ms of command
     # latency, and this machine's Python, pty and DDS chain takes ~1.2 ms with
     # stalls of tens of ms in real time (see the closing notes)
     board = Board(processes, tmp_path, '--rate', '250')
-    processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}',
-                                      '-p', 'rate:=250.0', '-p', 'command_timeout:=0.1'))
-    processes.start('controller', ros2run('pam_controller', 'controller_node', '--ros-args',
-                                          '-p', 'variant:=pid', '-p', 'sample_rate:=250.0',
-                                          '-p', 'encoder_timeout_periods:=100'))
+    processes.start(
+        'driver',
+        ros2run(
+            'pam_driver',
+            'driver_node',
+            '--ros-args',
+            '-p',
+            f'port:={board.link}',
+            '-p',
+            'rate:=250.0',
+            '-p',
+            'command_timeout:=0.1',
+        ),
+    )
+    processes.start(
+        'controller',
+        ros2run(
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            'variant:=pid',
+            '-p',
+            'sample_rate:=250.0',
+            '-p',
+            'encoder_timeout_periods:=100',
+        ),
+    )
     states = []
     ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
     pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(ros_node, lambda: len(states) > 10 and pub.get_subscription_count() > 0, 60, 'the loop')
+    spin_until(
+        ros_node, lambda: len(states) > 10 and pub.get_subscription_count() > 0, 60, 'the loop'
+    )
     pub.publish(PositionTarget(position=0.3e-3))
     start = len(states)
     spin_until(ros_node, lambda: len(states) > start + 1500, 60, '6 s of samples')
@@ -162,19 +199,32 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(proces
     assert np.median(errors) < 3e-6, (np.median(errors), errors.max())
 
 
-@pytest.mark.parametrize('fault, counter', [('corrupt', 'crc_errors'), ('drop', 'timeouts'),
-                                            ('stall', 'timeouts'), ('disconnect', 'disconnects')])
-def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(processes, ros_node, tmp_path,
-                                                                    fault, counter):
+@pytest.mark.parametrize(
+    'fault, counter',
+    [
+        ('corrupt', 'crc_errors'),
+        ('drop', 'timeouts'),
+        ('stall', 'timeouts'),
+        ('disconnect', 'disconnects'),
+    ],
+)
+def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(
+    processes, ros_node, tmp_path, fault, counter
+):
+    from pam_common.node import PAM_QOS
     from pam_msgs.msg import ValveCommand
-    from pam_sim.node_tools import PAM_QOS
+
     board = Board(processes, tmp_path)
-    processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}'))
+    processes.start(
+        'driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}')
+    )
     diag = driver_diagnostics(ros_node)
     pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
-    ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.1)))   # a live host
+    ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.1)))  # a live host
     spin_until(ros_node, lambda: diag.get('safe') == 'False', 60, 'the driver to drive the valve')
-    wait_board(board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'commanded')
+    wait_board(
+        board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'commanded'
+    )
     before = int(diag[counter])
     t0 = time.monotonic()
     board.ask(f'{fault} 0.6')
@@ -182,19 +232,28 @@ def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(processes, r
     status, t_safe = wait_board(board, lambda s: s['safe'], 2.0, 'the safe state')
     assert status['valve_voltage'] == 0.0
     detected_after = t_safe - t0
-    spin_until(ros_node, lambda: int(diag.get(counter, 0)) > before, 10, f'{counter} to count the fault')
+    spin_until(
+        ros_node, lambda: int(diag.get(counter, 0)) > before, 10, f'{counter} to count the fault'
+    )
     # recovery: the fault ends after 0.6 s, the board is commanded again
-    wait_board(board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'recovery')
-    print(f'fault table: {fault}: safe after {detected_after * 1e3:.0f} ms, {counter} counted, recovered')
+    wait_board(
+        board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'recovery'
+    )
+    print(
+        f'fault table: {fault}: safe after {detected_after * 1e3:.0f} ms, {counter} counted, '
+        'recovered'
+    )
     assert detected_after < 1.0
 
 
 def test_a_killed_driver_leaves_the_emulated_valve_safe(processes, ros_node, tmp_path):
+    from pam_common.node import PAM_QOS
     from pam_msgs.msg import ValveCommand
-    from pam_sim.node_tools import PAM_QOS
+
     board = Board(processes, tmp_path)
-    driver = processes.start('driver', ros2run('pam_driver', 'driver_node', '--ros-args',
-                                               '-p', f'port:={board.link}'))
+    driver = processes.start(
+        'driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}')
+    )
     pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
     ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.3)))
     deadline = time.monotonic() + 60
@@ -203,5 +262,72 @@ def test_a_killed_driver_leaves_the_emulated_valve_safe(processes, ros_node, tmp
         assert time.monotonic() < deadline, 'the valve was never driven'
     os.killpg(driver.pid, signal.SIGKILL)
     t0 = time.monotonic()
-    status, t = wait_board(board, lambda s: s['safe'] and s['watchdog_tripped'], 2.0, 'the board watchdog')
+    status, t = wait_board(
+        board, lambda s: s['safe'] and s['watchdog_tripped'], 2.0, 'the board watchdog'
+    )
     assert status['valve_voltage'] == 0.0 and t - t0 < 0.5
+
+
+def test_the_lifecycle_drives_the_valve_only_while_active(processes, ros_node, tmp_path):
+    """configure opens the port, activate forwards commands, deactivate (while the
+    valve is driven) and cleanup put it safe; unconfigured or inactive: nothing."""
+    from lifecycle_msgs.msg import Transition
+    from lifecycle_msgs.srv import ChangeState
+
+    from pam_common.node import PAM_QOS
+    from pam_msgs.msg import EncoderSample, ValveCommand
+
+    board = Board(processes, tmp_path)
+    processes.start(
+        'driver',
+        ros2run(
+            'pam_driver',
+            'driver_node',
+            '--ros-args',
+            '-p',
+            f'port:={board.link}',
+            '-p',
+            'autostart:=false',
+        ),
+    )
+    samples = []
+    ros_node.create_subscription(EncoderSample, '/pam/encoder', samples.append, PAM_QOS)
+    pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
+    ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.3)))
+    change = ros_node.create_client(ChangeState, '/driver_node/change_state')
+    spin_until(ros_node, lambda: change.service_is_ready(), 60, 'the lifecycle services')
+
+    def transition(tid):
+        future = change.call_async(ChangeState.Request(transition=Transition(id=tid)))
+        spin_until(ros_node, future.done, 20, f'transition {tid}')
+        assert future.result().success, tid
+
+    def driven(status):
+        return not status['safe'] and status['valve_voltage'] > 0.29
+
+    def spin_board(predicate, what, timeout=20.0):
+        deadline = time.monotonic() + timeout
+        while not predicate(board.ask('status')):
+            ros_node.executor_for_test.spin_once(timeout_sec=0.01)
+            assert time.monotonic() < deadline, what
+
+    spin_until(ros_node, lambda: pub.get_subscription_count() > 0, 30, 'the driver')
+    for _ in range(20):  # unconfigured: commands reach nothing
+        ros_node.executor_for_test.spin_once(timeout_sec=0.01)
+    assert not driven(board.ask('status')) and board.ask('status')['commands'] == 0
+    transition(Transition.TRANSITION_CONFIGURE)
+    first = board.ask('status')['commands']
+    for _ in range(30):  # inactive: the port is open, the valve safe
+        ros_node.executor_for_test.spin_once(timeout_sec=0.01)
+    status = board.ask('status')
+    assert status['safe'] and status['commands'] == first and not samples
+    transition(Transition.TRANSITION_ACTIVATE)
+    spin_board(driven, 'the valve was never driven while active')
+    spin_until(ros_node, lambda: len(samples) > 10, 10, 'samples while active')
+    transition(Transition.TRANSITION_DEACTIVATE)  # while the valve is driven
+    spin_board(lambda s: s['safe'] and s['valve_voltage'] == 0.0, 'safe after deactivate', 2.0)
+    transition(Transition.TRANSITION_ACTIVATE)
+    spin_board(driven, 'driven again after a second activate')
+    transition(Transition.TRANSITION_DEACTIVATE)
+    transition(Transition.TRANSITION_CLEANUP)
+    spin_board(lambda s: s['safe'] and s['valve_voltage'] == 0.0, 'safe after cleanup', 2.0)

@@ -1,15 +1,16 @@
 """pam_experiments: protocol, bags, analysis, recorder and the main job."""
+
 import json
 import subprocess
 import sys
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, collect_diagnostics, ros2run, spin_until
-from pam_experiments.analysis import runs_from_bag, table2
+
+from pam_experiments.analysis import runs_from_bag, summarize
 from pam_experiments.bag import TOPICS, BagWriter, read_bag, typestore
-from pam_experiments.protocol import Protocol, RunSequencer
+from pam_experiments.positioning_protocol import Protocol, RunSequencer
 
 
 @pytest.fixture(scope='module')
@@ -22,7 +23,9 @@ def test_the_bags_type_hashes_are_the_ones_ros_generates(store):
     share = ROOT / 'install/pam_msgs/share/pam_msgs/msg'
     for name in ('EncoderSample', 'ValveCommand', 'PositionTarget', 'ControllerState'):
         generated = json.loads((share / f'{name}.json').read_text())['type_hashes']
-        ros_hash = next(h['hash_string'] for h in generated if h['type_name'] == f'pam_msgs/msg/{name}')
+        ros_hash = next(
+            h['hash_string'] for h in generated if h['type_name'] == f'pam_msgs/msg/{name}'
+        )
         assert store.hash_rihs01(f'pam_msgs/msg/{name}') == ros_hash
 
 
@@ -34,8 +37,11 @@ def test_protocol_refuses_a_window_outside_the_run():
 
 
 def test_sequencer_starts_steps_and_ends_each_run_on_sample_time():
-    seq = RunSequencer(Protocol(targets=(0.5e-3,), runs_per_target=2, run_length=2.0, step_time=0.5,
-                                window=(1.0, 2.0)))
+    seq = RunSequencer(
+        Protocol(
+            targets=(0.5e-3,), runs_per_target=2, run_length=2.0, step_time=0.5, window=(1.0, 2.0)
+        )
+    )
     actions = []
     t = 0.0
     for _ in range(6000):
@@ -43,7 +49,7 @@ def test_sequencer_starts_steps_and_ends_each_run_on_sample_time():
         if a:
             actions.append((a[0], round(t, 3)))
             if a[0] == 'start':
-                seq.begin(t + 0.001)    # plant ready one sample later
+                seq.begin(t + 0.001)  # plant ready one sample later
             if a[0] == 'done':
                 break
         t += 0.001
@@ -56,43 +62,64 @@ def synthetic_bag(path, store, error_of_run):
     from rosbags.typesys.stores.ros2_jazzy import builtin_interfaces__msg__Time as Time
     from rosbags.typesys.stores.ros2_jazzy import std_msgs__msg__Header as Header
     from rosbags.typesys.stores.ros2_jazzy import std_msgs__msg__String as String
+
     enc = store.types['pam_msgs/msg/EncoderSample']
     w = BagWriter(path, TOPICS, store=store)
-    proto = dict(targets=[0.5e-3], runs_per_target=len(error_of_run), run_length=5.0, step_time=1.0,
-                 window=[3.0, 5.0], start_position=1e-6, seed_base=0)
+    proto = dict(
+        targets=[0.5e-3],
+        runs_per_target=len(error_of_run),
+        run_length=5.0,
+        step_time=1.0,
+        window=[3.0, 5.0],
+        start_position=1e-6,
+        seed_base=0,
+    )
     w.write_message('/pam/experiment/parameters', 0, String(json.dumps({'protocol': proto})))
     t, seq = 0.0, 0
     for run, err in enumerate(error_of_run):
         t0 = t
-        w.write_message('/pam/experiment/events', int(t * 1e9),
-                        String(json.dumps(dict(event='run_start', t=t0, run=run, target=0.5e-3, seed=run))))
+        w.write_message(
+            '/pam/experiment/events',
+            int(t * 1e9),
+            String(json.dumps(dict(event='run_start', t=t0, run=run, target=0.5e-3, seed=run))),
+        )
         for k in range(5000):
             t = t0 + k * 1e-3
             x = 1e-6 if k < 1000 else 0.5e-3 - err(k * 1e-3)
             seq += 1
             stamp = Time(sec=int(t), nanosec=int(round((t - int(t)) * 1e9)))
-            w.write_message('/pam/encoder', int(t * 1e9),
-                            enc(header=Header(stamp=stamp, frame_id='e'), sequence=seq,
-                                counts=int(round(x / 1e-7)), position=x, resolution=1e-7))
+            w.write_message(
+                '/pam/encoder',
+                int(t * 1e9),
+                enc(
+                    header=Header(stamp=stamp, frame_id='e'),
+                    sequence=seq,
+                    counts=int(round(x / 1e-7)),
+                    position=x,
+                    resolution=1e-7,
+                ),
+            )
         t += 1e-3
-        w.write_message('/pam/experiment/events', int(t * 1e9),
-                        String(json.dumps(dict(event='run_end', t=t, run=run, target=0.5e-3, seed=run))))
+        w.write_message(
+            '/pam/experiment/events',
+            int(t * 1e9),
+            String(json.dumps(dict(event='run_end', t=t, run=run, target=0.5e-3, seed=run))),
+        )
     w.close()
 
 
 def test_analysis_of_a_bag_with_known_errors_gives_those_errors(tmp_path, store):
     # run 0: a 0.6 um, 20 Hz sine; run 1: 2 um until 3.5 s, then 0.3 um constant
-    errors = [lambda t: 0.6e-6 * np.sin(2 * np.pi * 20 * t),
-              lambda t: 2e-6 if t < 3.5 else 0.3e-6]
+    errors = [lambda t: 0.6e-6 * np.sin(2 * np.pi * 20 * t), lambda t: 2e-6 if t < 3.5 else 0.3e-6]
     synthetic_bag(tmp_path / 'bag', store, errors)
     data = read_bag(tmp_path / 'bag', store)
     runs = runs_from_bag(data)
     assert [r.index for r in runs] == [0, 1]
-    assert runs[0].max_abs_error == pytest.approx(0.6e-6, rel=5e-3)   # sampled peak
+    assert runs[0].max_abs_error == pytest.approx(0.6e-6, rel=5e-3)  # sampled peak
     assert runs[0].frequency == pytest.approx(20.0, abs=0.6)
     assert runs[0].half_range == pytest.approx(0.6e-6, rel=5e-3)
     assert runs[1].max_abs_error == pytest.approx(2e-6)
-    row = table2(runs)[0]
+    row = summarize(runs)[0]
     assert row.runs == 2 and row.mean == pytest.approx(1.3e-6, rel=1e-3)
     assert row.paper_mean == pytest.approx(0.640e-6)
 
@@ -105,19 +132,43 @@ def test_a_bag_can_be_written_only_once(tmp_path, store):
 
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
 def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, tmp_path, storage):
+    from pam_common.node import PAM_QOS
     from pam_msgs.msg import EncoderSample
-    from pam_sim.node_tools import PAM_QOS
+
     bag = tmp_path / 'bag'
-    rec = processes.start('recorder', ros2run('pam_experiments', 'recorder', '--ros-args',
-                                              '-p', f'bag:={bag}', '-p', f'storage:={storage}'))
+    rec = processes.start(
+        'recorder',
+        ros2run(
+            'pam_experiments',
+            'recorder',
+            '--ros-args',
+            '-p',
+            f'bag:={bag}',
+            '-p',
+            f'storage:={storage}',
+        ),
+    )
     from pam_msgs.msg import PositionTarget
+
     pub = ros_node.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
     counts = collect_diagnostics(ros_node, 'pam_experiments: recorder')
     # warm up on another topic until the recorder has matched and received
+    from std_msgs.msg import String
+
+    from pam_common.node import EVENTS_QOS
+
     warm = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    events = ros_node.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
+    events.publish(String(data='{"event": "test"}'))
     warm_timer = ros_node.create_timer(0.01, lambda: warm.publish(PositionTarget(position=0.0)))
-    spin_until(ros_node, lambda: int(counts.get('received /pam/target', 0)) > 0
-               and pub.get_subscription_count() > 0, 30, 'the recorder to match')
+    spin_until(
+        ros_node,
+        lambda: (
+            int(counts.get('received /pam/target', 0)) > 0 and pub.get_subscription_count() > 0
+        ),
+        30,
+        'the recorder to match',
+    )
     warm_timer.cancel()
     # a 1 kHz source, as the graph's (500 back to back would overrun the
     # publisher's keep-last-100 history, which no node of the graph does)
@@ -130,12 +181,18 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
             m.header.stamp.sec, m.header.stamp.nanosec = k // 1000, (k % 1000) * 1_000_000
             pub.publish(m)
             sent.append(m)
+
     ros_node.create_timer(0.001, tick)
     # wait until the recorder says (on /diagnostics) that all 500 arrived
-    spin_until(ros_node, lambda: counts.get('received /pam/encoder') == '500', 30,
-               'the recorder to receive 500 samples')
+    spin_until(
+        ros_node,
+        lambda: counts.get('received /pam/encoder') == '500',
+        30,
+        'the recorder to receive 500 samples',
+    )
     import os
     import signal
+
     summary = bag.parent / 'bag.summary.json'
     os.killpg(rec.pid, signal.SIGINT)
     assert rec.wait(timeout=20) == 0
@@ -146,50 +203,97 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     assert data.counts['/pam/encoder'] == 500
     assert list(data.encoder_seq) == list(range(1, 501))
     assert np.allclose(data.encoder_x, [m.position for m in sent])
+    # each topic carries the QoS its publisher offered, for ros2 bag play (as
+    # rosbag2 records it: DDS discovery tells reliability and durability, not
+    # the history depth)
+    from rosbags.highlevel import AnyReader
+    from rosbags.interfaces import QosDurability, QosReliability
+
+    with AnyReader([bag], default_typestore=typestore()) as reader:
+        offered = {c.topic: c.ext.offered_qos_profiles for c in reader.connections}
+    (enc,) = offered['/pam/encoder']
+    assert enc.reliability == QosReliability.RELIABLE
+    assert enc.durability == QosDurability.VOLATILE
+    (ev,) = offered['/pam/experiment/events']
+    assert ev.durability == QosDurability.TRANSIENT_LOCAL
+    assert ev.reliability == QosReliability.RELIABLE
 
 
 def test_main_job_runs_the_graph_records_and_reports(tmp_path):
     out = tmp_path / 'result'
-    proc = subprocess.run([sys.executable, '-m', 'pam_experiments.main_job', '--variants', 'proposed',
-                           '--targets', '0.3', '--runs', '1', '--out', str(out)],
-                          capture_output=True, text=True, timeout=300,
-                          env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': '199'})
+    proc = subprocess.run(
+        [
+            sys.executable,
+            '-m',
+            'pam_experiments.main_job',
+            '--variants',
+            'proposed',
+            '--targets',
+            '0.3',
+            '--runs',
+            '1',
+            '--out',
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': '199'},
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    line = next(l for l in proc.stdout.splitlines() if l.startswith('proposed '))
-    assert float(line.split()[3]) < 1.0       # mean max |error| [um] through the graph (design goal)
+    line = next(ln for ln in proc.stdout.splitlines() if ln.startswith('proposed '))
+    assert float(line.split()[3]) < 1.0  # mean max |error| [um] through the graph (design goal)
     assert 'lost (sequence gaps): /pam/encoder 0 of' in proc.stdout
     assert '/pam/controller_state 0 of' in proc.stdout
-    for f in ('report.md', 'table2.csv', 'runs.csv', 'fig14_controllers.png',
-              'bags/proposed/metadata.yaml'):
+    for f in (
+        'report.md',
+        'table2.csv',
+        'runs.csv',
+        'fig14_controllers.png',
+        'bags/proposed/metadata.yaml',
+    ):
         assert (out / f).is_file(), f
 
 
 def test_launch_files_name_installed_executables_and_existing_files():
     """No `launch` here: check what a launch would need, statically."""
     import ast
+
     share = ROOT / 'install'
     files = sorted((ROOT / 'src/pam_experiments/launch').glob('*.launch.py'))
     assert files
     for f in files:
         tree = ast.parse(f.read_text())
-        nodes = [n for n in ast.walk(tree) if isinstance(n, ast.Call)
-                 and getattr(n.func, 'id', '') == 'Node']
+        nodes = [
+            n
+            for n in ast.walk(tree)
+            if isinstance(n, ast.Call) and getattr(n.func, 'id', '') == 'Node'
+        ]
         assert nodes, f
         for n in nodes:
             kw = {k.arg: k.value.value for k in n.keywords if isinstance(k.value, ast.Constant)}
             exe = share / kw['package'] / 'lib' / kw['package'] / kw['executable']
             assert exe.is_file(), f'{f.name}: {exe} is not installed'
-        declared = {a.args[0].value for a in ast.walk(tree) if isinstance(a, ast.Call)
-                    and getattr(a.func, 'id', '') == 'DeclareLaunchArgument'}
-        used = {a.args[0].value for a in ast.walk(tree) if isinstance(a, ast.Call)
-                and getattr(a.func, 'id', '') == 'LaunchConfiguration'}
+        declared = {
+            a.args[0].value
+            for a in ast.walk(tree)
+            if isinstance(a, ast.Call) and getattr(a.func, 'id', '') == 'DeclareLaunchArgument'
+        }
+        used = {
+            a.args[0].value
+            for a in ast.walk(tree)
+            if isinstance(a, ast.Call) and getattr(a.func, 'id', '') == 'LaunchConfiguration'
+        }
         assert used <= declared, f'{f.name}: undeclared launch arguments {used - declared}'
         for call in ast.walk(tree):
-            if isinstance(call, ast.Call) and getattr(call.func, 'id', '') == 'PathJoinSubstitution':
+            if (
+                isinstance(call, ast.Call)
+                and getattr(call.func, 'id', '') == 'PathJoinSubstitution'
+            ):
                 parts = call.args[0].elts
                 if not all(isinstance(p, ast.Constant) for p in parts[1:]):
                     continue
-                pkg = parts[0].args[0].value          # FindPackageShare('<pkg>')
+                pkg = parts[0].args[0].value  # FindPackageShare('<pkg>')
                 rest = [p.value for p in parts[1:]]
                 path = share / pkg / 'share' / pkg / '/'.join(rest)
                 assert path.is_file(), f'{f.name}: {path} does not exist'
@@ -201,6 +305,7 @@ def test_half_micrometre_stairs_are_resolved_near_the_centre():
     from pam_controller.config import default_config_file, load_config
     from pam_experiments.resolution import staircase
     from pam_sim.params import PlantParams
+
     r = staircase(PlantParams.default(), load_config(default_config_file()), 0.0, stairs=4)
     assert r.resolved, r.rises
     assert np.all(np.abs(r.rises - 0.5e-6) < 0.25e-6)

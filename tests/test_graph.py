@@ -1,22 +1,24 @@
 """sim_node and controller_node as separate processes, in lockstep."""
+
 import math
 import time
 
 import numpy as np
+from conftest import ROOT, collect_diagnostics, ros2run, spin_for, spin_until
 from rclpy.action import ActionClient
 
-from conftest import ROOT, collect_diagnostics, ros2run, spin_for, spin_until
 from pam_msgs.action import MoveTo
-from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
-from pam_msgs.msg import EncoderSample
+from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, ValveCommand
 
 CONTROLLER_ARGS = ['--ros-args', '-p', 'use_sim_time:=true']
 
 
 def start_graph(processes, sim_args=(), controller_args=()):
     processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', *sim_args))
-    processes.start('controller', ros2run('pam_controller', 'controller_node',
-                                          *CONTROLLER_ARGS, *controller_args))
+    processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', *CONTROLLER_ARGS, *controller_args),
+    )
 
 
 def collect_states(node):
@@ -29,15 +31,25 @@ def test_a_target_over_the_topic_settles_within_1um(processes, ros_node):
     start_graph(processes)
     states = collect_states(ros_node)
     pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(ros_node, lambda: len(states) > 5 and pub.get_subscription_count() > 0, 60,
-               'the graph to run')
+    spin_until(
+        ros_node,
+        lambda: len(states) > 5 and pub.get_subscription_count() > 0,
+        60,
+        'the graph to run',
+    )
     pub.publish(PositionTarget(position=0.5e-3))
     spin_until(ros_node, lambda: states and states[-1].target == 0.5e-3, 10, 'the target')
     start = states[-1].header.stamp.sec + states[-1].header.stamp.nanosec * 1e-9
     # 3 s of simulated time after the step, like the protocol's 3-5 s window
-    spin_until(ros_node, lambda: states[-1].header.stamp.sec + states[-1].header.stamp.nanosec
-               * 1e-9 > start + 3.0, 60, '3 s of sim time')
-    window = [s for s in states if s.header.stamp.sec + s.header.stamp.nanosec * 1e-9 > start + 2.0]
+    spin_until(
+        ros_node,
+        lambda: states[-1].header.stamp.sec + states[-1].header.stamp.nanosec * 1e-9 > start + 3.0,
+        60,
+        '3 s of sim time',
+    )
+    window = [
+        s for s in states if s.header.stamp.sec + s.header.stamp.nanosec * 1e-9 > start + 2.0
+    ]
     errors = np.array([s.error for s in window])
     assert window[-1].phase == ControllerState.PHASE_FOLLOWING
     # 1 kHz through the graph (offline at 1 kHz, 0.5 mm: 0.63 um mean, 0.9 um worst of 20)
@@ -79,13 +91,25 @@ def test_a_target_out_of_range_is_rejected_and_reported(processes, ros_node):
 def test_every_sample_is_answered_with_its_stamp(processes, ros_node):
     start_graph(processes)
     samples, commands = {}, {}
-    ros_node.create_subscription(EncoderSample, '/pam/encoder',
-                                 lambda m: samples.setdefault(m.sequence, m.header.stamp), 1000)
-    ros_node.create_subscription(ValveCommand, '/pam/valve_command',
-                                 lambda m: commands.setdefault(m.answered_sequence, m.answered_stamp), 1000)
+    ros_node.create_subscription(
+        EncoderSample,
+        '/pam/encoder',
+        lambda m: samples.setdefault(m.sequence, m.header.stamp),
+        1000,
+    )
+    ros_node.create_subscription(
+        ValveCommand,
+        '/pam/valve_command',
+        lambda m: commands.setdefault(m.answered_sequence, m.answered_stamp),
+        1000,
+    )
     # the two subscriptions may match at different moments: wait for both
-    spin_until(ros_node, lambda: len(commands) > 500 and len(samples) > 500, 60,
-               '500 samples and 500 commands')
+    spin_until(
+        ros_node,
+        lambda: len(commands) > 500 and len(samples) > 500,
+        60,
+        '500 samples and 500 commands',
+    )
     common = sorted(set(samples) & set(commands))
     assert len(common) > 400
     assert all(samples[k] == commands[k] for k in common)
@@ -94,8 +118,9 @@ def test_every_sample_is_answered_with_its_stamp(processes, ros_node):
 def test_a_bad_parameter_file_stops_the_node_at_start_up(processes, tmp_path):
     bad = tmp_path / 'plant.yaml'
     bad.write_text((ROOT / 'config/plant.yaml').read_text().replace('mass: 1.75', 'mass: -1.75'))
-    proc = processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p',
-                                          f'plant_file:={bad}'))
+    proc = processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', f'plant_file:={bad}')
+    )
     assert proc.wait(timeout=60) == 2
     out = processes.output('sim')
     assert "refusing to start" in out and "'mass'" in out and 'physical range' in out
@@ -103,17 +128,23 @@ def test_a_bad_parameter_file_stops_the_node_at_start_up(processes, tmp_path):
 
 def test_a_bad_controller_file_stops_the_node_at_start_up(processes, tmp_path):
     bad = tmp_path / 'controller.yaml'
-    bad.write_text((ROOT / 'config/controller.yaml').read_text()
-                   .replace('voltage_limit: 2.0', 'voltage_limit: 20.0'))
-    proc = processes.start('controller', ros2run('pam_controller', 'controller_node',
-                                                 '--ros-args', '--params-file', str(bad)))
+    bad.write_text(
+        (ROOT / 'config/controller.yaml')
+        .read_text()
+        .replace('voltage_limit: 2.0', 'voltage_limit: 20.0')
+    )
+    proc = processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '--params-file', str(bad)),
+    )
     assert proc.wait(timeout=60) == 2
-    assert 'voltage_limit = 20.0 is outside' in processes.output('controller')
+    assert 'voltage_limit = 20.0 V is outside [0.01, 10] V' in processes.output('controller')
 
 
 def test_sim_stamps_never_round_back_a_second():
     """Regression: 10.9999999 s was stamped 10.000 s, a sample 'older' than the last."""
-    from pam_sim.sim_node import stamp_of
+    from pam_common.stamps import stamp_of
+
     ns = 0
     last = -1
     for _ in range(12000):
@@ -127,12 +158,14 @@ def test_sim_stamps_never_round_back_a_second():
 def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, domain_id, tmp_path):
     """Same seed, same stamped target: the same run, sample for sample."""
     import os
-    STEP_AT = 8    # [s] sim time of the step; the runs are compared 7-9 s
+
+    STEP_AT = 8  # [s] sim time of the step; the runs are compared 7-9 s
     runs = []
     for k in range(2):
         env = {**processes.env, 'ROS_DOMAIN_ID': str((domain_id + 50 + k) % 100 + 1)}
         # a node of the test in each run's domain
         import rclpy
+
         ctx = rclpy.Context()
         rclpy.init(context=ctx, domain_id=int(env['ROS_DOMAIN_ID']))
         node = rclpy.create_node('probe', context=ctx)
@@ -142,20 +175,32 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
         states = []
         node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
         pub = node.create_publisher(PositionTarget, '/pam/target', 10)
-        sim = processes.start(f'sim{k}', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'seed:=7'),
-                              env=env)
-        ctl = processes.start(f'ctl{k}', ros2run('pam_controller', 'controller_node', *CONTROLLER_ARGS),
-                              env=env)
+        sim = processes.start(
+            f'sim{k}', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'seed:=7'), env=env
+        )
+        ctl = processes.start(
+            f'ctl{k}', ros2run('pam_controller', 'controller_node', *CONTROLLER_ARGS), env=env
+        )
         # the probe must see states before the window opens (discovery takes
         # seconds on a loaded machine, and lockstep does not wait for it)
-        spin_until(node, lambda: pub.get_subscription_count() > 0 and states, 60, 'the controller')
+        spin_until(
+            node,
+            lambda p=pub, s=states: p.get_subscription_count() > 0 and s,
+            60,
+            'the controller',
+        )
         assert states[0].header.stamp.sec < STEP_AT - 1, 'the probe joined after the window opened'
         target = PositionTarget(position=0.4e-3)
-        target.header.stamp.sec = STEP_AT     # applied at that sample, whenever it arrives
+        target.header.stamp.sec = STEP_AT  # applied at that sample, whenever it arrives
         pub.publish(target)
-        spin_until(node, lambda: states[-1].header.stamp.sec >= STEP_AT + 1, 120, 'the window')
-        runs.append({(s.header.stamp.sec, s.header.stamp.nanosec): (s.position, s.voltage)
-                     for s in states if STEP_AT - 1 <= s.header.stamp.sec < STEP_AT + 1})
+        spin_until(node, lambda s=states: s[-1].header.stamp.sec >= STEP_AT + 1, 120, 'the window')
+        runs.append(
+            {
+                (s.header.stamp.sec, s.header.stamp.nanosec): (s.position, s.voltage)
+                for s in states
+                if STEP_AT - 1 <= s.header.stamp.sec < STEP_AT + 1
+            }
+        )
         for p in (sim, ctl):
             os.killpg(p.pid, 2)
             p.wait(timeout=20)
@@ -172,18 +217,27 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
 def test_lockstep_waits_for_a_recorder_that_falls_behind(processes, ros_node):
     """A recorder that reports its progress holds the lockstep sim within
     lockstep_max_lead samples of it; when it catches up, the sim steps on."""
-    from pam_msgs.msg import EncoderSample
     from std_msgs.msg import UInt64
-    start_graph(processes, sim_args=('-p', 'lockstep_max_lead:=200', '-p', 'recorder_timeout:=60.0'))
+
+    from pam_msgs.msg import EncoderSample
+
+    start_graph(
+        processes, sim_args=('-p', 'lockstep_max_lead:=200', '-p', 'recorder_timeout:=60.0')
+    )
     diag = collect_diagnostics(ros_node, 'pam_sim: plant')
     samples = []
-    ros_node.create_subscription(EncoderSample, '/pam/encoder', lambda m: samples.append(m.sequence),
-                                 1000)
+    ros_node.create_subscription(
+        EncoderSample, '/pam/encoder', lambda m: samples.append(m.sequence), 1000
+    )
     progress = ros_node.create_publisher(UInt64, '/pam/recorder/progress', 10)
-    spin_until(ros_node, lambda: len(samples) > 50 and progress.get_subscription_count() > 0, 60,
-               'the graph to run')
+    spin_until(
+        ros_node,
+        lambda: len(samples) > 50 and progress.get_subscription_count() > 0,
+        60,
+        'the graph to run',
+    )
     stuck_at = samples[-1]
-    progress.publish(UInt64(data=stuck_at))          # the "recorder" got this far and stalls
+    progress.publish(UInt64(data=stuck_at))  # the "recorder" got this far and stalls
 
     def quiet_for(seconds):
         # the sim holds: no new sample for `seconds` (our view of the stream
@@ -200,13 +254,14 @@ def test_lockstep_waits_for_a_recorder_that_falls_behind(processes, ros_node):
     # it stops at the first answer more than 200 samples past the report
     held = quiet_for(1.0)
     assert held >= stuck_at + 201, (stuck_at, held, diag)
-    progress.publish(UInt64(data=held))               # caught up: the sim steps on,
-    assert quiet_for(1.0) == held + 201, diag         # exactly 201 samples past the new report
+    progress.publish(UInt64(data=held))  # caught up: the sim steps on,
+    assert quiet_for(1.0) == held + 201, diag  # exactly 201 samples past the new report
 
 
 def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(processes, ros_node):
     from pam_msgs.msg import EncoderSample
     from pam_msgs.srv import ResetPlant
+
     start_graph(processes)
     samples = []
     ros_node.create_subscription(EncoderSample, '/pam/encoder', samples.append, 1000)
@@ -224,13 +279,13 @@ def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(proce
         return m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
 
     now = stamp(samples[-1])
-    late = call(0.2e-3, now - 0.1)             # its sample is past: refused, nothing moves
+    late = call(0.2e-3, now - 0.1)  # its sample is past: refused, nothing moves
     assert not late.success and late.late and late.message.startswith('late'), late.message
-    at = round(stamp(samples[-1]) + 2.0, 3)    # 2 s of sample time ahead
+    at = round(stamp(samples[-1]) + 2.0, 3)  # 2 s of sample time ahead
     ok = call(0.2e-3, at)
     assert ok.success, ok.message
     spin_until(ros_node, lambda: stamp(samples[-1]) >= at, 60, 'the reset sample')
     first = next(m for m in samples if stamp(m) >= at - 1e-9)
     before = [m for m in samples if stamp(m) < at - 1e-9]
     assert abs(first.position - 0.2e-3) < 1e-9 and abs(stamp(first) - at) < 1e-6
-    assert all(abs(m.position) < 0.1e-3 for m in before[-200:])   # no earlier jump
+    assert all(abs(m.position) < 0.1e-3 for m in before[-200:])  # no earlier jump

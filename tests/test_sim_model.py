@@ -1,4 +1,5 @@
 """pam_sim as a library: parameters, physics shape (T1, T2), sensors, repeatability."""
+
 import math
 
 import numpy as np
@@ -39,10 +40,14 @@ def test_unknown_and_missing_parameters_are_refused(params):
 
 
 def test_a_bad_file_is_refused_naming_the_file(tmp_path, params):
-    doc = {'sim_node': {'ros__parameters': {'plant': {**params.as_dict(), 'static_friction': 1.0}}}}
+    doc = {
+        'sim_node': {'ros__parameters': {'plant': {**params.as_dict(), 'static_friction': 1.0}}}
+    }
     path = tmp_path / 'plant.yaml'
     path.write_text(yaml.safe_dump(doc))
-    with pytest.raises(ParameterError, match=r'plant.yaml: static_friction .* must be at least coulomb'):
+    with pytest.raises(
+        ParameterError, match=r'plant.yaml: static_friction .* must be at least coulomb'
+    ):
         PlantParams.from_yaml(path)
 
 
@@ -55,7 +60,7 @@ def test_static_map_is_monotone_and_saturates_beyond_1_2_volts(params):
         plant.reset(0.0, seed=1)
         settle(plant, u, 2.0)
         xs.append(plant.position)
-    assert all(b > a for a, b in zip(xs, xs[1:]))
+    assert all(b > a for a, b in zip(xs, xs[1:], strict=False))
     gain_centre = (xs[5] - xs[3]) / 0.6
     gain_saturated = (xs[8] - xs[7]) / 0.4
     assert gain_saturated < 0.1 * gain_centre
@@ -79,8 +84,8 @@ def test_open_loop_steps_do_not_overshoot(params, u):
     trace = np.array(trace) * np.sign(u)
     final = trace[-1]
     assert final > 1e-4
-    assert trace.max() <= final + 0.2e-6     # no overshoot beyond 0.2 um
-    assert np.all(np.diff(trace) >= -1e-9)   # monotone approach: no vibration
+    assert trace.max() <= final + 0.2e-6  # no overshoot beyond 0.2 um
+    assert np.all(np.diff(trace) >= -1e-9)  # monotone approach: no vibration
 
 
 def test_sensors_are_quantised_like_the_rig(params):
@@ -88,7 +93,9 @@ def test_sensors_are_quantised_like_the_rig(params):
     settle(plant, 0.2, 0.5)
     assert plant.measured_position() == pytest.approx(round(plant.position / 1e-7) * 1e-7)
     p1, p2 = plant.measured_pressures()
-    assert (p1 / 1200.0) == pytest.approx(round(p1 / 1200.0)) and abs(p1 - plant.pressures[0]) < 3000
+    assert (p1 / 1200.0) == pytest.approx(round(p1 / 1200.0)) and abs(
+        p1 - plant.pressures[0]
+    ) < 3000
 
 
 def test_same_seed_repeats_exactly_and_another_seed_differs(params):
@@ -99,6 +106,7 @@ def test_same_seed_repeats_exactly_and_another_seed_differs(params):
             plant.step(0.3 + 0.01 * math.sin(k * 0.01))
             out.append((plant.position, plant.measured_pressures()))
         return out
+
     assert run(5) == run(5)
     assert run(5) != run(6)
 
@@ -110,7 +118,7 @@ def test_a_bad_command_is_clamped_and_counted_never_integrated(params, bad):
         plant.step(bad)
     assert plant.clamped_commands == 100
     assert all(math.isfinite(v) for v in (plant.position, plant.velocity, *plant.pressures))
-    if math.isnan(bad):   # NaN -> valve centre: the mover stays put
+    if math.isnan(bad):  # NaN -> valve centre: the mover stays put
         assert abs(plant.position - 1e-6) < 1e-6
 
 
@@ -127,22 +135,28 @@ def test_period_must_be_a_multiple_of_the_internal_step(params):
 
 def test_amplitude_relation_has_the_papers_dead_zone_and_slope(params):
     """T3 (Fig. 8, eq. 3): small sinusoids show a dead zone, then a line."""
-    from pam_sim.openloop import (fit_amplitude_relation, fundamental_amplitude, run_open_loop,
-                                  sinusoid)
+    from pam_controller.calibration.signals import (
+        fit_amplitude_relation,
+        fundamental_amplitude,
+        sinusoid,
+    )
+    from pam_sim.openloop import run_open_loop
+
     rate, f = 1e4, 5.0
     xa, pa = [], []
     for a in (0.002, 0.005, 0.01, 0.02, 0.03, 0.05):
         rec = run_open_loop(params, sinusoid(0.0, a, f, 2.0, rate), rate, seed=1)
         xa.append(fundamental_amplitude(rec.x[-10000:], f, rate))
         pa.append(fundamental_amplitude(rec.dp[-10000:], f, rate))
-    assert xa[0] == 0.0 and pa[0] > 500.0          # pressure moves, the mover does not
+    assert xa[0] == 0.0 and pa[0] > 500.0  # pressure moves, the mover does not
     fit = fit_amplitude_relation(xa, pa, 3e-7)
-    assert 0.3e9 < fit.slope < 0.5e9                 # 0.3 .. 0.5 MPa/mm
-    assert 0.001e6 < fit.dead_zone < 0.003e6         # 0.001 .. 0.003 MPa
+    assert 0.3e9 < fit.slope < 0.5e9  # 0.3 .. 0.5 MPa/mm
+    assert 0.001e6 < fit.dead_zone < 0.003e6  # 0.001 .. 0.003 MPa
 
 
 def test_step_metrics_see_overshoot_and_vibration():
-    from pam_sim.openloop import step_metrics
+    from pam_controller.calibration.signals import step_metrics
+
     t = np.linspace(0, 1, 1000)
     ringing = 1e-4 * (1 - np.exp(-5 * t) * np.cos(60 * t))
     m = step_metrics(ringing, 1e-7)
@@ -156,20 +170,31 @@ def test_a_force_just_above_static_friction_never_freezes_the_physics(params):
     """Regression: with 6.25 us steps this run once stuck at 291 um for good, the
     spool and pressures frozen, while the controller drove u to its limit."""
     from pam_controller.config import default_config_file, load_config
-    from pam_controller.offline import run_positioning
+    from pam_experiments.offline import run_positioning
+
     fine = params.replace(time_step=6.25e-6)
-    r = run_positioning(fine, load_config(default_config_file()), np.array([0.3e-3]),
-                        np.array([0]), trace_decimate=1)
+    r = run_positioning(
+        fine,
+        load_config(default_config_file()),
+        np.array([0.3e-3]),
+        np.array([0]),
+        trace_decimate=1,
+    )
     assert r.max_abs_error[0] < 2e-6
-    assert np.abs(r.traces[0, -10000:, 2]).max() < 1.0    # the command never ran away
+    assert np.abs(r.traces[0, -10000:, 2]).max() < 1.0  # the command never ran away
 
 
 def test_amplitude_slope_is_independent_of_position(params):
     """T3: eq. (3)'s slope holds at every offset (the paper measured it at 0.5 V),
     although the static stroke is +/-1.5 mm: the pair is stiffer to a 5 Hz
     sinusoid than to a static change (the creep element, docs/plant.md)."""
-    from pam_sim.openloop import (fit_amplitude_relation, fundamental_amplitude, run_open_loop,
-                                  sinusoid)
+    from pam_controller.calibration.signals import (
+        fit_amplitude_relation,
+        fundamental_amplitude,
+        sinusoid,
+    )
+    from pam_sim.openloop import run_open_loop
+
     rate, f = 1e4, 5.0
     slopes = []
     for offset in (-0.5, 0.0, 0.5):

@@ -16,12 +16,15 @@ setup(
     zip_safe=True,
     maintainer='PAM positioning maintainers',
     maintainer_email='maintainers@pam-positioning.org',
-    description='The reaching/following controller of the paper (feed-forward S, Compensator D, C_PV, PID, acceleration feedback), its baselines, and controller_node.',
+    description=(
+        "The reaching/following controller of the paper (feed-forward S, Compensator D, "
+        "C_PV, PID, acceleration feedback), its baselines, and controller_node."
+    ),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
             'controller_node = pam_controller.controller_node:main',
-            'calibrate = pam_controller.calibrate:main',
+            'calibrate = pam_controller.calibration.node:main',
         ],
     },
 )

@@ -8,13 +8,18 @@
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
-  <exec_depend>pam_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>lifecycle_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>pam_sim</exec_depend>
+  <exec_depend>pam_msgs</exec_depend>
+  <exec_depend>pam_common</exec_depend>
   <exec_depend>python3-serial</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <!-- board_emulator (a development tool, not the rig install) also needs pam_sim -->
+  <test_depend>pam_sim</test_depend>
 
   <test_depend>python3-pytest</test_depend>
 

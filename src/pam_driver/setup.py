@@ -14,7 +14,10 @@ setup(
     zip_safe=True,
     maintainer='PAM positioning maintainers',
     maintainer_email='maintainers@pam-positioning.org',
-    description="The rig driver: unit conversions between the I/O board and SI, and (with its backend) the driver node that owns the rig's safety.",
+    description=(
+        "The rig driver: unit conversions between the I/O board and SI, and (with its "
+        "backend) the driver node that owns the rig's safety."
+    ),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

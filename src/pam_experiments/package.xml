@@ -8,17 +8,23 @@
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
-  <exec_depend>pam_msgs</exec_depend>
-  <exec_depend>pam_sim</exec_depend>
-  <exec_depend>pam_controller</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>pam_msgs</exec_depend>
+  <exec_depend>pam_common</exec_depend>
+  <exec_depend>pam_sim</exec_depend>
+  <exec_depend>pam_controller</exec_depend>
+  <exec_depend>pam_driver</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
   <exec_depend>launch</exec_depend>
   <exec_depend>launch_ros</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- pip only (no rosdep key): numba, rosbags; see the README's full-install section -->
 
   <test_depend>python3-pytest</test_depend>
 

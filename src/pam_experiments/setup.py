@@ -23,7 +23,9 @@ setup(
         'console_scripts': [
             'positioning = pam_experiments.positioning_node:main',
             'recorder = pam_experiments.recorder_node:main',
-            'analyze = pam_experiments.analyze:main',
+            'analyze = pam_experiments.analyze_bags:main',
+            'calibrate_sim = pam_experiments.openloop_report:main',
+            'table2 = pam_experiments.table2:main',
         ],
     },
 )

@@ -16,12 +16,15 @@ setup(
     zip_safe=True,
     maintainer='PAM positioning maintainers',
     maintainer_email='maintainers@pam-positioning.org',
-    description="The nonlinear model of the paper's PAM rig (valve, nozzle flow, pressure dynamics, muscle force, friction, sensors) as a library and as sim_node, a drop-in replacement for the rig driver.",
+    description=(
+        "The nonlinear model of the paper's PAM rig (valve, nozzle flow, pressure "
+        "dynamics, muscle force, friction, sensors) as a library and as sim_node, a "
+        "drop-in replacement for the rig driver."
+    ),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
             'sim_node = pam_sim.sim_node:main',
-            'calibrate_sim = pam_sim.openloop_report:main',
         ],
     },
 )

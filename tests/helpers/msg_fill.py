@@ -1,4 +1,5 @@
 """Deterministic, distinct values in every field of a ROS message (all types of pam_msgs)."""
+
 import importlib
 
 from pam_msgs.action import MoveTo

@@ -1,4 +1,5 @@
 """Publish one filled message of every pam_msgs type, repeatedly, until stopped."""
+
 import sys
 
 import rclpy
@@ -12,12 +13,15 @@ def main():
     rclpy.init()
     node = rclpy.create_node('all_types_publisher')
     qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-    pubs = {name: (node.create_publisher(cls, f'/test/{name}', qos), fill(cls()))
-            for name, cls in TYPES.items()}
+    pubs = {
+        name: (node.create_publisher(cls, f'/test/{name}', qos), fill(cls()))
+        for name, cls in TYPES.items()
+    }
 
     def tick():
         for pub, msg in pubs.values():
             pub.publish(msg)
+
     node.create_timer(0.05, tick)
     try:
         rclpy.spin(node)

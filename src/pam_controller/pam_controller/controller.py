@@ -7,17 +7,20 @@
 Wraps the compiled kernel in ``core``; the same kernel runs in the offline
 batch (``offline``), so the node and the batch give the same numbers.
 """
-from __future__ import annotations
 
-import dataclasses
+from __future__ import annotations
 
 import numpy as np
 
 from . import core
-from .config import ConfigError, ControllerConfig, Gains
+from .config import ConfigError, ControllerConfig
 
-PHASE_NAMES = {core.PHASE_IDLE: 'idle', core.PHASE_REACHING: 'reaching',
-               core.PHASE_FOLLOWING: 'following', core.PHASE_FAULT: 'fault'}
+PHASE_NAMES = {
+    core.PHASE_IDLE: 'idle',
+    core.PHASE_REACHING: 'reaching',
+    core.PHASE_FOLLOWING: 'following',
+    core.PHASE_FAULT: 'fault',
+}
 
 
 class TargetError(ValueError):
@@ -36,22 +39,16 @@ class Controller:
 
     def configure(self, config: ControllerConfig) -> None:
         """Take a new configuration. Tables may change only when not moving."""
-        if hasattr(self, 'config') and self.moving and (
-                any(not np.array_equal(a, b) for a, b in zip(config.tables(), self.config.tables()))):
-            raise ConfigError('the tables S, C_PV and D may not change during a motion '
-                              f'(phase {self.phase_name}); wait until idle')
+        if hasattr(self, 'config') and self.moving:
+            new, old = config.tables(), self.config.tables()
+            if any(not np.array_equal(a, b) for a, b in zip(new, old, strict=True)):
+                raise ConfigError(
+                    'the tables S, C_PV and D may not change during a motion '
+                    f'(phase {self.phase_name}); wait until idle'
+                )
         self.config = config
         self._cfg = config.vector(self.sample_period)
         self._tables = config.tables()
-
-    def set_gains(self, gains: Gains) -> None:
-        """Change the gains at run time (the integrator state is kept)."""
-        for name in ('kp', 'ki', 'kd', 'ka'):
-            value = getattr(gains, name)
-            if not np.isfinite(value) or value < 0.0:
-                raise ConfigError(f'gain {name} = {value!r} must be finite and >= 0')
-        self.config = dataclasses.replace(self.config, gains=gains)
-        self._cfg = self.config.vector(self.sample_period)
 
     @property
     def phase(self) -> int:
@@ -97,9 +94,15 @@ class Controller:
 
     def parts(self) -> dict:
         s = self.state
-        return dict(phase=self.phase, target=s[core.K_TARGET], error=s[core.K_ERROR],
-                    pressure_pd=s[core.K_P_PD], pressure_integral=s[core.K_P_I],
-                    pressure_acceleration=s[core.K_P_A], voltage_feedforward=s[core.K_U_FF],
-                    voltage_feedback=s[core.K_U_FB], voltage=s[core.K_U],
-                    saturated=bool(s[core.K_SATURATED] > 0.5))
-
+        return dict(
+            phase=self.phase,
+            target=s[core.K_TARGET],
+            error=s[core.K_ERROR],
+            pressure_pd=s[core.K_P_PD],
+            pressure_integral=s[core.K_P_I],
+            pressure_acceleration=s[core.K_P_A],
+            voltage_feedforward=s[core.K_U_FF],
+            voltage_feedback=s[core.K_U_FB],
+            voltage=s[core.K_U],
+            saturated=bool(s[core.K_SATURATED] > 0.5),
+        )

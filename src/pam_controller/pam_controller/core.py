@@ -27,47 +27,47 @@ target change, i counted in samples, or earlier once |e| <= switch_band for
 switch_count consecutive samples. Bumpless: at the switch the integrator is
 set so that the first following output equals the last reaching output.
 """
-from __future__ import annotations
 
+from __future__ import annotations
 
 import numba
 import numpy as np
 
 # --- configuration vector layout ---
-C_TS = 0            # sample period [s]
-C_KP = 1            # proportional gain: [1] (proposed) or [V/m] (pid)
-C_KI = 2            # integral gain: [Pa/(m s)] (proposed) or [V/(m s)] (pid)
-C_KD = 3            # derivative gain: [s] (proposed) or [V s/m] (pid)
-C_KA = 4            # acceleration feedback gain [Pa/(m/s^2)]
-C_DERIV_POLE = 5    # exp(-2 pi f_d Ts): first-order low-pass of the derivative
-C_ACCEL_POLE = 6    # exp(-2 pi f_a Ts): low-pass of the acceleration estimate
-C_U_LIMIT = 7       # output saturation [V]
-C_REACH_SAMPLES = 8   # samples of reaching after a target change
-C_SWITCH_BAND = 9     # [m]; <= 0 disables the early switch
-C_SWITCH_COUNT = 10   # consecutive samples inside the band
+C_TS = 0  # sample period [s]
+C_KP = 1  # proportional gain: [1] (proposed) or [V/m] (pid)
+C_KI = 2  # integral gain: [Pa/(m s)] (proposed) or [V/(m s)] (pid)
+C_KD = 3  # derivative gain: [s] (proposed) or [V s/m] (pid)
+C_KA = 4  # acceleration feedback gain [Pa/(m/s^2)]
+C_DERIV_POLE = 5  # exp(-2 pi f_d Ts): first-order low-pass of the derivative
+C_ACCEL_POLE = 6  # exp(-2 pi f_a Ts): low-pass of the acceleration estimate
+C_U_LIMIT = 7  # output saturation [V]
+C_REACH_SAMPLES = 8  # samples of reaching after a target change
+C_SWITCH_BAND = 9  # [m]; <= 0 disables the early switch
+C_SWITCH_COUNT = 10  # consecutive samples inside the band
 C_USE_FEEDFORWARD = 11  # 1: add S(x_r); reaching phase enabled
 C_USE_COMPENSATOR = 12  # 1: PD through D, output through C_PV (proposed)
-C_SAFE_VOLTAGE = 13     # command in IDLE and FAULT [V]
+C_SAFE_VOLTAGE = 13  # command in IDLE and FAULT [V]
 N_CONFIG = 14
 
 # --- state vector layout ---
-K_PHASE = 0         # 0 idle, 1 reaching, 2 following, 3 fault (= ControllerState.PHASE_*)
-K_TARGET = 1        # x_r [m]
-K_INTEGRAL = 2      # integrator output [Pa] (proposed) or [V] (pid)
-K_X_PREV = 3        # last measured position [m]
-K_V_FILT = 4        # low-passed velocity [m/s]
-K_A_FILT = 5        # low-passed acceleration [m/s^2]
-K_HAS_PREV = 6      # 1 once a sample was seen
+K_PHASE = 0  # 0 idle, 1 reaching, 2 following, 3 fault (= ControllerState.PHASE_*)
+K_TARGET = 1  # x_r [m]
+K_INTEGRAL = 2  # integrator output [Pa] (proposed) or [V] (pid)
+K_X_PREV = 3  # last measured position [m]
+K_V_FILT = 4  # low-passed velocity [m/s]
+K_A_FILT = 5  # low-passed acceleration [m/s^2]
+K_HAS_PREV = 6  # 1 once a sample was seen
 K_SAMPLES_IN_PHASE = 7
 K_BAND_COUNT = 8
-K_U_FF = 9          # S(x_r) [V]
-K_U_FB = 10         # C_PV(p) or the PID output [V]
-K_P_PD = 11         # D(y) [Pa]
-K_P_I = 12          # = K_INTEGRAL, as published [Pa]
-K_P_A = 13          # Ka a_f [Pa]
-K_U = 14            # the command, after saturation [V]
+K_U_FF = 9  # S(x_r) [V]
+K_U_FB = 10  # C_PV(p) or the PID output [V]
+K_P_PD = 11  # D(y) [Pa]
+K_P_I = 12  # = K_INTEGRAL, as published [Pa]
+K_P_A = 13  # Ka a_f [Pa]
+K_U = 14  # the command, after saturation [V]
 K_SATURATED = 15
-K_ERROR = 16        # x_r - x [m]
+K_ERROR = 16  # x_r - x [m]
 N_STATE = 17
 
 PHASE_IDLE = 0
@@ -166,8 +166,9 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
             cs[K_BAND_COUNT] += 1.0
         else:
             cs[K_BAND_COUNT] = 0.0
-        if (cs[K_SAMPLES_IN_PHASE] >= cfg[C_REACH_SAMPLES]
-                or (band > 0.0 and cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT])):
+        if cs[K_SAMPLES_IN_PHASE] >= cfg[C_REACH_SAMPLES] or (
+            band > 0.0 and cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT]
+        ):
             # bumpless: the integrator takes up what PD and acceleration add now
             p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
             cs[K_INTEGRAL] = -(p_pd - p_a) - cfg[C_KI] * e * ts

@@ -4,6 +4,7 @@ A settle window is the last N samples; the motion has settled when the
 maximum |error| over a full window is within the tolerance. The sliding
 maximum is kept in a monotone deque: O(1) amortised per sample.
 """
+
 from __future__ import annotations
 
 import collections
@@ -15,7 +16,7 @@ class SettleWindow:
             raise ValueError(f'a settle window needs at least 1 sample, got {samples}')
         self.samples = int(samples)
         self.count = 0
-        self._window = collections.deque()   # (index, |e|) with decreasing |e|
+        self._window = collections.deque()  # (index, |e|) with decreasing |e|
 
     def add(self, error: float) -> float:
         """Take one error [m]; return max |error| over the window so far."""

@@ -1,2 +1,2 @@
-"""pam_driver: the rig driver, its board protocol, safety and a board emulator."""
-import pam_sim  # noqa: F401  (keys numba's cache before numba loads)
+"""pam_driver: the rig driver (driver_node), the I/O board protocol, unit conversions,
+the safety supervisor, and the board emulator (which alone uses the simulator)."""

@@ -5,6 +5,7 @@ sees bytes. ``SerialBoard`` speaks pam_driver.protocol over pyserial (a USB
 serial port, or the emulator's pty) and reopens the port after a
 disconnect. No rclpy.
 """
+
 from __future__ import annotations
 
 import abc
@@ -12,13 +13,13 @@ from dataclasses import dataclass
 
 import serial
 
-from . import protocol as proto
+from . import board_protocol as proto
 
 
 @dataclass(frozen=True)
 class BoardSample:
-    counter: int          # board sample counter
-    encoder: int          # raw counts
+    counter: int  # board sample counter
+    encoder: int  # raw counts
     adc1: int
     adc2: int
     flags: int
@@ -55,7 +56,12 @@ class SerialBoard(Backend):
 
     def open(self):
         self.port = serial.Serial(self.port_name, self.baud, timeout=0)
-        self.decoder = proto.Decoder() if self.port is None else self.decoder
+        # a reconnect starts a new byte stream: half a frame from the old one, or
+        # its sequence numbers, must not count as corrupt or lost frames; the
+        # counts so far are kept for the diagnostics
+        old, self.decoder = self.decoder, proto.Decoder()
+        for name in ('crc_errors', 'bad_frames', 'skipped_bytes', 'lost_frames'):
+            setattr(self.decoder, name, getattr(old, name))
 
     def _send(self, frame_type, *fields):
         if self.port is None:

@@ -15,6 +15,7 @@ corrupt flips a byte of every frame sent; drop sends no frames; stall freezes
 the firmware (no frames, no commands taken, the valve keeps its last output);
 disconnect closes the port and opens a new one (the link follows).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -27,34 +28,49 @@ import tty
 
 import numpy as np
 
-
 from pam_sim import model
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
 
-from . import protocol as proto
+from . import board_protocol as proto
 from .conversions import Encoder, PressureSensor, ValveDac
 
 
 class Board:
-    def __init__(self, plant: Plant, rate: float, watchdog: float, safe_mode: int,
-                 encoder=Encoder(), sensor=PressureSensor(), dac=ValveDac()):
+    def __init__(
+        self,
+        plant: Plant,
+        rate: float,
+        watchdog: float,
+        safe_mode: int,
+        encoder: Encoder | None = None,
+        sensor: PressureSensor | None = None,
+        dac: ValveDac | None = None,
+    ):
+        encoder, sensor, dac = encoder or Encoder(), sensor or PressureSensor(), dac or ValveDac()
         self.plant, self.rate, self.watchdog, self.safe_mode = plant, rate, watchdog, safe_mode
         self.encoder, self.sensor, self.dac = encoder, sensor, dac
         self.counter = 0
         self.seq = 0
         self.decoder = proto.Decoder()
         self.dac_counts = dac.counts(0.0)
-        self.last_command = None         # time of the last valid COMMAND
-        self.safe = True                 # until the host commands
+        self.last_command = None  # time of the last valid COMMAND
+        self.safe = True  # until the host commands
         self.watchdog_tripped = False
         self.vent = False
-        self.faults = {}                 # kind -> end time
+        self.faults = {}  # kind -> end time
         self.disconnected_until = None
-        self.lags = []                   # recent command latencies [periods]
+        self.lags = []  # recent command latencies [periods]
         self.slice = 0
-        self.stats = dict(frames_sent=0, commands=0, configs=0, safe_frames=0, watchdog_trips=0,
-                          corrupted=0, dropped=0)
+        self.stats = dict(
+            frames_sent=0,
+            commands=0,
+            configs=0,
+            safe_frames=0,
+            watchdog_trips=0,
+            corrupted=0,
+            dropped=0,
+        )
         self._supply = plant._p[model.P_SUPPLY]
 
     def fault_active(self, kind, now):
@@ -79,11 +95,15 @@ class Board:
                 self.safe = True
                 self.stats['safe_frames'] += 1
 
-    SLICES = 4   # the plant is integrated in slices; commands apply between them
+    SLICES = 4  # the plant is integrated in slices; commands apply between them
 
     def advance(self, now: float) -> None:
         """One slice of a period: watchdog, vent valve, and the plant under the DAC's output."""
-        if self.last_command is not None and now - self.last_command > self.watchdog and not self.safe:
+        if (
+            self.last_command is not None
+            and now - self.last_command > self.watchdog
+            and not self.safe
+        ):
             self.safe = self.watchdog_tripped = True
             self.stats['watchdog_trips'] += 1
         vent = self.safe and self.safe_mode == proto.SAFE_VENT
@@ -97,11 +117,20 @@ class Board:
         """The SAMPLE frame at the end of a period (None while frames are dropped)."""
         self.counter += 1
         p1, p2 = self.plant.measured_pressures()
-        flags = ((proto.FLAG_SAFE if self.safe else 0) | (proto.FLAG_WATCHDOG if self.watchdog_tripped else 0)
-                 | (proto.FLAG_VENT if self.vent else 0))
-        frame = proto.encode(proto.SAMPLE, self.seq, self.counter & 0xFFFFFFFF,
-                             self.encoder.raw(self.plant.position), self.sensor.adc(p1),
-                             self.sensor.adc(p2), flags)
+        flags = (
+            (proto.FLAG_SAFE if self.safe else 0)
+            | (proto.FLAG_WATCHDOG if self.watchdog_tripped else 0)
+            | (proto.FLAG_VENT if self.vent else 0)
+        )
+        frame = proto.encode(
+            proto.SAMPLE,
+            self.seq,
+            self.counter & 0xFFFFFFFF,
+            self.encoder.raw(self.plant.position),
+            self.sensor.adc(p1),
+            self.sensor.adc(p2),
+            flags,
+        )
         self.seq = (self.seq + 1) & 0xFFFF
         if self.fault_active('drop', now):
             self.stats['dropped'] += 1
@@ -116,12 +145,25 @@ class Board:
 
     def status(self):
         lags, self.lags = np.array(self.lags[-5000:]), []
-        latency = dict(latency_p50_periods=float(np.median(lags)), latency_p99_periods=float(
-            np.percentile(lags, 99))) if lags.size else {}
-        return dict(self.stats, **latency, safe=self.safe, vent=self.vent, watchdog_tripped=self.watchdog_tripped,
-                    valve_voltage=0.0 if self.safe else self.dac.volts(self.dac_counts),
-                    position=self.plant.position, counter=self.counter,
-                    crc_errors=self.decoder.crc_errors)
+        latency = (
+            dict(
+                latency_p50_periods=float(np.median(lags)),
+                latency_p99_periods=float(np.percentile(lags, 99)),
+            )
+            if lags.size
+            else {}
+        )
+        return dict(
+            self.stats,
+            **latency,
+            safe=self.safe,
+            vent=self.vent,
+            watchdog_tripped=self.watchdog_tripped,
+            valve_voltage=0.0 if self.safe else self.dac.volts(self.dac_counts),
+            position=self.plant.position,
+            counter=self.counter,
+            crc_errors=self.decoder.crc_errors,
+        )
 
 
 class Port:
@@ -136,7 +178,7 @@ class Port:
         self.master, slave = os.openpty()
         tty.setraw(slave)
         self.path = os.ttyname(slave)
-        self._slave = slave           # kept open so the port survives between opens
+        self._slave = slave  # kept open so the port survives between opens
         os.set_blocking(self.master, False)
         if self.link:
             tmp = self.link + '.tmp'
@@ -163,14 +205,18 @@ class Port:
         try:
             os.write(self.master, data)
         except (BlockingIOError, OSError):
-            pass          # nobody listening, or the buffer is full: a real UART drops too
+            pass  # nobody listening, or the buffer is full: a real UART drops too
 
 
 def serve(args):
     params = PlantParams.from_yaml(args.plant) if args.plant else PlantParams.default()
     period = 1.0 / args.rate
-    board = Board(Plant(params, period / Board.SLICES, seed=args.seed, position=args.position), args.rate,
-                  args.watchdog, proto.SAFE_VENT if args.safe_mode == 'vent' else proto.SAFE_HOLD)
+    board = Board(
+        Plant(params, period / Board.SLICES, seed=args.seed, position=args.position),
+        args.rate,
+        args.watchdog,
+        proto.SAFE_VENT if args.safe_mode == 'vent' else proto.SAFE_HOLD,
+    )
     port = Port(args.link)
     ctl = None
     if args.control:
@@ -181,8 +227,11 @@ def serve(args):
         ctl.listen(4)
         ctl.setblocking(False)
     clients = []
-    print(f'board_emulator: {port.path} (link {args.link}) at {args.rate:g} Hz, watchdog '
-          f'{args.watchdog * 1e3:.0f} ms, safe mode {args.safe_mode}', flush=True)
+    print(
+        f'board_emulator: {port.path} (link {args.link}) at {args.rate:g} Hz, watchdog '
+        f'{args.watchdog * 1e3:.0f} ms, safe mode {args.safe_mode}',
+        flush=True,
+    )
     slice_dt = period / Board.SLICES
     next_t = time.monotonic()
     k = 0
@@ -193,27 +242,30 @@ def serve(args):
             now = time.monotonic()
         next_t += slice_dt
         if now - next_t > 0.1:
-            next_t = now + slice_dt    # far behind (the machine stalled): re-sync
+            next_t = now + slice_dt  # far behind (the machine stalled): re-sync
         k = (k + 1) % Board.SLICES
         board.slice = k
         if k == 1:
             serve_control(ctl, clients, board, port, now)
         if board.disconnected_until is not None:
             if now < board.disconnected_until:
-                board.advance(now)        # the rig goes on; nobody hears it
+                board.advance(now)  # the rig goes on; nobody hears it
                 continue
             port.open()
             board.disconnected_until = None
         if board.fault_active('stall', now):
             # firmware hung: no frames, no commands taken; the MCU's hardware
             # watchdog resets it after the watchdog time, outputs safe
-            if board.last_command is not None and now - board.last_command > board.watchdog \
-                    and not board.safe:
+            if (
+                board.last_command is not None
+                and now - board.last_command > board.watchdog
+                and not board.safe
+            ):
                 board.safe = board.watchdog_tripped = True
                 board.stats['watchdog_trips'] += 1
             board.plant.step(0.0 if board.safe else board.dac.volts(board.dac_counts))
             continue
-        board.take(port.read(), now)      # a command applies from this slice on
+        board.take(port.read(), now)  # a command applies from this slice on
         board.advance(now)
         if k == 0:
             frame = board.sample_frame(now)
@@ -250,12 +302,16 @@ def serve_control(ctl, clients, board, port, now):
         elif words[0] == 'status':
             c.sendall(json.dumps(board.status()).encode() + b'\n')
         else:
-            c.sendall(json.dumps({'ok': False, 'error': f'unknown command {line!r}'}).encode() + b'\n')
+            c.sendall(
+                json.dumps({'ok': False, 'error': f'unknown command {line!r}'}).encode() + b'\n'
+            )
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
-    ap.add_argument('--link', default='/tmp/pam_board', help='symlink to the pty (the driver\'s port)')
+    ap.add_argument(
+        '--link', default='/tmp/pam_board', help='symlink to the pty (the driver\'s port)'
+    )
     ap.add_argument('--control', default=None, help='Unix socket for fault injection and status')
     ap.add_argument('--rate', type=float, default=1000.0, help='board sample rate [Hz]')
     ap.add_argument('--watchdog', type=float, default=0.1, help='board watchdog [s]')
@@ -263,7 +319,7 @@ def main(argv=None):
     ap.add_argument('--plant', default=None, help='plant YAML (default config/plant.yaml)')
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--position', type=float, default=1e-6, help='start position [m]')
-    args, _ = ap.parse_known_args(argv)     # ignore --ros-args from ros2 run
+    args, _ = ap.parse_known_args(argv)  # ignore --ros-args from ros2 run
     try:
         serve(args)
     except KeyboardInterrupt:

@@ -6,6 +6,7 @@
 - valve DAC: command volts relative to the valve centre -> DAC counts
   (centre, scale, limits); NaN, inf and absurd values never reach the DAC.
 """
+
 from __future__ import annotations
 
 import math
@@ -14,9 +15,9 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Encoder:
-    resolution: float = 1.0e-7      # [m/count]
-    sign: int = 1                   # +1 or -1: which way counts up
-    zero_offset: int = 0            # [counts] reading at x = 0
+    resolution: float = 1.0e-7  # [m/count]
+    sign: int = 1  # +1 or -1: which way counts up
+    zero_offset: int = 0  # [counts] reading at x = 0
 
     def __post_init__(self):
         if not (self.resolution > 0 and math.isfinite(self.resolution)):
@@ -38,15 +39,17 @@ class Encoder:
 
 @dataclass(frozen=True)
 class PressureSensor:
-    gain: float = 2.5e5             # [Pa/V] (1-5 V for 0..1 MPa absolute)
-    offset: float = -2.5e5          # [Pa] at 0 V
+    gain: float = 2.5e5  # [Pa/V] (1-5 V for 0..1 MPa absolute)
+    offset: float = -2.5e5  # [Pa] at 0 V
     adc_bits: int = 12
-    adc_reference: float = 5.0      # [V] full scale
+    adc_reference: float = 5.0  # [V] full scale
 
     def __post_init__(self):
         if not (self.gain > 0 and math.isfinite(self.gain) and math.isfinite(self.offset)):
-            raise ValueError(f'pressure sensor gain {self.gain!r} Pa/V must be positive and '
-                             f'offset {self.offset!r} Pa finite')
+            raise ValueError(
+                f'pressure sensor gain {self.gain!r} Pa/V must be positive and '
+                f'offset {self.offset!r} Pa finite'
+            )
         if not 8 <= self.adc_bits <= 16 or not self.adc_reference > 0:
             raise ValueError('adc_bits must be 8..16 and adc_reference positive')
 
@@ -73,10 +76,10 @@ class PressureSensor:
 
 @dataclass(frozen=True)
 class ValveDac:
-    centre: float = 5.0             # [V] absolute: the valve's centre (MPYE: 0-10 V, centre 5 V)
+    centre: float = 5.0  # [V] absolute: the valve's centre (MPYE: 0-10 V, centre 5 V)
     dac_bits: int = 16
-    dac_reference: float = 10.0     # [V] full scale
-    limit: float = 2.0              # [V] relative to the centre: the configured command limit
+    dac_reference: float = 10.0  # [V] full scale
+    limit: float = 2.0  # [V] relative to the centre: the configured command limit
 
     def __post_init__(self):
         if not 0 < self.centre < self.dac_reference:

@@ -1,6 +1,13 @@
-"""driver_node: the rig driver. Publishes the board's samples, executes valve commands, owns safety.
+"""driver_node: the rig driver: the board's samples out, valve commands in, safety.
 
     ros2 run pam_driver driver_node --ros-args -p port:=/dev/ttyACM0
+
+A lifecycle node (ros2/demos lifecycle_py): configure opens the port and
+configures the board; activate starts publishing samples and forwarding
+commands; deactivate, cleanup, shutdown and error put the valve safe (and
+cleanup/shutdown close the port). Unconfigured or inactive it commands
+nothing. ``autostart`` (default true) configures and activates at start, so
+`ros2 run` alone drives the rig.
 
 Publishes /pam/encoder, /pam/pressure_1, /pam/pressure_2 at the board's
 rate; subscribes /pam/valve_command; reports rates, CRC errors, lost frames,
@@ -10,6 +17,7 @@ DAC; a command watchdog; soft position limits and a pressure limit latch a
 fault (cleared by ~/clear_fault); e-stop on /pam/estop (std_msgs/Bool) and
 ~/estop; the board's own watchdog keeps the valve safe if this node dies.
 """
+
 from __future__ import annotations
 
 import sys
@@ -17,79 +25,139 @@ import threading
 import time
 
 import serial
-
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.node import Node
+from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from sensor_msgs.msg import FluidPressure
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
+from pam_common import topics
+from pam_common.messages import encoder_sample, fluid_pressure
+from pam_common.node import PAM_QOS, declare, diagnostics, run_node
 from pam_msgs.msg import EncoderSample, ValveCommand
-from pam_sim.node_tools import PAM_QOS, diagnostics, run_node
 
-from . import protocol as proto
+from . import board_protocol as proto
 from .backend import SerialBoard
 from .conversions import Encoder, PressureSensor, ValveDac
 from .safety import Limits, Supervisor
+from .schema import DRIVER_SCHEMA
 
 
-class DriverNode(Node):
+class DriverNode(LifecycleNode):
     def __init__(self):
         super().__init__('driver_node')
-        ro = dict(read_only=True)
-        decl = lambda n, v, d: self.declare_parameter(n, v, ParameterDescriptor(description=d, **ro))  # noqa: E731
-        decl('port', '/tmp/pam_board', 'serial port of the I/O board')
-        decl('baud', 1000000, 'baud rate')
-        decl('rate', 1000.0, 'board sample rate [Hz]')
-        decl('board_watchdog', 0.1, "the board's own watchdog [s]")
-        decl('command_timeout', 0.05, 'no valid command for this long -> safe state [s]')
-        decl('safe_mode', 'hold', '"hold" (valve centred) or "vent" (vent valve open)')
-        decl('voltage_limit', 2.0, 'command limit, relative to the valve centre [V]')
-        decl('position_min', -1.3e-3, 'soft limit [m]')
-        decl('position_max', 1.3e-3, 'soft limit [m]')
-        decl('pressure_max', 5.5e5, 'pressure limit [Pa abs]')
-        decl('encoder.resolution', 1.0e-7, '[m/count]')
-        decl('encoder.sign', 1, '+1 or -1')
-        decl('encoder.zero_offset', 0, '[counts]')
-        for k in (1, 2):
-            decl(f'pressure_{k}.gain', 2.5e5, '[Pa/V]')
-            decl(f'pressure_{k}.offset', -2.5e5, '[Pa] at 0 V')
-        decl('valve.centre', 5.0, '[V] absolute')
-        decl('frame_id', 'pam_encoder', 'frame of the encoder samples')
-        g = lambda n: self.get_parameter(n).value   # noqa: E731
-        mode = g('safe_mode')
-        if mode not in ('hold', 'vent'):
-            raise ValueError(f'safe_mode {mode!r} must be "hold" or "vent"')
-        self.safe_mode = proto.SAFE_VENT if mode == 'vent' else proto.SAFE_HOLD
-        self.encoder = Encoder(g('encoder.resolution'), int(g('encoder.sign')), int(g('encoder.zero_offset')))
-        self.sensors = [PressureSensor(g(f'pressure_{k}.gain'), g(f'pressure_{k}.offset')) for k in (1, 2)]
-        self.dac = ValveDac(centre=g('valve.centre'), limit=g('voltage_limit'))
-        self.supervisor = Supervisor(Limits(g('position_min'), g('position_max'), g('pressure_max'),
-                                            g('command_timeout')))
-        self.rate, self.board_watchdog = float(g('rate')), float(g('board_watchdog'))
-        self.frame_id = g('frame_id')
-        self.board = SerialBoard(g('port'), int(g('baud')))
+        p = declare(self, DRIVER_SCHEMA)  # validated as a whole; refuses a bad value
+        if p['encoder.sign'] not in (1, -1):
+            raise ValueError(f"encoder.sign {p['encoder.sign']} must be +1 or -1")
+        self.safe_mode = proto.SAFE_VENT if p['safe_mode'] == 'vent' else proto.SAFE_HOLD
+        self.encoder = Encoder(
+            p['encoder.resolution'], p['encoder.sign'], p['encoder.zero_offset']
+        )
+        self.sensors = [
+            PressureSensor(p[f'pressure_{k}.gain'], p[f'pressure_{k}.offset']) for k in (1, 2)
+        ]
+        self.dac = ValveDac(centre=p['valve.centre'], limit=p['voltage_limit'])
+        self.supervisor = Supervisor(
+            Limits(p['position_min'], p['position_max'], p['pressure_max'], p['command_timeout'])
+        )
+        self.rate, self.board_watchdog = p['rate'], p['board_watchdog']
+        self.frame_id = p['frame_id']
+        self.params = p
+        self.board = SerialBoard(p['port'], p['baud'])
 
-        self.pub_enc = self.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
-        self.pub_p = [self.create_publisher(FluidPressure, f'/pam/pressure_{k}', PAM_QOS) for k in (1, 2)]
-        self.create_subscription(ValveCommand, '/pam/valve_command', self.on_command, PAM_QOS)
-        self.create_subscription(Bool, '/pam/estop', lambda m: m.data and self.estop('topic'), 10)
+        self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
+        self.pub_p = [self.create_publisher(FluidPressure, t, PAM_QOS) for t in topics.PRESSURES]
+        self.create_subscription(ValveCommand, topics.VALVE_COMMAND, self.on_command, PAM_QOS)
+        self.create_subscription(Bool, topics.ESTOP, lambda m: m.data and self.estop('topic'), 10)
         self.create_service(Trigger, '~/estop', self.on_estop)
         self.create_service(Trigger, '~/clear_fault', self.on_clear)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.create_timer(1.0, self.publish_diagnostics)
-        self.lock = threading.Lock()          # the supervisor and the sample state
-        self.write_lock = threading.Lock()    # the serial port, written by two threads
+        self.lock = threading.Lock()  # the supervisor and the sample state
+        self.write_lock = threading.Lock()  # the serial port, written by two threads
         self.board_counter = [(0, 0)] * 1024  # our sample sequence -> the board's counter
-        self.last = (0.0, 0.0, 0.0)       # position, p1, p2 of the last sample
+        self.last = (0.0, 0.0, 0.0)  # position, p1, p2 of the last sample
         self.sequence = 0
         self.stats = dict(samples=0, timeouts=0, disconnects=0, limit_hits=0)
         self.window = (time.monotonic(), 0)
+        self.state_name = 'unconfigured'
+        self.active = False  # forwarding commands, publishing samples
+        self.running = False  # the I/O thread (configured)
+        self.thread = None
+        self.autostart_timer = None
+        self.get_logger().info(
+            f'driver_node: {p["port"]} at {self.rate:g} Hz, safe mode '
+            f'{p["safe_mode"]}, autostart {p["autostart"]}'
+        )
+        if p['autostart']:
+            self.autostart_timer = self.create_timer(1.0, self.autostart)
+            self.autostart()
+
+    def autostart(self):
+        if self.state_name == 'unconfigured':
+            self.trigger_configure()
+        if self.state_name == 'inactive':
+            self.trigger_activate()
+        if self.state_name == 'active' and self.autostart_timer is not None:
+            self.autostart_timer.cancel()
+            self.autostart_timer = None
+
+    # --- lifecycle ---
+    def on_configure(self, state):
+        if not self.connect():
+            return TransitionCallbackReturn.FAILURE
         self.running = True
-        self.thread = threading.Thread(target=self.io_loop, daemon=True)
+        self.thread = threading.Thread(target=self.io_loop, args=(True,), daemon=True)
         self.thread.start()
-        self.get_logger().info(f'driver_node: {g("port")} at {self.rate:g} Hz, safe mode {mode}')
+        self.state_name = 'inactive'
+        self.get_logger().info('configured: board open, valve safe until activated')
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_activate(self, state):
+        with self.lock:
+            self.supervisor.last_command_time = None  # wait for a fresh command
+        self.active = True
+        self.state_name = 'active'
+        self.get_logger().info('active: forwarding valve commands')
+        return super().on_activate(state)
+
+    def on_deactivate(self, state):
+        self.make_safe()
+        self.state_name = 'inactive'
+        self.get_logger().info('inactive: valve safe')
+        return super().on_deactivate(state)
+
+    def on_cleanup(self, state):
+        self.close_board()
+        self.state_name = 'unconfigured'
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_shutdown(self, state):
+        self.close_board()
+        self.state_name = 'finalized'
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_error(self, state):
+        self.close_board()
+        self.state_name = 'unconfigured'
+        return TransitionCallbackReturn.SUCCESS
+
+    def make_safe(self):
+        """Stop forwarding commands and put the valve safe now."""
+        self.active = False
+        try:
+            with self.write_lock:
+                self.board.safe()
+        except (ConnectionError, OSError, serial.SerialException):
+            pass
+
+    def close_board(self):
+        self.make_safe()
+        self.running = False
+        if self.thread is not None and self.thread is not threading.current_thread():
+            self.thread.join(timeout=1.0)
+        self.thread = None
+        self.board.close()
 
     # --- the board ---
     def connect(self) -> bool:
@@ -101,14 +169,13 @@ class DriverNode(Node):
             self.get_logger().warn(f'board not reachable: {exc}', throttle_duration_sec=2.0)
             return False
 
-    def io_loop(self):
-        connected = False
+    def io_loop(self, connected=False):
         silent_since = None
         while self.running:
             if not connected:
                 connected = self.connect()
                 if not connected:
-                    time.sleep(0.2)       # retry period while the port is absent
+                    time.sleep(0.2)  # retry period while the port is absent
                     continue
             try:
                 samples = self.board.read(timeout=2.0 / self.rate)
@@ -128,7 +195,9 @@ class DriverNode(Node):
                     self.stats['timeouts'] += 1
                     with self.lock:
                         self.supervisor.board_silent = True
-                    self.get_logger().warn('no valid sample from the board for 5 periods: valve safe')
+                    self.get_logger().warn(
+                        'no valid sample from the board for 5 periods: valve safe'
+                    )
                     try:
                         with self.write_lock:
                             self.board.safe()
@@ -150,35 +219,42 @@ class DriverNode(Node):
             self.supervisor.check(now, x, p1, p2, s.flags, board_safe_mask=0)
             if self.supervisor.latched and not was:
                 self.stats['limit_hits'] += 'e-stop' not in self.supervisor.latched
-                self.get_logger().error(f'FAULT: {self.supervisor.latched}; valve safe until cleared')
+                self.get_logger().error(
+                    f'FAULT: {self.supervisor.latched}; valve safe until cleared'
+                )
             self.last = (x, p1, p2)
             self.sequence += 1
             seq = self.sequence
             safe = self.supervisor.safe
-        if safe:
-            # commands go to the board as they arrive (on_command); while safe,
-            # the board is told so every sample
+        if safe or not self.active:
+            # commands go to the board as they arrive (on_command); while safe
+            # or inactive, the board is told so every sample
             try:
                 with self.write_lock:
                     self.board.safe()
             except ConnectionError:
                 return
         self.board_counter[seq % len(self.board_counter)] = (seq, s.counter)
-        stamp = self.get_clock().now().to_msg()
-        msg = EncoderSample(sequence=seq, counts=self.encoder.counts(s.encoder), position=x,
-                            resolution=self.encoder.resolution)
-        msg.header.stamp, msg.header.frame_id = stamp, self.frame_id
-        self.pub_enc.publish(msg)
-        for pub, p, sensor in zip(self.pub_p, (p1, p2), self.sensors):
-            fp = FluidPressure(fluid_pressure=p, variance=sensor.resolution ** 2 / 12.0)
-            fp.header = msg.header
-            pub.publish(fp)
         self.stats['samples'] += 1
+        if not self.active:
+            return
+        msg = encoder_sample(
+            self.get_clock().now().to_msg(),
+            self.frame_id,
+            seq,
+            self.encoder.counts(s.encoder),
+            self.encoder.resolution,
+        )
+        self.pub_enc.publish(msg)
+        for pub, p, sensor in zip(self.pub_p, (p1, p2), self.sensors, strict=False):
+            pub.publish(fluid_pressure(msg.header, p, sensor.resolution**2 / 12.0))
 
     # --- commands and safety ---
     def on_command(self, msg: ValveCommand):
         # straight to the board: waiting for the next sample would add a period
         # of delay, which the controller's loop does not have margin for
+        if not self.active:
+            return
         with self.lock:
             u = self.supervisor.on_command(msg.voltage, time.monotonic(), self.dac.clamp)
         if u is None:
@@ -186,9 +262,11 @@ class DriverNode(Node):
         seq, counter = self.board_counter[msg.answered_sequence % len(self.board_counter)]
         try:
             with self.write_lock:
-                self.board.command(self.dac.counts(u), counter if seq == msg.answered_sequence else 0)
+                self.board.command(
+                    self.dac.counts(u), counter if seq == msg.answered_sequence else 0
+                )
         except ConnectionError:
-            pass      # the I/O loop notices and reconnects
+            pass  # the I/O loop notices and reconnects
 
     def estop(self, source):
         with self.lock:
@@ -218,28 +296,44 @@ class DriverNode(Node):
         d = self.board.decoder
         with self.lock:
             sup = self.supervisor
-            values = dict(self.stats, **sup.counts, rate_hz=round((self.stats['samples'] - n0) / (now - t0), 1),
-                          crc_errors=d.crc_errors, bad_frames=d.bad_frames, lost_frames=d.lost_frames,
-                          skipped_bytes=d.skipped_bytes, safe=sup.safe, watchdog=sup.watchdog,
-                          board_silent=sup.board_silent,
-                          fault=sup.latched or 'none')
-            level = DiagnosticStatus.ERROR if sup.latched else (
-                DiagnosticStatus.WARN if sup.safe else DiagnosticStatus.OK)
-            message = sup.latched or ('safe (watchdog)' if sup.watchdog else 'safe (no command yet)'
-                                      if sup.safe else 'running')
+            values = dict(
+                self.stats,
+                **sup.counts,
+                rate_hz=round((self.stats['samples'] - n0) / (now - t0), 1),
+                crc_errors=d.crc_errors,
+                bad_frames=d.bad_frames,
+                lost_frames=d.lost_frames,
+                skipped_bytes=d.skipped_bytes,
+                safe=sup.safe,
+                watchdog=sup.watchdog,
+                board_silent=sup.board_silent,
+                fault=sup.latched or 'none',
+            )
+            level = (
+                DiagnosticStatus.ERROR
+                if sup.latched
+                else (DiagnosticStatus.WARN if sup.safe else DiagnosticStatus.OK)
+            )
+            values['lifecycle'] = self.state_name
+            message = sup.latched or (
+                f'{self.state_name}: valve safe'
+                if not self.active
+                else 'safe (watchdog)'
+                if sup.watchdog
+                else 'safe (no command yet)'
+                if sup.safe
+                else 'running'
+            )
         self.pub_diag.publish(diagnostics(self, 'pam_driver: board', level, message, values))
 
 
 def main(args=None):
     def stop(node):
-        node.running = False
-        try:
-            node.board.safe()         # leave the valve safe on the way out
-        except Exception:
-            pass
-        node.thread.join(timeout=1.0)
-        node.board.close()
-    return run_node('driver_node', DriverNode, (ValueError,), args, on_shutdown=stop)
+        node.close_board()  # leave the valve safe on the way out
+
+    return run_node(
+        'driver_node', DriverNode, (ValueError,), args, on_shutdown=stop, schema=DRIVER_SCHEMA
+    )
 
 
 if __name__ == '__main__':

@@ -1,6 +1,7 @@
 """The simulator graph, for a full ROS 2 install:
 
-    ros2 launch pam_experiments sim_graph.launch.py [variant:=pid] [clock_mode:=realtime] [bag:=bags/x]
+    ros2 launch pam_experiments sim_graph.launch.py [variant:=pid] [clock_mode:=realtime] \
+        [bag:=bags/x]
 
 sim_node (plant from config/plant.yaml), controller_node (config/controller.yaml)
 and the recorder; in lockstep the controller and the recorder run on sim
@@ -9,6 +10,7 @@ time. Command targets on /pam/target, or run the protocol with
 On machines without `ros2 launch`, `make positioning` starts the same
 processes (pam_experiments.main_job).
 """
+
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution, PythonExpression
@@ -22,20 +24,52 @@ def generate_launch_description():
     rate = LaunchConfiguration('rate')
     clock_mode = LaunchConfiguration('clock_mode')
     bag = LaunchConfiguration('bag')
-    sim_time = ParameterValue(PythonExpression(["'", clock_mode, "' == 'lockstep'"]), value_type=bool)
-    return LaunchDescription([
-        DeclareLaunchArgument('variant', default_value='proposed',
-                              description='proposed, pid or proposed_linear_d'),
-        DeclareLaunchArgument('rate', default_value='1000.0', description='sample rate [Hz]'),
-        DeclareLaunchArgument('clock_mode', default_value='lockstep', description='lockstep or realtime'),
-        DeclareLaunchArgument('bag', default_value='bags/sim_graph', description='new bag folder'),
-        Node(package='pam_sim', executable='sim_node', output='screen', parameters=[
-            PathJoinSubstitution([FindPackageShare('pam_sim'), 'config', 'plant.yaml']),
-            {'rate': ParameterValue(rate, value_type=float), 'clock_mode': clock_mode}]),
-        Node(package='pam_controller', executable='controller_node', output='screen', parameters=[
-            PathJoinSubstitution([FindPackageShare('pam_controller'), 'config', 'controller.yaml']),
-            {'variant': variant, 'sample_rate': ParameterValue(rate, value_type=float),
-             'use_sim_time': sim_time}]),
-        Node(package='pam_experiments', executable='recorder', output='screen',
-             parameters=[{'bag': bag, 'use_sim_time': sim_time}]),
-    ])
+    sim_time = ParameterValue(
+        PythonExpression(["'", clock_mode, "' == 'lockstep'"]), value_type=bool
+    )
+    return LaunchDescription(
+        [
+            DeclareLaunchArgument(
+                'variant',
+                default_value='proposed',
+                description='proposed, pid or proposed_linear_d',
+            ),
+            DeclareLaunchArgument('rate', default_value='1000.0', description='sample rate [Hz]'),
+            DeclareLaunchArgument(
+                'clock_mode', default_value='lockstep', description='lockstep or realtime'
+            ),
+            DeclareLaunchArgument(
+                'bag', default_value='bags/sim_graph', description='new bag folder'
+            ),
+            Node(
+                package='pam_sim',
+                executable='sim_node',
+                output='screen',
+                parameters=[
+                    PathJoinSubstitution([FindPackageShare('pam_sim'), 'config', 'plant.yaml']),
+                    {'rate': ParameterValue(rate, value_type=float), 'clock_mode': clock_mode},
+                ],
+            ),
+            Node(
+                package='pam_controller',
+                executable='controller_node',
+                output='screen',
+                parameters=[
+                    PathJoinSubstitution(
+                        [FindPackageShare('pam_controller'), 'config', 'controller.yaml']
+                    ),
+                    {
+                        'variant': variant,
+                        'sample_rate': ParameterValue(rate, value_type=float),
+                        'use_sim_time': sim_time,
+                    },
+                ],
+            ),
+            Node(
+                package='pam_experiments',
+                executable='recorder',
+                output='screen',
+                parameters=[{'bag': bag, 'use_sim_time': sim_time}],
+            ),
+        ]
+    )

@@ -7,6 +7,7 @@ frequency. Per target: mean and standard deviation beside the paper's.
 Figures like Fig. 14 (variants compared at 1 mm) and Fig. 15-17 (targets);
 a Markdown and CSV report. Units at this edge are um and mm.
 """
+
 from __future__ import annotations
 
 import csv
@@ -16,8 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
+from pam_common.paper import TABLE2_MEAN_UM as PAPER_MEAN_UM
+from pam_common.paper import TABLE2_STD_UM as PAPER_STD_UM
+from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
+
 from .bag import BagData
-from .protocol import PAPER_MEAN_UM, PAPER_STD_UM, PAPER_TARGETS
 
 UM, MM = 1e-6, 1e-3
 
@@ -26,14 +30,14 @@ UM, MM = 1e-6, 1e-3
 class RunResult:
     variant: str
     index: int
-    target: float              # [m]
+    target: float  # [m]
     seed: int
-    max_abs_error: float       # [m] Table 2 figure
-    half_range: float          # [m] residual vibration amplitude
-    frequency: float           # [Hz] dominant frequency of the error in the window (nan: none)
-    samples: int               # encoder samples in the window
-    t: np.ndarray              # [s] since the run start, whole run
-    error: np.ndarray          # [m] x_r - x over the whole run (before the step: to the start)
+    max_abs_error: float  # [m] Table 2 figure
+    half_range: float  # [m] residual vibration amplitude
+    frequency: float  # [Hz] dominant frequency of the error in the window (nan: none)
+    samples: int  # encoder samples in the window
+    t: np.ndarray  # [s] since the run start, whole run
+    error: np.ndarray  # [m] x_r - x over the whole run (before the step: to the start)
 
 
 def dominant_frequency(t: np.ndarray, e: np.ndarray) -> float:
@@ -57,20 +61,35 @@ def runs_from_bag(data: BagData, window: tuple | None = None) -> list[RunResult]
     out = []
     for ev in starts:
         if ev['run'] not in ends:
-            continue   # an interrupted run is not a figure
+            continue  # an interrupted run is not a figure
         t0 = ev['t']
         sel = (data.encoder_t >= t0) & (data.encoder_t < t0 + run_length)
         t = data.encoder_t[sel] - t0
         x = data.encoder_x[sel]
         target = np.where(t < step_time, start_position, ev['target'])
         err = target - x
-        win = (t >= window[0] - 1e-9) & (t < window[1] - 1e-9)   # [3 s, 5 s): the end sample is the next run's
+        win = (t >= window[0] - 1e-9) & (
+            t < window[1] - 1e-9
+        )  # [3 s, 5 s): the end sample is the next run's
         if not win.any():
-            raise ValueError(f'{data.path}: run {ev["run"]} has no encoder samples in its window {window} s')
+            raise ValueError(
+                f'{data.path}: run {ev["run"]} has no encoder samples in its window {window} s'
+            )
         ew, tw = err[win], t[win]
-        out.append(RunResult(data.variant, ev['run'], ev['target'], ev['seed'],
-                             float(np.abs(ew).max()), float(0.5 * np.ptp(ew)),
-                             dominant_frequency(tw, ew), int(win.sum()), t, err))
+        out.append(
+            RunResult(
+                data.variant,
+                ev['run'],
+                ev['target'],
+                ev['seed'],
+                float(np.abs(ew).max()),
+                float(0.5 * np.ptp(ew)),
+                dominant_frequency(tw, ew),
+                int(win.sum()),
+                t,
+                err,
+            )
+        )
     return out
 
 
@@ -79,15 +98,15 @@ class TargetRow:
     variant: str
     target: float
     runs: int
-    mean: float     # [m]
-    std: float      # [m] (sample standard deviation; 0 for one run)
+    mean: float  # [m]
+    std: float  # [m] (sample standard deviation; 0 for one run)
     residual: float  # [m] mean half range
     frequency: float  # [Hz] median dominant frequency
     paper_mean: float  # [m] or nan
     paper_std: float
 
 
-def table2(results: list[RunResult]) -> list[TargetRow]:
+def summarize(results: list[RunResult]) -> list[TargetRow]:
     rows = []
     keys = sorted({(r.variant, r.target) for r in results}, key=lambda k: (k[0], k[1]))
     for variant, target in keys:
@@ -95,49 +114,114 @@ def table2(results: list[RunResult]) -> list[TargetRow]:
         m = np.array([r.max_abs_error for r in rs])
         freqs = np.array([r.frequency for r in rs])
         paper = [i for i, t in enumerate(PAPER_TARGETS) if math.isclose(t, target, abs_tol=1e-9)]
-        rows.append(TargetRow(variant, target, len(rs), float(m.mean()),
-                              float(m.std(ddof=1)) if len(rs) > 1 else 0.0,
-                              float(np.mean([r.half_range for r in rs])),
-                              float(np.nanmedian(freqs)) if np.isfinite(freqs).any() else float('nan'),
-                              PAPER_MEAN_UM[paper[0]] * UM if paper else float('nan'),
-                              PAPER_STD_UM[paper[0]] * UM if paper else float('nan')))
+        rows.append(
+            TargetRow(
+                variant,
+                target,
+                len(rs),
+                float(m.mean()),
+                float(m.std(ddof=1)) if len(rs) > 1 else 0.0,
+                float(np.mean([r.half_range for r in rs])),
+                float(np.nanmedian(freqs)) if np.isfinite(freqs).any() else float('nan'),
+                PAPER_MEAN_UM[paper[0]] * UM if paper else float('nan'),
+                PAPER_STD_UM[paper[0]] * UM if paper else float('nan'),
+            )
+        )
     return rows
 
 
 def format_table(rows: list[TargetRow]) -> str:
-    lines = [f'{"variant":<18}{"target mm":>10}{"runs":>6}{"mean um":>10}{"std um":>9}'
-             f'{"resid um":>10}{"f Hz":>7}{"paper um":>10}{"paper std":>10}']
+    lines = [
+        f'{"variant":<18}{"target mm":>10}{"runs":>6}{"mean um":>10}{"std um":>9}'
+        f'{"resid um":>10}{"f Hz":>7}{"paper um":>10}{"paper std":>10}'
+    ]
     for r in rows:
-        lines.append(f'{r.variant:<18}{r.target / MM:>10.2f}{r.runs:>6}{r.mean / UM:>10.3f}'
-                     f'{r.std / UM:>9.3f}{r.residual / UM:>10.3f}{r.frequency:>7.1f}'
-                     f'{r.paper_mean / UM:>10.3f}{r.paper_std / UM:>10.3f}')
+        lines.append(
+            f'{r.variant:<18}{r.target / MM:>10.2f}{r.runs:>6}{r.mean / UM:>10.3f}'
+            f'{r.std / UM:>9.3f}{r.residual / UM:>10.3f}{r.frequency:>7.1f}'
+            f'{r.paper_mean / UM:>10.3f}{r.paper_std / UM:>10.3f}'
+        )
     return '\n'.join(lines)
 
 
-def write_report(out: Path, results: list[RunResult], bags: list[Path], rate_note: str = '') -> list[Path]:
+def write_report(
+    out: Path, results: list[RunResult], bags: list[Path], rate_note: str = ''
+) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
-    rows = table2(results)
+    rows = summarize(results)
     files = []
     with open(out / 'table2.csv', 'w', newline='') as f:
         w = csv.writer(f)
-        w.writerow(['variant', 'target_m', 'runs', 'mean_max_abs_error_m', 'std_m',
-                    'residual_half_range_m', 'dominant_frequency_hz', 'paper_mean_m', 'paper_std_m'])
+        w.writerow(
+            [
+                'variant',
+                'target_m',
+                'runs',
+                'mean_max_abs_error_m',
+                'std_m',
+                'residual_half_range_m',
+                'dominant_frequency_hz',
+                'paper_mean_m',
+                'paper_std_m',
+            ]
+        )
         for r in rows:
-            w.writerow([r.variant, r.target, r.runs, r.mean, r.std, r.residual, r.frequency,
-                        r.paper_mean, r.paper_std])
+            w.writerow(
+                [
+                    r.variant,
+                    r.target,
+                    r.runs,
+                    r.mean,
+                    r.std,
+                    r.residual,
+                    r.frequency,
+                    r.paper_mean,
+                    r.paper_std,
+                ]
+            )
     with open(out / 'runs.csv', 'w', newline='') as f:
         w = csv.writer(f)
-        w.writerow(['variant', 'run', 'target_m', 'seed', 'max_abs_error_m', 'half_range_m',
-                    'dominant_frequency_hz', 'window_samples'])
+        w.writerow(
+            [
+                'variant',
+                'run',
+                'target_m',
+                'seed',
+                'max_abs_error_m',
+                'half_range_m',
+                'dominant_frequency_hz',
+                'window_samples',
+            ]
+        )
         for r in results:
-            w.writerow([r.variant, r.index, r.target, r.seed, r.max_abs_error, r.half_range,
-                        r.frequency, r.samples])
+            w.writerow(
+                [
+                    r.variant,
+                    r.index,
+                    r.target,
+                    r.seed,
+                    r.max_abs_error,
+                    r.half_range,
+                    r.frequency,
+                    r.samples,
+                ]
+            )
     files += [out / 'table2.csv', out / 'runs.csv']
     files += write_figures(out, results)
-    md = ['# Positioning experiment', '', f'Bags: {", ".join(str(b) for b in bags)}.', rate_note, '',
-          'Figure per run: max |x_r - x| over 3-5 s (Table 2); residual: half the peak-to-peak '
-          'error over the same window; f: its dominant frequency.', '', '```',
-          format_table(rows), '```', '']
+    md = [
+        '# Positioning experiment',
+        '',
+        f'Bags: {", ".join(str(b) for b in bags)}.',
+        rate_note,
+        '',
+        'Figure per run: max |x_r - x| over 3-5 s (Table 2); residual: half the peak-to-peak '
+        'error over the same window; f: its dominant frequency.',
+        '',
+        '```',
+        format_table(rows),
+        '```',
+        '',
+    ]
     md += [f'![{p.stem}]({p.name})' for p in files if p.suffix == '.png']
     (out / 'report.md').write_text('\n'.join(md) + '\n')
     return [out / 'report.md'] + files
@@ -145,8 +229,10 @@ def write_report(out: Path, results: list[RunResult], bags: list[Path], rate_not
 
 def write_figures(out: Path, results: list[RunResult]) -> list[Path]:
     import matplotlib
+
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
+
     files = []
     variants = sorted({r.variant for r in results})
     # Fig. 14: the variants at the largest target, first run of each
@@ -155,7 +241,9 @@ def write_figures(out: Path, results: list[RunResult]) -> list[Path]:
     for v in variants:
         rs = [r for r in results if r.variant == v and r.target == target]
         if rs:
-            ax.plot(rs[0].t, rs[0].error / UM, label=f'{v} (max {rs[0].max_abs_error / UM:.2f} um)')
+            ax.plot(
+                rs[0].t, rs[0].error / UM, label=f'{v} (max {rs[0].max_abs_error / UM:.2f} um)'
+            )
     ax.set_ylim(-4, 4)
     ax.axvspan(3, 5, color='grey', alpha=0.1)
     ax.set_xlabel('t [s] from the run start (step at 1 s)')
@@ -171,9 +259,10 @@ def write_figures(out: Path, results: list[RunResult]) -> list[Path]:
     for v in variants:
         rs = [r for r in results if r.variant == v]
         targets = sorted({r.target for r in rs})
-        fig, axes = plt.subplots(len(targets), 1, figsize=(8, 1.8 * len(targets) + 0.6), sharex=True,
-                                 squeeze=False)
-        for ax, t in zip(axes[:, 0], targets):
+        fig, axes = plt.subplots(
+            len(targets), 1, figsize=(8, 1.8 * len(targets) + 0.6), sharex=True, squeeze=False
+        )
+        for ax, t in zip(axes[:, 0], targets, strict=False):
             run = next(r for r in rs if r.target == t)
             ax.plot(run.t, run.error / UM)
             ax.set_ylim(-3, 3)

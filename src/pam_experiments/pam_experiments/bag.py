@@ -6,6 +6,7 @@ and ``ros2 bag play`` on a full ROS 2 install read: each connection carries
 the message definition and the RIHS01 type hash, which for pam_msgs are
 computed from the installed interface files and equal those ROS generates.
 """
+
 from __future__ import annotations
 
 import json
@@ -14,7 +15,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
+from rosbags.interfaces import (
+    Qos,
+    QosDurability,
+    QosHistory,
+    QosLiveliness,
+    QosReliability,
+    QosTime,
+)
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
@@ -40,6 +48,7 @@ def pam_msgs_dir() -> Path:
     if env:
         return Path(env)
     from ament_index_python.packages import get_package_share_directory
+
     return Path(get_package_share_directory('pam_msgs')) / 'msg'
 
 
@@ -53,20 +62,64 @@ def typestore(msg_dir: Path | None = None):
     return store
 
 
-def qos(reliable: bool = True, depth: int = 100) -> Qos:
-    never = QosTime(sec=0x7FFFFFFF, nsec=0xFFFFFFFF)
-    return Qos(history=QosHistory.KEEP_LAST, depth=depth,
-               reliability=QosReliability.RELIABLE if reliable else QosReliability.BEST_EFFORT,
-               durability=QosDurability.VOLATILE, deadline=never, lifespan=never,
-               liveliness=QosLiveliness.AUTOMATIC, liveliness_lease_duration=never,
-               avoid_ros_namespace_conventions=False)
+NEVER = QosTime(sec=0x7FFFFFFF, nsec=0xFFFFFFFF)  # rosbag2's "infinite"
+
+
+def qos(reliable: bool = True, depth: int = 100, transient_local: bool = False) -> Qos:
+    """A rosbag2 offered-QoS record (for tools that write bags without a publisher)."""
+    return Qos(
+        history=QosHistory.KEEP_LAST,
+        depth=depth,
+        reliability=QosReliability.RELIABLE if reliable else QosReliability.BEST_EFFORT,
+        durability=QosDurability.TRANSIENT_LOCAL if transient_local else QosDurability.VOLATILE,
+        deadline=NEVER,
+        lifespan=NEVER,
+        liveliness=QosLiveliness.AUTOMATIC,
+        liveliness_lease_duration=NEVER,
+        avoid_ros_namespace_conventions=False,
+    )
+
+
+def qos_record(
+    history: int,
+    depth: int,
+    reliability: int,
+    durability: int,
+    liveliness: int,
+    deadline_ns: int = 0,
+    lifespan_ns: int = 0,
+    lease_ns: int = 0,
+    avoid_ros_namespace_conventions: bool = False,
+) -> Qos:
+    """A publisher's QoS (policy values as in rmw) as rosbag2 stores it; 0 durations are
+    the rmw default, which rosbag2 writes as infinite."""
+
+    def t(ns):
+        return NEVER if ns <= 0 else QosTime(sec=ns // 1_000_000_000, nsec=ns % 1_000_000_000)
+
+    return Qos(
+        history=QosHistory(history),
+        depth=depth,
+        reliability=QosReliability(reliability),
+        durability=QosDurability(durability),
+        deadline=t(deadline_ns),
+        lifespan=t(lifespan_ns),
+        liveliness=QosLiveliness(liveliness),
+        liveliness_lease_duration=t(lease_ns),
+        avoid_ros_namespace_conventions=avoid_ros_namespace_conventions,
+    )
 
 
 class BagWriter:
     """Writes raw (CDR) messages to a new rosbag2 bag."""
 
-    def __init__(self, path: str | os.PathLike, topics: dict[str, str] | None = None,
-                 storage: str = 'mcap', store=None):
+    def __init__(
+        self,
+        path: str | os.PathLike,
+        topics: dict[str, str] | None = None,
+        storage: str = 'mcap',
+        store=None,
+    ):
         if storage not in STORAGE:
             raise ValueError(f'storage {storage!r} is not one of {sorted(STORAGE)}')
         self.path = Path(path)
@@ -76,14 +129,24 @@ class BagWriter:
         self.topics = dict(topics or TOPICS)
         self._writer = Writer(self.path, version=9, storage_plugin=STORAGE[storage])
         self._writer.open()
-        self._connections = {
-            topic: self._writer.add_connection(topic, msgtype, typestore=self.store,
-                                               offered_qos_profiles=[qos()])
-            for topic, msgtype in self.topics.items()}
+        # a topic's connection is made with its first message, so that it can
+        # carry the QoS its publishers offer (ros2 bag play replays with it)
+        self._connections = {}
         self.written = {topic: 0 for topic in self.topics}
 
-    def write(self, topic: str, timestamp_ns: int, data: bytes) -> None:
-        self._writer.write(self._connections[topic], int(timestamp_ns), data)
+    def write(self, topic: str, timestamp_ns: int, data: bytes, offered_qos=None) -> None:
+        """``offered_qos``: a callable giving the publishers' [Qos], asked once, at
+        the topic's first message (default: reliable, volatile, keep last 100)."""
+        conn = self._connections.get(topic)
+        if conn is None:
+            profiles = list(offered_qos()) if offered_qos else []
+            conn = self._connections[topic] = self._writer.add_connection(
+                topic,
+                self.topics[topic],
+                typestore=self.store,
+                offered_qos_profiles=profiles or [qos()],
+            )
+        self._writer.write(conn, int(timestamp_ns), data)
         self.written[topic] += 1
 
     def write_message(self, topic: str, timestamp_ns: int, message) -> None:
@@ -102,6 +165,7 @@ class BagWriter:
 @dataclass
 class BagData:
     """What the analysis needs from a bag, as arrays (SI, time in s)."""
+
     path: Path
     encoder_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
     encoder_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
@@ -124,15 +188,27 @@ def _stamp(header) -> float:
 def read_bag(path: str | os.PathLike, store=None) -> BagData:
     """Read one experiment bag into arrays (stamps are the messages' own)."""
     from rosbags.highlevel import AnyReader
+
     path = Path(path)
     store = store or typestore()
     data = BagData(path)
     enc, cmd, p1, p2 = [], [], {}, {}
     with AnyReader([path], default_typestore=store) as reader:
         data.counts = {c.topic: c.msgcount for c in reader.connections}
-        wanted = [c for c in reader.connections if c.topic in (
-            '/pam/encoder', '/pam/valve_command', '/pam/pressure_1', '/pam/pressure_2',
-            '/pam/experiment/events', '/pam/experiment/parameters', '/pam/controller_state')]
+        wanted = [
+            c
+            for c in reader.connections
+            if c.topic
+            in (
+                '/pam/encoder',
+                '/pam/valve_command',
+                '/pam/pressure_1',
+                '/pam/pressure_2',
+                '/pam/experiment/events',
+                '/pam/experiment/parameters',
+                '/pam/controller_state',
+            )
+        ]
         seen_variant = False
         for conn, _, raw in reader.messages(connections=wanted):
             topic = conn.topic
@@ -145,7 +221,9 @@ def read_bag(path: str | os.PathLike, store=None) -> BagData:
             if topic == '/pam/encoder':
                 enc.append((_stamp(msg.header), msg.position, msg.sequence))
             elif topic == '/pam/valve_command':
-                cmd.append((msg.answered_stamp.sec + msg.answered_stamp.nanosec * 1e-9, msg.voltage))
+                cmd.append(
+                    (msg.answered_stamp.sec + msg.answered_stamp.nanosec * 1e-9, msg.voltage)
+                )
             elif topic == '/pam/pressure_1':
                 p1[_stamp(msg.header)] = msg.fluid_pressure
             elif topic == '/pam/pressure_2':

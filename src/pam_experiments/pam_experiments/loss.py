@@ -8,6 +8,7 @@ carries the sequence of the sample it answers; encoder samples with no
 recorded command are reported apart, as unanswered: a sample the controller
 never answered (e.g. while it started) is not a lost message.
 """
+
 from __future__ import annotations
 
 from .bag import TOPICS, typestore
@@ -47,5 +48,8 @@ class LossCounter:
                 published[topic] = 0
                 lost[topic] = 0
         samples, answers = self.seen['/pam/encoder'], self.seen['/pam/valve_command']
-        return dict(published=published, lost=lost,
-                    unanswered_samples=len(samples - answers) if samples else 0)
+        return dict(
+            published=published,
+            lost=lost,
+            unanswered_samples=len(samples - answers) if samples else 0,
+        )

@@ -9,6 +9,7 @@ ROS domain of its own with localhost discovery; waits for the runs; stops
 everything cleanly so the bag is closed; then analyses the bags and prints
 Table 2 beside the paper and writes the report and figures.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,9 +24,10 @@ from pathlib import Path
 
 from ament_index_python.packages import get_package_prefix
 
+from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
+
 from .analysis import format_table
-from .analyze import analyze
-from .protocol import PAPER_TARGETS
+from .analyze_bags import analyze
 
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
 
@@ -42,8 +44,9 @@ class Graph:
 
     def start(self, name, argv):
         log = open(self.logdir / f'{name}.log', 'w')
-        p = subprocess.Popen(argv, env=self.env, stdout=log, stderr=subprocess.STDOUT,
-                             start_new_session=True)
+        p = subprocess.Popen(
+            argv, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+        )
         self.procs.append((name, p, log))
         return p
 
@@ -68,24 +71,70 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
     bag = out / 'bags' / variant
     logdir = out / 'logs' / variant
     logdir.mkdir(parents=True, exist_ok=True)
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-               PYTHONUNBUFFERED='1')
+    env = dict(
+        os.environ,
+        ROS_DOMAIN_ID=str(domain),
+        ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+        PYTHONUNBUFFERED='1',
+    )
     graph = Graph(env, logdir)
     targets = '[' + ','.join(repr(float(t)) for t in args.targets) + ']'
     try:
-        graph.start('sim', [executable('pam_sim', 'sim_node'), '--ros-args',
-                            '-p', f'rate:={args.rate}', '-p', 'clock_mode:=lockstep'])
-        graph.start('controller', [executable('pam_controller', 'controller_node'), '--ros-args',
-                                   '-p', 'use_sim_time:=true', '-p', f'sample_rate:={args.rate}',
-                                   '-p', f'variant:={variant}'])
-        recorder = graph.start('recorder', [executable('pam_experiments', 'recorder'), '--ros-args',
-                                            '-p', 'use_sim_time:=true', '-p', f'bag:={bag}',
-                                            '-p', f'storage:={args.storage}'])
+        graph.start(
+            'sim',
+            [
+                executable('pam_sim', 'sim_node'),
+                '--ros-args',
+                '-p',
+                f'rate:={args.rate}',
+                '-p',
+                'clock_mode:=lockstep',
+            ],
+        )
+        graph.start(
+            'controller',
+            [
+                executable('pam_controller', 'controller_node'),
+                '--ros-args',
+                '-p',
+                'use_sim_time:=true',
+                '-p',
+                f'sample_rate:={args.rate}',
+                '-p',
+                f'variant:={variant}',
+            ],
+        )
+        recorder = graph.start(
+            'recorder',
+            [
+                executable('pam_experiments', 'recorder'),
+                '--ros-args',
+                '-p',
+                'use_sim_time:=true',
+                '-p',
+                f'bag:={bag}',
+                '-p',
+                f'storage:={args.storage}',
+            ],
+        )
         wait_for_log(graph, 'recorder', 'recording', recorder, 60)
-        runner = graph.start('runner', [executable('pam_experiments', 'positioning'), '--ros-args',
-                                        '-p', 'use_sim_time:=true', '-p', f'targets:={targets}',
-                                        '-p', f'runs_per_target:={args.runs}',
-                                        '-p', f'seed_base:={args.seed}', '-p', 'min_recorders:=1'])
+        runner = graph.start(
+            'runner',
+            [
+                executable('pam_experiments', 'positioning'),
+                '--ros-args',
+                '-p',
+                'use_sim_time:=true',
+                '-p',
+                f'targets:={targets}',
+                '-p',
+                f'runs_per_target:={args.runs}',
+                '-p',
+                f'seed_base:={args.seed}',
+                '-p',
+                'min_recorders:=1',
+            ],
+        )
         n_runs = len(args.targets) * args.runs
         t0 = time.monotonic()
         shown = 0
@@ -97,14 +146,23 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
                 left = (time.monotonic() - t0) / done * (n_runs - done)
                 print(f'  {variant}: {done}/{n_runs} runs, about {left:.0f} s left', flush=True)
         if runner.returncode != 0:
-            raise RuntimeError(f'the runner failed ({runner.returncode}):\n{graph.output("runner")[-3000:]}')
+            raise RuntimeError(
+                f'the runner failed ({runner.returncode}):\n{graph.output("runner")[-3000:]}'
+            )
         # no new samples, then let the recorder take what is still in flight
         graph.stop('sim')
         graph.stop('controller')
         time.sleep(1.0)
         graph.stop('recorder')
-        print('  ' + next(line for line in graph.output('recorder').splitlines()
-                          if line.startswith('recorder: ')), flush=True)
+        print(
+            '  '
+            + next(
+                line
+                for line in graph.output('recorder').splitlines()
+                if line.startswith('recorder: ')
+            ),
+            flush=True,
+        )
     finally:
         graph.stop()
     return bag
@@ -120,15 +178,25 @@ def wait_for_log(graph, name, text, proc, timeout):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
-    ap.add_argument('--full', action='store_true',
-                    help='the paper protocol: 7 targets x 20 runs (overrides --targets/--runs)')
-    ap.add_argument('--variants', default='proposed,pid', help='controller variants, comma separated')
+    ap.add_argument(
+        '--full',
+        action='store_true',
+        help='the paper protocol: 7 targets x 20 runs (overrides --targets/--runs)',
+    )
+    ap.add_argument(
+        '--variants', default='proposed,pid', help='controller variants, comma separated'
+    )
     ap.add_argument('--targets', default=None, help='targets in mm, comma separated')
     ap.add_argument('--runs', type=int, default=2, help='runs per target')
     ap.add_argument('--rate', type=float, default=1000.0, help='sample rate of the graph [Hz]')
     ap.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
     ap.add_argument('--seed', type=int, default=0, help='seed of the first run')
-    ap.add_argument('--out', type=Path, default=None, help='results folder (default results/positioning/<time>)')
+    ap.add_argument(
+        '--out',
+        type=Path,
+        default=None,
+        help='results folder (default results/positioning/<time>)',
+    )
     args = ap.parse_args(argv)
     if args.full:
         args.targets, args.runs = PAPER_TARGETS, 20
@@ -142,8 +210,11 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     variants = [v.strip() for v in args.variants.split(',') if v.strip()]
     n = len(args.targets) * args.runs
-    print(f'positioning experiment on the simulator graph: {len(variants)} variant(s) x {n} runs x '
-          f'5 s at {args.rate:g} Hz (lockstep) -> {out}', flush=True)
+    print(
+        f'positioning experiment on the simulator graph: {len(variants)} variant(s) x {n} runs x '
+        f'5 s at {args.rate:g} Hz (lockstep) -> {out}',
+        flush=True,
+    )
     domain = int(os.environ.get('PAM_EXPERIMENT_DOMAIN', (os.getpid() % 90) + 101))
     bags = []
     for k, variant in enumerate(variants):

@@ -11,6 +11,7 @@ real time and on the rig. Events (run start, step, end) go to
 nodes to /pam/experiment/parameters, both as JSON, for the recorder and the
 analysis. The schedule is pam_experiments.protocol; this node only wires it.
 """
+
 from __future__ import annotations
 
 import json
@@ -18,25 +19,18 @@ import sys
 import time
 
 import rclpy
-from rcl_interfaces.msg import ParameterDescriptor
 from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.duration import Duration
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
 
+from pam_common.node import EVENTS_QOS, LATCHED_QOS, PAM_QOS, declare
+from pam_common.schema import SchemaError
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
-from pam_sim.node_tools import PAM_QOS
 
-from .protocol import PAPER_TARGETS, Protocol, RunSequencer
-
-# events are kept for late joiners: a recorder whose subscription matches a
-# moment after the first event still gets it
-EVENTS_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
-                        history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-LATCHED = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                     history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+from .positioning_protocol import Protocol, RunSequencer
+from .schema import RUNNER_SCHEMA
 
 
 def _stamp(msg) -> float:
@@ -46,29 +40,17 @@ def _stamp(msg) -> float:
 class PositioningRunner(Node):
     def __init__(self):
         super().__init__('positioning')
-        ro = dict(read_only=True)
-        self.declare_parameter('targets', list(PAPER_TARGETS), ParameterDescriptor(
-            description='targets [m], in order', **ro))
-        self.declare_parameter('runs_per_target', 20, ParameterDescriptor(**ro))
-        self.declare_parameter('run_length', 5.0, ParameterDescriptor(description='[s]', **ro))
-        self.declare_parameter('step_time', 1.0, ParameterDescriptor(description='[s]', **ro))
-        self.declare_parameter('window', [3.0, 5.0], ParameterDescriptor(
-            description='[s] after the run start: the figure window', **ro))
-        self.declare_parameter('start_position', 1.0e-6, ParameterDescriptor(description='[m]', **ro))
-        self.declare_parameter('seed_base', 0, ParameterDescriptor(**ro))
-        self.declare_parameter('reset_service', '/sim_node/reset', ParameterDescriptor(
-            description='plant reset service; "" on a rig (then settle_time is waited)', **ro))
-        self.declare_parameter('settle_time', 3.0, ParameterDescriptor(
-            description='[s] on a rig: time at the start position before each run', **ro))
-        self.declare_parameter('min_recorders', 0, ParameterDescriptor(
-            description='wait until this many subscribers listen to the events before starting', **ro))
-        self.declare_parameter('describe_nodes', ['sim_node', 'controller_node'], ParameterDescriptor(
-            description='nodes whose parameters are recorded with the experiment', **ro))
-        g = lambda n: self.get_parameter(n).value   # noqa: E731
-        self.protocol = Protocol(targets=tuple(g('targets')), runs_per_target=int(g('runs_per_target')),
-                                 run_length=float(g('run_length')), step_time=float(g('step_time')),
-                                 window=tuple(g('window')), start_position=float(g('start_position')),
-                                 seed_base=int(g('seed_base')))
+        self.values = declare(self, RUNNER_SCHEMA)
+        g = self.values.__getitem__
+        self.protocol = Protocol(
+            targets=tuple(g('targets')),
+            runs_per_target=int(g('runs_per_target')),
+            run_length=float(g('run_length')),
+            step_time=float(g('step_time')),
+            window=tuple(g('window')),
+            start_position=float(g('start_position')),
+            seed_base=int(g('seed_base')),
+        )
         self.sequencer = RunSequencer(self.protocol)
         self.reset_name = g('reset_service')
         self.settle_time = float(g('settle_time'))
@@ -79,26 +61,37 @@ class PositioningRunner(Node):
 
         self.pub_target = self.create_publisher(PositionTarget, '/pam/target', 10)
         self.pub_events = self.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
-        self.pub_params = self.create_publisher(String, '/pam/experiment/parameters', LATCHED)
+        self.pub_params = self.create_publisher(String, '/pam/experiment/parameters', LATCHED_QOS)
         self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, PAM_QOS)
         # the controller's own account of its target: a target is only taken as
         # sent once the controller shows it (discovery can lose the first ones)
         self.create_subscription(ControllerState, '/pam/controller_state', self.on_state, PAM_QOS)
         self.controller_target = None
-        self.awaiting = None          # (target, wall time to publish it again)
-        self.step_check = None        # (sample time by which the step must show, run)
+        self.awaiting = None  # (target, wall time to publish it again)
+        self.step_check = None  # (sample time by which the step must show, run)
         self.reset = self.create_client(ResetPlant, self.reset_name) if self.reset_name else None
-        self.pending = None            # sample time at which the armed run starts
+        self.pending = None  # sample time at which the armed run starts
         self.wall_start = time.monotonic()
         self.done = rclpy.task.Future()
         self.described = False
 
     # --- parameters of the experiment and the nodes, recorded once ---
     def describe(self):
-        record = {'protocol': {k: getattr(self.protocol, k) for k in (
-            'targets', 'runs_per_target', 'run_length', 'step_time', 'window', 'start_position',
-            'seed_base')}}
-        for name in self.get_parameter('describe_nodes').value:
+        record = {
+            'protocol': {
+                k: getattr(self.protocol, k)
+                for k in (
+                    'targets',
+                    'runs_per_target',
+                    'run_length',
+                    'step_time',
+                    'window',
+                    'start_position',
+                    'seed_base',
+                )
+            }
+        }
+        for name in self.values['describe_nodes']:
             record[name] = self.node_parameters(name)
         self.pub_params.publish(String(data=json.dumps(record)))
         self.described = True
@@ -106,12 +99,15 @@ class PositioningRunner(Node):
     def node_parameters(self, name: str) -> dict:
         lister = self.create_client(ListParameters, f'/{name}/list_parameters')
         getter = self.create_client(GetParameters, f'/{name}/get_parameters')
-        if not (lister.wait_for_service(timeout_sec=5.0) and getter.wait_for_service(timeout_sec=5.0)):
+        if not (
+            lister.wait_for_service(timeout_sec=5.0) and getter.wait_for_service(timeout_sec=5.0)
+        ):
             return {'error': f'node {name} did not answer'}
         names = self._call(lister, ListParameters.Request()).result.names
         values = self._call(getter, GetParameters.Request(names=names)).values
         from rclpy.parameter import parameter_value_to_python
-        return {n: parameter_value_to_python(v) for n, v in zip(names, values)}
+
+        return {n: parameter_value_to_python(v) for n, v in zip(names, values, strict=False)}
 
     def _call(self, client, request):
         future = client.call_async(request)
@@ -131,8 +127,10 @@ class PositioningRunner(Node):
             due, run = self.step_check
             self.step_check = None
             if msg.target != run.target:
-                self.get_logger().warn(f'run {run.index}: the stamped step did not arrive in time; '
-                                       'sent again (the step is late in this run)')
+                self.get_logger().warn(
+                    f'run {run.index}: the stamped step did not arrive in time; '
+                    'sent again (the step is late in this run)'
+                )
                 self.pub_target.publish(PositionTarget(position=run.target))
 
     def arm(self, t: float, delay: float | None = None):
@@ -146,15 +144,17 @@ class PositioningRunner(Node):
         else:
             t0 = round((t + (self.arm_delay if delay is None else delay)) * 1000.0) / 1000.0
             start = PositionTarget(position=self.protocol.start_position, restart=True)
-            start.header.stamp.sec, start.header.stamp.nanosec = divmod(int(round(t0 * 1e9)),
-                                                                        1_000_000_000)
+            start.header.stamp.sec, start.header.stamp.nanosec = divmod(
+                int(round(t0 * 1e9)), 1_000_000_000
+            )
             req = ResetPlant.Request(position=self.protocol.start_position, seed=run.seed)
             req.at = start.header.stamp
             self.reset_future = self.reset.call_async(req)
             self.pub_target.publish(start)
         step = PositionTarget(position=run.target)
         step.header.stamp.sec, step.header.stamp.nanosec = divmod(
-            int(round((t0 + self.protocol.step_time) * 1e9)), 1_000_000_000)
+            int(round((t0 + self.protocol.step_time) * 1e9)), 1_000_000_000
+        )
         self.pub_target.publish(step)
         self.step_check = (t0 + self.protocol.step_time + 0.05, run)
         self.pending = t0
@@ -173,16 +173,20 @@ class PositioningRunner(Node):
             self.arm(t)
             return
         if self.pending is not None:
-            if self.reset_future is not None and self.reset_future.done() \
-                    and not self.reset_future.result().success:
+            if (
+                self.reset_future is not None
+                and self.reset_future.done()
+                and not self.reset_future.result().success
+            ):
                 result, self.reset_future = self.reset_future.result(), None
                 message = result.message
                 if result.late:
                     # The arming messages reached the graph after their sample
                     # (a stall). Arm the run again, later than the step already
                     # sent, whose stamp then falls before the new reset.
-                    self.get_logger().warn(f'run {self.sequencer.current.index}: {message}; '
-                                           'armed again')
+                    self.get_logger().warn(
+                        f'run {self.sequencer.current.index}: {message}; armed again'
+                    )
                     self.arm(t, self.protocol.step_time + self.arm_delay)
                     return
                 self.get_logger().error(f'reset refused: {message}')
@@ -191,13 +195,17 @@ class PositioningRunner(Node):
             if t + 1e-9 < self.pending:
                 return
             if self.reset_future is not None and not self.reset_future.done():
-                return      # the run begins at t0 all the same, once the sim has answered
+                return  # the run begins at t0 all the same, once the sim has answered
             t0, self.pending = self.pending, None
-            if self.reset is not None and abs(msg.position - self.protocol.start_position) > \
-                    0.5 * msg.resolution:
-                self.get_logger().warn(f'run {self.sequencer.current.index}: the plant was at '
-                                       f'{msg.position * 1e6:.1f} um, not reset to the start, at '
-                                       f'{t0:.3f} s (the reset came late): this run will not repeat')
+            if (
+                self.reset is not None
+                and abs(msg.position - self.protocol.start_position) > 0.5 * msg.resolution
+            ):
+                self.get_logger().warn(
+                    f'run {self.sequencer.current.index}: the plant was at '
+                    f'{msg.position * 1e6:.1f} um, not reset to the start, at '
+                    f'{t0:.3f} s (the reset came late): this run will not repeat'
+                )
             self.sequencer.begin(t0)
             self.event('run_start', t0, self.sequencer.current)
             return
@@ -210,14 +218,16 @@ class PositioningRunner(Node):
             self.pub_target.publish(PositionTarget(position=self.protocol.start_position))
             self.awaiting = (self.protocol.start_position, time.monotonic() + 0.1)
         elif kind == 'step':
-            self.event('step', t, run)      # the target itself went out stamped at the start
+            self.event('step', t, run)  # the target itself went out stamped at the start
         elif kind == 'end':
             self.event('run_end', t, run)
             n = len(self.sequencer.runs)
             done = run.index + 1
             wall = time.monotonic() - self.wall_start
-            self.get_logger().info(f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm); '
-                                   f'{wall:.0f} s so far, about {wall / done * (n - done):.0f} s left')
+            self.get_logger().info(
+                f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm); '
+                f'{wall:.0f} s so far, about {wall / done * (n - done):.0f} s left'
+            )
         elif kind == 'done':
             self.event('done', t)
             if not self.done.done():
@@ -229,23 +239,31 @@ class PositioningRunner(Node):
             raise RuntimeError(f'reset service {self.reset_name} is not available')
         # a target lost to discovery would spoil a run: start once the
         # controller listens to the targets (and the recorders to the events)
-        wanted = int(self.get_parameter('min_recorders').value)
+        wanted = int(self.values['min_recorders'])
         deadline = time.monotonic() + 30.0
-        while (self.pub_events.get_subscription_count() < wanted
-               or self.pub_target.get_subscription_count() < 1):
+        while (
+            self.pub_events.get_subscription_count() < wanted
+            or self.pub_target.get_subscription_count() < 1
+        ):
             if time.monotonic() > deadline:
-                raise RuntimeError('within 30 s, no controller subscribed to /pam/target or fewer '
-                                   f'than {wanted} recorder(s) to /pam/experiment/events')
+                raise RuntimeError(
+                    'within 30 s, no controller subscribed to /pam/target or fewer '
+                    f'than {wanted} recorder(s) to /pam/experiment/events'
+                )
             rclpy.spin_once(self, timeout_sec=0.05)
         self.describe()
 
 
 def main(args=None):
+    argv = sys.argv[1:] if args is None else args
+    if any(a.startswith('--describe-parameters') for a in argv):
+        print(RUNNER_SCHEMA.listing())
+        return 0
     rclpy.init(args=args)
     try:
         node = PositioningRunner()
         node.start()
-    except (ValueError, RuntimeError) as exc:
+    except (ValueError, RuntimeError, SchemaError) as exc:
         print(f'positioning: refusing to start: {exc}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2

@@ -17,6 +17,7 @@ not run further ahead of it than its lockstep_max_lead: on 2 cores a
 lockstep loop that runs flat out starves the recorder, which then loses
 samples however deep its queue (a 23 min run lost 35 % of them).
 """
+
 from __future__ import annotations
 
 import importlib
@@ -24,25 +25,29 @@ import json
 import sys
 from pathlib import Path
 
-from rcl_interfaces.msg import ParameterDescriptor
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from std_msgs.msg import UInt64
 
-from pam_sim.node_tools import diagnostics, run_node
+from pam_common.node import declare, diagnostics, run_node
 
-from .bag import TOPICS, BagWriter
+from .bag import TOPICS, BagWriter, qos_record
 from .loss import LossCounter
+from .schema import RECORDER_SCHEMA
 
 # 10 s of history at 1 kHz on the reading side: with 1000 the recorder lost
 # 120-900 samples while a lockstep run outpaced it on 2 loaded cores (its
 # queue stayed full and dropped the oldest); with 10000 it lost none.
-RELIABLE = QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE,
-                      history=HistoryPolicy.KEEP_LAST)
-LATCHED = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
-                     history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+RELIABLE = QoSProfile(
+    depth=10000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
+)
+LATCHED = QoSProfile(
+    depth=1000,
+    reliability=ReliabilityPolicy.RELIABLE,
+    history=HistoryPolicy.KEEP_LAST,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
 
 
 def ros_type(name: str):
@@ -53,21 +58,22 @@ def ros_type(name: str):
 class Recorder(Node):
     def __init__(self):
         super().__init__('recorder')
-        self.declare_parameter('bag', '', ParameterDescriptor(
-            description='path of the new bag (a folder); required', read_only=True))
-        self.declare_parameter('storage', 'mcap', ParameterDescriptor(
-            description='"mcap" or "sqlite3"', read_only=True))
-        path = self.get_parameter('bag').value
+        p = declare(self, RECORDER_SCHEMA)
+        path, storage = p['bag'], p['storage']
         if not path:
             raise ValueError('parameter "bag" (the path of the new bag) is required')
-        storage = self.get_parameter('storage').value
         self.writer = BagWriter(path, TOPICS, storage=storage)
         self.loss = LossCounter()
         self.received = {t: 0 for t in TOPICS}
         for topic, type_name in TOPICS.items():
             qos = LATCHED if topic.startswith('/pam/experiment/') else RELIABLE
-            self.create_subscription(ros_type(type_name), topic,
-                                     lambda data, t=topic: self.on_message(t, data), qos, raw=True)
+            self.create_subscription(
+                ros_type(type_name),
+                topic,
+                lambda data, t=topic: self.on_message(t, data),
+                qos,
+                raw=True,
+            )
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.pub_progress = self.create_publisher(UInt64, '/pam/recorder/progress', 10)
         self.last_encoder = 0
@@ -78,40 +84,76 @@ class Recorder(Node):
     def publish_diagnostics(self):
         values = {f'received {t}': n for t, n in self.received.items()}
         values.update({f'lost {t}': n for t, n in self.loss.summary()['lost'].items()})
-        level = DiagnosticStatus.WARN if any(self.loss.summary()['lost'].values()) else DiagnosticStatus.OK
-        self.pub_diag.publish(diagnostics(self, 'pam_experiments: recorder', level,
-                                          str(self.writer.path), values))
+        level = (
+            DiagnosticStatus.WARN
+            if any(self.loss.summary()['lost'].values())
+            else DiagnosticStatus.OK
+        )
+        self.pub_diag.publish(
+            diagnostics(self, 'pam_experiments: recorder', level, str(self.writer.path), values)
+        )
 
     def on_message(self, topic: str, data: bytes):
         self.received[topic] += 1
-        self.writer.write(topic, self.get_clock().now().nanoseconds, data)
+        self.writer.write(
+            topic, self.get_clock().now().nanoseconds, data, lambda: self.offered_qos(topic)
+        )
         number = self.loss.observe(topic, data)
         if topic == '/pam/encoder' and number > self.last_encoder:
             self.last_encoder = number
             if number % 100 == 0:
                 self.publish_progress()
 
+    def offered_qos(self, topic: str) -> list:
+        """The distinct QoS profiles the topic's publishers offer, as rosbag2 records them."""
+        out = []
+        for info in self.get_publishers_info_by_topic(topic):
+            q = info.qos_profile
+            rec = qos_record(
+                q.history.value,
+                q.depth,
+                q.reliability.value,
+                q.durability.value,
+                q.liveliness.value,
+                q.deadline.nanoseconds,
+                q.lifespan.nanoseconds,
+                q.liveliness_lease_duration.nanoseconds,
+                q.avoid_ros_namespace_conventions,
+            )
+            if rec not in out:
+                out.append(rec)
+        return out
+
     def publish_progress(self):
         if self.last_encoder:
             self.pub_progress.publish(UInt64(data=self.last_encoder))
 
     def close(self):
-        summary = dict(received=self.received, written=dict(self.writer.written),
-                       **self.loss.summary())
+        summary = dict(
+            received=self.received, written=dict(self.writer.written), **self.loss.summary()
+        )
         self.writer.set_custom_data('pam_recording_summary', json.dumps(summary))
         self.writer.close()
         Path(str(self.writer.path) + '.summary.json').write_text(json.dumps(summary, indent=2))
         lost = summary['lost']
-        print(f"recorder: {self.writer.path}: received {sum(self.received.values())} messages, "
-              f"wrote {sum(self.writer.written.values())}; lost (sequence gaps): "
-              + ', '.join(f'{t} {n} of {summary["published"][t]}' for t, n in lost.items())
-              + f"; encoder samples without a recorded answer: {summary['unanswered_samples']}",
-              file=sys.stderr)
+        print(
+            f"recorder: {self.writer.path}: received {sum(self.received.values())} messages, "
+            f"wrote {sum(self.writer.written.values())}; lost (sequence gaps): "
+            + ', '.join(f'{t} {n} of {summary["published"][t]}' for t, n in lost.items())
+            + f"; encoder samples without a recorded answer: {summary['unanswered_samples']}",
+            file=sys.stderr,
+        )
 
 
 def main(args=None):
-    return run_node('recorder', Recorder, (ValueError, FileExistsError), args,
-                    on_shutdown=lambda node: node.close())
+    return run_node(
+        'recorder',
+        Recorder,
+        (ValueError, FileExistsError),
+        args,
+        on_shutdown=lambda node: node.close(),
+        schema=RECORDER_SCHEMA,
+    )
 
 
 if __name__ == '__main__':

@@ -9,6 +9,7 @@ rise lies within half a step of the commanded one (0.25 .. 0.75 um for 0.5
 um). Runs offline on the same compiled plant and controller as the nodes
 (pam_sim.plant, pam_controller.controller); no rclpy.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,16 +24,16 @@ from pam_controller.controller import Controller
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
 
-BASES = (0.5e-3, 1.0e-3, 0.0, -0.5e-3, -1.0e-3)      # Fig. 18 (a)-(e)
+BASES = (0.5e-3, 1.0e-3, 0.0, -0.5e-3, -1.0e-3)  # Fig. 18 (a)-(e)
 
 
 @dataclass
 class Staircase:
-    base: float                 # [m]
-    t: np.ndarray               # [s]
-    x: np.ndarray               # [m] encoder
-    target: np.ndarray          # [m]
-    rises: np.ndarray           # [m] measured rise per stair
+    base: float  # [m]
+    t: np.ndarray  # [s]
+    x: np.ndarray  # [m] encoder
+    target: np.ndarray  # [m]
+    rises: np.ndarray  # [m] measured rise per stair
     step: float
 
     @property
@@ -44,11 +45,13 @@ class Staircase:
         return bool(self.max_deviation <= 0.5 * self.step)
 
 
-def staircase(plant_params, config, base, rate=1e4, step=0.5e-6, stairs=6, dwell=1.0,
-              settle=2.0, seed=0) -> Staircase:
+def staircase(
+    plant_params, config, base, rate=1e4, step=0.5e-6, stairs=6, dwell=1.0, settle=2.0, seed=0
+) -> Staircase:
     # at rest at the base with the valve at S(base): a rig that sat there
-    plant = Plant(plant_params, 1.0 / rate, seed=seed, position=base,
-                  voltage=float(config.feedforward(base)))
+    plant = Plant(
+        plant_params, 1.0 / rate, seed=seed, position=base, voltage=float(config.feedforward(base))
+    )
     ctrl = Controller(config, 1.0 / rate)
     n_settle, n_dwell = int(settle * rate), int(dwell * rate)
     n = n_settle + stairs * n_dwell
@@ -62,10 +65,10 @@ def staircase(plant_params, config, base, rate=1e4, step=0.5e-6, stairs=6, dwell
         x = plant.measured_position()
         xs[k], targets[k] = x, target
         plant.step(ctrl.step(x))
-    levels = [xs[n_settle - n_dwell // 2:n_settle].mean()]
+    levels = [xs[n_settle - n_dwell // 2 : n_settle].mean()]
     for j in range(stairs):
         end = n_settle + (j + 1) * n_dwell
-        levels.append(xs[end - n_dwell // 2:end].mean())
+        levels.append(xs[end - n_dwell // 2 : end].mean())
     return Staircase(base, np.arange(n) / rate, xs, targets, np.diff(levels), step)
 
 
@@ -84,25 +87,34 @@ def main(argv=None):
         # the target must stay inside the working range
         b = min(base, cfg.position_max - 7 * args.step * 1e-6)
         results.append(staircase(params, cfg, b, args.rate, args.step * 1e-6, dwell=args.dwell))
-    print(f'Resolution test (Fig. 18), {args.variant}, {args.rate:g} Hz, stairs of {args.step:g} um '
-          f'every {args.dwell:g} s')
+    print(
+        f'Resolution test (Fig. 18), {args.variant}, {args.rate:g} Hz, stairs of {args.step:g} um '
+        f'every {args.dwell:g} s'
+    )
     print(f'{"base mm":>9}  {"measured rises um":<40}{"max dev um":>11}  resolved')
     for r in results:
-        print(f'{r.base * 1e3:>9.3f}  {" ".join(f"{v * 1e6:5.2f}" for v in r.rises):<40}'
-              f'{r.max_deviation * 1e6:>11.2f}  {"yes" if r.resolved else "no"}')
+        print(
+            f'{r.base * 1e3:>9.3f}  {" ".join(f"{v * 1e6:5.2f}" for v in r.rises):<40}'
+            f'{r.max_deviation * 1e6:>11.2f}  {"yes" if r.resolved else "no"}'
+        )
     if args.out:
         import matplotlib
+
         matplotlib.use('Agg')
         import matplotlib.pyplot as plt
+
         args.out.mkdir(parents=True, exist_ok=True)
         fig, axes = plt.subplots(len(results), 1, figsize=(7, 2 * len(results)), sharex=True)
-        for ax, r in zip(axes, results):
+        for ax, r in zip(axes, results, strict=False):
             ax.plot(r.t, (r.x - r.base) * 1e6, lw=0.8, label='encoder')
             ax.plot(r.t, (r.target - r.base) * 1e6, 'k--', lw=0.8, label='target')
             ax.set_ylabel(f'{r.base * 1e3:+.2f} mm\n[um]', fontsize=8)
             ax.set_xlim(1.5, r.t[-1])
             shown = r.t >= 1.5
-            ax.set_ylim(((r.x[shown] - r.base).min() - 0.5e-6) * 1e6, ((r.x[shown] - r.base).max() + 0.5e-6) * 1e6)
+            ax.set_ylim(
+                ((r.x[shown] - r.base).min() - 0.5e-6) * 1e6,
+                ((r.x[shown] - r.base).max() + 0.5e-6) * 1e6,
+            )
         axes[0].legend(fontsize=7)
         axes[0].set_title('Fig. 18 (sim): resolution test, 0.5 um stairs')
         axes[-1].set_xlabel('t [s]')

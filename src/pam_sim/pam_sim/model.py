@@ -28,6 +28,7 @@ the friction regime frozen over a step and both friction events located
 inside the step: a stop where v crosses zero, a breakaway where |F1 - F2|
 crosses F_s. This keeps the stick-slip timing from depending on the step.
 """
+
 from __future__ import annotations
 
 import math
@@ -78,19 +79,19 @@ NOISE_DT = INDEX['noise_interval']
 TIME_STEP = INDEX['time_step']
 
 # --- state vector layout ---
-S_X = 0          # position [m]
-S_V = 1          # velocity [m/s]
-S_P1 = 2         # muscle 1 absolute pressure [Pa]
-S_P2 = 3         # muscle 2 absolute pressure [Pa]
-S_SPOOL = 4      # spool position in command units [V]
-S_STUCK = 5      # 1.0 while the guide holds the mover (static friction)
-S_TIME = 6       # simulated time [s]
-S_U_NOISE = 7    # current valve input noise [V]
-S_RIPPLE = 8     # current supply pressure deviation [Pa]
-S_NOISE_PHASE = 9   # internal steps since the last noise draw
-S_STEPS = 10     # internal steps since reset
+S_X = 0  # position [m]
+S_V = 1  # velocity [m/s]
+S_P1 = 2  # muscle 1 absolute pressure [Pa]
+S_P2 = 3  # muscle 2 absolute pressure [Pa]
+S_SPOOL = 4  # spool position in command units [V]
+S_STUCK = 5  # 1.0 while the guide holds the mover (static friction)
+S_TIME = 6  # simulated time [s]
+S_U_NOISE = 7  # current valve input noise [V]
+S_RIPPLE = 8  # current supply pressure deviation [Pa]
+S_NOISE_PHASE = 9  # internal steps since the last noise draw
+S_STEPS = 10  # internal steps since reset
 S_U_CLAMPED = 11  # commands clamped or replaced since reset
-S_CREEP = 12     # relaxed position z of the creep element [m]
+S_CREEP = 12  # relaxed position z of the creep element [m]
 N_STATE = 13
 
 RNG_PROCESS = 0
@@ -182,7 +183,9 @@ def nozzle_flow(p, area, p_up, p_down):
     else:
         r_lin = p[R_LIN]
         if r > r_lin:
-            psi_lin = math.sqrt(2.0 * k / (k - 1.0) * (r_lin ** (2.0 / k) - r_lin ** ((k + 1.0) / k)))
+            psi_lin = math.sqrt(
+                2.0 * k / (k - 1.0) * (r_lin ** (2.0 / k) - r_lin ** ((k + 1.0) / k))
+            )
             psi = psi_lin * (1.0 - r) / (1.0 - r_lin)
         else:
             psi = math.sqrt(2.0 * k / (k - 1.0) * (r ** (2.0 / k) - r ** ((k + 1.0) / k)))
@@ -211,7 +214,7 @@ def pressure_rates(p, x, v, p1, p2, spool, supply):
     m2 = nozzle_flow(p, se12, supply, p2) - nozzle_flow(p, se23, p2, p[P_ATM])
     base = p[V_MUSCLE] + p[V_TUBE]
     dv = p[DV_DEPS]
-    vol1 = base + dv * x      # muscle 1 contracts by x and grows
+    vol1 = base + dv * x  # muscle 1 contracts by x and grows
     vol2 = base - dv * x
     n = p[N_POLY]
     rt = p[R_GAS] * p[TEMP]
@@ -258,7 +261,7 @@ def _stuck_part(p, st, u, supply, h):
     st[S_P1] = p1 + 0.5 * h * (d1a + d1b)
     st[S_P2] = p2 + 0.5 * h * (d2a + d2b)
     st[S_SPOOL] = spool1
-    st[S_CREEP] = x + (st[S_CREEP] - x) * math.exp(-h / p[T_CREEP])   # exact: x is held
+    st[S_CREEP] = x + (st[S_CREEP] - x) * math.exp(-h / p[T_CREEP])  # exact: x is held
     st[S_V] = 0.0
 
 
@@ -442,7 +445,7 @@ def reset(p, st, rng, x0, u0, seed):
     seed_streams(rng, seed)
     pr = equilibrium_pressures(p, u0, p[P_SUPPLY])
     st[S_X] = x0
-    st[S_CREEP] = x0          # relaxed
+    st[S_CREEP] = x0  # relaxed
     st[S_P1] = pr[0]
     st[S_P2] = pr[1]
     st[S_SPOOL] = u0

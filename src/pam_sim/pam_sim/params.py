@@ -6,6 +6,7 @@ tests. This module knows each parameter's unit and physical range and refuses
 a file that is incomplete, has unknown keys or a value out of range, naming
 the parameter and what is accepted. No rclpy here.
 """
+
 from __future__ import annotations
 
 import math
@@ -36,8 +37,16 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec('a1', 'N/Pa', 1.0e-6, 1.0e-1, 'force per gauge pressure, eq. (1)'),
     ParamSpec('b0', 'N/m', -1.0e8, 1.0e8, 'force per contraction, eq. (1)'),
     ParamSpec('b1', 'N/(Pa m)', -1.0e3, 1.0e3, 'force per contraction and pressure, eq. (1)'),
-    ParamSpec('b2', 'N/(Pa^2 m)', -1.0e-2, 1.0e-2, 'force per contraction and pressure squared, eq. (1)'),
-    ParamSpec('creep_stiffness', 'N/m', 0.0, 1.0e8, 'pair stiffness that relaxes (rubber creep); 0 = eq. (1) alone'),
+    ParamSpec(
+        'b2', 'N/(Pa^2 m)', -1.0e-2, 1.0e-2, 'force per contraction and pressure squared, eq. (1)'
+    ),
+    ParamSpec(
+        'creep_stiffness',
+        'N/m',
+        0.0,
+        1.0e8,
+        'pair stiffness that relaxes (rubber creep); 0 = eq. (1) alone',
+    ),
     ParamSpec('creep_time', 's', 1.0e-3, 1.0e3, 'relaxation time of creep_stiffness'),
     ParamSpec('muscle_volume', 'm^3', 1.0e-7, 1.0e-2, 'muscle volume V0 at zero contraction'),
     ParamSpec('tube_volume', 'm^3', 0.0, 1.0e-2, 'dead volume of tubes and fittings'),
@@ -48,23 +57,33 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec('gas_constant', 'J/(kg K)', 100.0, 1000.0, 'specific gas constant of air'),
     ParamSpec('heat_capacity_ratio', '1', 1.01, 1.67, 'kappa of the nozzle flow'),
     ParamSpec('polytropic_index', '1', 1.0, 1.67, 'n of the chamber pressure dynamics'),
-    ParamSpec('linear_flow_ratio', '1', 0.9, 0.99999, 'pressure ratio above which the flow is linearised'),
+    ParamSpec(
+        'linear_flow_ratio', '1', 0.9, 0.99999, 'pressure ratio above which the flow is linearised'
+    ),
     ParamSpec('valve_max_area', 'm^2', 1.0e-8, 1.0e-4, 'effective area of one fully open edge'),
     ParamSpec('valve_full_open_voltage', 'V', 0.1, 10.0, 'spool voltage for full opening'),
     ParamSpec('valve_edge_width', 'V', 1.0e-3, 5.0, 'softness of the metering edges'),
-    ParamSpec('valve_exhaust_ratio', '1', 0.05, 20.0, 'exhaust edge area relative to the supply edge'),
+    ParamSpec(
+        'valve_exhaust_ratio', '1', 0.05, 20.0, 'exhaust edge area relative to the supply edge'
+    ),
     ParamSpec('valve_bandwidth', 'Hz', 1.0, 1.0e4, 'first-order spool bandwidth'),
     ParamSpec('valve_voltage_limit', 'V', 0.1, 10.0, 'the valve input range, +/-'),
     ParamSpec('coulomb_friction', 'N', 0.0, 1.0e3, 'dynamic friction, Fig. 3(a)'),
     ParamSpec('static_friction', 'N', 0.0, 1.0e3, 'static friction limit, Fig. 3(b)'),
-    ParamSpec('stribeck_velocity', 'm/s', 1.0e-9, 1.0, 'velocity scale of the static-to-dynamic drop'),
+    ParamSpec(
+        'stribeck_velocity', 'm/s', 1.0e-9, 1.0, 'velocity scale of the static-to-dynamic drop'
+    ),
     ParamSpec('stick_velocity', 'm/s', 0.0, 1.0e-3, '|v| below which the mover is at a stop'),
     ParamSpec('encoder_resolution', 'm', 1.0e-10, 1.0e-4, 'size of one encoder count'),
     ParamSpec('pressure_resolution', 'Pa', 0.0, 1.0e5, 'pressure sensor quantum (0 = none)'),
     ParamSpec('pressure_noise', 'Pa', 0.0, 1.0e5, 'pressure sensor noise, standard deviation'),
     ParamSpec('command_noise', 'V', 0.0, 1.0, 'valve input noise, standard deviation'),
-    ParamSpec('supply_ripple', 'Pa', 0.0, 1.0e5, 'supply pressure fluctuation, standard deviation'),
-    ParamSpec('supply_ripple_bandwidth', 'Hz', 1.0e-3, 1.0e4, 'bandwidth of the supply fluctuation'),
+    ParamSpec(
+        'supply_ripple', 'Pa', 0.0, 1.0e5, 'supply pressure fluctuation, standard deviation'
+    ),
+    ParamSpec(
+        'supply_ripple_bandwidth', 'Hz', 1.0e-3, 1.0e4, 'bandwidth of the supply fluctuation'
+    ),
     ParamSpec('noise_interval', 's', 1.0e-6, 1.0e-2, 'period of the process-noise clock'),
     ParamSpec('time_step', 's', 1.0e-7, 1.0e-3, 'internal integration step'),
 )
@@ -80,13 +99,16 @@ class ParameterError(ValueError):
 def _check_value(name: str, value) -> float:
     spec = SPEC[name]
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ParameterError(f'plant parameter {name!r} must be a number in [{spec.unit}], '
-                             f'got {value!r}')
+        raise ParameterError(
+            f'plant parameter {name!r} must be a number in [{spec.unit}], got {value!r}'
+        )
     value = float(value)
     if not math.isfinite(value) or not spec.low <= value <= spec.high:
-        raise ParameterError(f'plant parameter {name!r} = {value!r} {spec.unit} is outside its '
-                             f'physical range [{spec.low:g}, {spec.high:g}] {spec.unit} '
-                             f'({spec.description})')
+        raise ParameterError(
+            f'plant parameter {name!r} = {value!r} {spec.unit} is outside its '
+            f'physical range [{spec.low:g}, {spec.high:g}] {spec.unit} '
+            f'({spec.description})'
+        )
     return value
 
 
@@ -143,8 +165,9 @@ class PlantParams:
         try:
             plant = doc[node]['ros__parameters']['plant']
         except (TypeError, KeyError):
-            raise ParameterError(f'{path}: expected "{node}: ros__parameters: plant:" with the '
-                                 'plant parameters') from None
+            raise ParameterError(
+                f'{path}: expected "{node}: ros__parameters: plant:" with the plant parameters'
+            ) from None
         if not isinstance(plant, dict):
             raise ParameterError(f'{path}: "plant" must be a mapping of parameter: value')
         try:
@@ -159,19 +182,24 @@ class PlantParams:
 
 def _check_consistency(v: Mapping[str, float]) -> None:
     if v['static_friction'] < v['coulomb_friction']:
-        raise ParameterError(f"static_friction ({v['static_friction']} N) must be at least "
-                             f"coulomb_friction ({v['coulomb_friction']} N)")
+        raise ParameterError(
+            f"static_friction ({v['static_friction']} N) must be at least "
+            f"coulomb_friction ({v['coulomb_friction']} N)"
+        )
     if v['supply_pressure'] <= v['atmospheric_pressure']:
         raise ParameterError('supply_pressure must exceed atmospheric_pressure')
     h, noise = v['time_step'], v['noise_interval']
     if abs(noise / h - round(noise / h)) > 1e-6:
-        raise ParameterError(f'noise_interval ({noise} s) must be a whole multiple of time_step '
-                             f'({h} s)')
+        raise ParameterError(
+            f'noise_interval ({noise} s) must be a whole multiple of time_step ({h} s)'
+        )
     # A contracted muscle must keep a positive volume over the whole stroke.
     v_min = v['muscle_volume'] + v['tube_volume'] - v['volume_per_contraction'] * v['end_stop']
     if v_min <= 0.0:
-        raise ParameterError('muscle_volume + tube_volume - volume_per_contraction * end_stop '
-                             f'= {v_min:g} m^3 must be positive')
+        raise ParameterError(
+            'muscle_volume + tube_volume - volume_per_contraction * end_stop '
+            f'= {v_min:g} m^3 must be positive'
+        )
 
 
 def default_plant_file() -> Path:
@@ -181,6 +209,7 @@ def default_plant_file() -> Path:
         return Path(env)
     try:
         from ament_index_python.packages import get_package_share_directory
+
         share = Path(get_package_share_directory('pam_sim')) / 'config' / 'plant.yaml'
         if share.is_file():
             return share
@@ -193,6 +222,8 @@ def steps_per_period(params: PlantParams, period: float) -> int:
     """Internal steps in one sample period; the period must be a whole multiple."""
     n = period / params.time_step
     if n < 0.5 or abs(n - round(n)) > 1e-6:
-        raise ParameterError(f'sample period {period} s must be a whole multiple of the plant '
-                             f'time_step {params.time_step} s')
+        raise ParameterError(
+            f'sample period {period} s must be a whole multiple of the plant '
+            f'time_step {params.time_step} s'
+        )
     return int(round(n))

@@ -9,6 +9,7 @@
 The sensors follow the rig: the encoder is quantised (100 nm), the pressure
 sensors are noisy and quantised (0.0012 MPa); noise is seeded.
 """
+
 from __future__ import annotations
 
 import math
@@ -20,8 +21,14 @@ from .params import ParameterError, PlantParams, steps_per_period
 
 
 class Plant:
-    def __init__(self, params: PlantParams, period: float, seed: int = 0,
-                 position: float = 1.0e-6, voltage: float = 0.0):
+    def __init__(
+        self,
+        params: PlantParams,
+        period: float,
+        seed: int = 0,
+        position: float = 1.0e-6,
+        voltage: float = 0.0,
+    ):
         self.params = params
         self.period = float(period)
         self._p = params.vector()
@@ -38,14 +45,22 @@ class Plant:
     def reset(self, position: float = 1.0e-6, seed: int | None = None, voltage: float = 0.0):
         """Back to rest at ``position`` [m]; ``seed`` None keeps the noise stream going."""
         if not math.isfinite(position) or abs(position) >= self.params.end_stop:
-            raise ParameterError(f'reset position {position!r} m must be finite and inside the '
-                                 f'end stops +/-{self.params.end_stop} m')
+            raise ParameterError(
+                f'reset position {position!r} m must be finite and inside the '
+                f'end stops +/-{self.params.end_stop} m'
+            )
         if seed is None:
             saved = self.rng.copy()
         elif seed < 0 or seed >= 2**63:
             raise ParameterError(f'seed {seed!r} must be in [0, 2^63)')
-        model.reset(self._p, self.state, self.rng, float(position), float(voltage),
-                    0 if seed is None else int(seed))
+        model.reset(
+            self._p,
+            self.state,
+            self.rng,
+            float(position),
+            float(voltage),
+            0 if seed is None else int(seed),
+        )
         if seed is None:
             self.rng[:] = saved
         self.seed = seed if seed is not None else getattr(self, 'seed', 0)
@@ -62,8 +77,10 @@ class Plant:
         return self.encoder_counts() * self.params.encoder_resolution
 
     def measured_pressures(self) -> tuple[float, float]:
-        return (model.measure_pressure(self._p, self.state, self.rng, 1),
-                model.measure_pressure(self._p, self.state, self.rng, 2))
+        return (
+            model.measure_pressure(self._p, self.state, self.rng, 1),
+            model.measure_pressure(self._p, self.state, self.rng, 2),
+        )
 
     # --- truth, for analysis and tests ---
     @property

@@ -5,6 +5,7 @@ many runs at once -- different targets and seeds per run -- in parallel over
 the machine's cores. Each run is the same code path as a single run, so a
 batch gives, run for run, the single-run result. No rclpy.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -12,16 +13,33 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from pam_controller import core
+from pam_controller.config import ControllerConfig
 from pam_sim import model as plant_model
 from pam_sim.params import PlantParams, steps_per_period
 
-from . import core
-from .config import ControllerConfig
-
 
 @numba.njit(cache=True)
-def _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u,
-             x0, target, seed, n_samples, step_sample, win_start, win_end, decimate, trace):
+def _run_one(
+    p,
+    n_sub,
+    cfg,
+    s_x,
+    s_u,
+    d_x,
+    d_p,
+    cpv_p,
+    cpv_u,
+    x0,
+    target,
+    seed,
+    n_samples,
+    step_sample,
+    win_start,
+    win_end,
+    decimate,
+    trace,
+):
     st = np.zeros(plant_model.N_STATE)
     rng = np.zeros(2, dtype=np.uint64)
     plant_model.reset(p, st, rng, x0, 0.0, seed)
@@ -57,12 +75,48 @@ def _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u,
 
 
 @numba.njit(cache=True, parallel=True)
-def _run_batch(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, x0, targets, seeds,
-               n_samples, step_sample, win_start, win_end, decimate, traces, out):
+def _run_batch(
+    p,
+    n_sub,
+    cfg,
+    s_x,
+    s_u,
+    d_x,
+    d_p,
+    cpv_p,
+    cpv_u,
+    x0,
+    targets,
+    seeds,
+    n_samples,
+    step_sample,
+    win_start,
+    win_end,
+    decimate,
+    traces,
+    out,
+):
     for r in numba.prange(targets.shape[0]):
-        a, b, c = _run_one(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, x0, targets[r],
-                           seeds[r], n_samples, step_sample, win_start, win_end, decimate,
-                           traces[r])
+        a, b, c = _run_one(
+            p,
+            n_sub,
+            cfg,
+            s_x,
+            s_u,
+            d_x,
+            d_p,
+            cpv_p,
+            cpv_u,
+            x0,
+            targets[r],
+            seeds[r],
+            n_samples,
+            step_sample,
+            win_start,
+            win_end,
+            decimate,
+            traces[r],
+        )
         out[r, 0] = a
         out[r, 1] = b
         out[r, 2] = c
@@ -70,20 +124,28 @@ def _run_batch(p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, x0, targets, see
 
 @dataclass
 class PositioningResult:
-    targets: np.ndarray           # [m] per run
+    targets: np.ndarray  # [m] per run
     seeds: np.ndarray
-    max_abs_error: np.ndarray     # [m] max |x_r - x_measured| over the window (Table 2 figure)
-    half_range: np.ndarray        # [m] half the peak-to-peak of the error over the window
+    max_abs_error: np.ndarray  # [m] max |x_r - x_measured| over the window (Table 2 figure)
+    half_range: np.ndarray  # [m] half the peak-to-peak of the error over the window
     final_true_error: np.ndarray  # [m] x_r - x_true at the end
-    traces: np.ndarray | None     # (runs, samples/decimate, 5): x_true, x_meas, u, P1-P2, phase
+    traces: np.ndarray | None  # (runs, samples/decimate, 5): x_true, x_meas, u, P1-P2, phase
     sample_period: float
     decimate: int
 
 
-def run_positioning(plant: PlantParams, controller: ControllerConfig, targets, seeds,
-                    sample_rate: float = 1.0e4, duration: float = 5.0, step_time: float = 1.0,
-                    window: tuple[float, float] = (3.0, 5.0), start_position: float = 1.0e-6,
-                    trace_decimate: int = 0) -> PositioningResult:
+def run_positioning(
+    plant: PlantParams,
+    controller: ControllerConfig,
+    targets,
+    seeds,
+    sample_rate: float = 1.0e4,
+    duration: float = 5.0,
+    step_time: float = 1.0,
+    window: tuple[float, float] = (3.0, 5.0),
+    start_position: float = 1.0e-6,
+    trace_decimate: int = 0,
+) -> PositioningResult:
     """The positioning protocol for each (target, seed) pair, in parallel.
 
     trace_decimate > 0 also returns every trace_decimate-th sample of each run.
@@ -107,8 +169,29 @@ def run_positioning(plant: PlantParams, controller: ControllerConfig, targets, s
     n_trace = (n_samples + trace_decimate - 1) // trace_decimate if trace_decimate > 0 else 1
     traces = np.zeros((targets.size, n_trace, 5))
     out = np.zeros((targets.size, 3))
-    _run_batch(plant.vector(), n_sub, controller.vector(period), *controller.tables(),
-               float(start_position), targets, seeds, n_samples, step_sample, win_start,
-               win_end, int(trace_decimate), traces, out)
-    return PositioningResult(targets, seeds, out[:, 0], out[:, 1], out[:, 2],
-                             traces if trace_decimate > 0 else None, period, trace_decimate)
+    _run_batch(
+        plant.vector(),
+        n_sub,
+        controller.vector(period),
+        *controller.tables(),
+        float(start_position),
+        targets,
+        seeds,
+        n_samples,
+        step_sample,
+        win_start,
+        win_end,
+        int(trace_decimate),
+        traces,
+        out,
+    )
+    return PositioningResult(
+        targets,
+        seeds,
+        out[:, 0],
+        out[:, 1],
+        out[:, 2],
+        traces if trace_decimate > 0 else None,
+        period,
+        trace_decimate,
+    )

@@ -1,14 +1,15 @@
 """analyze: Table 2, residual vibration and figures from experiment bags.
 
-    ros2 run pam_experiments analyze BAG [BAG ...] [--out DIR]
+ros2 run pam_experiments analyze BAG [BAG ...] [--out DIR]
 """
+
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
 
-from .analysis import format_table, runs_from_bag, table2, write_report
+from .analysis import format_table, runs_from_bag, summarize, write_report
 from .bag import read_bag, typestore
 
 
@@ -21,7 +22,7 @@ def analyze(bags, out: Path | None, note: str = ''):
         if not runs:
             raise ValueError(f'{bag}: no complete run (no run_start/run_end events) in the bag')
         results += runs
-    rows = table2(results)
+    rows = summarize(results)
     files = write_report(out, results, [Path(b) for b in bags], note) if out else []
     return results, rows, files
 

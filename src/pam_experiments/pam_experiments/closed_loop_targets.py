@@ -1,6 +1,6 @@
 """The simulator's closed-loop calibration targets T4-T6 (design brief section 5) beside the paper.
 
-    python -m pam_controller.closed_loop_targets [--runs 20]
+    python -m pam_experiments.closed_loop_targets [--runs 20]
 
 T4  PID baseline, 1 mm step: residual vibration about 2.8 um
 T5  proposed, 1 mm step: about 0.8 um; Table 2 errors below 1 um
@@ -9,6 +9,7 @@ T6  run-to-run scatter of the Table 2 figure: std 0.03-0.06 um over 20 runs;
 Residual vibration = half the peak-to-peak error over 3-5 s; frequency = the
 dominant line of the true-position error over 3-5 s. 10 kHz, default plant.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -16,9 +17,9 @@ import sys
 
 import numpy as np
 
+from pam_controller.config import default_config_file, load_config
 from pam_sim.params import PlantParams
 
-from .config import default_config_file, load_config
 from .offline import run_positioning
 from .table2 import PAPER_MEAN_UM, TARGETS_MM
 
@@ -53,21 +54,33 @@ def main(argv=None):
     m = pro_t.max_abs_error.reshape(len(TARGETS_MM), n) * 1e6
     print(f'Closed-loop calibration targets, {n} runs, 10 kHz, default plant')
     print(f'{"id":<4}{"observation":<52}{"paper":<18}{"simulator"}')
-    print(f'{"T4":<4}{"PID residual vibration at 1 mm [um]":<52}{"2.8":<18}'
-          f'{pid1.half_range.mean() * 1e6:.2f} (max |e| {pid1.max_abs_error.mean() * 1e6:.2f})')
-    print(f'{"T5":<4}{"proposed residual vibration at 1 mm [um]":<52}{"0.8":<18}'
-          f'{pro1.half_range.mean() * 1e6:.2f}')
-    print(f'{"":<4}{"proposed Table 2 mean per target [um]":<52}'
-          f'{" ".join(f"{v:.2f}" for v in PAPER_MEAN_UM):<18}')
+    print(
+        f'{"T4":<4}{"PID residual vibration at 1 mm [um]":<52}{"2.8":<18}'
+        f'{pid1.half_range.mean() * 1e6:.2f} (max |e| {pid1.max_abs_error.mean() * 1e6:.2f})'
+    )
+    print(
+        f'{"T5":<4}{"proposed residual vibration at 1 mm [um]":<52}{"0.8":<18}'
+        f'{pro1.half_range.mean() * 1e6:.2f}'
+    )
+    print(
+        f'{"":<4}{"proposed Table 2 mean per target [um]":<52}'
+        f'{" ".join(f"{v:.2f}" for v in PAPER_MEAN_UM):<18}'
+    )
     print(f'{"":<56}{" ".join(f"{v:.2f}" for v in m.mean(axis=1))}')
-    print(f'{"":<4}{"ratio PID / proposed residual at 1 mm":<52}{"3.5":<18}'
-          f'{pid1.half_range.mean() / pro1.half_range.mean():.2f}')
-    print(f'{"T6":<4}{"run-to-run std of the Table 2 figure [um]":<52}{"0.03-0.06":<18}'
-          f'{" ".join(f"{v:.2f}" for v in m.std(axis=1, ddof=1))}')
+    print(
+        f'{"":<4}{"ratio PID / proposed residual at 1 mm":<52}{"3.5":<18}'
+        f'{pid1.half_range.mean() / pro1.half_range.mean():.2f}'
+    )
+    print(
+        f'{"T6":<4}{"run-to-run std of the Table 2 figure [um]":<52}{"0.03-0.06":<18}'
+        f'{" ".join(f"{v:.2f}" for v in m.std(axis=1, ddof=1))}'
+    )
     for label, p, q in (('1 mm', pro1, pid1), ('0.5 mm', pro_half, pid_half)):
-        print(f'{"":<4}{"residual vibration frequency at " + label + " [Hz]":<52}{"up to ~30":<18}'
-              f'proposed {np.median(dominant_frequencies(p)):.0f}, '
-              f'PID {np.median(dominant_frequencies(q)):.0f} (median of runs)')
+        print(
+            f'{"":<4}{"residual vibration frequency at " + label + " [Hz]":<52}{"up to ~30":<18}'
+            f'proposed {np.median(dominant_frequencies(p)):.0f}, '
+            f'PID {np.median(dominant_frequencies(q)):.0f} (median of runs)'
+        )
     return 0
 
 

@@ -4,6 +4,7 @@ A histogram of 1 us bins up to 50 ms (longer values land in the last bin, and
 the maximum is kept exactly), so a node can report medians and tails of its
 loop over hours without keeping every sample.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -36,12 +37,14 @@ class Histogram:
         """Fraction of the values <= limit [s] (to the bin)."""
         if self.n == 0:
             return float('nan')
-        return float(self.counts[:int(limit / BIN)].sum()) / self.n
+        return float(self.counts[: int(limit / BIN)].sum()) / self.n
 
     def summary(self, prefix: str, unit_scale: float = 1e6) -> dict:
         if self.n == 0:
             return {f'{prefix}_count': 0}
-        return {f'{prefix}_count': self.n,
-                f'{prefix}_p50_us': round(self.quantile(0.5) * unit_scale, 1),
-                f'{prefix}_p99_us': round(self.quantile(0.99) * unit_scale, 1),
-                f'{prefix}_max_us': round(self.max * unit_scale, 1)}
+        return {
+            f'{prefix}_count': self.n,
+            f'{prefix}_p50_us': round(self.quantile(0.5) * unit_scale, 1),
+            f'{prefix}_p99_us': round(self.quantile(0.99) * unit_scale, 1),
+            f'{prefix}_max_us': round(self.max * unit_scale, 1),
+        }

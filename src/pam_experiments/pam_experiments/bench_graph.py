@@ -1,6 +1,6 @@
 """Benchmark of the graph: sim_node and controller_node as processes.
 
-    python -m pam_controller.bench_graph [--mode realtime|lockstep] [--seconds 60] [--rate 1000]
+    python -m pam_experiments.bench_graph [--mode realtime|lockstep] [--seconds 60] [--rate 1000]
 
 Starts both nodes in a domain of its own (localhost discovery), commands a
 target, runs for the given wall time and prints what sim_node measured at
@@ -8,6 +8,7 @@ the plant: achieved sample rate, the fraction of samples whose command
 arrived before the next sample was due, and the command latency (sample out
 -> its command in). Figures only; nothing is asserted.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,9 +22,9 @@ import time
 import rclpy
 from ament_index_python.packages import get_package_prefix
 from diagnostic_msgs.msg import DiagnosticArray
+from std_srvs.srv import Trigger
 
 from pam_msgs.msg import PositionTarget
-from std_srvs.srv import Trigger
 
 
 def executable(package: str, name: str) -> str:
@@ -31,8 +32,9 @@ def executable(package: str, name: str) -> str:
 
 
 def start(argv, env, log):
-    return subprocess.Popen(argv, env=env, stdout=log, stderr=subprocess.STDOUT,
-                            start_new_session=True)
+    return subprocess.Popen(
+        argv, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+    )
 
 
 def stop(proc):
@@ -49,6 +51,7 @@ def platform_wakeup_lateness(seconds: float = 5.0, period: float = 1e-3):
     """How late a bare 1 ms sleep loop wakes on this machine [s]: the floor
     under any real-time figure of the graph."""
     import numpy as np
+
     late = []
     next_t = time.monotonic()
     end = next_t + seconds
@@ -68,34 +71,76 @@ def main(argv=None):
     ap.add_argument('--seconds', type=float, default=60.0, help='wall time of the measurement')
     ap.add_argument('--rate', type=float, default=1000.0, help='sample rate [Hz]')
     ap.add_argument('--domain', type=int, default=(os.getpid() % 80) + 120)
-    ap.add_argument('--record', action='store_true',
-                    help='also run the recorder and print what it lost (pam_experiments)')
-    ap.add_argument('--fifo', type=int, default=0, metavar='PRIO',
-                    help='run both nodes under SCHED_FIFO at this priority (needs root; 0: off)')
+    ap.add_argument(
+        '--record',
+        action='store_true',
+        help='also run the recorder and print what it lost (pam_experiments)',
+    )
+    ap.add_argument(
+        '--fifo',
+        type=int,
+        default=0,
+        metavar='PRIO',
+        help='run both nodes under SCHED_FIFO at this priority (needs root; 0: off)',
+    )
     args = ap.parse_args(argv)
 
     if args.mode == 'realtime':
         p50, p99, worst = platform_wakeup_lateness()
-        print(f'platform: a bare 1 ms sleep loop wakes late by median {p50 * 1e6:.0f} us, '
-              f'p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us')
-    env = dict(os.environ, ROS_DOMAIN_ID=str(args.domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    os.environ.update(ROS_DOMAIN_ID=env['ROS_DOMAIN_ID'], ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+        print(
+            f'platform: a bare 1 ms sleep loop wakes late by median {p50 * 1e6:.0f} us, '
+            f'p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us'
+        )
+    env = dict(
+        os.environ, ROS_DOMAIN_ID=str(args.domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST'
+    )
+    os.environ.update(
+        ROS_DOMAIN_ID=env['ROS_DOMAIN_ID'], ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST'
+    )
     sim_time = 'true' if args.mode == 'lockstep' else 'false'
     log = open(os.devnull, 'w')
     rt = ['chrt', '-f', str(args.fifo)] if args.fifo > 0 else []
     procs = [
-        start(rt + [executable('pam_sim', 'sim_node'), '--ros-args', '-p', f'clock_mode:={args.mode}',
-               '-p', f'rate:={args.rate}'], env, log),
-        start(rt + [executable('pam_controller', 'controller_node'), '--ros-args',
-               '-p', f'use_sim_time:={sim_time}', '-p', f'sample_rate:={args.rate}'], env, log),
+        start(
+            rt
+            + [
+                executable('pam_sim', 'sim_node'),
+                '--ros-args',
+                '-p',
+                f'clock_mode:={args.mode}',
+                '-p',
+                f'rate:={args.rate}',
+            ],
+            env,
+            log,
+        ),
+        start(
+            rt
+            + [
+                executable('pam_controller', 'controller_node'),
+                '--ros-args',
+                '-p',
+                f'use_sim_time:={sim_time}',
+                '-p',
+                f'sample_rate:={args.rate}',
+            ],
+            env,
+            log,
+        ),
     ]
     bag = None
     if args.record:
         import tempfile
+
         bag = os.path.join(tempfile.mkdtemp(prefix='pam_bench_'), 'bag')
         rec_log = open(bag + '.log', 'w')
-        procs.append(start([executable('pam_experiments', 'recorder'), '--ros-args',
-                            '-p', f'bag:={bag}'], env, rec_log))
+        procs.append(
+            start(
+                [executable('pam_experiments', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
+                env,
+                rec_log,
+            )
+        )
     rclpy.init()
     node = rclpy.create_node('bench_graph')
     last = {}
@@ -103,6 +148,7 @@ def main(argv=None):
     def on_diag(msg):
         for s in msg.status:
             last[s.name] = {kv.key: kv.value for kv in s.values}
+
     node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 50)
     pub = node.create_publisher(PositionTarget, '/pam/target', 10)
     try:
@@ -133,24 +179,40 @@ def main(argv=None):
         rclpy.try_shutdown()
 
     samples = int(sim['samples']) - int(first['samples'])
-    print(f'graph benchmark: {args.mode}, {args.rate:g} Hz, {args.seconds:g} s wall, '
-          f'{"SCHED_FIFO " + str(args.fifo) if args.fifo else "normal scheduling"}, '
-          f'{samples} samples ({samples / args.seconds:.1f} per s)')
-    print(f"  answered within the period: {float(sim['answered_within_period']) * 100:.3f} % "
-          f"of {sim.get('latency_count')} answers")
-    print(f"  command latency (sample out -> command in): median {sim.get('latency_p50_us')} us, "
-          f"p99 {sim.get('latency_p99_us')} us, max {sim.get('latency_max_us')} us")
+    print(
+        f'graph benchmark: {args.mode}, {args.rate:g} Hz, {args.seconds:g} s wall, '
+        f'{"SCHED_FIFO " + str(args.fifo) if args.fifo else "normal scheduling"}, '
+        f'{samples} samples ({samples / args.seconds:.1f} per s)'
+    )
+    print(
+        f"  answered within the period: {float(sim['answered_within_period']) * 100:.3f} % "
+        f"of {sim.get('latency_count')} answers"
+    )
+    print(
+        f"  command latency (sample out -> command in): median {sim.get('latency_p50_us')} us, "
+        f"p99 {sim.get('latency_p99_us')} us, max {sim.get('latency_max_us')} us"
+    )
     if args.mode == 'realtime':
-        print(f"  sample interval: median {sim.get('interval_p50_us')} us, p99 {sim.get('interval_p99_us')}"
-              f" us, max {sim.get('interval_max_us')} us; overruns {sim['overruns']}")
+        print(
+            f"  sample interval: median {sim.get('interval_p50_us')} us, "
+            f"p99 {sim.get('interval_p99_us')}"
+            f" us, max {sim.get('interval_max_us')} us; overruns {sim['overruns']}"
+        )
     else:
         print(f"  lockstep timeouts {sim['timeouts']}, late answers {sim['late_answers']}")
-    print(f"  controller: phase {ctrl.get('phase')}, stale samples {ctrl.get('stale_samples')}, "
-          f"faults {ctrl.get('faults')}")
+    print(
+        f"  controller: phase {ctrl.get('phase')}, stale samples {ctrl.get('stale_samples')}, "
+        f"faults {ctrl.get('faults')}"
+    )
     if bag:
         summary = json.loads(open(bag + '.summary.json').read())
-        print(f"  recorder: {sum(summary['written'].values())} messages written; lost (sequence gaps): "
-              + ', '.join(f'{t} {n} of {summary["published"][t]}' for t, n in summary['lost'].items()))
+        print(
+            f"  recorder: {sum(summary['written'].values())} messages written; "
+            "lost (sequence gaps): "
+            + ', '.join(
+                f'{t} {n} of {summary["published"][t]}' for t, n in summary['lost'].items()
+            )
+        )
     return 0
 
 

@@ -11,13 +11,15 @@ Each fit says how well the data support it (residuals, standard errors) and
 refuses (FitError) when they cannot: too few points, saturated, or not
 monotone.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.optimize import isotonic_regression
 
-from pam_sim.openloop import fit_amplitude_relation
+from .signals import fit_amplitude_relation
 
 
 class FitError(ValueError):
@@ -25,30 +27,24 @@ class FitError(ValueError):
 
 
 def isotonic_increasing(y: np.ndarray) -> np.ndarray:
-    """Least-squares non-decreasing fit (pool adjacent violators)."""
-    blocks = []   # [mean, weight, length]
-    for v in np.asarray(y, dtype=float):
-        blocks.append([v, 1.0, 1])
-        while len(blocks) > 1 and blocks[-2][0] > blocks[-1][0]:
-            m2, w2, n2 = blocks.pop()
-            m1, w1, n1 = blocks.pop()
-            blocks.append([(m1 * w1 + m2 * w2) / (w1 + w2), w1 + w2, n1 + n2])
-    return np.concatenate([[m] * n for m, _, n in blocks])
+    """Least-squares non-decreasing fit (scipy's pool-adjacent-violators)."""
+    return isotonic_regression(np.asarray(y, dtype=float), increasing=True).x
 
 
 @dataclass
 class FeedforwardFit:
-    position: np.ndarray        # [m] strictly increasing
-    voltage: np.ndarray         # [V]
-    hysteresis: float           # [m] max |x_up - x_down|
-    saturated_below: float      # [V] stairs at or below are saturated (dropped)
-    saturated_above: float      # [V]
-    monotone_violation: float   # [m] largest decrease of the averaged map before the fit
+    position: np.ndarray  # [m] strictly increasing
+    voltage: np.ndarray  # [V]
+    hysteresis: float  # [m] max |x_up - x_down|
+    saturated_below: float  # [V] stairs at or below are saturated (dropped)
+    saturated_above: float  # [V]
+    monotone_violation: float  # [m] largest decrease of the averaged map before the fit
     warnings: list = field(default_factory=list)
 
 
-def fit_feedforward(u, x_up, x_down, resolution: float, min_points: int = 6,
-                    saturation_fraction: float = 0.1) -> FeedforwardFit:
+def fit_feedforward(
+    u, x_up, x_down, resolution: float, min_points: int = 6, saturation_fraction: float = 0.1
+) -> FeedforwardFit:
     """S from a staircase: u increasing; x at the end of each stair going up and down."""
     u = np.asarray(u, dtype=float)
     x_up, x_down = np.asarray(x_up, dtype=float), np.asarray(x_down, dtype=float)
@@ -63,32 +59,40 @@ def fit_feedforward(u, x_up, x_down, resolution: float, min_points: int = 6,
     drops = -np.diff(x)
     violation = float(max(0.0, drops.max()))
     if violation > 3 * resolution:
-        warnings.append(f'the static map decreases by {violation * 1e6:.2f} um between stairs: '
-                        'not monotone beyond the encoder resolution; fitted monotone')
+        warnings.append(
+            f'the static map decreases by {violation * 1e6:.2f} um between stairs: '
+            'not monotone beyond the encoder resolution; fitted monotone'
+        )
     xm = isotonic_increasing(x)
     # saturation: a stair whose local gain is below a fraction of the largest
     gain = np.gradient(xm, u)
     live = gain >= saturation_fraction * gain.max()
     idx = np.nonzero(live)[0]
     if idx.size < min_points:
-        raise FitError(f'only {idx.size} unsaturated stairs (gain above {saturation_fraction:g} of '
-                       f'the largest); S needs at least {min_points}: the map is saturated')
+        raise FitError(
+            f'only {idx.size} unsaturated stairs (gain above {saturation_fraction:g} of '
+            f'the largest); S needs at least {min_points}: the map is saturated'
+        )
     lo, hi = idx[0], idx[-1]
-    keep_u, keep_x = u[lo:hi + 1], xm[lo:hi + 1]
+    keep_u, keep_x = u[lo : hi + 1], xm[lo : hi + 1]
     strictly = np.concatenate([[True], np.diff(keep_x) > 0])
     if strictly.sum() < min_points:
-        raise FitError('fewer than {min_points} distinct positions after the monotone fit')
-    return FeedforwardFit(keep_x[strictly], keep_u[strictly],
-                          float(np.max(np.abs(x_up - x_down))),
-                          float(u[lo - 1]) if lo > 0 else float('nan'),
-                          float(u[hi + 1]) if hi + 1 < u.size else float('nan'),
-                          violation, warnings)
+        raise FitError(f'fewer than {min_points} distinct positions after the monotone fit')
+    return FeedforwardFit(
+        keep_x[strictly],
+        keep_u[strictly],
+        float(np.max(np.abs(x_up - x_down))),
+        float(u[lo - 1]) if lo > 0 else float('nan'),
+        float(u[hi + 1]) if hi + 1 < u.size else float('nan'),
+        violation,
+        warnings,
+    )
 
 
 @dataclass
 class GainFit:
-    gain: float        # [V/Pa]
-    stderr: float      # [V/Pa]
+    gain: float  # [V/Pa]
+    stderr: float  # [V/Pa]
     residual_rms: float  # [Pa] of P1-P2 about the line
     points: int
     warnings: list = field(default_factory=list)
@@ -100,9 +104,11 @@ def fit_cpv(u, dp, u_range: tuple[float, float], min_points: int = 4) -> GainFit
     u, dp = np.asarray(u, dtype=float), np.asarray(dp, dtype=float)
     sel = (u >= u_range[0]) & (u <= u_range[1])
     if sel.sum() < min_points:
-        raise FitError(f'{int(sel.sum())} stairs inside {u_range} V; C_PV needs at least {min_points}')
+        raise FitError(
+            f'{int(sel.sum())} stairs inside {u_range} V; C_PV needs at least {min_points}'
+        )
     us, ps = u[sel], dp[sel]
-    k = float(us @ ps / (us @ us))       # [Pa/V]
+    k = float(us @ ps / (us @ us))  # [Pa/V]
     if k <= 0.0:
         raise FitError(f'P1-P2 falls with u (slope {k:g} Pa/V): the valve or sensors are crossed')
     resid = ps - k * us
@@ -110,15 +116,19 @@ def fit_cpv(u, dp, u_range: tuple[float, float], min_points: int = 4) -> GainFit
     k_err = float(np.sqrt(resid @ resid / dof / (us @ us)))
     warnings = []
     if k_err > 0.1 * k:
-        warnings.append(f'P1-P2 is far from linear in u: C_PV stderr {100 * k_err / k:.0f} % of '
-                        'its value; consider the table form')
-    return GainFit(1.0 / k, k_err / k ** 2, float(np.sqrt(np.mean(resid ** 2))), int(us.size), warnings)
+        warnings.append(
+            f'P1-P2 is far from linear in u: C_PV stderr {100 * k_err / k:.0f} % of '
+            'its value; consider the table form'
+        )
+    return GainFit(
+        1.0 / k, k_err / k**2, float(np.sqrt(np.mean(resid**2))), int(us.size), warnings
+    )
 
 
 @dataclass
 class CompensatorFit:
-    slope: float        # [Pa/m]
-    dead_zone: float    # [Pa] the step of eq. (4)
+    slope: float  # [Pa/m]
+    dead_zone: float  # [Pa] the step of eq. (4)
     slope_stderr: float
     dead_zone_stderr: float
     residual_rms: float  # [Pa]
@@ -133,8 +143,10 @@ def fit_compensator(x_amp, dp_amp, resolution: float, min_points: int = 4) -> Co
     x_amp, dp_amp = np.asarray(x_amp, dtype=float), np.asarray(dp_amp, dtype=float)
     moving = x_amp > 3 * resolution
     if moving.sum() < min_points:
-        raise FitError(f'only {int(moving.sum())} sinusoids moved the mover by more than 3 encoder '
-                       f'counts; eq. (3) needs at least {min_points}: use larger amplitudes')
+        raise FitError(
+            f'only {int(moving.sum())} sinusoids moved the mover by more than 3 encoder '
+            f'counts; eq. (3) needs at least {min_points}: use larger amplitudes'
+        )
     fit = fit_amplitude_relation(x_amp, dp_amp, 3 * resolution)
     if fit.slope <= 0.0:
         raise FitError(f'the amplitude relation has a non-positive slope ({fit.slope:g} Pa/m)')
@@ -142,6 +154,15 @@ def fit_compensator(x_amp, dp_amp, resolution: float, min_points: int = 4) -> Co
     if fit.dead_zone < 0.0:
         warnings.append(f'negative dead zone ({fit.dead_zone:.0f} Pa) clipped to 0')
     if fit.slope_stderr > 0.1 * fit.slope:
-        warnings.append(f'the slope is uncertain: stderr {100 * fit.slope_stderr / fit.slope:.0f} %')
-    return CompensatorFit(fit.slope, max(0.0, fit.dead_zone), fit.slope_stderr,
-                          fit.dead_zone_stderr, fit.residual_rms, fit.points, warnings)
+        warnings.append(
+            f'the slope is uncertain: stderr {100 * fit.slope_stderr / fit.slope:.0f} %'
+        )
+    return CompensatorFit(
+        fit.slope,
+        max(0.0, fit.dead_zone),
+        fit.slope_stderr,
+        fit.dead_zone_stderr,
+        fit.residual_rms,
+        fit.points,
+        warnings,
+    )

@@ -1,6 +1,6 @@
 """Benchmark: the driver's loop over the pty at 1 kHz (figures only, nothing asserted).
 
-    python -m pam_driver.bench [--seconds 30] [--rate 1000]
+    python -m pam_experiments.bench_driver [--seconds 30] [--rate 1000]
 
 Starts the board emulator, driver_node and an answering controller
 (controller_node, PID baseline) in a domain of their own, and prints what
@@ -8,6 +8,7 @@ the board measured: samples sent, commands received, and the command
 latency from a sample leaving the board to its answer arriving there, in
 board periods; plus the driver's rate, CRC errors, lost frames and timeouts.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,7 +22,7 @@ import time
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 
-from pam_controller.bench_graph import executable, start, stop
+from .bench_graph import executable, start, stop
 
 
 def main(argv=None):
@@ -35,32 +36,76 @@ def main(argv=None):
     env = dict(os.environ, ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     os.environ.update(ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     log = open(os.devnull, 'w')
-    procs = [start([executable('pam_driver', 'board_emulator'), '--link', link, '--control', ctl,
-                    '--rate', str(args.rate)], env, log)]
+    procs = [
+        start(
+            [
+                executable('pam_driver', 'board_emulator'),
+                '--link',
+                link,
+                '--control',
+                ctl,
+                '--rate',
+                str(args.rate),
+            ],
+            env,
+            log,
+        )
+    ]
     while not os.path.exists(ctl):
         time.sleep(0.05)
-    procs += [start([executable('pam_driver', 'driver_node'), '--ros-args', '-p', f'port:={link}',
-                     '-p', f'rate:={args.rate}'], env, log),
-              start([executable('pam_controller', 'controller_node'), '--ros-args', '-p', 'variant:=pid',
-                     '-p', f'sample_rate:={args.rate}', '-p', 'encoder_timeout_periods:=1000'], env, log)]
+    procs += [
+        start(
+            [
+                executable('pam_driver', 'driver_node'),
+                '--ros-args',
+                '-p',
+                f'port:={link}',
+                '-p',
+                f'rate:={args.rate}',
+            ],
+            env,
+            log,
+        ),
+        start(
+            [
+                executable('pam_controller', 'controller_node'),
+                '--ros-args',
+                '-p',
+                'variant:=pid',
+                '-p',
+                f'sample_rate:={args.rate}',
+                '-p',
+                'encoder_timeout_periods:=1000',
+            ],
+            env,
+            log,
+        ),
+    ]
 
     def status():
         with socket.socket(socket.AF_UNIX) as c:
             c.connect(ctl)
             c.sendall(b'status\n')
             return json.loads(c.makefile().readline())
+
     rclpy.init()
     node = rclpy.create_node('bench_driver')
     diag = {}
-    node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: [
-        diag.__setitem__(s.name, {kv.key: kv.value for kv in s.values}) for s in m.status], 10)
+    node.create_subscription(
+        DiagnosticArray,
+        '/diagnostics',
+        lambda m: [
+            diag.__setitem__(s.name, {kv.key: kv.value for kv in s.values}) for s in m.status
+        ],
+        10,
+    )
     try:
         deadline = time.monotonic() + 60
         while status()['commands'] < 100:
             rclpy.spin_once(node, timeout_sec=0.1)
             if time.monotonic() > deadline:
                 sys.exit('bench: the loop did not start within 60 s')
-        first = status()      # also resets the board's latency window
+        first = status()  # also resets the board's latency window
         end = time.monotonic() + args.seconds
         while time.monotonic() < end:
             rclpy.spin_once(node, timeout_sec=0.1)
@@ -73,13 +118,21 @@ def main(argv=None):
     d = diag.get('pam_driver: board', {})
     sent = last['frames_sent'] - first['frames_sent']
     answered = last['commands'] - first['commands']
-    print(f'driver over the pty, {args.rate:g} Hz, {args.seconds:g} s: board sent {sent} samples '
-          f'({sent / args.seconds:.1f}/s), received {answered} commands ({100 * answered / max(1, sent):.2f} %)')
-    print(f"  command latency at the board (sample out -> answer in): median "
-          f"{last.get('latency_p50_periods', float('nan')) * 1e3 / args.rate:.2f} ms, p99 "
-          f"{last.get('latency_p99_periods', float('nan')) * 1e3 / args.rate:.2f} ms")
-    print(f"  driver: rate {d.get('rate_hz')} Hz, crc errors {d.get('crc_errors')}, lost frames "
-          f"{d.get('lost_frames')}, timeouts {d.get('timeouts')}, watchdog trips {d.get('watchdog_trips')}")
+    print(
+        f'driver over the pty, {args.rate:g} Hz, {args.seconds:g} s: board sent {sent} samples '
+        f'({sent / args.seconds:.1f}/s), received {answered} commands '
+        f'({100 * answered / max(1, sent):.2f} %)'
+    )
+    print(
+        f"  command latency at the board (sample out -> answer in): median "
+        f"{last.get('latency_p50_periods', float('nan')) * 1e3 / args.rate:.2f} ms, p99 "
+        f"{last.get('latency_p99_periods', float('nan')) * 1e3 / args.rate:.2f} ms"
+    )
+    print(
+        f"  driver: rate {d.get('rate_hz')} Hz, crc errors {d.get('crc_errors')}, lost frames "
+        f"{d.get('lost_frames')}, timeouts {d.get('timeouts')}, "
+        f"watchdog trips {d.get('watchdog_trips')}"
+    )
     return 0
 
 

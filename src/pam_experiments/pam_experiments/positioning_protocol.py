@@ -6,20 +6,19 @@ maximum |error| over ``window`` (relative to the run start: 3 s .. 5 s).
 ``RunSequencer`` turns sample times into the actions a runner takes, so the
 same schedule drives the graph in lockstep, in real time or on the rig.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
-PAPER_TARGETS = (-1.0e-3, -0.5e-3, 0.0, 0.3e-3, 0.5e-3, 0.7e-3, 1.0e-3)   # [m], Table 2
-PAPER_MEAN_UM = (0.880, 0.625, 0.655, 0.485, 0.640, 0.800, 0.850)
-PAPER_STD_UM = (0.062, 0.043, 0.059, 0.035, 0.049, 0.032, 0.045)
+from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
 
 
 @dataclass(frozen=True)
 class Run:
     index: int
-    target: float     # [m]
+    target: float  # [m]
     seed: int
 
 
@@ -27,10 +26,10 @@ class Run:
 class Protocol:
     targets: tuple = PAPER_TARGETS
     runs_per_target: int = 20
-    run_length: float = 5.0            # [s]
-    step_time: float = 1.0             # [s] after the run start
-    window: tuple = (3.0, 5.0)         # [s] after the run start
-    start_position: float = 1.0e-6     # [m] (paper: 1 um)
+    run_length: float = 5.0  # [s]
+    step_time: float = 1.0  # [s] after the run start
+    window: tuple = (3.0, 5.0)  # [s] after the run start
+    start_position: float = 1.0e-6  # [m] (paper: 1 um)
     seed_base: int = 0
 
     def __post_init__(self):
@@ -42,12 +41,15 @@ class Protocol:
         if self.runs_per_target < 1:
             raise ValueError(f'runs_per_target must be >= 1, got {self.runs_per_target}')
         if not 0.0 < self.step_time < self.run_length:
-            raise ValueError(f'step_time {self.step_time} s must lie inside the run '
-                             f'(0, {self.run_length}) s')
+            raise ValueError(
+                f'step_time {self.step_time} s must lie inside the run (0, {self.run_length}) s'
+            )
         lo, hi = self.window
         if not self.step_time <= lo < hi <= self.run_length:
-            raise ValueError(f'window {self.window} s must lie between the step '
-                             f'({self.step_time} s) and the end of the run ({self.run_length} s)')
+            raise ValueError(
+                f'window {self.window} s must lie between the step '
+                f'({self.step_time} s) and the end of the run ({self.run_length} s)'
+            )
 
     def runs(self) -> list[Run]:
         """Targets in order, runs_per_target each; seed = seed_base + run index."""
@@ -75,7 +77,7 @@ class RunSequencer:
         self.protocol = protocol
         self.runs = protocol.runs()
         self.index = 0
-        self.phase = 'idle'      # idle -> started -> stepped -> (next run) ... -> done
+        self.phase = 'idle'  # idle -> started -> stepped -> (next run) ... -> done
         self.t_start = None
 
     @property

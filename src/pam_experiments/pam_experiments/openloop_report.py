@@ -1,6 +1,6 @@
 """Calibration of the simulator against the paper's open-loop observations.
 
-    ros2 run pam_sim calibrate_sim [--out DIR] [--plant FILE]     (make calibrate-sim)
+    python -m pam_experiments.openloop_report [--out DIR] [--plant FILE]   (make calibrate-sim)
 
 Runs the open-loop experiments of section 2.3 on the model and prints each
 observation beside the paper's (design brief section 5):
@@ -13,6 +13,7 @@ The closed-loop targets T4-T6 are printed by pam_controller.closed_loop_targets
 (``make calibrate-sim`` runs both).
 Units at this edge are the paper's (mm, MPa, um); the library is SI.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -22,9 +23,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .openloop import (fit_amplitude_relation, fundamental_amplitude, run_open_loop, sinusoid,
-                       static_map, staircase, step_metrics)
-from .params import PlantParams, default_plant_file
+from pam_controller.calibration.signals import (
+    fit_amplitude_relation,
+    fundamental_amplitude,
+    sinusoid,
+    staircase,
+    static_map,
+    step_metrics,
+)
+from pam_sim.openloop import run_open_loop
+from pam_sim.params import PlantParams, default_plant_file
 
 MM, MPA, UM = 1e-3, 1e6, 1e-6
 
@@ -38,25 +46,37 @@ STEP_VOLTAGES = (0.2, 0.5, 0.8, 1.2, -0.3, -0.8)
 def t1_static(params, rate=1000.0, dwell=1.0):
     levels = np.round(np.arange(-1.5, 1.5001, 0.1), 3)
     # two lead-in stairs at -1.5 V: the mover creeps to the end of its stroke first
-    rec = run_open_loop(params, staircase(levels, dwell, rate, lead_in=2), rate, seed=1,
-                        start_position=0.0)
+    rec = run_open_loop(
+        params, staircase(levels, dwell, rate, lead_in=2), rate, seed=1, start_position=0.0
+    )
     u, x, dp = static_map(rec, dwell, lead_in=2)
     n = levels.size
     up = slice(0, n)
     down = slice(n - 1, None)
     # both branches over increasing u
     u_up, x_up, dp_up = u[up], x[up], dp[up]
-    x_dn, dp_dn = x[down][::-1], dp[down][::-1]   # same u as the up branch
+    x_dn, dp_dn = x[down][::-1], dp[down][::-1]  # same u as the up branch
     x_mean = 0.5 * (x_up + x_dn)
     centre = np.abs(u_up) <= 0.3
     sat = np.abs(u_up) >= 1.2
     gain_centre = np.polyfit(u_up[centre], x_mean[centre], 1)[0]
-    gain_sat = np.mean(np.abs(np.diff(x_mean[sat][u_up[sat] > 0]))) / 0.1 if np.any(u_up[sat] > 0) else 0.0
+    gain_sat = (
+        np.mean(np.abs(np.diff(x_mean[sat][u_up[sat] > 0]))) / 0.1
+        if np.any(u_up[sat] > 0)
+        else 0.0
+    )
     return dict(
-        record=rec, u=u_up, x_up=x_up, x_down=x_dn, dp_up=dp_up, dp_down=dp_dn,
+        record=rec,
+        u=u_up,
+        x_up=x_up,
+        x_down=x_dn,
+        dp_up=dp_up,
+        dp_down=dp_dn,
         monotone=bool(np.all(np.diff(x_mean) >= -1e-7)),
-        x_range_mm=(float(x_mean[np.argmin(np.abs(u_up + 1.2))] / MM),
-                    float(x_mean[np.argmin(np.abs(u_up - 1.2))] / MM)),
+        x_range_mm=(
+            float(x_mean[np.argmin(np.abs(u_up + 1.2))] / MM),
+            float(x_mean[np.argmin(np.abs(u_up - 1.2))] / MM),
+        ),
         gain_centre_mm_per_v=float(gain_centre / MM),
         gain_saturated_mm_per_v=float(gain_sat / MM),
         hysteresis_um=float(np.max(np.abs(x_up - x_dn)) / UM),
@@ -68,9 +88,16 @@ def t2_steps(params, rate=10000.0, duration=2.0):
     for u1 in STEP_VOLTAGES:
         u = np.concatenate([np.zeros(int(0.1 * rate)), np.full(int(duration * rate), u1)])
         rec = run_open_loop(params, u, rate, seed=2, start_position=0.0)
-        m = step_metrics(rec.x[int(0.1 * rate) - 1:], params.encoder_resolution)
-        out.append(dict(u=u1, record=rec, step_mm=m['step'] / MM,
-                        overshoot_percent=100 * m['overshoot'], reversals=m['reversals']))
+        m = step_metrics(rec.x[int(0.1 * rate) - 1 :], params.encoder_resolution)
+        out.append(
+            dict(
+                u=u1,
+                record=rec,
+                step_mm=m['step'] / MM,
+                overshoot_percent=100 * m['overshoot'],
+                reversals=m['reversals'],
+            )
+        )
     return out
 
 
@@ -80,16 +107,27 @@ def t3_amplitude(params, rate=10000.0, duration=3.0):
         for off in SWEEP_OFFSETS:
             for a in SWEEP_AMPLITUDES:
                 rec = run_open_loop(params, sinusoid(off, a, f, duration, rate), rate, seed=1)
-                n = int(rate * duration / 2)   # the second half: past the transient
-                rows.append((f, off, a, fundamental_amplitude(rec.x[-n:], f, rate),
-                             fundamental_amplitude(rec.dp[-n:], f, rate)))
+                n = int(rate * duration / 2)  # the second half: past the transient
+                rows.append(
+                    (
+                        f,
+                        off,
+                        a,
+                        fundamental_amplitude(rec.x[-n:], f, rate),
+                        fundamental_amplitude(rec.dp[-n:], f, rate),
+                    )
+                )
     rows = np.array(rows)
     moving = 3 * params.encoder_resolution
     fit_all = fit_amplitude_relation(rows[:, 3], rows[:, 4], moving)
-    by_freq = {f: fit_amplitude_relation(rows[rows[:, 0] == f, 3], rows[rows[:, 0] == f, 4], moving)
-               for f in SWEEP_FREQUENCIES}
-    by_offset = {o: fit_amplitude_relation(rows[rows[:, 1] == o, 3], rows[rows[:, 1] == o, 4], moving)
-                 for o in SWEEP_OFFSETS}
+    by_freq = {
+        f: fit_amplitude_relation(rows[rows[:, 0] == f, 3], rows[rows[:, 0] == f, 4], moving)
+        for f in SWEEP_FREQUENCIES
+    }
+    by_offset = {
+        o: fit_amplitude_relation(rows[rows[:, 1] == o, 3], rows[rows[:, 1] == o, 4], moving)
+        for o in SWEEP_OFFSETS
+    }
     return dict(rows=rows, fit=fit_all, by_frequency=by_freq, by_offset=by_offset)
 
 
@@ -103,6 +141,7 @@ def fig6_record(params, rate=2000.0):
 
 def write_figures(out: Path, t1, t2, t3, fig6, fig7):
     import matplotlib
+
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
 
@@ -176,13 +215,22 @@ def write_figures(out: Path, t1, t2, t3, fig6, fig7):
     rows, fit = t3['rows'], t3['fit']
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for f in SWEEP_FREQUENCIES:
-        for o, marker in zip(SWEEP_OFFSETS, 'o^s'):
+        for o, marker in zip(SWEEP_OFFSETS, 'o^s', strict=False):
             sel = (rows[:, 0] == f) & (rows[:, 1] == o)
-            ax.plot(rows[sel, 3] / MM, rows[sel, 4] / MPA, marker, ms=4,
-                    label=f'{f:g} Hz, offset {o:+.1f} V')
+            ax.plot(
+                rows[sel, 3] / MM,
+                rows[sel, 4] / MPA,
+                marker,
+                ms=4,
+                label=f'{f:g} Hz, offset {o:+.1f} V',
+            )
     xs = np.linspace(0, rows[:, 3].max(), 10)
-    ax.plot(xs / MM, (fit.slope * xs + fit.dead_zone) / MPA, 'k-',
-            label=f'fit: {fit.slope / (MPA / MM):.3f} x + {fit.dead_zone / MPA:.4f}')
+    ax.plot(
+        xs / MM,
+        (fit.slope * xs + fit.dead_zone) / MPA,
+        'k-',
+        label=f'fit: {fit.slope / (MPA / MM):.3f} x + {fit.dead_zone / MPA:.4f}',
+    )
     ax.plot(xs / MM, 0.4 * xs / MM + 0.002, 'r--', label='paper eq. (3): 0.4 x + 0.002')
     ax.set_xlabel('amplitude of x [mm]')
     ax.set_ylabel('amplitude of P1 - P2 [MPa]')
@@ -212,37 +260,69 @@ def main(argv=None):
     print(f'Simulator calibration against the paper (plant: {args.plant or default_plant_file()})')
     print(f'{"id":<4}{"observation":<46}{"paper":<26}{"simulator"}')
     print(f'{"T1":<4}{"static x-u monotone":<46}{"yes":<26}{"yes" if t1["monotone"] else "NO"}')
-    print(f'{"":<4}{"x at u = -1.2 / +1.2 V [mm]":<46}{"about -1.5 / +1.5 (Fig. 4)":<26}'
-          f'{t1["x_range_mm"][0]:+.3f} / {t1["x_range_mm"][1]:+.3f}')
-    print(f'{"":<4}{"gain |u|<=0.3 V / beyond 1.2 V [mm/V]":<46}{"saturates beyond 1.2 V":<26}'
-          f'{t1["gain_centre_mm_per_v"]:.3f} / {t1["gain_saturated_mm_per_v"]:.3f}')
-    print(f'{"":<4}{"up/down hysteresis of x [um]":<46}{"(not given)":<26}{t1["hysteresis_um"]:.1f}')
+    print(
+        f'{"":<4}{"x at u = -1.2 / +1.2 V [mm]":<46}{"about -1.5 / +1.5 (Fig. 4)":<26}'
+        f'{t1["x_range_mm"][0]:+.3f} / {t1["x_range_mm"][1]:+.3f}'
+    )
+    print(
+        f'{"":<4}{"gain |u|<=0.3 V / beyond 1.2 V [mm/V]":<46}{"saturates beyond 1.2 V":<26}'
+        f'{t1["gain_centre_mm_per_v"]:.3f} / {t1["gain_saturated_mm_per_v"]:.3f}'
+    )
+    print(
+        f'{"":<4}{"up/down hysteresis of x [um]":<46}{"(not given)":<26}{t1["hysteresis_um"]:.1f}'
+    )
     worst_os = max(s['overshoot_percent'] for s in t2)
     worst_rev = max(s['reversals'] for s in t2)
-    print(f'{"T2":<4}{"open-loop steps: max overshoot [%]":<46}{"0 (no overshoot)":<26}{worst_os:.2f}')
-    print(f'{"":<4}{"open-loop steps: direction reversals":<46}{"0 (no vibration)":<26}{worst_rev}')
-    print(f'{"T3":<4}{"amplitude relation slope [MPa/mm]":<46}{"0.4":<26}'
-          f'{fit.slope / k:.3f} +/- {fit.slope_stderr / k:.3f}')
-    print(f'{"":<4}{"dead zone [MPa]":<46}{"0.002":<26}'
-          f'{fit.dead_zone / MPA:.4f} +/- {fit.dead_zone_stderr / MPA:.4f}')
+    print(
+        f'{"T2":<4}{"open-loop steps: max overshoot [%]":<46}{"0 (no overshoot)":<26}'
+        f'{worst_os:.2f}'
+    )
+    print(
+        f'{"":<4}{"open-loop steps: direction reversals":<46}{"0 (no vibration)":<26}{worst_rev}'
+    )
+    print(
+        f'{"T3":<4}{"amplitude relation slope [MPa/mm]":<46}{"0.4":<26}'
+        f'{fit.slope / k:.3f} +/- {fit.slope_stderr / k:.3f}'
+    )
+    print(
+        f'{"":<4}{"dead zone [MPa]":<46}{"0.002":<26}'
+        f'{fit.dead_zone / MPA:.4f} +/- {fit.dead_zone_stderr / MPA:.4f}'
+    )
     freq = ', '.join(f'{f:g} Hz {t3["by_frequency"][f].slope / k:.3f}' for f in SWEEP_FREQUENCIES)
     offs = ', '.join(f'{o:+.1f} V {t3["by_offset"][o].slope / k:.3f}' for o in SWEEP_OFFSETS)
     print(f'{"":<4}{"slope by frequency [MPa/mm]":<46}{"independent":<26}{freq}')
     print(f'{"":<4}{"slope by offset (position) [MPa/mm]":<46}{"independent":<26}{offs}')
-    print('T4-T6 (closed loop, needs the controller): python -m pam_controller.closed_loop_targets')
+    print(
+        'T4-T6 (closed loop, needs the controller): python -m pam_experiments.closed_loop_targets'
+    )
     print('figures: ' + ', '.join(str(f) for f in files))
 
     summary = dict(
-        T1=dict(monotone=t1['monotone'], x_range_mm=t1['x_range_mm'],
-                gain_centre_mm_per_v=t1['gain_centre_mm_per_v'],
-                gain_saturated_mm_per_v=t1['gain_saturated_mm_per_v'],
-                hysteresis_um=t1['hysteresis_um']),
-        T2=[dict(u=s['u'], step_mm=s['step_mm'], overshoot_percent=s['overshoot_percent'],
-                 reversals=s['reversals']) for s in t2],
-        T3=dict(slope_mpa_per_mm=fit.slope / k, dead_zone_mpa=fit.dead_zone / MPA,
-                slope_by_frequency={str(f): v.slope / k for f, v in t3['by_frequency'].items()},
-                slope_by_offset={str(o): v.slope / k for o, v in t3['by_offset'].items()},
-                dead_zone_by_frequency={str(f): v.dead_zone / MPA for f, v in t3['by_frequency'].items()}),
+        T1=dict(
+            monotone=t1['monotone'],
+            x_range_mm=t1['x_range_mm'],
+            gain_centre_mm_per_v=t1['gain_centre_mm_per_v'],
+            gain_saturated_mm_per_v=t1['gain_saturated_mm_per_v'],
+            hysteresis_um=t1['hysteresis_um'],
+        ),
+        T2=[
+            dict(
+                u=s['u'],
+                step_mm=s['step_mm'],
+                overshoot_percent=s['overshoot_percent'],
+                reversals=s['reversals'],
+            )
+            for s in t2
+        ],
+        T3=dict(
+            slope_mpa_per_mm=fit.slope / k,
+            dead_zone_mpa=fit.dead_zone / MPA,
+            slope_by_frequency={str(f): v.slope / k for f, v in t3['by_frequency'].items()},
+            slope_by_offset={str(o): v.slope / k for o, v in t3['by_offset'].items()},
+            dead_zone_by_frequency={
+                str(f): v.dead_zone / MPA for f, v in t3['by_frequency'].items()
+            },
+        ),
     )
     (out / 'calibration.json').write_text(json.dumps(summary, indent=2))
     return 0

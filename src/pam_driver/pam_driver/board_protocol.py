@@ -27,14 +27,16 @@ watchdog tripped (no valid command for the watchdog time), bit 2 e-stop,
 bit 3 vent valve open. The board answers a bad CRC by discarding the frame;
 the decoder here resynchronises on the next sync word.
 """
+
 from __future__ import annotations
 
+import binascii
 import struct
 from dataclasses import dataclass
 
 SYNC = b'\xa5\x5a'
 VERSION = 1
-HEADER = struct.Struct('<2sBBHH')       # sync, version, type, sequence, length
+HEADER = struct.Struct('<2sBBHH')  # sync, version, type, sequence, length
 CRC = struct.Struct('<H')
 MAX_PAYLOAD = 64
 
@@ -55,12 +57,11 @@ class ProtocolError(ValueError):
 
 
 def crc16(data: bytes, crc: int = 0xFFFF) -> int:
-    """CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF): 0x29B1 for b'123456789'."""
-    for byte in data:
-        crc ^= byte << 8
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
-    return crc
+    """CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF): 0x29B1 for b'123456789'.
+
+    binascii's CRC-CCITT (XMODEM form) started at 0xFFFF is exactly this one,
+    in C: ~0.2 us a frame against ~30 us for the same loop in Python."""
+    return binascii.crc_hqx(data, crc)
 
 
 @dataclass(frozen=True)
@@ -76,7 +77,9 @@ def encode(frame_type: int, sequence: int, *fields) -> bytes:
     except KeyError:
         raise ProtocolError(f'unknown frame type {frame_type:#x}') from None
     except struct.error as exc:
-        raise ProtocolError(f'fields {fields} do not fit frame type {frame_type:#x}: {exc}') from None
+        raise ProtocolError(
+            f'fields {fields} do not fit frame type {frame_type:#x}: {exc}'
+        ) from None
     body = HEADER.pack(SYNC, VERSION, frame_type, sequence & 0xFFFF, len(payload))[2:] + payload
     return SYNC + body + CRC.pack(crc16(body))
 
@@ -105,7 +108,7 @@ class Decoder:
             if start < 0:
                 keep = 1 if self.buffer.endswith(SYNC[:1]) else 0
                 self.skipped_bytes += len(self.buffer) - keep
-                del self.buffer[:len(self.buffer) - keep]
+                del self.buffer[: len(self.buffer) - keep]
                 return out
             if start:
                 self.skipped_bytes += start
@@ -116,12 +119,12 @@ class Decoder:
             if version != VERSION or ftype not in PAYLOADS or length != PAYLOADS[ftype].size:
                 self.bad_frames += 1
                 self.skipped_bytes += 1
-                del self.buffer[:1]          # not a frame start: look for the next sync
+                del self.buffer[:1]  # not a frame start: look for the next sync
                 continue
             end = HEADER.size + length + CRC.size
             if len(self.buffer) < end:
                 return out
-            body = bytes(self.buffer[2:HEADER.size + length])
+            body = bytes(self.buffer[2 : HEADER.size + length])
             (crc,) = CRC.unpack_from(self.buffer, HEADER.size + length)
             if crc != crc16(body):
                 self.crc_errors += 1

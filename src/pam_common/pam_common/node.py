@@ -1,0 +1,199 @@
+"""What every node of the graph shares: QoS, /diagnostics, parameters from a schema, main().
+
+So that start-up refusal, parameter listing, shutdown and diagnostics look
+the same for every node (sim, driver, controller, recorder, runner,
+calibrate).
+"""
+
+from __future__ import annotations
+
+import gc
+import signal
+import sys
+from typing import Callable, Mapping
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.exceptions import ParameterUninitializedException
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from .schema import Schema, SchemaError
+
+# QoS of the /pam sample topics on every node: reliable, so that lockstep never
+# waits for a lost sample and the recorder sees every message; keep last 1000
+# (1 s at 1 kHz). The recorder reads with a deeper history of its own; 10000
+# here cost the real-time loop about 10 % of its in-period answers.
+PAM_QOS = QoSProfile(
+    depth=1000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
+)
+# Targets: a few, reliable.
+TARGET_QOS = QoSProfile(
+    depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
+)
+# Experiment events and parameters are kept for late joiners: a recorder whose
+# subscription matches a moment after the first event still gets it.
+EVENTS_QOS = QoSProfile(
+    depth=1000,
+    reliability=ReliabilityPolicy.RELIABLE,
+    history=HistoryPolicy.KEEP_LAST,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+LATCHED_QOS = QoSProfile(
+    depth=10,
+    reliability=ReliabilityPolicy.RELIABLE,
+    history=HistoryPolicy.KEEP_LAST,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+
+# parameters every rclpy node has, and per-topic QoS overrides
+STANDARD_PARAMETERS = ('use_sim_time', 'start_type_description_service')
+_UNSET = {
+    float: Parameter.Type.DOUBLE,
+    int: Parameter.Type.INTEGER,
+    bool: Parameter.Type.BOOL,
+    str: Parameter.Type.STRING,
+    list: Parameter.Type.DOUBLE_ARRAY,
+}
+
+
+def diagnostics(node, name: str, level: int, message: str, values: Mapping) -> DiagnosticArray:
+    """One DiagnosticArray with one status, stamped with the node's clock."""
+    status = DiagnosticStatus(
+        level=level,
+        name=name,
+        hardware_id=node.get_name(),
+        message=message,
+        values=[KeyValue(key=k, value=str(v)) for k, v in values.items()],
+    )
+    arr = DiagnosticArray(status=[status])
+    arr.header.stamp = node.get_clock().now().to_msg()
+    return arr
+
+
+def descriptor(p) -> ParameterDescriptor:
+    d = ParameterDescriptor(
+        description=f'{p.description}' + (f' [{p.unit}]' if p.unit else ''), read_only=p.read_only
+    )
+    if p.choices:
+        d.additional_constraints = 'one of ' + ', '.join(repr(c) for c in p.choices)
+    if p.low is not None and p.high is not None:
+        if p.type is float:
+            d.floating_point_range = [
+                FloatingPointRange(from_value=float(p.low), to_value=float(p.high))
+            ]
+        elif p.type is int:
+            d.integer_range = [IntegerRange(from_value=int(p.low), to_value=int(p.high))]
+    return d
+
+
+def declare(node, schema: Schema, defaults: Mapping | None = None) -> dict:
+    """Declare every parameter of ``schema`` on ``node`` (``defaults`` override the
+    schema's, e.g. from a controller file), refuse unknown overrides, and return
+    the values validated as a whole. Raises SchemaError with the reason."""
+    defaults = dict(defaults or {})
+    refuse_unknown_overrides(node, schema)
+    # the values as they will be, checked as a whole before anything is declared,
+    # so that a bad value is refused with the schema's message (what is accepted)
+    given = {n: v.value for n, v in (getattr(node, '_parameter_overrides', {}) or {}).items()}
+    schema.validate(
+        {
+            p.name: given.get(p.name, defaults.get(p.name, p.default))
+            for p in schema
+            if not (p.required and p.name not in given and p.name not in defaults)
+        }
+        | {n: v for n, v in defaults.items() if schema.is_free(n)}
+    )
+    for p in schema:
+        value = defaults.get(p.name, None if p.required else p.default)
+        if value is None:
+            unset = (
+                Parameter.Type.STRING_ARRAY if p.type is list and p.item is str else _UNSET[p.type]
+            )
+            node.declare_parameter(p.name, unset, descriptor(p))
+        else:
+            if p.type is float and isinstance(value, int) and not isinstance(value, bool):
+                value = float(value)
+            if p.type is list:
+                value = [str(v) if p.item is str else float(v) for v in value]
+            node.declare_parameter(p.name, value, descriptor(p))
+    return schema.validate(current(node, schema))
+
+
+def current(node, schema: Schema) -> dict:
+    """The node's values of the schema's parameters (None where unset)."""
+    out = {}
+    for p in schema:
+        try:
+            value = node.get_parameter(p.name).value
+        except ParameterUninitializedException:
+            value = None  # an optional parameter left out
+        out[p.name] = list(value) if p.type is list and value is not None else value
+    return out
+
+
+def refuse_unknown_overrides(node, schema: Schema) -> None:
+    """rclpy silently ignores an override (-p, --params-file) for a parameter that
+    was never declared: a typo would go unnoticed. Refuse it instead."""
+    given = getattr(node, '_parameter_overrides', {}) or {}
+    bad = [
+        n for n in schema.unknown(given, STANDARD_PARAMETERS) if not n.startswith('qos_overrides.')
+    ]
+    if bad:
+        raise SchemaError(schema.unknown_message(bad))
+
+
+def run_node(
+    name: str,
+    factory: Callable,
+    refused: tuple,
+    args=None,
+    on_shutdown: Callable | None = None,
+    schema: Schema | None = None,
+    executor=None,
+) -> int:
+    """rclpy.init, build the node (exit 2 with the reason if it refuses), spin, clean up.
+
+    ``--describe-parameters`` prints the schema and exits without starting
+    (``--describe-parameters=yaml``: a parameter file of the defaults).
+    SIGINT and SIGTERM both end the spin cleanly, then ``on_shutdown`` runs
+    (which puts a valve safe)."""
+    argv = list(sys.argv[1:] if args is None else args)
+    for a in argv:
+        if a.startswith('--describe-parameters') and schema is not None:
+            print(schema.defaults_yaml() if a.endswith('=yaml') else schema.listing())
+            return 0
+    rclpy.init(args=args)
+    try:
+        node = factory()
+    except (
+        SchemaError,
+        rclpy.exceptions.InvalidParameterTypeException,
+        rclpy.exceptions.InvalidParameterValueException,
+        *refused,
+    ) as exc:
+        print(f'{name}: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    # Everything built at start-up is permanent: move it out of the collector's
+    # reach, so that a full collection cannot stall the loop for tens of ms.
+    gc.collect()
+    gc.freeze()
+    try:
+        if executor is None:
+            rclpy.spin(node)
+        else:
+            executor.add_node(node)
+            executor.spin()
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        # a second signal during the clean-up must not cut it short
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        if on_shutdown:
+            on_shutdown(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0

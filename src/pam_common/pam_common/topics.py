@@ -1,0 +1,16 @@
+"""Names of the topic contract (design brief section 2), in one place."""
+
+ENCODER = '/pam/encoder'
+PRESSURE_1 = '/pam/pressure_1'
+PRESSURE_2 = '/pam/pressure_2'
+PRESSURES = (PRESSURE_1, PRESSURE_2)
+VALVE_COMMAND = '/pam/valve_command'
+TARGET = '/pam/target'
+CONTROLLER_STATE = '/pam/controller_state'
+ESTOP = '/pam/estop'
+RECORDER_PROGRESS = '/pam/recorder/progress'
+EXPERIMENT_EVENTS = '/pam/experiment/events'
+EXPERIMENT_PARAMETERS = '/pam/experiment/parameters'
+DIAGNOSTICS = '/diagnostics'
+CLOCK = '/clock'
+MOVE_TO = 'move_to'

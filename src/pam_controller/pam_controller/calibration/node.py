@@ -1,0 +1,205 @@
+"""calibrate: measure S, C_PV and Compensator D through the topics and write a controller file.
+
+    ros2 run pam_controller calibrate --ros-args -p output:=config/calibrated.yaml \
+        -p source:="rig 2"
+
+On a rig or the sim alike (run it instead of controller_node): answers every
+/pam/encoder sample with the next command of the paper's open-loop
+experiments (plan.py), inside the plan's voltage and position limits, with
+progress on the log. On a limit, a fault or an interrupt it stops, commands
+the safe valve state (0 V) and keeps what it measured: the complete
+experiments are saved (npz) and fitted if they suffice. The same plan on the
+library simulator: ``make calibrate`` (pam_experiments.calibrate_offline).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from pathlib import Path
+
+import rclpy
+from rclpy.node import Node
+from sensor_msgs.msg import FluidPressure
+
+from pam_common import topics
+from pam_common.node import PAM_QOS, declare
+from pam_common.schema import Param, Schema, SchemaError
+from pam_msgs.msg import EncoderSample, ValveCommand
+
+from .design import save_measurements, write_controller_file
+from .plan import QUICK, CalibrationPlan, PlanPlayer
+
+CALIBRATE_SCHEMA = Schema(
+    'calibrate',
+    (
+        Param(
+            'output',
+            str,
+            'results/calibration/controller.yaml',
+            '',
+            'the controller file to write',
+        ),
+        Param(
+            'report', str, 'results/calibration', '', 'folder of the report (figures); empty: none'
+        ),
+        Param('sample_rate', float, 1000.0, 'Hz', 'rate of /pam/encoder', 1.0, 20000.0),
+        Param('quick', bool, False, '', 'a shorter plan'),
+        Param('voltage_limit', float, 2.0, 'V', 'no experiment commands beyond', 0.01, 10.0),
+        Param(
+            'position_limit',
+            float,
+            2.0e-3,
+            'm',
+            'a measured |x| beyond this stops the procedure',
+            1e-5,
+            0.05,
+        ),
+        Param(
+            'source', str, 'graph', '', 'what was calibrated, for the provenance (e.g. "rig 2")'
+        ),
+        Param(
+            'encoder_timeout',
+            float,
+            1.0,
+            's',
+            'wall time without a sample (after the first) that stops the procedure',
+            0.01,
+            600.0,
+        ),
+    ),
+)
+
+
+class CalibrateNode(Node):
+    def __init__(self):
+        super().__init__('calibrate')
+        p = declare(self, CALIBRATE_SCHEMA)
+        self.values = p
+        g = p.__getitem__
+        kw = dict(QUICK) if g('quick') else {}
+        self.plan = CalibrationPlan(
+            voltage_limit=float(g('voltage_limit')),
+            position_limit=float(g('position_limit')),
+            **kw,
+        )
+        self.rate = float(g('sample_rate'))
+        self.player = PlanPlayer(self.plan, self.rate)
+        self.pressures = {}
+        self.resolution = None
+        self.pub = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
+        self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS)
+        self.create_subscription(
+            FluidPressure, topics.PRESSURE_1, lambda m: self.on_p(1, m), PAM_QOS
+        )
+        self.create_subscription(
+            FluidPressure, topics.PRESSURE_2, lambda m: self.on_p(2, m), PAM_QOS
+        )
+        self.last_report = -1
+        self.last_sample_wall = None
+        self.create_timer(0.1, self.watch_encoder)
+        self.done = rclpy.task.Future()
+        self.get_logger().info(
+            f'calibrate: {len(self.player.experiments)} experiments, '
+            f'{self.plan.duration():.0f} s of rig time at {self.rate:g} Hz'
+        )
+
+    def on_p(self, which, msg):
+        key = (msg.header.stamp.sec, msg.header.stamp.nanosec)
+        self.pressures.setdefault(key, [math.nan, math.nan])[which - 1] = msg.fluid_pressure
+
+    def watch_encoder(self):
+        limit = self.values['encoder_timeout']
+        if (
+            self.last_sample_wall is not None
+            and not self.player.finished
+            and time.monotonic() - self.last_sample_wall > limit
+        ):
+            self.player.stop(f'no encoder sample for {limit:g} s (fault)')
+            self.pub.publish(ValveCommand(voltage=0.0))
+            if not self.done.done():
+                self.done.set_result(False)
+
+    def on_sample(self, msg: EncoderSample):
+        self.last_sample_wall = time.monotonic()
+        self.resolution = msg.resolution
+        u = self.player.command(msg.position, (msg.header.stamp.sec, msg.header.stamp.nanosec))
+        cmd = ValveCommand(
+            voltage=u, answered_stamp=msg.header.stamp, answered_sequence=msg.sequence
+        )
+        cmd.header.stamp = msg.header.stamp
+        self.pub.publish(cmd)
+        pct = int(100 * self.player.progress())
+        if pct // 10 != self.last_report // 10:
+            self.last_report = pct
+            self.get_logger().info(
+                f'calibrate: {pct} % ({self.player.k}/{len(self.player.experiments)} experiments)'
+            )
+        if self.player.finished and not self.done.done():
+            self.done.set_result(True)
+
+
+def run(argv):
+    rclpy.init(args=argv)
+    try:
+        node = CalibrateNode()
+    except (SchemaError, ValueError) as exc:
+        print(f'calibrate: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    interrupted = ''
+    try:
+        rclpy.spin_until_future_complete(node, node.done)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        interrupted = 'interrupted'
+    # safe valve state, whatever happened
+    if rclpy.ok():
+        node.pub.publish(ValveCommand(voltage=0.0))
+    player = node.player
+    stopped = player.stopped or interrupted
+    # let the last pressure samples arrive before joining them
+    end = time.monotonic() + 0.5
+    while rclpy.ok() and time.monotonic() < end:
+        rclpy.spin_once(node, timeout_sec=0.05)
+    recs = player.recordings({k: tuple(v) for k, v in node.pressures.items()})
+    out, report, source = node.values['output'], node.values['report'], node.values['source']
+    resolution = node.resolution or 1e-7
+    node.destroy_node()
+    rclpy.try_shutdown()
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    save_measurements(str(Path(out).with_suffix('.measurements.npz')), recs)
+    if stopped:
+        print(
+            f'calibrate: stopped ({stopped}); {len(recs)} complete experiments kept in '
+            f'{Path(out).with_suffix(".measurements.npz")}',
+            file=sys.stderr,
+        )
+    code = write_controller_file(
+        recs, player.plan, player.rate, resolution, source, out, report, stopped
+    )
+    return code if not stopped or code else 4
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if '--offline' in argv:
+        print(
+            'calibrate: the offline procedure is pam_experiments.calibrate_offline '
+            '(make calibrate ARGS="...")',
+            file=sys.stderr,
+        )
+        return 2
+    if '-h' in argv or '--help' in argv:
+        print(__doc__.strip())
+        print()
+        print(CALIBRATE_SCHEMA.listing())
+        return 0
+    if any(a.startswith('--describe-parameters') for a in argv):
+        print(CALIBRATE_SCHEMA.listing())
+        return 0
+    return run(argv)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,190 @@
+"""The open-loop experiments of the design procedure and their player (no rclpy).
+
+One definition of the experiments (paper section 3.2) serves a rig through
+the topics (calibrate) and a simulator offline:
+- a staircase of u up and down (Fig. 4-5): S and C_PV, hysteresis shows;
+- small sinusoids at several offsets, amplitudes and frequencies (Fig. 7-8):
+  the amplitude relation of eq. (3), hence Compensator D (eq. 4).
+``PlanPlayer`` plays a plan one sample at a time, as a loop answers encoder
+samples, and keeps what it measured.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .signals import Recording, sinusoid, staircase
+
+# a shorter plan (tests, a first look at a rig)
+QUICK = dict(
+    step=0.25,
+    max_voltage=1.5,
+    dwell=0.6,
+    sine_offsets=(0.0, 0.5),
+    sine_frequencies=(5.0,),
+    sine_amplitudes=(0.01, 0.02, 0.03, 0.05),
+    sine_duration=1.0,
+)
+
+
+@dataclass(frozen=True)
+class Experiment:
+    name: str
+    kind: str  # 'staircase' or 'sine'
+    u: np.ndarray  # [V] one value per sample
+    offset: float = 0.0  # [V] sines
+    amplitude: float = 0.0  # [V] sines
+    frequency: float = 0.0  # [Hz] sines
+    dwell: float = 0.0  # [s] staircase
+    levels: tuple = ()  # [V] staircase, increasing
+    lead_in: int = 0  # staircase: unmeasured stairs at the first level
+
+
+@dataclass(frozen=True)
+class CalibrationPlan:
+    step: float = 0.1  # [V] staircase step
+    max_voltage: float = 1.5  # [V] staircase from -max to +max and back
+    dwell: float = 1.0  # [s] per stair
+    sine_offsets: tuple = (-0.5, 0.0, 0.5)  # [V]
+    sine_frequencies: tuple = (5.0, 10.0)  # [Hz]
+    sine_amplitudes: tuple = (0.005, 0.01, 0.02, 0.03, 0.05)  # [V]
+    sine_duration: float = 2.0  # [s]; the second half is analysed
+    voltage_limit: float = 2.0  # [V] no experiment commands beyond
+    lead_in: int = 2  # [stairs] held at the first level before the
+    # measured ones: the rig creeps to that end first
+    position_limit: float = (
+        2.0e-3  # [m] a measured |x| beyond stops the procedure (stroke ~1.5 mm, stops 3 mm)
+    )
+
+    def __post_init__(self):
+        if not 0.0 < self.step <= self.max_voltage:
+            raise ValueError(f'staircase step {self.step} V must be in (0, max_voltage]')
+        top = self.max_voltage
+        for off in self.sine_offsets:
+            for a in self.sine_amplitudes:
+                top = max(top, abs(off) + a)
+        if top > self.voltage_limit:
+            raise ValueError(
+                f'the plan commands up to {top:g} V, beyond its voltage_limit '
+                f'{self.voltage_limit:g} V'
+            )
+        if self.lead_in < 0:
+            raise ValueError(f'lead_in {self.lead_in} must be a number of stairs >= 0')
+        if self.dwell <= 0 or self.sine_duration <= 0:
+            raise ValueError('dwell and sine_duration must be positive')
+
+    def levels(self) -> tuple:
+        n = int(round(self.max_voltage / self.step))
+        return tuple(round(k * self.step, 6) for k in range(-n, n + 1))
+
+    def experiments(self, rate: float) -> list[Experiment]:
+        levels = self.levels()
+        out = [
+            Experiment(
+                'staircase',
+                'staircase',
+                staircase(levels, self.dwell, rate, lead_in=self.lead_in),
+                dwell=self.dwell,
+                levels=levels,
+                lead_in=self.lead_in,
+            )
+        ]
+        for f in self.sine_frequencies:
+            for off in self.sine_offsets:
+                for a in self.sine_amplitudes:
+                    out.append(
+                        Experiment(
+                            f'sine {off:+.2f} V {a * 1e3:.0f} mV {f:g} Hz',
+                            'sine',
+                            sinusoid(off, a, f, self.sine_duration, rate),
+                            offset=off,
+                            amplitude=a,
+                            frequency=f,
+                        )
+                    )
+        return out
+
+    def duration(self) -> float:
+        return (len(self.levels()) * 2 - 1 + self.lead_in) * self.dwell + len(
+            self.sine_frequencies
+        ) * len(self.sine_offsets) * len(self.sine_amplitudes) * self.sine_duration
+
+
+class PlanPlayer:
+    """Plays the plan one sample at a time and records what the rig answers.
+
+    ``command(x)`` takes the measured position of the sample just received
+    and returns the valve voltage to answer it with. A measured |x| beyond the
+    plan's position limit stops the procedure (``stopped`` says why); from
+    then on, and after the end, the answer is the safe command 0 V. What was
+    measured until then is kept: ``recordings()`` gives the complete
+    experiments.
+    """
+
+    def __init__(self, plan: CalibrationPlan, rate: float):
+        self.plan, self.rate = plan, rate
+        self.experiments = plan.experiments(rate)
+        self.total = sum(e.u.size for e in self.experiments)
+        self.k = 0  # experiment index
+        self.i = 0  # sample within it
+        self.done = 0  # samples played
+        self.stopped = ''
+        self._x, self._p1 = [], []
+        self._complete = []
+
+    @property
+    def finished(self) -> bool:
+        return self.k >= len(self.experiments) or bool(self.stopped)
+
+    def stop(self, reason: str):
+        if not self.stopped:
+            self.stopped = reason
+
+    def command(self, x: float, key=None) -> float:
+        """Record this sample (the effect of the command answered last) and
+        return the next command. ``key`` identifies the sample (its stamp) so
+        that pressures arriving later can be joined (``recordings``)."""
+        if self.finished:
+            return 0.0
+        if abs(x) > self.plan.position_limit:
+            self.stop(
+                f'position {x * 1e3:+.3f} mm beyond the limit '
+                f'+/-{self.plan.position_limit * 1e3:g} mm in "{self.experiments[self.k].name}"'
+            )
+            return 0.0
+        e = self.experiments[self.k]
+        if self.i > 0:
+            self._x.append(x)
+            self._p1.append(key)  # joined with the pressures in recordings()
+        if self.i == e.u.size:
+            self._complete.append((e, np.array(self._x), list(self._p1)))
+            self._x, self._p1 = [], []
+            self.k += 1
+            self.i = 0
+            if self.finished:
+                return 0.0
+            e = self.experiments[self.k]
+        u = float(e.u[self.i])
+        self.i += 1
+        self.done += 1
+        return max(-self.plan.voltage_limit, min(self.plan.voltage_limit, u))
+
+    def recordings(self, pressures=None):
+        """The complete experiments as Recordings; ``pressures`` maps a sample
+        key to (P1, P2) [Pa] (missing samples are NaN; the fits refuse them)."""
+        out = []
+        for e, x, keys in self._complete:
+            p = np.array(
+                [
+                    pressures.get(k, (math.nan, math.nan)) if pressures else (math.nan, math.nan)
+                    for k in keys
+                ]
+            ).reshape(-1, 2)
+            out.append((e, Recording(self.rate, e.u.copy(), x, p[:, 0], p[:, 1], x)))
+        return out
+
+    def progress(self) -> float:
+        return self.done / self.total

@@ -1,0 +1,204 @@
+"""The controller's interface to its users on a node (rclpy).
+
+/pam/target, the ``move_to`` action, /pam/controller_state, ``~/clear_fault``,
+run-time gains and tables (parameters), controller diagnostics: wired onto
+whatever node hosts the loop (controller_node over topics, or a node beside
+the I/O), so that users see one interface in every mode. The per-sample work
+is pam_controller.loop; this class turns messages into its calls.
+"""
+
+from __future__ import annotations
+
+from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.task import Future
+from std_srvs.srv import Trigger
+
+from pam_common import topics
+from pam_common.node import PAM_QOS, TARGET_QOS, diagnostics
+from pam_common.stamps import ns_of
+from pam_msgs.action import MoveTo
+from pam_msgs.msg import ControllerState, PositionTarget
+
+from . import core
+from .config import ConfigError, load_config_dict
+from .goals import GoalTracker
+from .loop import ControllerLoop
+from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES
+
+
+class ControllerInterface:
+    def __init__(self, node, loop: ControllerLoop, sample_rate: float, values: dict):
+        self.node, self.loop, self.rate = node, loop, sample_rate
+        self.values = dict(values)  # the validated parameters (flat)
+        self.pub_state = node.create_publisher(ControllerState, topics.CONTROLLER_STATE, PAM_QOS)
+        node.create_subscription(PositionTarget, topics.TARGET, self.on_target, TARGET_QOS)
+        node.create_service(Trigger, '~/clear_fault', self.on_clear_fault)
+        node.add_on_set_parameters_callback(self.on_set_parameters)
+        self.action = ActionServer(
+            node,
+            MoveTo,
+            topics.MOVE_TO,
+            execute_callback=self.execute_goal,
+            goal_callback=self.on_goal,
+            cancel_callback=lambda _: CancelResponse.ACCEPT,
+            handle_accepted_callback=lambda handle: handle.execute(),
+        )
+        self.handles = {}  # GoalTracker -> (goal handle, Future)
+        self.clear_fault_check = None  # () -> reason the fault must stay, or ''
+
+    # --- parameters ---
+    def on_set_parameters(self, params):
+        if not any(p.name.startswith(DYNAMIC_PREFIXES) for p in params):
+            return SetParametersResult(successful=True)
+        values = dict(self.values)
+        values.update({p.name: p.value for p in params})
+        try:
+            config = load_config_dict({k: v for k, v in values.items() if v is not None})
+            self.loop.ctrl.configure(config)
+        except ConfigError as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        self.values = values
+        return SetParametersResult(successful=True)
+
+    # --- targets ---
+    def on_target(self, msg: PositionTarget):
+        reason, when = self.loop.offer_target(ns_of(msg.header.stamp), msg.position, msg.restart)
+        log = self.node.get_logger()
+        if reason:
+            log.warn(self.loop.message)
+        elif when == 'late':
+            log.warn(
+                f'target stamped {ns_of(msg.header.stamp) * 1e-9:.6f} s came after the '
+                f'sample of {self.loop.last_stamp_ns * 1e-9:.6f} s: applied late'
+            )
+        self.resolve_goals()
+
+    # --- the action ---
+    def on_goal(self, goal):
+        reason = self.loop.check_goal(goal.target_position)
+        if reason:
+            self.node.get_logger().warn(self.loop.message)
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    async def execute_goal(self, handle):
+        g = handle.request
+        tolerance = g.tolerance if g.tolerance > 0 else 1e-6
+        settle = g.settle_time if g.settle_time > 0 else 2.0
+        timeout = g.timeout if g.timeout > 0 else 10.0
+        tracker = GoalTracker(
+            g.target_position,
+            tolerance,
+            max(1, round(settle * self.rate)),
+            max(1, round(timeout * self.rate)),
+        )
+        done = Future()
+        self.handles[tracker] = (handle, done)
+        self.loop.start_goal(tracker)
+        self.resolve_goals()
+        await done
+        r = tracker.result
+        result = MoveTo.Result(
+            max_abs_error=r.max_abs_error,
+            final_error=r.final_error,
+            settled=r.settled,
+            elapsed=r.samples / self.rate,
+            message=r.message,
+        )
+        if r.outcome == 'settled':
+            handle.succeed()
+        elif r.outcome == 'canceled':
+            handle.canceled()
+        else:
+            handle.abort()
+        return result
+
+    def resolve_goals(self):
+        """Hand finished goals to their action handles; publish due feedback."""
+        goal = self.loop.goal
+        if goal is not None and goal in self.handles:
+            handle = self.handles[goal][0]
+            if handle.is_cancel_requested:
+                self.loop.end_goal('canceled')
+            elif goal.feedback_due:
+                goal.feedback_due = False
+                handle.publish_feedback(
+                    MoveTo.Feedback(
+                        error=float(self.loop.ctrl.state[core.K_ERROR]),
+                        window_max_abs_error=goal.window.max_abs_error,
+                        phase=self.loop.ctrl.phase,
+                        elapsed=goal.window.count / self.rate,
+                    )
+                )
+        while self.loop.finished:
+            result = self.loop.finished.pop(0)
+            for tracker, (_, future) in list(self.handles.items()):
+                if tracker.result is result:
+                    del self.handles[tracker]
+                    if not future.done():
+                        future.set_result(result.outcome)
+
+    # --- state, faults, diagnostics ---
+    def publish_state(self, header, position: float):
+        parts = self.loop.ctrl.parts()
+        st = self.loop.stats
+        s = ControllerState(
+            phase=parts['phase'],
+            variant=self.loop.ctrl.config.variant,
+            target=parts['target'],
+            position=position,
+            error=parts['error'],
+            pressure_pd=parts['pressure_pd'],
+            pressure_integral=parts['pressure_integral'],
+            pressure_acceleration=parts['pressure_acceleration'],
+            voltage_feedforward=parts['voltage_feedforward'],
+            voltage_feedback=parts['voltage_feedback'],
+            voltage=parts['voltage'],
+            saturated=parts['saturated'],
+            samples_answered=st['samples_answered'],
+            stale_samples=st['stale_samples'],
+            rejected_targets=st['rejected_targets'],
+            message=self.loop.message,
+        )
+        s.header = header
+        self.pub_state.publish(s)
+
+    def on_clear_fault(self, request, response):
+        if self.loop.ctrl.phase != core.PHASE_FAULT:
+            response.success, response.message = True, 'no fault'
+            return response
+        reason = self.clear_fault_check() if self.clear_fault_check else ''
+        if reason:
+            response.success, response.message = False, f'{reason}; fault kept'
+            return response
+        self.loop.clear_fault()
+        response.success, response.message = True, 'fault cleared; idle, waiting for a target'
+        return response
+
+    def diagnostics(self, extra: dict | None = None):
+        ctrl = self.loop.ctrl
+        values = dict(
+            self.loop.stats,
+            phase=ctrl.phase_name,
+            variant=ctrl.config.variant,
+            target_m=ctrl.target,
+            **(extra or {}),
+        )
+        level = DiagnosticStatus.OK
+        if ctrl.phase == core.PHASE_FAULT:
+            level = DiagnosticStatus.ERROR
+        elif self.loop.message:
+            level = DiagnosticStatus.WARN
+        return diagnostics(
+            self.node, 'pam_controller: loop', level, self.loop.message or ctrl.phase_name, values
+        )
+
+
+def controller_values(file_values: dict, where: str) -> dict:
+    """A controller file's flat values, refused if it has an unknown key."""
+    bad = CONTROLLER_SCHEMA.unknown(file_values)
+    if bad:
+        raise ConfigError(CONTROLLER_SCHEMA.unknown_message(bad, f'{where}: '))
+    return file_values

@@ -1,0 +1,124 @@
+"""The controller's per-sample loop around the control law (no rclpy).
+
+What a host does on every encoder sample, wherever it runs (controller_node
+over topics, or hosted beside the I/O): apply the targets due at this
+sample, refuse a stale sample, step the control law, track a MoveTo goal,
+count. Targets and goals are refused with the reason. The node only turns
+messages into calls and results into messages.
+"""
+
+from __future__ import annotations
+
+from . import core
+from .config import ControllerConfig
+from .controller import Controller, TargetError
+from .goals import GoalResult, GoalTracker
+from .targets import TargetSchedule
+
+
+class ControllerLoop:
+    def __init__(self, config: ControllerConfig, sample_period: float):
+        self.ctrl = Controller(config, sample_period)
+        self.period = sample_period
+        self.schedule = TargetSchedule()
+        self.goal: GoalTracker | None = None
+        self.message = ''
+        self.stats = dict(
+            samples_answered=0, stale_samples=0, rejected_targets=0, faults=0, saturated_samples=0
+        )
+        self.last_stamp_ns = -1
+        self.finished: list[GoalResult] = []  # goal results not yet taken by the host
+
+    # --- targets ---
+    def _refuse(self, what: str, reason: str) -> str:
+        self.stats['rejected_targets'] += 1
+        self.message = f'rejected {what}: {reason}'
+        return reason
+
+    def offer_target(self, stamp_ns: int, position: float, restart: bool = False):
+        """A target from the topic. Returns (reason refused or None, 'scheduled'|'now'|'late')."""
+        reason = self.ctrl.config.check_target(position)
+        if reason:
+            return self._refuse('target', reason), 'refused'
+        when = self.schedule.offer(stamp_ns, position, restart)
+        if when != 'scheduled':
+            reason = self.apply_target(position, restart)
+        return reason, when
+
+    def apply_target(
+        self, position: float, restart: bool = False, preempt: str = 'preempted by /pam/target'
+    ) -> str | None:
+        if (
+            restart
+            and self.ctrl.phase != core.PHASE_FAULT
+            and self.ctrl.config.check_target(position) is None
+        ):
+            self.ctrl.restart()  # a new run: filters and integrator start afresh
+        try:
+            self.ctrl.set_target(position)
+        except TargetError as exc:
+            return self._refuse('target', str(exc))
+        self.message = ''
+        self.end_goal('preempted', preempt)
+        return None
+
+    # --- goals ---
+    def check_goal(self, position: float) -> str | None:
+        reason = self.ctrl.config.check_target(position)
+        if reason is None and self.ctrl.phase == core.PHASE_FAULT:
+            reason = 'controller is in FAULT; clear the fault first'
+        if reason:
+            self._refuse('goal', reason)
+        return reason
+
+    def start_goal(self, tracker: GoalTracker) -> str | None:
+        """A new goal pre-empts the old one and takes its target now."""
+        self.end_goal('preempted', 'preempted by a new goal')
+        reason = self.apply_target(tracker.target, preempt='preempted by a new goal')
+        if reason:
+            self.finished.append(tracker.finish('rejected', float('nan'), reason))
+            return reason
+        self.goal = tracker
+        return None
+
+    def end_goal(self, outcome: str, message: str = '') -> None:
+        if self.goal is not None:
+            self.finished.append(self.goal.finish(outcome, self.ctrl.parts()['error'], message))
+            self.goal = None
+
+    # --- faults ---
+    def fault(self, message: str) -> None:
+        if self.ctrl.phase != core.PHASE_FAULT:
+            self.stats['faults'] += 1
+        self.ctrl.fault()
+        self.message = message
+        self.end_goal('fault', 'fault: ' + message)
+
+    def clear_fault(self) -> None:
+        self.ctrl.clear_fault()
+        self.schedule.clear()
+        self.message = ''
+
+    # --- the sample ---
+    def on_sample(self, stamp_ns: int, position: float):
+        """One encoder sample: the command [V], or None for a stale sample (not
+        newer than the last one), which is counted and not answered."""
+        if stamp_ns <= self.last_stamp_ns:
+            self.stats['stale_samples'] += 1
+            return None
+        self.last_stamp_ns = stamp_ns
+        for t in self.schedule.due(stamp_ns):
+            self.apply_target(t.position, t.restart)
+        u = self.ctrl.step(position)
+        s = self.ctrl.state
+        self.stats['samples_answered'] += 1
+        self.stats['saturated_samples'] += int(s[core.K_SATURATED] > 0.5)
+        goal = self.goal
+        if goal is not None:
+            goal.feedback_due = goal.add(
+                float(s[core.K_ERROR]), self.ctrl.phase == core.PHASE_FOLLOWING
+            )
+            if goal.done:
+                self.finished.append(goal.result)
+                self.goal = None
+        return u

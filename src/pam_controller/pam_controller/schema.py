@@ -1,0 +1,284 @@
+"""The parameters of controller_node and of a controller file, in one place (no rclpy).
+
+A controller file (config/controller.yaml, or one written by calibrate) is
+the ``controller_node: ros__parameters:`` of this schema; the offline
+commands read it through the same schema, so a mistyped key is refused
+everywhere, naming the nearest valid one. Gains and tables may change at
+run time (``dynamic``); the rest is fixed at start-up. SI units; the gain
+units chosen for the paper's Table 1 are explained in pam_controller.config.
+"""
+
+from __future__ import annotations
+
+from pam_common.schema import ABSENT, REQUIRED, Param, Schema
+
+VARIANTS = ('pid', 'proposed', 'proposed_linear_d')
+
+NODE_ONLY = ('config_file', 'sample_rate', 'lockstep_encoder_timeout')
+
+
+def _gain(name, default, unit, high, desc):
+    return Param(name, float, default, unit, desc, 0.0, high, read_only=False)
+
+
+CONTROLLER_SCHEMA = Schema(
+    'controller_node',
+    (
+        # --- the node ---
+        Param(
+            'config_file',
+            str,
+            '',
+            '',
+            'controller file to take the values from (empty: the '
+            'installed config/controller.yaml)',
+        ),
+        Param(
+            'sample_rate',
+            float,
+            1000.0,
+            'Hz',
+            'encoder sample rate the controller is discretised for (the source\'s rate)',
+            1.0,
+            20000.0,
+        ),
+        Param(
+            'lockstep_encoder_timeout',
+            float,
+            2.0,
+            's',
+            'with use_sim_time (lockstep): wall time without a sample before FAULT',
+            0.01,
+            60.0,
+        ),
+        # --- the controller (Fig. 9-11) ---
+        Param(
+            'variant',
+            str,
+            'proposed',
+            '',
+            'proposed (Fig. 11), pid (the conventional baseline) '
+            'or proposed_linear_d (Compensator D linearised, Fig. 14)',
+            choices=VARIANTS,
+        ),
+        Param(
+            'position_min',
+            float,
+            -1.0e-3,
+            'm',
+            'working range: targets below are rejected',
+            -0.05,
+            0.05,
+        ),
+        Param(
+            'position_max',
+            float,
+            1.0e-3,
+            'm',
+            'working range: targets above are rejected',
+            -0.05,
+            0.05,
+        ),
+        Param(
+            'voltage_limit',
+            float,
+            2.0,
+            'V',
+            'output saturation (anti-windup by conditional integration)',
+            0.01,
+            10.0,
+        ),
+        Param(
+            'safe_voltage',
+            float,
+            0.0,
+            'V',
+            'command in IDLE and FAULT (valve centre)',
+            -10.0,
+            10.0,
+        ),
+        Param(
+            'encoder_timeout_periods',
+            int,
+            20,
+            'samples',
+            'no encoder sample for this many periods (wall time) -> FAULT',
+            1,
+            1000000,
+        ),
+        Param(
+            'reach_time',
+            float,
+            0.6,
+            's',
+            'reaching phase length after a target change (Fig. 10: i Ts >= reach_time)',
+            0.0,
+            60.0,
+        ),
+        Param(
+            'switch_band',
+            float,
+            2.0e-6,
+            'm',
+            'switch to following earlier once |e| <= band for switch_count samples; 0 disables',
+            0.0,
+            1.0e-2,
+        ),
+        Param(
+            'switch_count',
+            int,
+            50,
+            'samples',
+            'consecutive samples inside switch_band',
+            1,
+            1000000,
+        ),
+        Param(
+            'derivative_cutoff',
+            float,
+            300.0,
+            'Hz',
+            'f_d, low-pass of the derivative (paper 3.2: f_d = 300 Hz)',
+            0.1,
+            1.0e5,
+        ),
+        Param(
+            'acceleration_cutoff',
+            float,
+            300.0,
+            'Hz',
+            'low-pass of the acceleration estimate',
+            0.1,
+            1.0e5,
+        ),
+        # --- gains (Table 1) ---
+        _gain('pid.kp', 1200.0, 'V/m', 1e12, 'PID baseline: proportional gain (1.2 V/mm)'),
+        _gain('pid.ki', 3.0e4, 'V/(m s)', 1e14, 'PID baseline: integral gain (30 V/(mm s))'),
+        _gain('pid.kd', 5.0, 'V s/m', 1e9, 'PID baseline: derivative gain (0.005 V s/mm)'),
+        _gain('proposed.kp', 4.0, '1', 1e12, 'proposed: proportional gain into Compensator D'),
+        _gain(
+            'proposed.ki',
+            4.0e10,
+            'Pa/(m s)',
+            1e14,
+            'proposed: integral gain, bypasses D (40 MPa/(mm s))',
+        ),
+        _gain('proposed.kd', 0.15, 's', 1e9, 'proposed: derivative gain into Compensator D'),
+        _gain(
+            'proposed.ka',
+            0.0,
+            'Pa/(m/s^2)',
+            1e9,
+            'proposed: acceleration feedback at the pressure node (step 3 of 3.2)',
+        ),
+        # --- the measured relations (section 3.2) ---
+        Param(
+            'tables.feedforward_position',
+            list,
+            REQUIRED,
+            'm',
+            'S (Fig. 5a inverted): positions, increasing',
+            min_len=2,
+            read_only=False,
+        ),
+        Param(
+            'tables.feedforward_voltage',
+            list,
+            REQUIRED,
+            'V',
+            'S: the voltage at each position, increasing',
+            min_len=2,
+            read_only=False,
+        ),
+        Param(
+            'tables.cpv_gain',
+            float,
+            ABSENT,
+            'V/Pa',
+            'C_PV (Fig. 13) as a gain; or give the cpv_pressure/cpv_voltage table',
+            1e-9,
+            1e-2,
+            read_only=False,
+        ),
+        Param(
+            'tables.cpv_pressure',
+            list,
+            ABSENT,
+            'Pa',
+            'C_PV as a table: P1-P2, increasing',
+            min_len=2,
+            read_only=False,
+        ),
+        Param(
+            'tables.cpv_voltage',
+            list,
+            ABSENT,
+            'V',
+            'C_PV as a table: u at each P1-P2',
+            min_len=2,
+            read_only=False,
+        ),
+        Param(
+            'tables.compensator_band',
+            float,
+            ABSENT,
+            'm',
+            'Compensator D (eq. 4): the inner band '
+            '(0.0001 mm); or give the compensator_input/output table',
+            1e-12,
+            1e-3,
+            read_only=False,
+        ),
+        Param(
+            'tables.compensator_slope',
+            float,
+            ABSENT,
+            'Pa/m',
+            'D: outer slope (0.4 MPa/mm)',
+            1e3,
+            1e12,
+            read_only=False,
+        ),
+        Param(
+            'tables.compensator_step',
+            float,
+            ABSENT,
+            'Pa',
+            'D: the dead-zone step (0.002 MPa)',
+            0.0,
+            1e6,
+            read_only=False,
+        ),
+        Param(
+            'tables.compensator_span',
+            float,
+            1.0e-3,
+            'm',
+            'D: end of the table (linear beyond)',
+            1e-5,
+            1e-1,
+            read_only=False,
+        ),
+        Param(
+            'tables.compensator_input',
+            list,
+            ABSENT,
+            'm',
+            'D as a table on |y| >= 0, from 0',
+            min_len=2,
+            read_only=False,
+        ),
+        Param(
+            'tables.compensator_output',
+            list,
+            ABSENT,
+            'Pa',
+            'D as a table: P1-P2 at each input, from 0',
+            min_len=2,
+            read_only=False,
+        ),
+    ),
+    free_prefixes=('provenance.',),
+)
+
+DYNAMIC_PREFIXES = ('pid.', 'proposed.', 'tables.')

@@ -1,0 +1,114 @@
+"""The parameters of driver_node, in one place (pam_common.schema), no rclpy."""
+
+from __future__ import annotations
+
+from pam_common.schema import Param, Schema
+
+DRIVER_SCHEMA = Schema(
+    'driver_node',
+    (
+        Param('port', str, '/tmp/pam_board', '', 'serial port of the I/O board'),
+        Param('baud', int, 1000000, 'baud', 'baud rate of the serial port', 9600, 12000000),
+        Param('rate', float, 1000.0, 'Hz', 'board sample rate', 1.0, 20000.0),
+        Param(
+            'autostart',
+            bool,
+            True,
+            '',
+            'configure (retrying every second until the port opens) '
+            'and activate at start, so `ros2 run` alone drives the rig; false: wait for the '
+            'lifecycle transitions',
+        ),
+        Param(
+            'board_watchdog',
+            float,
+            0.1,
+            's',
+            "the board's own watchdog: no valid command for this long puts its valve safe",
+            0.001,
+            10.0,
+        ),
+        Param(
+            'command_timeout',
+            float,
+            0.05,
+            's',
+            'no valid command for this long -> safe state (the driver\'s watchdog)',
+            0.0005,
+            10.0,
+        ),
+        Param(
+            'safe_mode',
+            str,
+            'hold',
+            '',
+            'the safe valve state: hold (valve centred) or vent (vent valve open)',
+            choices=('hold', 'vent'),
+        ),
+        Param(
+            'voltage_limit',
+            float,
+            2.0,
+            'V',
+            'command limit, relative to the valve centre',
+            0.01,
+            5.0,
+        ),
+        Param(
+            'position_min',
+            float,
+            -1.3e-3,
+            'm',
+            'soft limit: beyond it a fault latches',
+            -0.05,
+            0.05,
+        ),
+        Param(
+            'position_max',
+            float,
+            1.3e-3,
+            'm',
+            'soft limit: beyond it a fault latches',
+            -0.05,
+            0.05,
+        ),
+        Param(
+            'pressure_max',
+            float,
+            5.5e5,
+            'Pa',
+            'pressure limit (absolute): above it a fault latches',
+            1.0e5,
+            2.0e6,
+        ),
+        Param(
+            'encoder.resolution',
+            float,
+            1.0e-7,
+            'm/count',
+            'size of one encoder count',
+            1.0e-10,
+            1.0e-3,
+        ),
+        Param('encoder.sign', int, 1, '', '+1 or -1: which way the counts go up', -1, 1),
+        Param(
+            'encoder.zero_offset', int, 0, 'counts', 'the reading at x = 0', -(2**31), 2**31 - 1
+        ),
+        Param(
+            'pressure_1.gain',
+            float,
+            2.5e5,
+            'Pa/V',
+            'sensor 1 (1-5 V for 0..1 MPa absolute)',
+            1.0,
+            1.0e8,
+        ),
+        Param('pressure_1.offset', float, -2.5e5, 'Pa', 'sensor 1 reading at 0 V', -1.0e7, 1.0e7),
+        Param('pressure_2.gain', float, 2.5e5, 'Pa/V', 'sensor 2', 1.0, 1.0e8),
+        Param('pressure_2.offset', float, -2.5e5, 'Pa', 'sensor 2 reading at 0 V', -1.0e7, 1.0e7),
+        Param(
+            'valve.centre', float, 5.0, 'V', 'absolute DAC voltage of the valve centre', 0.1, 9.9
+        ),
+        Param('frame_id', str, 'pam_encoder', '', 'frame of the encoder samples'),
+    ),
+)

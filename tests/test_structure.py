@@ -1,0 +1,289 @@
+"""The boundaries: one direction of dependencies, one parameter schema per node,
+and the plain state machines the nodes wire (no processes started here)."""
+
+import ast
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from conftest import ROOT, ros2run
+
+from pam_common.schema import SchemaError, flatten
+
+SRC = ROOT / 'src'
+# what each package may import of the others (design brief section 9)
+ALLOWED = {
+    'pam_common': {'pam_msgs'},
+    'pam_sim': {'pam_msgs', 'pam_common'},
+    'pam_controller': {'pam_msgs', 'pam_common'},
+    'pam_driver': {'pam_msgs', 'pam_common'},
+    'pam_experiments': {'pam_msgs', 'pam_common', 'pam_sim', 'pam_controller', 'pam_driver'},
+}
+# the board emulator plays the rig on the simulator: it alone may use pam_sim
+EXCEPTIONS = {'pam_driver/board_emulator.py': {'pam_sim'}}
+
+
+def imported_packages(path: Path) -> set:
+    tree = ast.parse(path.read_text())
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out |= {a.name.split('.')[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            out.add(node.module.split('.')[0])
+    return {p for p in out if p.startswith('pam_')}
+
+
+@pytest.mark.parametrize('package', sorted(ALLOWED))
+def test_dependencies_point_one_way(package):
+    for path in sorted((SRC / package / package).rglob('*.py')):
+        rel = f'{package}/{path.relative_to(SRC / package / package)}'
+        allowed = ALLOWED[package] | {package} | EXCEPTIONS.get(rel, set())
+        bad = imported_packages(path) - allowed
+        assert not bad, f'{rel} imports {sorted(bad)}'
+
+
+def relative_import_graph(base: Path) -> dict:
+    """module -> the modules of the same package it imports relatively."""
+    graph = {}
+    for path in base.rglob('*.py'):
+        parts = list(path.relative_to(base).with_suffix('').parts)
+        deps = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level > 0:
+                target = parts[: -node.level] + (node.module.split('.') if node.module else [])
+                deps.add('.'.join(target))
+                for alias in node.names:  # from . import core
+                    deps.add('.'.join(target + [alias.name]))
+        name = '.'.join(parts[:-1] if parts[-1] == '__init__' else parts)
+        graph[name] = deps
+    return graph
+
+
+def find_cycle(graph: dict):
+    state, cycle = {}, []
+
+    def visit(m, stack):
+        if state.get(m) == 'done' or m not in graph:
+            return
+        if state.get(m) == 'open':
+            cycle.append(stack + [m])
+            return
+        state[m] = 'open'
+        for d in graph[m]:
+            visit(d, stack + [m])
+        state[m] = 'done'
+
+    for m in graph:
+        visit(m, [])
+    return cycle[0] if cycle else None
+
+
+@pytest.mark.parametrize('package', sorted(ALLOWED))
+def test_no_import_cycle_inside_a_package(package):
+    graph = relative_import_graph(SRC / package / package)
+    cycle = find_cycle(graph)
+    assert cycle is None, f'{package}: import cycle {" -> ".join(cycle)}'
+
+
+def test_the_cycle_check_finds_a_cycle():
+    assert find_cycle({'a': {'b'}, 'b': {'a'}}) == ['a', 'b', 'a']
+    assert find_cycle({'a': {'b'}, 'b': set()}) is None
+
+
+def test_the_controller_schema_refuses_an_unknown_key_naming_the_nearest(tmp_path):
+    from pam_controller.config import ConfigError, load_config
+
+    doc = yaml.safe_load((ROOT / 'config/controller.yaml').read_text())
+    doc['controller_node']['ros__parameters']['proposed']['kp_typo'] = 3.0
+    path = tmp_path / 'c.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(
+        ConfigError,
+        match=r"unknown parameter of controller_node: "
+        r"'proposed.kp_typo' \(did you mean 'proposed.kp'\?\)",
+    ):
+        load_config(path)
+
+
+def test_every_key_of_the_shipped_files_is_in_its_schema():
+    from pam_controller.schema import CONTROLLER_SCHEMA
+    from pam_sim.schema import sim_schema
+
+    for name, schema in (('controller', CONTROLLER_SCHEMA), ('plant', sim_schema())):
+        doc = yaml.safe_load((ROOT / f'config/{name}.yaml').read_text())
+        values = flatten(next(iter(doc.values()))['ros__parameters'])
+        schema.validate(values)  # refuses an unknown key or a bad value
+
+
+def test_defaults_live_in_the_schema_alone():
+    """ControllerConfig's defaults are the schema's (reach_time once said 0.3 here, 0.6 there)."""
+    from pam_controller.config import ControllerConfig
+    from pam_controller.schema import CONTROLLER_SCHEMA
+
+    fields = ControllerConfig.__dataclass_fields__
+    for name in (
+        'reach_time',
+        'switch_band',
+        'switch_count',
+        'voltage_limit',
+        'safe_voltage',
+        'derivative_cutoff',
+        'acceleration_cutoff',
+        'encoder_timeout_periods',
+        'position_min',
+        'position_max',
+    ):
+        assert fields[name].default == CONTROLLER_SCHEMA[name].default, name
+
+
+def test_schema_messages_say_what_is_accepted():
+    from pam_driver.schema import DRIVER_SCHEMA
+
+    with pytest.raises(SchemaError, match=r"rate = 50000.0 Hz is outside \[1, 20000\] Hz"):
+        DRIVER_SCHEMA.validate({'rate': 50000.0})
+    with pytest.raises(SchemaError, match=r"safe_mode 'open' is not one of \['hold', 'vent'\]"):
+        DRIVER_SCHEMA.validate({'safe_mode': 'open'})
+    with pytest.raises(SchemaError, match=r"'command_timout' \(did you mean 'command_timeout'"):
+        DRIVER_SCHEMA.validate({'command_timout': 0.1})
+
+
+@pytest.mark.parametrize(
+    'package,node',
+    [
+        ('pam_sim', 'sim_node'),
+        ('pam_controller', 'controller_node'),
+        ('pam_driver', 'driver_node'),
+        ('pam_experiments', 'recorder'),
+        ('pam_experiments', 'positioning'),
+        ('pam_controller', 'calibrate'),
+    ],
+)
+def test_every_node_lists_its_parameters_without_starting(package, node):
+    out = subprocess.run(
+        ros2run(package, node, '--describe-parameters'), capture_output=True, text=True, timeout=60
+    )
+    assert out.returncode == 0, out.stderr
+    assert 'range' in out.stdout and 'description' in out.stdout
+    assert len(out.stdout.splitlines()) > 2
+
+
+def test_the_readme_parameter_tables_come_from_the_schemas():
+    out = subprocess.run(
+        [sys.executable, str(ROOT / 'scripts' / 'param_docs.py'), '--check'],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_the_crc_is_the_standard_librarys_and_keeps_its_check_vector():
+    from pam_driver import board_protocol as proto
+
+    assert proto.crc16(b'123456789') == 0x29B1
+    frame = proto.encode(proto.SAMPLE, 3, 1, 2, 3, 4, 5)
+    assert proto.Decoder().feed(frame)[0].fields == (1, 2, 3, 4, 5)
+
+
+# --- plain state machines that the nodes wire ---------------------------------
+def test_lockstep_pacer_waits_for_the_answer_then_for_the_recorder():
+    from pam_sim.lockstep import LockstepPacer
+
+    p = LockstepPacer(answer_timeout=0.5, max_lead=10, recorder_timeout=5.0)
+    assert not p.on_tick(0.0, graph_ready=False)  # nobody listens yet
+    assert p.on_tick(0.0, graph_ready=True)  # starts once the graph is there
+    p.published(1, 0.0)
+    assert not p.on_answer(0, 0.01)  # an unrelated command
+    assert p.on_answer(1, 0.01)  # the answer: step on
+    p.published(2, 0.01)
+    assert not p.on_tick(0.2) and p.on_tick(0.6)  # no answer: step on after the timeout
+    assert p.counts['timeouts'] == 1
+    p.published(3, 0.6)
+    p.on_recorder_progress(3)
+    for k in range(4, 15):
+        assert p.on_answer(k - 1, 1.0)
+        p.published(k, 1.0)
+    assert not p.on_answer(14, 1.0)  # 11 ahead of the recorder: wait
+    assert p.counts['recorder_waits'] == 1
+    assert not p.on_recorder_progress(6)  # still 8 ahead (> half the lead)
+    assert p.on_recorder_progress(10)  # within half the lead: go
+    assert not p.on_answer(5, 1.0) and p.counts['late_answers'] == 1
+
+
+def test_lockstep_pacer_steps_on_when_the_recorder_goes_quiet():
+    from pam_sim.lockstep import LockstepPacer
+
+    p = LockstepPacer(answer_timeout=0.5, max_lead=2, recorder_timeout=5.0)
+    p.on_tick(0.0, True)
+    p.on_recorder_progress(1)
+    p.published(5, 0.0)
+    assert not p.on_answer(5, 0.0)
+    assert not p.on_tick(4.0) and p.on_tick(5.1)
+    assert p.counts['recorder_timeouts'] == 1 and p.recorder_sequence is None
+
+
+def test_stamped_targets_apply_at_their_sample_in_order():
+    from pam_controller.targets import TargetSchedule
+
+    s = TargetSchedule()
+    assert s.due(1_000) == []
+    assert s.offer(5_000, 2e-4, restart=True) == 'scheduled'
+    assert s.offer(3_000, 1e-4) == 'scheduled'
+    assert s.offer(0, 9e-4) == 'now'  # unstamped: at once
+    assert [t.position for t in s.due(2_999)] == []
+    assert [t.position for t in s.due(4_000)] == [1e-4]
+    due = s.due(5_000)
+    assert [(t.position, t.restart) for t in due] == [(2e-4, True)]
+    assert s.offer(3_000_000, 1e-4) == 'scheduled'
+    s.due(10_000_000)
+    assert s.offer(5_000_000, 1e-4) == 'late'  # 5 ms behind the newest sample
+
+
+def test_goal_tracker_settles_times_out_and_reports():
+    from pam_controller.goals import GoalTracker
+
+    g = GoalTracker(1e-4, tolerance=1e-6, settle_samples=5, timeout_samples=100)
+    for _ in range(4):
+        g.add(0.5e-6, following=True)
+    assert not g.done
+    g.add(0.5e-6, following=True)
+    assert g.done and g.result.settled and g.result.max_abs_error == 0.5e-6
+    g = GoalTracker(1e-4, tolerance=1e-6, settle_samples=5, timeout_samples=20)
+    for _ in range(20):
+        g.add(3e-6, following=True)
+    assert g.result.outcome == 'timeout' and 'tolerance' in g.result.message
+    g = GoalTracker(1e-4, tolerance=1e-6, settle_samples=5, timeout_samples=20)
+    for _ in range(10):
+        g.add(0.0, following=False)  # reaching: never settled
+    assert not g.done
+    g.finish('preempted', 0.0)
+    assert g.result.outcome == 'preempted' and not g.result.settled
+
+
+def test_controller_loop_refuses_stale_samples_and_preempts_goals():
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.goals import GoalTracker
+    from pam_controller.loop import ControllerLoop
+
+    loop = ControllerLoop(load_config(default_config_file()), 1e-3)
+    assert loop.on_sample(1_000_000, 0.0) is not None
+    assert loop.on_sample(1_000_000, 0.0) is None and loop.stats['stale_samples'] == 1
+    g1 = GoalTracker(2e-4, 1e-6, 10, 1000)
+    assert loop.start_goal(g1) is None and loop.goal is g1
+    reason, when = loop.offer_target(0, 3e-4)
+    assert reason is None and when == 'now'
+    assert g1.result.outcome == 'preempted' and loop.goal is None
+    reason, _ = loop.offer_target(0, 5e-3)
+    assert 'outside the working range' in reason and loop.stats['rejected_targets'] == 1
+    loop.fault('test fault')
+    assert loop.check_goal(1e-4) and 'FAULT' in loop.message
+
+
+def test_readme_layout_names_every_package():
+    readme = (ROOT / 'README.md').read_text()
+    for package in ALLOWED:
+        assert re.search(rf'\b{package}\b', readme), package
