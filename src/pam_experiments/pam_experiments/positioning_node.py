@@ -24,7 +24,7 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 from std_msgs.msg import String
 
-from pam_common.node import EVENTS_QOS, LATCHED_QOS, PAM_QOS, declare
+from pam_common.node import EVENTS_QOS, LATCHED_QOS, TARGET_QOS, declare
 from pam_common.schema import SchemaError
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
@@ -35,6 +35,9 @@ from .schema import RUNNER_SCHEMA
 
 def _stamp(msg) -> float:
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+FRESH_QOS = TARGET_QOS  # reliable, keep last 10
 
 
 class PositioningRunner(Node):
@@ -62,10 +65,15 @@ class PositioningRunner(Node):
         self.pub_target = self.create_publisher(PositionTarget, '/pam/target', 10)
         self.pub_events = self.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
         self.pub_params = self.create_publisher(String, '/pam/experiment/parameters', LATCHED_QOS)
-        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, PAM_QOS)
+        # shallow on purpose: the schedule needs the newest sample time, not every
+        # sample; a deep queue made the runner lag seconds behind a free-running
+        # lockstep graph while it started, and arm its runs in the past
+        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, FRESH_QOS)
         # the controller's own account of its target: a target is only taken as
         # sent once the controller shows it (discovery can lose the first ones)
-        self.create_subscription(ControllerState, '/pam/controller_state', self.on_state, PAM_QOS)
+        self.create_subscription(
+            ControllerState, '/pam/controller_state', self.on_state, FRESH_QOS
+        )
         self.controller_target = None
         self.awaiting = None  # (target, wall time to publish it again)
         self.step_check = None  # (sample time by which the step must show, run)
