@@ -153,3 +153,49 @@ def test_proposed_reaches_every_table2_target_below_1um_and_beats_pid(plant):
     assert np.all(per_target_pid > per_target_proposed), (per_target_pid, per_target_proposed)
     # design section 8: residual vibration at most half the PID baseline's
     assert proposed.half_range.mean() < 0.5 * pid.half_range.mean()
+
+
+def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1):
+    """Plant and ControllerLoop stepped as a host does; returns (trace, loop)."""
+    from pam_controller.loop import ControllerLoop
+
+    plant = Plant(PlantParams.default(), 1.0 / rate, seed=seed)
+    loop = ControllerLoop(cfg, 1.0 / rate)
+    period_ns = round(1e9 / rate)
+    rows = []
+    for k in range(int(seconds * rate)):
+        if k == int(0.5 * rate):
+            loop.offer_target(0, target)
+        x = plant.measured_position()
+        u = loop.on_sample((k + 1) * period_ns, x)
+        rows.append((plant.position, u, loop.ctrl.phase, loop.ctrl.state[core.K_TRIP_ARMED]))
+        plant.step(u)
+    return np.array(rows), loop
+
+
+@pytest.mark.parametrize('rate,kd', [(1000.0, 0.6), (10000.0, 1.0)])
+def test_an_unstable_gain_set_trips_before_the_mover_leaves_the_limit(rate, kd):
+    """The following-error trip (in the core, so every mode has it): an unstable
+    derivative gain (4-7x the designed 0.15) latches FAULT and the safe command
+    before |x_r - x| exceeds following_error_limit (100 um) by more than one
+    sample's travel."""
+    import dataclasses
+
+    from pam_controller.config import Gains
+
+    base = load_config(default_config_file())
+    cfg = dataclasses.replace(base, gains=Gains(base.gains.kp, base.gains.ki, kd, base.gains.ka))
+    trace, loop = run_library_loop(cfg, rate)
+    fault = np.nonzero(trace[:, 2] == core.PHASE_FAULT)[0]
+    assert fault.size, 'the unstable loop never tripped'
+    k = fault[0]
+    armed = trace[:k, 3] > 0.5
+    travel = np.abs(trace[:k][armed, 0] - 0.3e-3).max()
+    assert travel < cfg.following_error_limit + 5e-6, travel
+    assert np.all(trace[k:, 1] == cfg.safe_voltage)  # safe from then on
+    assert loop.message.startswith('FAULT:') and loop.stats['trips'] == 1
+
+
+def test_the_designed_gains_never_trip():
+    trace, loop = run_library_loop(load_config(default_config_file()), 1000.0, seconds=4.0)
+    assert loop.stats['trips'] == 0 and trace[-1, 2] == core.PHASE_FOLLOWING

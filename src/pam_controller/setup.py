@@ -26,5 +26,9 @@ setup(
             'controller_node = pam_controller.controller_node:main',
             'calibrate = pam_controller.calibration.node:main',
         ],
+        # the controller that sim_node and driver_node host (pam_common.hosting)
+        'pam.hosted_controllers': [
+            'paper = pam_controller.hosted:PaperController',
+        ],
     },
 )

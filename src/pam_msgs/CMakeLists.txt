@@ -11,6 +11,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ValveCommand.msg"
   "msg/PositionTarget.msg"
   "msg/ControllerState.msg"
+  "msg/SampleBlock.msg"
   "action/MoveTo.action"
   "srv/ResetPlant.srv"
   DEPENDENCIES builtin_interfaces std_msgs

@@ -14,3 +14,5 @@ EXPERIMENT_PARAMETERS = '/pam/experiment/parameters'
 DIAGNOSTICS = '/diagnostics'
 CLOCK = '/clock'
 MOVE_TO = 'move_to'
+SAMPLES = '/pam/samples'  # pam_msgs/SampleBlock: every loop sample, in blocks
+VALVE_OWNER = '/pam/valve_owner'  # std_msgs/String (latched): who the valve takes commands from

@@ -86,6 +86,10 @@ class ControllerConfig:
     derivative_cutoff: float = 300.0
     acceleration_cutoff: float = 300.0
     encoder_timeout_periods: int = 20
+    following_error_limit: float = CONTROLLER_SCHEMA['following_error_limit'].default
+    oscillation_window: float = CONTROLLER_SCHEMA['oscillation_window'].default
+    oscillation_windows: int = CONTROLLER_SCHEMA['oscillation_windows'].default
+    oscillation_floor: float = CONTROLLER_SCHEMA['oscillation_floor'].default
     provenance: dict = field(default_factory=dict)
     # the validated ros__parameters mapping it came from (for variants and edits)
     source: dict = field(default_factory=dict, repr=False, compare=False)
@@ -110,6 +114,12 @@ class ControllerConfig:
         c[core.C_USE_FEEDFORWARD] = 0.0 if self.variant == 'pid' else 1.0
         c[core.C_USE_COMPENSATOR] = 0.0 if self.variant == 'pid' else 1.0
         c[core.C_SAFE_VOLTAGE] = self.safe_voltage
+        c[core.C_TRIP_ERROR] = self.following_error_limit
+        c[core.C_TRIP_WINDOW] = (
+            round(self.oscillation_window / sample_period) if self.oscillation_windows > 0 else 0
+        )
+        c[core.C_TRIP_WINDOWS] = self.oscillation_windows
+        c[core.C_TRIP_FLOOR] = self.oscillation_floor
         return c
 
     def tables(self):
@@ -235,6 +245,10 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
         derivative_cutoff=v['derivative_cutoff'],
         acceleration_cutoff=v['acceleration_cutoff'],
         encoder_timeout_periods=v['encoder_timeout_periods'],
+        following_error_limit=v['following_error_limit'],
+        oscillation_window=v['oscillation_window'],
+        oscillation_windows=v['oscillation_windows'],
+        oscillation_floor=v['oscillation_floor'],
         provenance=provenance,
         source=unflatten(flat),
     )

@@ -20,9 +20,10 @@ import time
 
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
+from std_msgs.msg import String
 
 from pam_common import topics
-from pam_common.node import PAM_QOS, declare, run_node
+from pam_common.node import LATCHED_QOS, PAM_QOS, declare, run_node
 from pam_common.schema import read_parameter_file
 from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
@@ -64,9 +65,20 @@ class ControllerNode(Node):
         self.pub_cmd = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS)
+        # who the valve takes commands from: a second controller is told it is ignored
+        self.name = self.get_fully_qualified_name()
+        self.owner = ''
+        self.create_subscription(String, topics.VALVE_OWNER, self.on_owner, LATCHED_QOS)
+        self.encoder_gaps = 0
+        self.gap_at = None
         self.last_sample_wall = None
         self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
-        self.create_timer(1.0, lambda: self.pub_diag.publish(self.ui.diagnostics()))
+        self.create_timer(
+            1.0,
+            lambda: self.pub_diag.publish(
+                self.ui.diagnostics({'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner})
+            ),
+        )
         self.get_logger().info(
             f'controller_node: variant {config.variant}, {self.sample_rate:g} Hz, config {source}'
         )
@@ -78,13 +90,28 @@ class ControllerNode(Node):
             return
         self.last_sample_wall = time.monotonic()
         cmd = ValveCommand(
-            voltage=u, answered_stamp=msg.header.stamp, answered_sequence=msg.sequence
+            voltage=u,
+            answered_stamp=msg.header.stamp,
+            answered_sequence=msg.sequence,
+            source=self.name,
         )
         cmd.header.stamp = self.get_clock().now().to_msg()
         cmd.header.frame_id = msg.header.frame_id
         self.pub_cmd.publish(cmd)
         self.ui.publish_state(msg.header, msg.position)
         self.ui.resolve_goals()
+
+    def on_owner(self, msg: String):
+        self.owner = msg.data
+        if self.owner and self.owner != self.name:
+            self.loop.message = (
+                f'ignored: the valve takes commands from {self.owner!r}, not '
+                f'from {self.name!r} (stop the other controller, or name this '
+                'one in the executor\'s command_source)'
+            )
+            self.get_logger().error(self.loop.message)
+        elif self.loop.message.startswith('ignored:'):
+            self.loop.message = ''
 
     def encoder_missing(self) -> str:
         if (
@@ -98,13 +125,24 @@ class ControllerNode(Node):
         if self.last_sample_wall is None or self.loop.ctrl.phase == core.PHASE_FAULT:
             return
         silent = time.monotonic() - self.last_sample_wall
+        if silent > self.encoder_timeout and not self.loop.ctrl.moving:
+            # idle, the valve already safe: a gap (a start-up stall) is reported, not latched
+            if self.gap_at != self.last_sample_wall:  # once per gap
+                self.gap_at = self.last_sample_wall
+                self.encoder_gaps += 1
+                self.get_logger().warn(
+                    f'no encoder sample for {silent * 1e3:.1f} ms while '
+                    'idle (reported, not a fault)',
+                    throttle_duration_sec=5.0,
+                )
+            return
         if silent > self.encoder_timeout:
             self.loop.fault(
                 f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
                 f'(limit {self.encoder_timeout * 1e3:.1f} ms); safe valve command'
             )
             self.get_logger().error(self.loop.message)
-            cmd = ValveCommand(voltage=self.loop.ctrl.config.safe_voltage)
+            cmd = ValveCommand(voltage=self.loop.ctrl.config.safe_voltage, source=self.name)
             cmd.header.stamp = self.get_clock().now().to_msg()
             self.pub_cmd.publish(cmd)
             self.ui.resolve_goals()

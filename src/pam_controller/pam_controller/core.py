@@ -48,7 +48,16 @@ C_SWITCH_COUNT = 10  # consecutive samples inside the band
 C_USE_FEEDFORWARD = 11  # 1: add S(x_r); reaching phase enabled
 C_USE_COMPENSATOR = 12  # 1: PD through D, output through C_PV (proposed)
 C_SAFE_VOLTAGE = 13  # command in IDLE and FAULT [V]
-N_CONFIG = 14
+C_TRIP_ERROR = 14  # following error beyond which the loop trips [m]; <= 0 disables
+C_TRIP_WINDOW = 15  # samples per window of the growing-oscillation check; 0 disables
+C_TRIP_WINDOWS = 16  # consecutive growing windows that trip
+C_TRIP_FLOOR = 17  # [m] window peaks below this never count as growing
+N_CONFIG = 18
+
+TRIP_NONE = 0
+TRIP_ERROR = 1  # |e| beyond C_TRIP_ERROR in the following phase
+TRIP_GROWING = 2  # the error oscillated above the floor, not decaying, C_TRIP_WINDOWS windows
+TRIP_DECAY = 0.9  # a window peak below this fraction of the last one counts as decaying
 
 # --- state vector layout ---
 K_PHASE = 0  # 0 idle, 1 reaching, 2 following, 3 fault (= ControllerState.PHASE_*)
@@ -68,7 +77,13 @@ K_P_A = 13  # Ka a_f [Pa]
 K_U = 14  # the command, after saturation [V]
 K_SATURATED = 15
 K_ERROR = 16  # x_r - x [m]
-N_STATE = 17
+K_TRIP = 17  # why the loop tripped (TRIP_*), 0 when it did not
+K_TRIP_PEAK = 18  # max |e| in the current window [m]
+K_TRIP_LAST_PEAK = 19  # max |e| of the last complete window [m]
+K_TRIP_COUNT = 20  # samples in the current window
+K_TRIP_GROWING = 21  # consecutive growing windows
+K_TRIP_ARMED = 22  # 1 once |e| was within the limit since the target changed
+N_STATE = 23
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -111,6 +126,11 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_TARGET] = target
     cs[K_SAMPLES_IN_PHASE] = 0.0
     cs[K_BAND_COUNT] = 0.0
+    cs[K_TRIP_ARMED] = 0.0
+    cs[K_TRIP_PEAK] = 0.0
+    cs[K_TRIP_LAST_PEAK] = 0.0
+    cs[K_TRIP_COUNT] = 0.0
+    cs[K_TRIP_GROWING] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -130,6 +150,42 @@ def _pressure_node(cfg, cs, e, d_x, d_p):
         p_pd = y
         p_a = 0.0
     return p_pd, p_a
+
+
+@numba.njit(cache=True)
+def _following_error_trips(cfg, cs, e):
+    """True when the following phase must trip: |e| beyond the limit, or an
+    oscillation above the floor that does not decay, window after window (an
+    unstable loop, or a limit cycle, caught before it reaches the limit)."""
+    a = abs(e)
+    limit = cfg[C_TRIP_ERROR]
+    if limit > 0.0:
+        # armed once the error came within the limit after a target change: a
+        # PID step, or what the reaching phase left, starts outside it
+        if a <= limit:
+            cs[K_TRIP_ARMED] = 1.0
+        elif cs[K_TRIP_ARMED] > 0.5:
+            cs[K_TRIP] = TRIP_ERROR
+            return True
+    window = cfg[C_TRIP_WINDOW]
+    if window <= 0.0:
+        return False
+    if a > cs[K_TRIP_PEAK]:
+        cs[K_TRIP_PEAK] = a
+    cs[K_TRIP_COUNT] += 1.0
+    if cs[K_TRIP_COUNT] >= window:
+        peak = cs[K_TRIP_PEAK]
+        if peak > cfg[C_TRIP_FLOOR] and peak > TRIP_DECAY * cs[K_TRIP_LAST_PEAK]:
+            cs[K_TRIP_GROWING] += 1.0
+        else:
+            cs[K_TRIP_GROWING] = 0.0
+        cs[K_TRIP_LAST_PEAK] = peak
+        cs[K_TRIP_PEAK] = 0.0
+        cs[K_TRIP_COUNT] = 0.0
+        if cs[K_TRIP_GROWING] >= cfg[C_TRIP_WINDOWS]:
+            cs[K_TRIP] = TRIP_GROWING
+            return True
+    return False
 
 
 @numba.njit(cache=True)
@@ -189,6 +245,14 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
 
     # following phase (Fig. 11)
     cs[K_SAMPLES_IN_PHASE] += 1.0
+    if _following_error_trips(cfg, cs, e):
+        # an industrial servo's following-error trip: latch FAULT, safe command
+        cs[K_PHASE] = PHASE_FAULT
+        u = cfg[C_SAFE_VOLTAGE]
+        cs[K_U] = u
+        cs[K_U_FB] = 0.0
+        cs[K_SATURATED] = 0.0
+        return u
     p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
     integral = cs[K_INTEGRAL] + cfg[C_KI] * e * ts
     node = p_pd + integral - p_a

@@ -9,6 +9,9 @@ is pam_controller.loop; this class turns messages into its calls.
 
 from __future__ import annotations
 
+import collections
+
+import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -25,13 +28,28 @@ from . import core
 from .config import ConfigError, load_config_dict
 from .goals import GoalTracker
 from .loop import ControllerLoop
-from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES
+from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
 
 
 class ControllerInterface:
-    def __init__(self, node, loop: ControllerLoop, sample_rate: float, values: dict):
+    """``hosted``: the loop runs in another thread (beside the I/O); what users send
+    is then queued (lock-free) and applied by ``drain`` at the loop's next sample,
+    and finished goals are handed back on a timer. ``prefix``: the controller's
+    parameters on the host node ('hosted.')."""
+
+    def __init__(
+        self,
+        node,
+        loop: ControllerLoop,
+        sample_rate: float,
+        values: dict,
+        hosted: bool = False,
+        prefix: str = '',
+    ):
         self.node, self.loop, self.rate = node, loop, sample_rate
         self.values = dict(values)  # the validated parameters (flat)
+        self.hosted, self.prefix = hosted, prefix
+        self.inbox = collections.deque()
         self.pub_state = node.create_publisher(ControllerState, topics.CONTROLLER_STATE, PAM_QOS)
         node.create_subscription(PositionTarget, topics.TARGET, self.on_target, TARGET_QOS)
         node.create_service(Trigger, '~/clear_fault', self.on_clear_fault)
@@ -47,23 +65,70 @@ class ControllerInterface:
         )
         self.handles = {}  # GoalTracker -> (goal handle, Future)
         self.clear_fault_check = None  # () -> reason the fault must stay, or ''
+        if hosted:
+            node.create_timer(0.01, self.resolve_goals)
+
+    def _do(self, fn) -> None:
+        """Run fn in the loop's thread: now, or at the hosted loop's next sample."""
+        if self.hosted:
+            self.inbox.append(fn)
+        else:
+            fn()
+
+    def drain(self) -> None:
+        """Hosted: apply what users sent since the last sample (the loop thread calls it)."""
+        inbox = self.inbox
+        while inbox:
+            inbox.popleft()()
 
     # --- parameters ---
     def on_set_parameters(self, params):
-        if not any(p.name.startswith(DYNAMIC_PREFIXES) for p in params):
+        n = len(self.prefix)
+        mine = [
+            p
+            for p in params
+            if p.name.startswith(self.prefix) and p.name[n:].startswith(DYNAMIC_PREFIXES)
+        ]
+        if not mine:
             return SetParametersResult(successful=True)
         values = dict(self.values)
-        values.update({p.name: p.value for p in params})
+        values.update({p.name[n:]: p.value for p in mine})
         try:
-            config = load_config_dict({k: v for k, v in values.items() if v is not None})
-            self.loop.ctrl.configure(config)
+            config = load_config_dict(
+                {k: v for k, v in values.items() if v is not None and k not in NODE_ONLY}
+            )
+            ctrl = self.loop.ctrl
+            if ctrl.moving and any(
+                not np.array_equal(a, b)
+                for a, b in zip(config.tables(), ctrl.config.tables(), strict=True)
+            ):
+                raise ConfigError(
+                    'the tables S, C_PV and D may not change during a motion '
+                    f'(phase {ctrl.phase_name}); wait until idle'
+                )
         except ConfigError as exc:
             return SetParametersResult(successful=False, reason=str(exc))
+        self._do(lambda: self._configure(config))
         self.values = values
         return SetParametersResult(successful=True)
 
+    def _configure(self, config):
+        try:
+            self.loop.ctrl.configure(config)
+        except ConfigError as exc:  # the motion began in between: keep the old one
+            self.loop.message = f'parameters not applied: {exc}'
+
     # --- targets ---
     def on_target(self, msg: PositionTarget):
+        if self.hosted:
+            reason = self.loop.ctrl.config.check_target(msg.position)
+            if reason:
+                self.loop._refuse('target', reason)
+                self.node.get_logger().warn(self.loop.message)
+                return
+            stamp, position, restart = ns_of(msg.header.stamp), msg.position, msg.restart
+            self._do(lambda: self.loop.offer_target(stamp, position, restart))
+            return
         reason, when = self.loop.offer_target(ns_of(msg.header.stamp), msg.position, msg.restart)
         log = self.node.get_logger()
         if reason:
@@ -96,8 +161,9 @@ class ControllerInterface:
         )
         done = Future()
         self.handles[tracker] = (handle, done)
-        self.loop.start_goal(tracker)
-        self.resolve_goals()
+        self._do(lambda: self.loop.start_goal(tracker))
+        if not self.hosted:
+            self.resolve_goals()
         await done
         r = tracker.result
         result = MoveTo.Result(
@@ -121,7 +187,7 @@ class ControllerInterface:
         if goal is not None and goal in self.handles:
             handle = self.handles[goal][0]
             if handle.is_cancel_requested:
-                self.loop.end_goal('canceled')
+                self._do(lambda: self.loop.end_goal('canceled'))
             elif goal.feedback_due:
                 goal.feedback_due = False
                 handle.publish_feedback(
@@ -133,7 +199,7 @@ class ControllerInterface:
                     )
                 )
         while self.loop.finished:
-            result = self.loop.finished.pop(0)
+            result = self.loop.finished.popleft()
             for tracker, (_, future) in list(self.handles.items()):
                 if tracker.result is result:
                     del self.handles[tracker]
@@ -173,7 +239,7 @@ class ControllerInterface:
         if reason:
             response.success, response.message = False, f'{reason}; fault kept'
             return response
-        self.loop.clear_fault()
+        self._do(self.loop.clear_fault)
         response.success, response.message = True, 'fault cleared; idle, waiting for a target'
         return response
 

@@ -9,6 +9,8 @@ messages into calls and results into messages.
 
 from __future__ import annotations
 
+import collections
+
 from . import core
 from .config import ControllerConfig
 from .controller import Controller, TargetError
@@ -24,10 +26,16 @@ class ControllerLoop:
         self.goal: GoalTracker | None = None
         self.message = ''
         self.stats = dict(
-            samples_answered=0, stale_samples=0, rejected_targets=0, faults=0, saturated_samples=0
+            samples_answered=0,
+            stale_samples=0,
+            rejected_targets=0,
+            faults=0,
+            trips=0,
+            saturated_samples=0,
         )
         self.last_stamp_ns = -1
-        self.finished: list[GoalResult] = []  # goal results not yet taken by the host
+        # goal results not yet taken by the host (a deque: another thread takes them)
+        self.finished: collections.deque[GoalResult] = collections.deque()
 
     # --- targets ---
     def _refuse(self, what: str, reason: str) -> str:
@@ -94,6 +102,22 @@ class ControllerLoop:
         self.message = message
         self.end_goal('fault', 'fault: ' + message)
 
+    def tripped(self, error: float, why: int) -> None:
+        cfg = self.ctrl.config
+        if why == core.TRIP_ERROR:
+            reason = (
+                f'following error {error * 1e6:+.1f} um beyond the limit '
+                f'{cfg.following_error_limit * 1e6:g} um'
+            )
+        else:
+            reason = (
+                f'oscillation above {cfg.oscillation_floor * 1e6:g} um not decaying '
+                f'over {cfg.oscillation_windows} windows of '
+                f'{cfg.oscillation_window * 1e3:g} ms (error {error * 1e6:+.1f} um)'
+            )
+        self.stats['trips'] += 1
+        self.fault(f'FAULT: {reason}; safe valve command until ~/clear_fault')
+
     def clear_fault(self) -> None:
         self.ctrl.clear_fault()
         self.schedule.clear()
@@ -109,8 +133,11 @@ class ControllerLoop:
         self.last_stamp_ns = stamp_ns
         for t in self.schedule.due(stamp_ns):
             self.apply_target(t.position, t.restart)
+        was = self.ctrl.phase
         u = self.ctrl.step(position)
         s = self.ctrl.state
+        if was != core.PHASE_FAULT and self.ctrl.phase == core.PHASE_FAULT:
+            self.tripped(float(s[core.K_ERROR]), int(s[core.K_TRIP]))
         self.stats['samples_answered'] += 1
         self.stats['saturated_samples'] += int(s[core.K_SATURATED] > 0.5)
         goal = self.goal

@@ -151,6 +151,45 @@ CONTROLLER_SCHEMA = Schema(
             0.1,
             1.0e5,
         ),
+        # --- the following-error trip (every mode: it is in the control law) ---
+        Param(
+            'following_error_limit',
+            float,
+            1.0e-4,
+            'm',
+            'in the following phase, |e| beyond '
+            'this latches FAULT and the safe command (0 disables)',
+            0.0,
+            1.0e-2,
+        ),
+        Param(
+            'oscillation_window',
+            float,
+            0.05,
+            's',
+            'window of the oscillation trip',
+            1.0e-3,
+            10.0,
+        ),
+        Param(
+            'oscillation_windows',
+            int,
+            6,
+            '',
+            'window peaks of |e| above oscillation_floor, none decaying by 10 %, this many '
+            'windows in a row latch FAULT (0 disables)',
+            0,
+            1000,
+        ),
+        Param(
+            'oscillation_floor',
+            float,
+            1.0e-5,
+            'm',
+            'window peaks below this never count (stick-slip hunting of a few um is not a fault)',
+            0.0,
+            1.0e-2,
+        ),
         # --- gains (Table 1) ---
         _gain('pid.kp', 1200.0, 'V/m', 1e12, 'PID baseline: proportional gain (1.2 V/mm)'),
         _gain('pid.ki', 3.0e4, 'V/(m s)', 1e14, 'PID baseline: integral gain (30 V/(mm s))'),

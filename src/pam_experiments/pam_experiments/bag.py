@@ -24,6 +24,7 @@ from rosbags.interfaces import (
     QosTime,
 )
 from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.rosbag2.enums import CompressionFormat, CompressionMode
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 # What the recorder records by default: every /pam topic of the contract, the
@@ -38,6 +39,7 @@ TOPICS = {
     '/pam/experiment/events': 'std_msgs/msg/String',
     '/pam/experiment/parameters': 'std_msgs/msg/String',
     '/diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
+    '/pam/samples': 'pam_msgs/msg/SampleBlock',
 }
 STORAGE = {'mcap': StoragePlugin.MCAP, 'sqlite3': StoragePlugin.SQLITE3}
 
@@ -119,6 +121,7 @@ class BagWriter:
         topics: dict[str, str] | None = None,
         storage: str = 'mcap',
         store=None,
+        compression: str = 'zstd',
     ):
         if storage not in STORAGE:
             raise ValueError(f'storage {storage!r} is not one of {sorted(STORAGE)}')
@@ -127,7 +130,13 @@ class BagWriter:
             raise FileExistsError(f'bag {self.path} exists already; choose a new path')
         self.store = store or typestore()
         self.topics = dict(topics or TOPICS)
+        if compression not in ('zstd', 'none'):
+            raise ValueError(f"compression {compression!r} is not one of ['zstd', 'none']")
         self._writer = Writer(self.path, version=9, storage_plugin=STORAGE[storage])
+        if compression == 'zstd' and storage == 'mcap':
+            # mcap's own chunk compression: what ros2 bag record's
+            # storage_preset_profile=zstd_fast writes, read by every mcap tool
+            self._writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
         self._writer.open()
         # a topic's connection is made with its first message, so that it can
         # carry the QoS its publishers offer (ros2 bag play replays with it)
@@ -195,20 +204,23 @@ def read_bag(path: str | os.PathLike, store=None) -> BagData:
     enc, cmd, p1, p2 = [], [], {}, {}
     with AnyReader([path], default_typestore=store) as reader:
         data.counts = {c.topic: c.msgcount for c in reader.connections}
-        wanted = [
-            c
-            for c in reader.connections
-            if c.topic
-            in (
-                '/pam/encoder',
-                '/pam/valve_command',
-                '/pam/pressure_1',
-                '/pam/pressure_2',
-                '/pam/experiment/events',
-                '/pam/experiment/parameters',
-                '/pam/controller_state',
-            )
-        ]
+        blocked = any(c.topic == '/pam/samples' for c in reader.connections)
+        # a hosted loop records every sample in blocks; its per-sample topics
+        # are decimated for live viewers, so the blocks are read instead
+        per_sample = (
+            ()
+            if blocked
+            else ('/pam/encoder', '/pam/valve_command', '/pam/pressure_1', '/pam/pressure_2')
+        )
+        names = (
+            *per_sample,
+            '/pam/samples',
+            '/pam/experiment/events',
+            '/pam/experiment/parameters',
+            '/pam/controller_state',
+        )
+        wanted = [c for c in reader.connections if c.topic in names]
+        blocks = []
         seen_variant = False
         for conn, _, raw in reader.messages(connections=wanted):
             topic = conn.topic
@@ -218,7 +230,10 @@ def read_bag(path: str | os.PathLike, store=None) -> BagData:
                     seen_variant = True
                 continue
             msg = reader.deserialize(raw, conn.msgtype)
-            if topic == '/pam/encoder':
+            if topic == '/pam/samples':
+                blocks.append(msg)
+                data.variant = data.variant or msg.variant
+            elif topic == '/pam/encoder':
                 enc.append((_stamp(msg.header), msg.position, msg.sequence))
             elif topic == '/pam/valve_command':
                 cmd.append(
@@ -232,6 +247,18 @@ def read_bag(path: str | os.PathLike, store=None) -> BagData:
                 data.events.append(json.loads(msg.data))
             elif topic == '/pam/experiment/parameters':
                 data.parameters.update(json.loads(msg.data))
+    if blocks:
+        blocks.sort(key=lambda b: b.first_sequence)
+        t = np.concatenate([np.asarray(b.stamp_ns) for b in blocks]) * 1e-9
+        data.encoder_t = data.command_t = data.pressure_t = t
+        data.encoder_x = np.concatenate([np.asarray(b.position) for b in blocks])
+        data.encoder_seq = np.concatenate(
+            [b.first_sequence + np.arange(len(b.stamp_ns)) for b in blocks]
+        ).astype(np.int64)
+        data.command_u = np.concatenate([np.asarray(b.voltage) for b in blocks])
+        data.pressure_1 = np.concatenate([np.asarray(b.pressure_1) for b in blocks])
+        data.pressure_2 = np.concatenate([np.asarray(b.pressure_2) for b in blocks])
+        return data
     if enc:
         a = np.array(enc)
         order = np.argsort(a[:, 0], kind='stable')

@@ -24,9 +24,16 @@ class LossCounter:
     def __init__(self, store=None):
         self.store = store or typestore()
         self.seen = {t: set() for t in SEQUENCE_FIELDS}
+        self.blocks = []  # (first sequence, samples) of each SampleBlock
 
     def observe(self, topic: str, raw: bytes) -> int:
-        """Note the message's sequence number; returns it (0 if it has none)."""
+        """Note the message's sequence number; returns it (0 if it has none; for a
+        block, the sequence of its last sample)."""
+        if topic == '/pam/samples':
+            msg = self.store.deserialize_cdr(bytes(raw), TOPICS[topic])
+            n = len(msg.stamp_ns)
+            self.blocks.append((int(msg.first_sequence), n))
+            return int(msg.first_sequence) + n - 1
         name = SEQUENCE_FIELDS.get(topic)
         if name is None:
             return 0
@@ -34,6 +41,22 @@ class LossCounter:
         if number:
             self.seen[topic].add(number)
         return number
+
+    def block_summary(self):
+        """(samples the blocks should hold, samples missing from them)."""
+        if not self.blocks:
+            return 0, 0
+        spans = sorted(self.blocks)
+        covered, end = 0, None
+        for first, n in spans:
+            last = first + n - 1
+            if end is None or first > end:
+                covered += n
+            elif last > end:
+                covered += last - end
+            end = last if end is None else max(end, last)
+        expected = end - spans[0][0] + 1
+        return expected, expected - covered
 
     def summary(self) -> dict:
         published, lost = {}, {}
@@ -47,6 +70,15 @@ class LossCounter:
             else:
                 published[topic] = 0
                 lost[topic] = 0
+        if self.blocks:
+            # hosted: every sample is in the blocks; the per-sample topics are
+            # decimated for live viewers, so their gaps are by design
+            expected, missing = self.block_summary()
+            return dict(
+                published={'/pam/samples': expected},
+                lost={'/pam/samples': missing},
+                unanswered_samples=0,
+            )
         samples, answers = self.seen['/pam/encoder'], self.seen['/pam/valve_command']
         return dict(
             published=published,

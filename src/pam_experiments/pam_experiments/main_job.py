@@ -1,8 +1,10 @@
 """The main job: a positioning experiment on the simulator graph, end to end.
 
     python -m pam_experiments.main_job [--full] [--variants proposed,pid] [--runs N] ...
+    python -m pam_experiments.main_job --hosted --clock realtime --rate 10000
 
-For each controller variant: starts sim_node (lockstep), controller_node,
+For each controller variant: starts sim_node (lockstep by default), controller_node
+(or, with --hosted, the controller inside sim_node's sample loop),
 the recorder and the protocol runner as separate processes (what `ros2
 launch pam_experiments sim_graph.launch.py` does on a full install), in a
 ROS domain of its own with localhost discovery; waits for the runs; stops
@@ -15,15 +17,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import signal
-import subprocess
 import sys
 import time
 from datetime import datetime
 from pathlib import Path
 
-from ament_index_python.packages import get_package_prefix
-
+from pam_common.graph import Graph, executable, isolated_env
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
 
 from .analysis import format_table
@@ -32,99 +31,62 @@ from .analyze_bags import analyze
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
 
 
-def executable(package: str, name: str) -> str:
-    return os.path.join(get_package_prefix(package), 'lib', package, name)
-
-
-class Graph:
-    """The processes of one experiment; always ended, even on error."""
-
-    def __init__(self, env, logdir: Path):
-        self.env, self.logdir, self.procs = env, logdir, []
-
-    def start(self, name, argv):
-        log = open(self.logdir / f'{name}.log', 'w')
-        p = subprocess.Popen(
-            argv, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
-        )
-        self.procs.append((name, p, log))
-        return p
-
-    def stop(self, name=None, timeout=20.0):
-        for n, p, log in reversed(self.procs):
-            if name is not None and n != name:
-                continue
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-                try:
-                    p.wait(timeout=timeout)
-                except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
-                    p.wait()
-            log.close()
-
-    def output(self, name) -> str:
-        return (self.logdir / f'{name}.log').read_text()
-
-
 def run_variant(variant, args, out: Path, domain: int) -> Path:
     bag = out / 'bags' / variant
-    logdir = out / 'logs' / variant
-    logdir.mkdir(parents=True, exist_ok=True)
-    env = dict(
-        os.environ,
-        ROS_DOMAIN_ID=str(domain),
-        ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-        PYTHONUNBUFFERED='1',
-    )
-    graph = Graph(env, logdir)
+    graph = Graph(isolated_env(domain), out / 'logs' / variant)
     targets = '[' + ','.join(repr(float(t)) for t in args.targets) + ']'
+    sim_time = 'true' if args.clock == 'lockstep' else 'false'
+    sim = [
+        executable('pam_sim', 'sim_node'),
+        '--ros-args',
+        '-p',
+        f'rate:={args.rate}',
+        '-p',
+        f'clock_mode:={args.clock}',
+    ]
+    if args.hosted:
+        sim += ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
     try:
-        graph.start(
-            'sim',
-            [
-                executable('pam_sim', 'sim_node'),
-                '--ros-args',
-                '-p',
-                f'rate:={args.rate}',
-                '-p',
-                'clock_mode:=lockstep',
-            ],
-        )
-        graph.start(
-            'controller',
-            [
-                executable('pam_controller', 'controller_node'),
-                '--ros-args',
-                '-p',
-                'use_sim_time:=true',
-                '-p',
-                f'sample_rate:={args.rate}',
-                '-p',
-                f'variant:={variant}',
-            ],
-        )
+        watched = [graph.start('sim', sim)]
+        if not args.hosted:
+            watched.append(
+                graph.start(
+                    'controller',
+                    [
+                        executable('pam_controller', 'controller_node'),
+                        '--ros-args',
+                        '-p',
+                        f'use_sim_time:={sim_time}',
+                        '-p',
+                        f'sample_rate:={args.rate}',
+                        '-p',
+                        f'variant:={variant}',
+                    ],
+                )
+            )
         recorder = graph.start(
             'recorder',
             [
                 executable('pam_experiments', 'recorder'),
                 '--ros-args',
                 '-p',
-                'use_sim_time:=true',
+                f'use_sim_time:={sim_time}',
                 '-p',
                 f'bag:={bag}',
                 '-p',
                 f'storage:={args.storage}',
             ],
         )
+        watched.append(recorder)
         wait_for_log(graph, 'recorder', 'recording', recorder, 60)
+        describe = "['sim_node']" if args.hosted else "['sim_node', 'controller_node']"
         runner = graph.start(
             'runner',
             [
                 executable('pam_experiments', 'positioning'),
                 '--ros-args',
                 '-p',
-                'use_sim_time:=true',
+                f'use_sim_time:={sim_time}',
                 '-p',
                 f'targets:={targets}',
                 '-p',
@@ -133,6 +95,8 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
                 f'seed_base:={args.seed}',
                 '-p',
                 'min_recorders:=1',
+                '-p',
+                f'describe_nodes:={describe}',
             ],
         )
         n_runs = len(args.targets) * args.runs
@@ -140,6 +104,12 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
         shown = 0
         while runner.poll() is None:
             time.sleep(0.5)
+            for name, proc in zip(graph.names(), graph_procs(graph), strict=True):
+                if proc in watched and proc.poll() is not None:
+                    raise RuntimeError(
+                        f'{name} ended ({proc.returncode}) during the runs:\n'
+                        f'{graph.output(name)[-3000:]}'
+                    )
             done = graph.output('runner').count(' done (target')
             if done != shown:
                 shown = done
@@ -168,6 +138,10 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
     return bag
 
 
+def graph_procs(graph):
+    return [proc for _, proc, _ in graph.procs]
+
+
 def wait_for_log(graph, name, text, proc, timeout):
     deadline = time.monotonic() + timeout
     while text not in graph.output(name):
@@ -189,6 +163,17 @@ def main(argv=None):
     ap.add_argument('--targets', default=None, help='targets in mm, comma separated')
     ap.add_argument('--runs', type=int, default=2, help='runs per target')
     ap.add_argument('--rate', type=float, default=1000.0, help='sample rate of the graph [Hz]')
+    ap.add_argument(
+        '--hosted',
+        action='store_true',
+        help='the controller inside sim_node (controller:=hosted), no controller_node',
+    )
+    ap.add_argument(
+        '--clock',
+        default='lockstep',
+        choices=('lockstep', 'realtime'),
+        help='sim time waits for the graph (lockstep) or runs by the wall clock',
+    )
     ap.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
     ap.add_argument('--seed', type=int, default=0, help='seed of the first run')
     ap.add_argument(
@@ -210,9 +195,10 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     variants = [v.strip() for v in args.variants.split(',') if v.strip()]
     n = len(args.targets) * args.runs
+    mode = f'{args.clock}, controller {"hosted" if args.hosted else "external"}'
     print(
         f'positioning experiment on the simulator graph: {len(variants)} variant(s) x {n} runs x '
-        f'5 s at {args.rate:g} Hz (lockstep) -> {out}',
+        f'5 s at {args.rate:g} Hz ({mode}) -> {out}',
         flush=True,
     )
     domain = int(os.environ.get('PAM_EXPERIMENT_DOMAIN', (os.getpid() % 90) + 101))
@@ -222,7 +208,7 @@ def main(argv=None):
         # a domain per graph: the previous graph's participants linger in discovery
         bags.append(run_variant(variant, args, out, domain + k))
         print(f'  {variant}: {time.monotonic() - t:.0f} s', flush=True)
-    _, rows, files = analyze(bags, out, f'Graph at {args.rate:g} Hz, lockstep, recorded as bags.')
+    _, rows, files = analyze(bags, out, f'Graph at {args.rate:g} Hz, {mode}, recorded as bags.')
     print(format_table(rows))
     (out / 'summary.json').write_text(json.dumps([r.__dict__ for r in rows], indent=2))
     print(f'report: {out / "report.md"} ({len(files)} files)')

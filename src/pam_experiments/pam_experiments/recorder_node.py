@@ -60,9 +60,10 @@ class Recorder(Node):
         super().__init__('recorder')
         p = declare(self, RECORDER_SCHEMA)
         path, storage = p['bag'], p['storage']
+        compression = p['compression']
         if not path:
             raise ValueError('parameter "bag" (the path of the new bag) is required')
-        self.writer = BagWriter(path, TOPICS, storage=storage)
+        self.writer = BagWriter(path, TOPICS, storage=storage, compression=compression)
         self.loss = LossCounter()
         self.received = {t: 0 for t in TOPICS}
         for topic, type_name in TOPICS.items():
@@ -99,9 +100,9 @@ class Recorder(Node):
             topic, self.get_clock().now().nanoseconds, data, lambda: self.offered_qos(topic)
         )
         number = self.loss.observe(topic, data)
-        if topic == '/pam/encoder' and number > self.last_encoder:
+        if topic in ('/pam/encoder', '/pam/samples') and number > self.last_encoder:
             self.last_encoder = number
-            if number % 100 == 0:
+            if number % 100 == 0 or topic == '/pam/samples':
                 self.publish_progress()
 
     def offered_qos(self, topic: str) -> list:

@@ -12,6 +12,15 @@ RECORDER_SCHEMA = Schema(
         Param(
             'storage', str, 'mcap', '', 'the bag\'s storage plugin', choices=('mcap', 'sqlite3')
         ),
+        Param(
+            'compression',
+            str,
+            'zstd',
+            '',
+            'mcap chunk compression (zstd, as ros2 bag\'s '
+            'zstd presets) or none; sqlite3 bags are not compressed',
+            choices=('zstd', 'none'),
+        ),
     ),
 )
 

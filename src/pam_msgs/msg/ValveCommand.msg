@@ -17,3 +17,8 @@ builtin_interfaces/Time answered_stamp
 
 # sequence of the EncoderSample answered [1]; 0 when none.
 uint64 answered_sequence
+
+# Who commands: the commanding node's name (controller_node fills its own).
+# The valve takes commands from one source, the first to claim it (or the
+# one its command_source parameter names); others are refused and counted.
+string source

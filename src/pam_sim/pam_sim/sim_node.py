@@ -1,17 +1,30 @@
 """sim_node: the simulated rig, a drop-in replacement for pam_driver.
 
-Publishes /pam/encoder, /pam/pressure_1, /pam/pressure_2 at ``rate``,
-subscribes /pam/valve_command and holds the last command between samples.
-Clock modes:
-- lockstep: publishes /clock; sample k+1 is computed only once the command
-  answering sample k has arrived (or ``lockstep_timeout`` of wall time
-  passed: counted, reported, the last command held). Deterministic for a
-  seed, and as fast as the graph answers, but never more than
-  ``lockstep_max_lead`` samples ahead of a recorder that reports its
-  progress on /pam/recorder/progress (pam_experiments' recorder does).
-- realtime: paced by the wall clock in a dedicated thread; achieved rate,
-  jitter and overruns on /diagnostics.
-The physics is pam_sim.plant / pam_sim.model; this node only wires it.
+Publishes /pam/encoder, /pam/pressure_1, /pam/pressure_2 at ``rate`` and
+executes /pam/valve_command, holding the last command between samples.
+
+Controller (``controller``):
+- external (default): controller_node answers over the topics. One source
+  owns the valve (``command_source``, or the first that claims it); other
+  publishers and stale answers are refused and counted (pam_common.arbiter).
+- hosted: the controller (pam_common.hosting, found by name) runs inside
+  this node's sample loop and answers every sample at once, up to 10 kHz;
+  users see the same interface (/pam/target, move_to, /pam/controller_state,
+  ~/clear_fault, hosted.* gains). Every sample goes to /pam/samples in
+  blocks (pam_msgs/SampleBlock, every ``block_period``); the per-sample
+  topics are decimated to ``live_rate`` for live viewers.
+
+Clock modes (``clock_mode``):
+- lockstep: publishes /clock; external: sample k+1 is computed once the
+  command answering sample k has arrived (or ``lockstep_timeout`` passed);
+  hosted: as fast as ``lockstep_speed`` allows. Deterministic for a seed,
+  never more than ``lockstep_max_lead`` samples ahead of a recorder that
+  reports its progress on /pam/recorder/progress.
+- realtime: paced by the wall clock in a loop thread that catches up sample
+  by sample after a stall of the process, so a stall never changes the
+  physics; timing and lateness on /diagnostics.
+The physics is pam_sim.plant / pam_sim.model, the sample order pam_sim.loop;
+this node only wires them.
 """
 
 from __future__ import annotations
@@ -27,18 +40,21 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure
-from std_msgs.msg import UInt64
+from std_msgs.msg import String, UInt64
 from std_srvs.srv import Trigger
 
-from pam_common import topics
+from pam_common import hosting, topics
+from pam_common.arbiter import CommandArbiter
+from pam_common.blocks import BlockBuilder
 from pam_common.messages import encoder_sample, fluid_pressure
-from pam_common.node import PAM_QOS, declare, diagnostics, run_node
+from pam_common.node import LATCHED_QOS, PAM_QOS, declare, diagnostics, run_node
 from pam_common.stamps import ns_of, stamp_of
 from pam_common.timing import Histogram
-from pam_msgs.msg import EncoderSample, ValveCommand
+from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 from pam_msgs.srv import ResetPlant
 
 from .lockstep import LockstepPacer
+from .loop import SimLoop
 from .params import SPECS, ParameterError, PlantParams
 from .plant import Plant
 from .schema import sim_schema
@@ -56,17 +72,34 @@ class SimNode(Node):
             params = PlantParams({s.name: p[f'plant.{s.name}'] for s in SPECS})
         self.rate = p['rate']
         self.period = 1.0 / self.rate
-        self.plant = Plant(params, self.period, seed=p['seed'], position=p['initial_position'])
+        self.period_ns = round(self.period * 1e9)
         self.mode = mode
+        self.hosted = p['controller'] == 'hosted'
         self.frame_id = p['frame_id']
+        plant = Plant(params, self.period, seed=p['seed'], position=p['initial_position'])
+        self.controller = None
+        if self.hosted:
+            cls = hosting.load(p['hosted_controller'])
+            self.controller = cls(self, self.rate, p['controller_config'], p['variant'])
+        self.sim = SimLoop(plant, self.period_ns, self.controller)
+        self.plant = plant
         self.pacer = LockstepPacer(
             p['lockstep_timeout'], p['lockstep_max_lead'], p['recorder_timeout']
+        )
+        self.lockstep_speed = p['lockstep_speed']
+        self.spin_wait = p['spin_wait']
+        self.arbiter = CommandArbiter(
+            p['command_source'],
+            p['owner_timeout'],
+            max(1, round(p['command_max_age'] * self.rate)),
+            hosted=self.hosted,
         )
 
         self.pub_encoder = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
         self.pub_p1 = self.create_publisher(FluidPressure, topics.PRESSURE_1, PAM_QOS)
         self.pub_p2 = self.create_publisher(FluidPressure, topics.PRESSURE_2, PAM_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
+        self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
         self.pub_clock = (
             self.create_publisher(Clock, topics.CLOCK, 10) if mode == 'lockstep' else None
         )
@@ -79,29 +112,49 @@ class SimNode(Node):
         self.create_service(Trigger, '~/reset_statistics', self.on_reset_statistics)
         self.add_on_set_parameters_callback(self.on_set_parameters)
 
-        self.lock = threading.Lock()
-        self.command = 0.0
-        self.sequence = 0  # sequence of the last published sample
-        self.sim_time_ns = 0  # lockstep: time of the last published sample [ns]
-        self.pending_reset = None  # (stamp [ns], position, seed) of a reset at a sample
-        self.period_ns = round(self.period * 1e9)
-        self.stats = dict(samples=0, commands=0, invalid_commands=0, overruns=0)
+        self.lock = threading.Lock()  # external: the command, between two threads
+        self.stats = dict(
+            samples=0,
+            commands=0,
+            invalid_commands=0,
+            overruns=0,
+            late_samples=0,
+            caught_up=0,
+            encoder_gaps=0,
+        )
         # wall time each recent sample went out, to time the answers
         self.sent_at = [(0, 0.0)] * 4096
-        self.latency = Histogram()  # sample out -> its command in, whole run
+        self.latency = Histogram()  # external: sample out -> its command in, whole run
         self.latency_window = Histogram()  # the same since the last diagnostics
         self.intervals = Histogram()  # realtime: sample-to-sample wall time
+        self.lateness = Histogram()  # realtime: due time -> the sample's command ready
+        self.compute = Histogram()  # CPU time of one sample (plant + controller)
         self.window_start = (time.monotonic(), 0)
+        if self.hosted:
+            self.block = BlockBuilder(
+                max(1, round(p['block_period'] * self.rate)), self.period, self.frame_id
+            )
+            self.block.variant = self.controller.variant
+            self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
+            self.live_every = max(1, round(self.rate / min(p['live_rate'], self.rate)))
+        self.last_owner = None
         self.create_timer(1.0, self.publish_diagnostics)
         self.running = True
-        if mode == 'lockstep':
+        self.thread = None
+        if mode == 'lockstep' and not self.hosted:
             self.create_timer(0.01, self.lockstep_watchdog)
         else:
-            self.thread = threading.Thread(target=self.realtime_loop, daemon=True)
+            if mode == 'realtime':
+                # hand the GIL over every 0.2 ms, not 5 ms: the executor thread must
+                # not keep the loop thread waiting for a whole 10 kHz period
+                sys.setswitchinterval(min(sys.getswitchinterval(), 2e-4))
+            target = self.realtime_loop if mode == 'realtime' else self.hosted_lockstep_loop
+            self.thread = threading.Thread(target=target, name='sim_loop', daemon=True)
             self.thread.start()
         self.get_logger().info(
-            f'sim_node: {mode} at {self.rate:g} Hz, seed '
-            f'{self.plant.seed}, plant {plant_file or "from parameters"}'
+            f'sim_node: {mode} at {self.rate:g} Hz, controller '
+            f'{"hosted (" + self.controller.variant + ")" if self.hosted else "external"}, '
+            f'seed {self.plant.seed}, plant {plant_file or "from parameters"}'
         )
 
     def on_set_parameters(self, params):
@@ -113,38 +166,83 @@ class SimNode(Node):
                     return SetParametersResult(successful=False, reason=str(exc))
         return SetParametersResult(successful=True)
 
-    # --- samples ---
-    def publish_sample(self, stamp):
-        self.sequence += 1
-        msg = encoder_sample(
-            stamp,
-            self.frame_id,
-            self.sequence,
-            self.plant.encoder_counts(),
-            self.plant.params.encoder_resolution,
+    # --- one sample ---
+    def step_sample(self, stamp_ns: int, due: float | None = None) -> None:
+        """Compute and publish the sample stamped stamp_ns (``due``: its wall time)."""
+        t0 = time.perf_counter()
+        sim = self.sim
+        u = sim.sample(stamp_ns)
+        self.compute.add(time.perf_counter() - t0)
+        seq = sim.sequence
+        self.stats['samples'] += 1
+        if not self.hosted:
+            self.publish_sample(stamp_of(stamp_ns), seq)
+            return
+        now = time.monotonic()
+        late = now - due if due is not None else 0.0
+        if due is not None:
+            self.lateness.add(max(0.0, late))
+            if late > self.period:
+                self.stats['late_samples'] += 1
+        b = self.block
+        self.controller.parts(b.parts)
+        res = self.plant.params.encoder_resolution
+        b.add(
+            seq,
+            stamp_ns,
+            sim.counts,
+            sim.counts * res,
+            sim.p1,
+            sim.p2,
+            sim.command if u is None else u,
+            late,
         )
-        p1, p2 = self.plant.measured_pressures()
+        if b.full:
+            self.pub_block.publish(b.take())
+        if seq % self.live_every == 0:
+            stamp = stamp_of(stamp_ns)
+            msg = self.publish_sample(stamp, seq)
+            self.controller.publish_state(msg.header, msg.position)
+            if self.pub_clock is not None:
+                self.pub_clock.publish(Clock(clock=stamp))
+
+    def publish_sample(self, stamp, seq: int) -> EncoderSample:
+        sim = self.sim
+        msg = encoder_sample(
+            stamp, self.frame_id, seq, sim.counts, self.plant.params.encoder_resolution
+        )
         self.pub_encoder.publish(msg)
         variance = self.plant.params.pressure_noise**2
-        self.pub_p1.publish(fluid_pressure(msg.header, p1, variance))
-        self.pub_p2.publish(fluid_pressure(msg.header, p2, variance))
+        self.pub_p1.publish(fluid_pressure(msg.header, sim.p1, variance))
+        self.pub_p2.publish(fluid_pressure(msg.header, sim.p2, variance))
         now = time.monotonic()
-        self.pacer.published(self.sequence, now)
-        self.sent_at[self.sequence % len(self.sent_at)] = (self.sequence, now)
-        self.stats['samples'] += 1
+        self.pacer.published(seq, now)
+        self.sent_at[seq % len(self.sent_at)] = (seq, now)
+        return msg
 
+    # --- commands (external) ---
     def on_command(self, msg: ValveCommand):
+        reason = self.arbiter.accept(
+            msg.source, msg.answered_sequence, self.sim.sequence, time.monotonic()
+        )
+        if self.arbiter.owner != self.last_owner:
+            self.last_owner = self.arbiter.owner
+            self.pub_owner.publish(String(data=self.last_owner or ''))
+        if reason:
+            self.get_logger().warn(
+                f'valve command refused: {self.arbiter.last_refused}', throttle_duration_sec=2.0
+            )
+            return
         u = msg.voltage
         if not math.isfinite(u) or abs(u) > self.plant.params.valve_voltage_limit:
             self.stats['invalid_commands'] += 1
             self.get_logger().warn(
-                f'valve command {u!r} V outside +/-'
-                f'{self.plant.params.valve_voltage_limit} V: clamped '
-                '(NaN -> 0 V)',
+                f'valve command {u!r} V outside +/-{self.plant.params.valve_voltage_limit} V: '
+                'clamped (NaN -> 0 V)',
                 throttle_duration_sec=1.0,
             )
         with self.lock:
-            self.command = u
+            self.sim.command = u
             self.stats['commands'] += 1
         seq, sent = self.sent_at[msg.answered_sequence % len(self.sent_at)]
         if msg.answered_sequence and seq == msg.answered_sequence:
@@ -158,64 +256,96 @@ class SimNode(Node):
 
     # --- lockstep ---
     def on_recorder_progress(self, msg: UInt64):
-        if self.pacer.on_recorder_progress(msg.data):
+        if self.pacer.on_recorder_progress(msg.data) and not self.hosted:
             self.lockstep_advance()
 
     def lockstep_advance(self):
-        if self.sequence > 0:
-            self.plant.step(self.command)  # the model clamps and counts bad commands
-            self.sim_time_ns += self.period_ns
-        self.apply_pending_reset(self.sim_time_ns)
-        stamp = stamp_of(self.sim_time_ns)
-        self.pub_clock.publish(Clock(clock=stamp))
-        self.publish_sample(stamp)
+        stamp_ns = self.sim.time_ns + self.period_ns if self.sim.sequence > 0 else 0
+        self.step_sample(stamp_ns)
+        self.pub_clock.publish(Clock(clock=stamp_of(stamp_ns)))
 
     def lockstep_watchdog(self):
         ready = (
-            (
-                self.count_subscribers(topics.ENCODER) > 0
-                and self.count_publishers(topics.VALVE_COMMAND) > 0
-            )
+            self.count_subscribers(topics.ENCODER) > 0
+            and self.count_publishers(topics.VALVE_COMMAND) > 0
             if not self.pacer.started
             else True
         )
         if self.pacer.on_tick(time.monotonic(), ready):
             self.lockstep_advance()
 
+    def hosted_lockstep_loop(self):
+        """Hosted lockstep: nobody to wait for but the recorder; at most
+        lockstep_speed x real time, so that the runner's stamped messages come first."""
+        chunk = max(1, self.live_every)
+        # start once somebody listens (a recorder, a viewer), so that it sees the
+        # first samples; pacing by the recorder's progress takes over from there
+        while self.running and not any(
+            self.count_subscribers(t)
+            for t in (topics.SAMPLES, topics.ENCODER, topics.CONTROLLER_STATE)
+        ):
+            time.sleep(0.01)
+        start = time.monotonic()
+        self.step_sample(0)
+        while self.running:
+            try:
+                if self.pacer.recorder_behind(self.pacer.max_lead):
+                    time.sleep(0.001)
+                    continue
+                for _ in range(chunk):
+                    self.step_sample(self.sim.time_ns + self.period_ns)
+                self.pacer.published(self.sim.sequence, time.monotonic())
+                if self.lockstep_speed > 0:
+                    ahead = self.sim.time_ns * 1e-9 / self.lockstep_speed - (
+                        time.monotonic() - start
+                    )
+                    if ahead > 0:
+                        time.sleep(ahead)
+            except Exception:  # the context went down under us at shutdown
+                if self.running and rclpy.ok():
+                    raise
+                return
+
     # --- realtime ---
     def realtime_loop(self):
         self.pacer.started = True
-        next_t = time.monotonic()
+        period = self.period
+        spin = self.spin_wait
+        t0 = time.monotonic()
+        epoch_ns = self.get_clock().now().nanoseconds
+        k = 0
         last = None
-        while self.running and rclpy.ok():
-            # sleep, never spin: a busy wait would hold the GIL and delay the
-            # executor thread that receives the commands
-            now = time.monotonic()
-            if now < next_t:
-                time.sleep(next_t - now)
+        try:
+            while self.running:
+                due = t0 + k * period
                 now = time.monotonic()
-            if last is not None:
-                self.intervals.add(now - last)
-            last = now
-            with self.lock:
-                u = self.command
-            if self.sequence > 0:
-                self.plant.step(u)
-            stamp = self.get_clock().now()
-            self.apply_pending_reset(stamp.nanoseconds)
-            self.publish_sample(stamp.to_msg())
-            next_t += self.period
-            late = time.monotonic() - next_t
-            if late > 0.0:
-                self.stats['overruns'] += 1
-                if late > 10 * self.period:  # far behind: re-sync instead of bursting
-                    next_t = time.monotonic() + self.period
+                if now < due - spin:
+                    # sleep, never spin for long: a busy wait holds the GIL (handed
+                    # over every switch interval) and a core
+                    time.sleep(due - spin - now)
+                    now = time.monotonic()
+                while now < due:  # the last spin_wait seconds: wake on time
+                    now = time.monotonic()
+                if last is not None:
+                    self.intervals.add(now - last)
+                last = now
+                # catch up sample by sample: a stall never changes the physics
+                while self.running and t0 + k * period <= time.monotonic():
+                    if k and t0 + k * period < now - period:
+                        self.stats['caught_up'] += 1
+                    self.step_sample(epoch_ns + k * self.period_ns, t0 + k * period)
+                    k += 1
+                if time.monotonic() - (t0 + k * period) > 0.0:
+                    self.stats['overruns'] += 1
+        except Exception:  # the context went down under us at shutdown
+            if self.running and rclpy.ok():
+                raise
 
     # --- service ---
     def on_reset(self, request, response):
         at_ns = ns_of(request.at)
         now_ns = (
-            self.sim_time_ns if self.mode == 'lockstep' else self.get_clock().now().nanoseconds
+            self.sim.time_ns if self.mode == 'lockstep' else self.get_clock().now().nanoseconds
         )
         if 0 < at_ns <= now_ns:
             # refused, not applied late: a run that starts from a late reset
@@ -227,71 +357,59 @@ class SimNode(Node):
             )
             self.get_logger().warn(response.message)
             return response
-        if at_ns > 0:
-            if not (
-                math.isfinite(request.position)
-                and abs(request.position) < self.plant.params.end_stop
-            ):
-                response.success = False
-                response.message = (
-                    f'reset position {request.position!r} m is outside the end stops'
-                )
-                return response
-            # at a given sample: exact in lockstep, whatever the service's timing
-            self.pending_reset = (at_ns, request.position, request.seed)
-            response.success = True
-            response.message = f'reset scheduled at {at_ns * 1e-9:.6f} s'
-            return response
-        return self.reset_now(request.position, request.seed, response)
-
-    def apply_pending_reset(self, stamp_ns: int):
-        if self.pending_reset is not None and stamp_ns >= self.pending_reset[0]:
-            _, position, seed = self.pending_reset
-            self.pending_reset = None
-            self.reset_now(position, seed, ResetPlant.Response())
-
-    def reset_now(self, position, seed_value, response):
-        request_position = position
-        seed = None if seed_value < 0 else int(seed_value)
         try:
-            with self.lock:
-                self.plant.reset(position=request_position, seed=seed)
-                self.command = 0.0
+            if at_ns > 0 or self.thread is not None:
+                # at a given sample: exact in lockstep, whatever the service's timing;
+                # with a loop thread, at its next sample (never under its feet)
+                at_ns = at_ns or self.sim.time_ns + 1
+                self.sim.schedule_reset(at_ns, request.position, request.seed)
+                response.message = f'reset scheduled at {at_ns * 1e-9:.6f} s'
+            else:
+                with self.lock:
+                    self.sim.reset_now(request.position, request.seed)
+                response.message = (
+                    f'plant at rest at {request.position:g} m, seed {self.plant.seed}'
+                )
         except ParameterError as exc:
-            response.success = False
-            response.message = str(exc)
+            response.success, response.message = False, str(exc)
             return response
         response.success = True
-        response.first_sequence = self.sequence + 1  # the next sample is the reset state's
-        response.message = f'plant at rest at {request_position:g} m, seed {self.plant.seed}'
+        response.first_sequence = self.sim.sequence + 1  # the next sample is the reset state's
         return response
 
     def on_reset_statistics(self, request, response):
         """Start the timing statistics afresh (e.g. after start-up, before a benchmark)."""
-        self.latency = Histogram()
-        self.latency_window = Histogram()
-        self.intervals = Histogram()
-        self.stats['overruns'] = 0
+        for name in ('latency', 'latency_window', 'intervals', 'lateness', 'compute'):
+            setattr(self, name, Histogram())
+        self.stats['overruns'] = self.stats['late_samples'] = self.stats['caught_up'] = 0
         self.pacer.counts['timeouts'] = self.pacer.counts['late_answers'] = 0
+        self.window_start = (time.monotonic(), self.stats['samples'])
         response.success, response.message = True, 'timing statistics reset'
         return response
 
     # --- diagnostics ---
     def publish_diagnostics(self):
         values = dict(self.stats, **self.pacer.counts)
+        values.update({f'refused_{k}': n for k, n in self.arbiter.refused.items()})
+        values['valve_owner'] = self.arbiter.owner or ''
         values['clamped_commands'] = self.plant.clamped_commands
         now = time.monotonic()
         t0, n0 = self.window_start
         self.window_start = (now, self.stats['samples'])
         values['achieved_rate_hz'] = round((self.stats['samples'] - n0) / (now - t0), 1)
-        # an answer is in time when it arrives before the next sample is due
-        values['answered_within_period'] = round(self.latency.fraction_within(self.period), 5)
-        values['answered_within_period_window'] = round(
-            self.latency_window.fraction_within(self.period), 5
-        )
-        values.update(self.latency.summary('latency'))
-        values.update(self.latency_window.summary('latency_window'))
-        self.latency_window = Histogram()
+        if self.hosted:
+            # a sample is in time when its command is ready before the next is due
+            values['answered_within_period'] = round(self.lateness.fraction_within(self.period), 5)
+            values.update(self.lateness.summary('latency'))
+        else:
+            values['answered_within_period'] = round(self.latency.fraction_within(self.period), 5)
+            values['answered_within_period_window'] = round(
+                self.latency_window.fraction_within(self.period), 5
+            )
+            values.update(self.latency.summary('latency'))
+            values.update(self.latency_window.summary('latency_window'))
+            self.latency_window = Histogram()
+        values.update(self.compute.summary('compute'))
         if self.mode == 'realtime':
             values.update(self.intervals.summary('interval'))
         level, message = DiagnosticStatus.OK, f'{self.mode} {self.rate:g} Hz'
@@ -299,22 +417,33 @@ class SimNode(Node):
             self.pacer.counts['timeouts']
             or self.stats['overruns']
             or self.stats['invalid_commands']
+            or any(self.arbiter.refused.values())
         ):
             level = DiagnosticStatus.WARN
-            message += ': timeouts, overruns or invalid commands (see values)'
+            message += ': timeouts, overruns, invalid or refused commands (see values)'
+            if self.arbiter.last_refused:
+                message += f'; last refused {self.arbiter.last_refused}'
         self.pub_diag.publish(diagnostics(self, 'pam_sim: plant', level, message, values))
+        if self.hosted:
+            self.pub_diag.publish(self.controller.diagnostics())
+
+    def stop(self):
+        self.running = False
+        if self.thread is not None:
+            self.thread.join(timeout=2.0)
+        if self.hosted:
+            tail = self.block.take()
+            if tail is not None and rclpy.ok():
+                self.pub_block.publish(tail)
 
 
 def main(args=None):
-    def stop(node):
-        node.running = False
-
     return run_node(
         'sim_node',
         SimNode,
-        (ParameterError, ValueError),
+        (ParameterError, ValueError, OSError),
         args,
-        on_shutdown=stop,
+        on_shutdown=lambda node: node.stop(),
         schema=sim_schema(),
     )
 

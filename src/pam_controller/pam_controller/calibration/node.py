@@ -117,7 +117,7 @@ class CalibrateNode(Node):
             and time.monotonic() - self.last_sample_wall > limit
         ):
             self.player.stop(f'no encoder sample for {limit:g} s (fault)')
-            self.pub.publish(ValveCommand(voltage=0.0))
+            self.pub.publish(ValveCommand(voltage=0.0, source=self.get_fully_qualified_name()))
             if not self.done.done():
                 self.done.set_result(False)
 
@@ -126,7 +126,10 @@ class CalibrateNode(Node):
         self.resolution = msg.resolution
         u = self.player.command(msg.position, (msg.header.stamp.sec, msg.header.stamp.nanosec))
         cmd = ValveCommand(
-            voltage=u, answered_stamp=msg.header.stamp, answered_sequence=msg.sequence
+            voltage=u,
+            answered_stamp=msg.header.stamp,
+            answered_sequence=msg.sequence,
+            source=self.get_fully_qualified_name(),
         )
         cmd.header.stamp = msg.header.stamp
         self.pub.publish(cmd)
@@ -155,7 +158,7 @@ def run(argv):
         interrupted = 'interrupted'
     # safe valve state, whatever happened
     if rclpy.ok():
-        node.pub.publish(ValveCommand(voltage=0.0))
+        node.pub.publish(ValveCommand(voltage=0.0, source=node.get_fully_qualified_name()))
     player = node.player
     stopped = player.stopped or interrupted
     # let the last pressure samples arrive before joining them

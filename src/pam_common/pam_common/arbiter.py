@@ -1,0 +1,68 @@
+"""One owner of the valve (ros2_control's claimed command interface), no rclpy.
+
+The executor of valve commands (sim_node, driver_node) takes them from one
+source: the one its ``command_source`` parameter names, or else the first
+that claims it. Commands from any other source are refused and counted; an
+owner silent for ``release_after`` gives the valve up, so that a restarted
+controller can claim it. A command that answers a sample more than
+``max_age`` samples older than the newest is refused as stale: applying it
+would act on a state long gone.
+"""
+
+from __future__ import annotations
+
+REFUSALS = ('foreign', 'stale', 'hosted')
+
+
+class CommandArbiter:
+    def __init__(
+        self, named: str = '', release_after: float = 1.0, max_age: int = 20, hosted: bool = False
+    ):
+        self.named = named
+        self.owner = named or None
+        self.release_after = release_after
+        self.max_age = int(max_age)
+        self.hosted = hosted
+        self.last_seen = None
+        self.refused = {k: 0 for k in REFUSALS}
+        self.last_refused = ''  # who was refused last, and why
+
+    def accept(
+        self, source: str, answered_sequence: int, newest_sequence: int, now: float
+    ) -> str | None:
+        """None to apply the command, else the reason it is refused (counted)."""
+        if self.hosted:
+            return self._refuse(
+                'hosted',
+                source,
+                'the controller runs inside this node '
+                '(controller:=hosted); /pam/valve_command is not taken',
+            )
+        if (
+            self.owner is not None
+            and not self.named
+            and self.last_seen is not None
+            and now - self.last_seen > self.release_after
+        ):
+            self.owner = None  # the owner went quiet: free again
+        if self.owner is None:
+            self.owner = source
+        if source != self.owner:
+            return self._refuse(
+                'foreign', source, f'the valve takes commands from {self.owner!r} only'
+            )
+        self.last_seen = now
+        if answered_sequence and newest_sequence - answered_sequence > self.max_age:
+            return self._refuse(
+                'stale',
+                source,
+                f'it answers sample {answered_sequence}, '
+                f'{newest_sequence - answered_sequence} samples old (limit '
+                f'{self.max_age})',
+            )
+        return None
+
+    def _refuse(self, kind: str, source: str, why: str) -> str:
+        self.refused[kind] += 1
+        self.last_refused = f'{source!r}: {why}'
+        return why

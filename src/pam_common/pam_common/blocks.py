@@ -1,0 +1,85 @@
+"""Blocks of loop samples for recording (pam_msgs/SampleBlock), no rclpy.
+
+The loop writes one row per sample into preallocated arrays (no allocation
+in the loop); ``take`` turns the filled rows into a message every block. At
+10 kHz that is 100 messages a second instead of 50 000 (five topics).
+"""
+
+from __future__ import annotations
+
+from array import array
+
+import numpy as np
+
+from pam_msgs.msg import SampleBlock
+
+from .hosting import PARTS
+from .stamps import stamp_of
+
+FLOAT_FIELDS = ('position', 'pressure_1', 'pressure_2', 'voltage', *PARTS[1:], 'latency')
+
+
+class BlockBuilder:
+    def __init__(self, samples: int, sample_period: float, frame_id: str = ''):
+        if samples < 1:
+            raise ValueError(f'a block holds at least 1 sample, got {samples}')
+        self.size, self.period, self.frame_id = int(samples), float(sample_period), frame_id
+        self.stamp_ns = np.zeros(self.size, dtype=np.int64)
+        self.counts = np.zeros(self.size, dtype=np.int32)
+        self.phase = np.zeros(self.size, dtype=np.uint8)
+        self.values = {name: np.zeros(self.size) for name in FLOAT_FIELDS}
+        self.parts = np.zeros(len(PARTS))
+        self.n = 0
+        self.first_sequence = 0
+        self.variant = ''
+
+    @property
+    def full(self) -> bool:
+        return self.n >= self.size
+
+    def add(
+        self,
+        sequence: int,
+        stamp_ns: int,
+        counts: int,
+        position: float,
+        p1: float,
+        p2: float,
+        voltage: float,
+        latency: float,
+    ) -> None:
+        """One sample; ``self.parts`` holds the controller's parts of it (PARTS order)."""
+        i = self.n
+        if i == 0:
+            self.first_sequence = sequence
+        self.stamp_ns[i] = stamp_ns
+        self.counts[i] = counts
+        v = self.values
+        v['position'][i] = position
+        v['pressure_1'][i] = p1
+        v['pressure_2'][i] = p2
+        v['voltage'][i] = voltage
+        v['latency'][i] = latency
+        parts = self.parts
+        self.phase[i] = int(parts[0])
+        for k in range(1, len(PARTS)):
+            v[PARTS[k]][i] = parts[k]
+        self.n = i + 1
+
+    def take(self) -> SampleBlock | None:
+        """The filled rows as a message (None when empty); the builder starts afresh."""
+        n = self.n
+        if n == 0:
+            return None
+        msg = SampleBlock(
+            first_sequence=self.first_sequence, sample_period=self.period, variant=self.variant
+        )
+        msg.header.stamp = stamp_of(int(self.stamp_ns[0]))
+        msg.header.frame_id = self.frame_id
+        msg.stamp_ns = array('q', self.stamp_ns[:n].tobytes())
+        msg.counts = array('i', self.counts[:n].tobytes())
+        msg.phase = array('B', self.phase[:n].tobytes())
+        for name, arr in self.values.items():
+            setattr(msg, name, array('d', arr[:n].tobytes()))
+        self.n = 0
+        return msg

@@ -1,0 +1,76 @@
+"""A controller hosted inside the node that owns the I/O (ros2_control's idea), no rclpy.
+
+The sim and the driver run the real-time loop themselves and call a
+controller on every sample, in their own loop thread, with no topic in
+between. They depend on this interface only: the controller is found by
+name through the Python entry-point group ``pam.hosted_controllers`` (what
+pluginlib does for ros2_control), so pam_sim and pam_driver import nothing
+of pam_controller.
+
+Threading contract: ``on_sample`` runs in the host's loop thread and never
+blocks; everything that comes from users (targets, goals, parameters,
+services) arrives in the executor thread, and the controller hands it to
+the loop through a lock-free queue that ``on_sample`` drains.
+"""
+
+from __future__ import annotations
+
+import abc
+from importlib.metadata import entry_points
+
+GROUP = 'pam.hosted_controllers'
+
+# the parts of the loop recorded per sample (SampleBlock's fields)
+PARTS = (
+    'phase',
+    'target',
+    'error',
+    'voltage_feedforward',
+    'voltage_feedback',
+    'pressure_pd',
+    'pressure_integral',
+    'pressure_acceleration',
+)
+
+
+class HostedController(abc.ABC):
+    """What a host calls. Construct with (node, sample_rate, config_file, variant)."""
+
+    safe_voltage: float = 0.0
+    variant: str = ''
+
+    @abc.abstractmethod
+    def on_sample(self, stamp_ns: int, position: float) -> float | None:
+        """The command [V] answering this sample, or None for a stale sample."""
+
+    @abc.abstractmethod
+    def parts(self, out) -> None:
+        """Write the loop's parts of the last sample into ``out`` (a float array, PARTS order)."""
+
+    @abc.abstractmethod
+    def publish_state(self, header, position: float) -> None:
+        """Publish /pam/controller_state for the last sample (the host decimates)."""
+
+    @abc.abstractmethod
+    def fault(self, message: str) -> None:
+        """Latch FAULT from the host (e.g. its source of samples went silent while moving)."""
+
+    @property
+    @abc.abstractmethod
+    def moving(self) -> bool:
+        """True while a motion is under way (a gap in the samples is then a fault)."""
+
+
+def available() -> list[str]:
+    return sorted(ep.name for ep in entry_points(group=GROUP))
+
+
+def load(name: str):
+    """The hosted-controller class registered under ``name``; ValueError if none is."""
+    found = [ep for ep in entry_points(group=GROUP) if ep.name == name]
+    if not found:
+        raise ValueError(
+            f'no hosted controller {name!r} is installed (entry-point group '
+            f'{GROUP}; installed: {available() or "none"}): install pam_controller'
+        )
+    return found[0].load()

@@ -1,0 +1,99 @@
+"""The paper's controller hosted inside the node that owns the I/O (rclpy for its interface).
+
+Registered as the hosted controller ``paper`` (entry-point group
+``pam.hosted_controllers``, see pam_common.hosting): sim_node and
+driver_node with ``controller:=hosted`` call ``on_sample`` in their own
+sample loop, at the plant's or board's rate, and send the command at once.
+Users see the same interface as with controller_node (/pam/target,
+``move_to``, /pam/controller_state, ``~/clear_fault``, run-time gains as
+``hosted.<name>`` parameters of the host, diagnostics); what they send is
+queued to the loop thread without a lock (pam_controller.interface).
+"""
+
+from __future__ import annotations
+
+from pam_common.hosting import HostedController
+from pam_common.node import descriptor
+from pam_common.schema import read_parameter_file
+
+from . import core
+from .config import ConfigError, default_config_file, load_config_dict
+from .interface import ControllerInterface, controller_values
+from .loop import ControllerLoop
+from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
+
+PREFIX = 'hosted.'
+
+
+class PaperController(HostedController):
+    def __init__(self, node, sample_rate: float, config_file: str = '', variant: str = ''):
+        source = config_file or str(default_config_file())
+        values = controller_values(read_parameter_file(source, 'controller_node'), source)
+        values.pop('config_file', None)
+        if variant:
+            values['variant'] = variant
+        # the run-time tunables become parameters of the host, 'hosted.<name>'
+        overrides = getattr(node, '_parameter_overrides', {}) or {}
+        for p in CONTROLLER_SCHEMA:
+            if p.name.startswith(DYNAMIC_PREFIXES) and values.get(p.name) is not None:
+                value = values[p.name]
+                if p.type is list:
+                    value = [float(v) for v in value]
+                elif p.type is float:
+                    value = float(value)
+                node.declare_parameter(PREFIX + p.name, value, descriptor(p))
+                if PREFIX + p.name in overrides:
+                    values[p.name] = node.get_parameter(PREFIX + p.name).value
+        bad = [
+            n[len(PREFIX) :]
+            for n in overrides
+            if n.startswith(PREFIX)
+            and not (
+                n[len(PREFIX) :] in CONTROLLER_SCHEMA
+                and n[len(PREFIX) :].startswith(DYNAMIC_PREFIXES)
+            )
+        ]
+        if bad:
+            raise ConfigError(CONTROLLER_SCHEMA.unknown_message(bad, 'hosted: '))
+        try:
+            validated = CONTROLLER_SCHEMA.validate(values)
+        except ValueError as exc:
+            raise ConfigError(f'{source}: {exc}') from None
+        config = load_config_dict(
+            {k: v for k, v in validated.items() if v is not None and k not in NODE_ONLY}
+        )
+        self.loop = ControllerLoop(config, 1.0 / sample_rate)
+        self.ui = ControllerInterface(
+            node, self.loop, sample_rate, validated, hosted=True, prefix=PREFIX
+        )
+        self.safe_voltage = config.safe_voltage
+        self.variant = config.variant
+        self.source = source
+
+    def on_sample(self, stamp_ns: int, position: float):
+        self.ui.drain()
+        return self.loop.on_sample(stamp_ns, position)
+
+    def parts(self, out) -> None:
+        s = self.loop.ctrl.state
+        out[0] = s[core.K_PHASE]
+        out[1] = s[core.K_TARGET]
+        out[2] = s[core.K_ERROR]
+        out[3] = s[core.K_U_FF]
+        out[4] = s[core.K_U_FB]
+        out[5] = s[core.K_P_PD]
+        out[6] = s[core.K_P_I]
+        out[7] = s[core.K_P_A]
+
+    def publish_state(self, header, position: float) -> None:
+        self.ui.publish_state(header, position)
+
+    def fault(self, message: str) -> None:
+        self.loop.fault(message)
+
+    @property
+    def moving(self) -> bool:
+        return self.loop.ctrl.moving
+
+    def diagnostics(self, extra=None):
+        return self.ui.diagnostics(extra)

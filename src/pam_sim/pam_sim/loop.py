@@ -1,0 +1,59 @@
+"""The simulated rig one sample at a time, with or without a hosted controller (no rclpy).
+
+Sample k of a run: the plant has held the command answering sample k-1 for
+one period; a reset scheduled for this sample time is applied; the sensors
+are read; a hosted controller (pam_common.hosting) answers at once and its
+command holds until the next sample. The same order as the offline batch
+(pam_experiments.offline), so hosted lockstep gives the library's numbers
+sample for sample, and as the real-time loop, whose wall-clock stalls
+therefore never change the physics: it catches up sample by sample.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .params import ParameterError
+from .plant import Plant
+
+
+class SimLoop:
+    def __init__(self, plant: Plant, period_ns: int, controller=None):
+        self.plant = plant
+        self.period_ns = int(period_ns)
+        self.controller = controller  # a pam_common.hosting.HostedController, or None
+        self.sequence = 0  # of the last sample
+        self.time_ns = 0  # sample time of the last sample
+        self.command = 0.0  # held until the next sample [V]
+        self.pending_reset = None  # (stamp [ns], position, seed)
+        self.counts = 0
+        self.p1 = self.p2 = 0.0
+
+    def schedule_reset(self, at_ns: int, position: float, seed: int) -> None:
+        if not (math.isfinite(position) and abs(position) < self.plant.params.end_stop):
+            raise ParameterError(f'reset position {position!r} m is outside the end stops')
+        self.pending_reset = (int(at_ns), position, seed)
+
+    def reset_now(self, position: float, seed: int) -> None:
+        """Back to rest at position [m]; seed < 0 keeps the noise stream going."""
+        self.plant.reset(position=position, seed=None if seed < 0 else int(seed))
+        self.command = 0.0
+
+    def sample(self, stamp_ns: int) -> float | None:
+        """Compute the sample stamped ``stamp_ns``; returns the hosted controller's
+        command (None without one, or for a stale sample)."""
+        if self.sequence > 0:
+            self.plant.step(self.command)  # the model clamps and counts bad commands
+        self.time_ns = stamp_ns
+        if self.pending_reset is not None and stamp_ns >= self.pending_reset[0]:
+            _, position, seed = self.pending_reset
+            self.pending_reset = None
+            self.reset_now(position, seed)
+        self.sequence += 1
+        self.counts = self.plant.encoder_counts()
+        self.p1, self.p2 = self.plant.measured_pressures()
+        if self.controller is None:
+            return None
+        u = self.controller.on_sample(stamp_ns, self.counts * self.plant.params.encoder_resolution)
+        self.command = self.controller.safe_voltage if u is None else u
+        return u

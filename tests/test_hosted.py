@@ -1,0 +1,190 @@
+"""The controller hosted inside sim_node (controller:=hosted), and one owner of the valve."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import collect_diagnostics, ros2run, spin_until
+
+from pam_common.node import PAM_QOS
+from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
+
+pytestmark = pytest.mark.graph
+
+
+def stamp_s(msg):
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def collect_states(node):
+    states = []
+    node.create_subscription(ControllerState, '/pam/controller_state', states.append, PAM_QOS)
+    return states
+
+
+def settle_on_target(node, states, target, seconds=3.0, timeout=60):
+    pub = node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        node, lambda: len(states) > 5 and pub.get_subscription_count() > 0, 60, 'the hosted loop'
+    )
+    pub.publish(PositionTarget(position=target))
+    spin_until(node, lambda: states[-1].target == target, 10, 'the target')
+    start = stamp_s(states[-1])
+    spin_until(
+        node, lambda: stamp_s(states[-1]) > start + seconds, timeout, f'{seconds} s of sample time'
+    )
+    return start
+
+
+def test_a_target_settles_below_1um_on_the_hosted_sim_in_real_time_at_10khz(processes, ros_node):
+    """The issue's done-when: real time, 10 kHz, the controller hosted. A stall of
+    this machine delays samples, never changes the physics (the loop catches up),
+    so the figure is judged over the last second of three after the target."""
+    processes.start(
+        'sim',
+        ros2run(
+            'pam_sim',
+            'sim_node',
+            '--ros-args',
+            '-p',
+            'clock_mode:=realtime',
+            '-p',
+            'rate:=10000.0',
+            '-p',
+            'controller:=hosted',
+        ),
+    )
+    states = collect_states(ros_node)
+    start = settle_on_target(ros_node, states, 0.3e-3)
+    window = [s for s in states if s.target == 0.3e-3 and stamp_s(s) > start + 2.0]
+    errors = np.abs([s.error for s in window])
+    assert window[-1].phase == ControllerState.PHASE_FOLLOWING
+    assert len(window) > 50  # 100 Hz live state
+    assert errors.max() < 1e-6, errors.max()
+
+
+def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):
+    """The main job hosted in lockstep against the offline batch (the library):
+    the same seed gives the same encoder samples, every one of the run."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_experiments.bag import read_bag
+    from pam_experiments.offline import run_positioning
+    from pam_sim.params import PlantParams
+
+    out = tmp_path / 'job'
+    proc = subprocess.run(
+        [
+            sys.executable,
+            '-m',
+            'pam_experiments.main_job',
+            '--hosted',
+            '--variants',
+            'proposed',
+            '--targets',
+            '0.3',
+            '--runs',
+            '1',
+            '--out',
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert 'lost (sequence gaps): /pam/samples 0 of' in proc.stdout
+    data = read_bag(out / 'bags' / 'proposed')
+    t0 = next(e['t'] for e in data.events if e['event'] == 'run_start')
+    k0 = int(np.searchsorted(data.encoder_t, t0 - 1e-7))
+    graph = data.encoder_x[k0 : k0 + 5000]
+    assert np.all(np.diff(data.encoder_seq) == 1)  # no sample lost
+    lib = run_positioning(
+        PlantParams.default(),
+        load_config(default_config_file()),
+        [0.3e-3],
+        [0],
+        sample_rate=1000.0,
+        trace_decimate=1,
+    )
+    assert np.array_equal(graph, lib.traces[0][:5000, 1])
+
+
+def test_an_unstable_hosted_gain_trips_and_holds_the_valve_safe(processes, ros_node):
+    processes.start(
+        'sim',
+        ros2run(
+            'pam_sim',
+            'sim_node',
+            '--ros-args',
+            '-p',
+            'controller:=hosted',
+            '-p',
+            'hosted.proposed.kd:=0.6',
+        ),
+    )
+    states = collect_states(ros_node)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        ros_node,
+        lambda: len(states) > 5 and pub.get_subscription_count() > 0,
+        60,
+        'the hosted loop',
+    )
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the trip')
+    assert 'following error' in states[-1].message or 'oscillation' in states[-1].message
+    assert states[-1].voltage == 0.0
+    # a target is refused until the fault is cleared
+    pub.publish(PositionTarget(position=0.1e-3))
+    spin_until(
+        ros_node,
+        lambda: 'FAULT' in states[-1].message and states[-1].rejected_targets,
+        10,
+        'the refusal',
+    )
+
+
+def test_a_second_controller_is_refused_and_told_why(processes, ros_node):
+    """One owner of the valve: the first controller claims it; a second one's
+    commands are refused, counted on /diagnostics, and its state says why."""
+    processes.start('sim', ros2run('pam_sim', 'sim_node'))
+    processes.start(
+        'first',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
+    )
+    diag = collect_diagnostics(ros_node, 'pam_sim: plant')
+    spin_until(
+        ros_node,
+        lambda: diag.get('valve_owner') == '/controller_node',
+        60,
+        'the first controller to claim the valve',
+    )
+    processes.start(
+        'second',
+        ros2run(
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            'use_sim_time:=true',
+            '-r',
+            '__node:=second_controller',
+        ),
+    )
+    states = []
+    ros_node.create_subscription(
+        ControllerState,
+        '/pam/controller_state',
+        lambda m: states.append(m) if m.message.startswith('ignored') else None,
+        PAM_QOS,
+    )
+    spin_until(ros_node, lambda: states, 60, "the second controller's state")
+    assert "'/controller_node'" in states[-1].message
+    spin_until(ros_node, lambda: int(diag.get('refused_foreign', 0)) > 0, 30, 'the count')
+    # a stray publisher with another source is refused as well
+    stray = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
+    n = int(diag['refused_foreign'])
+    ros_node.create_timer(0.01, lambda: stray.publish(ValveCommand(voltage=1.0, source='stray')))
+    spin_until(ros_node, lambda: int(diag['refused_foreign']) > n + 5, 30, 'stray refusals')
+    assert diag['valve_owner'] == '/controller_node'
