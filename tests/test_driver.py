@@ -331,3 +331,85 @@ def test_the_lifecycle_drives_the_valve_only_while_active(processes, ros_node, t
     transition(Transition.TRANSITION_DEACTIVATE)
     transition(Transition.TRANSITION_CLEANUP)
     spin_board(lambda s: s['safe'] and s['valve_voltage'] == 0.0, 'safe after cleanup', 2.0)
+
+
+def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
+    processes, ros_node, tmp_path
+):
+    """controller:=hosted: the controller answers each board sample inside the
+    driver's I/O thread (no topic between), at 1 kHz over the pty. The PID
+    baseline: the board's sample -> command round trip over the pty (about a
+    period here) is more delay than the proposed gains at 1 kHz tolerate, and
+    they trip (the following-error trip, next test); issue 13's margin."""
+    from pam_msgs.msg import ControllerState, PositionTarget
+
+    board = Board(processes, tmp_path)
+    processes.start(
+        'driver',
+        ros2run(
+            'pam_driver',
+            'driver_node',
+            '--ros-args',
+            '-p',
+            f'port:={board.link}',
+            '-p',
+            'controller:=hosted',
+            '-p',
+            'variant:=pid',
+            '-p',
+            'live_rate:=1000.0',
+        ),
+    )
+    states = []
+    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        ros_node,
+        lambda: len(states) > 10 and pub.get_subscription_count() > 0,
+        60,
+        'the hosted loop',
+    )
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(ros_node, lambda: states[-1].target == 0.3e-3, 10, 'the target')
+    start = len(states)
+    spin_until(ros_node, lambda: len(states) > start + 4000, 60, '4 s of samples')
+    errors = np.abs([s.error for s in states[-1000:]])
+    assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
+    # judged by the median: the emulated board runs in real time, and a stall of
+    # this machine holds its valve (the board's own watchdog) for tens of ms
+    assert np.median(errors) < 3e-6, (np.median(errors), errors.max())
+    assert board.ask('status')['commands'] > 3000
+
+
+def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, tmp_path):
+    from pam_msgs.msg import ControllerState, PositionTarget
+
+    board = Board(processes, tmp_path)
+    processes.start(
+        'driver',
+        ros2run(
+            'pam_driver',
+            'driver_node',
+            '--ros-args',
+            '-p',
+            f'port:={board.link}',
+            '-p',
+            'controller:=hosted',
+            '-p',
+            'hosted.proposed.kd:=0.6',
+        ),
+    )
+    states = []
+    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        ros_node,
+        lambda: len(states) > 10 and pub.get_subscription_count() > 0,
+        60,
+        'the hosted loop',
+    )
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the trip')
+    assert 'FAULT' in states[-1].message
+    status, _ = wait_board(board, lambda s: abs(s['valve_voltage']) < 1e-3, 2.0, 'a safe valve')
+    assert abs(status['position'] - 0.3e-3) < 0.5e-3  # it did not run off to a stop

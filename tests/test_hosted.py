@@ -133,7 +133,7 @@ def test_an_unstable_hosted_gain_trips_and_holds_the_valve_safe(processes, ros_n
     )
     pub.publish(PositionTarget(position=0.3e-3))
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the trip')
-    assert 'following error' in states[-1].message or 'oscillation' in states[-1].message
+    assert 'following error' in states[-1].message or 'not decaying' in states[-1].message
     assert states[-1].voltage == 0.0
     # a target is refused until the fault is cleared
     pub.publish(PositionTarget(position=0.1e-3))

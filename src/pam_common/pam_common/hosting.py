@@ -18,6 +18,8 @@ from __future__ import annotations
 import abc
 from importlib.metadata import entry_points
 
+from .schema import Param
+
 GROUP = 'pam.hosted_controllers'
 
 # the parts of the loop recorded per sample (SampleBlock's fields)
@@ -74,3 +76,87 @@ def load(name: str):
             f'{GROUP}; installed: {available() or "none"}): install pam_controller'
         )
     return found[0].load()
+
+
+def host_params() -> tuple:
+    """The parameters of a node that executes valve commands and may host the
+    controller (sim_node, driver_node): one definition for both schemas."""
+    return (
+        Param(
+            'controller',
+            str,
+            'external',
+            '',
+            'external: controller_node answers over the '
+            'topics; hosted: the controller runs inside this node\'s sample loop',
+            choices=('external', 'hosted'),
+        ),
+        Param(
+            'hosted_controller',
+            str,
+            'paper',
+            '',
+            'hosted: the controller\'s name in the entry-point group pam.hosted_controllers',
+        ),
+        Param(
+            'variant',
+            str,
+            '',
+            '',
+            'hosted: the controller variant (empty: the file\'s)',
+            choices=('', 'proposed', 'pid', 'proposed_linear_d'),
+        ),
+        Param(
+            'controller_config',
+            str,
+            '',
+            '',
+            'hosted: the controller file (empty: the installed config/controller.yaml)',
+        ),
+        Param(
+            'block_period',
+            float,
+            0.01,
+            's',
+            'hosted: a SampleBlock on /pam/samples this often',
+            1.0e-4,
+            1.0,
+        ),
+        Param(
+            'live_rate',
+            float,
+            100.0,
+            'Hz',
+            'hosted: the rate of the per-sample topics '
+            '(/pam/encoder, pressures, controller state, /clock) for live viewers; every '
+            'sample is in the blocks on /pam/samples',
+            1.0,
+            20000.0,
+        ),
+        Param(
+            'command_source',
+            str,
+            '',
+            '',
+            'external: the only source (ValveCommand.source) '
+            'the valve takes commands from; empty: the first that claims it',
+        ),
+        Param(
+            'owner_timeout',
+            float,
+            1.0,
+            's',
+            'external: an owner silent this long gives the valve up',
+            0.01,
+            3600.0,
+        ),
+        Param(
+            'command_max_age',
+            float,
+            0.02,
+            's',
+            'external: a command answering a sample older than this is refused as stale',
+            1.0e-4,
+            10.0,
+        ),
+    )

@@ -111,8 +111,8 @@ class ControllerLoop:
             )
         else:
             reason = (
-                f'oscillation above {cfg.oscillation_floor * 1e6:g} um not decaying '
-                f'over {cfg.oscillation_windows} windows of '
+                f'|e| above {cfg.oscillation_floor * 1e6:g} um, oscillating or stuck, not '
+                f'decaying over {cfg.oscillation_windows} windows of '
                 f'{cfg.oscillation_window * 1e3:g} ms (error {error * 1e6:+.1f} um)'
             )
         self.stats['trips'] += 1

@@ -28,13 +28,16 @@ import serial
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from sensor_msgs.msg import FluidPressure
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, String
 from std_srvs.srv import Trigger
 
-from pam_common import topics
+from pam_common import hosting, topics
+from pam_common.arbiter import CommandArbiter
+from pam_common.blocks import BlockBuilder
 from pam_common.messages import encoder_sample, fluid_pressure
-from pam_common.node import PAM_QOS, declare, diagnostics, run_node
-from pam_msgs.msg import EncoderSample, ValveCommand
+from pam_common.node import LATCHED_QOS, PAM_QOS, declare, diagnostics, run_node
+from pam_common.timing import Histogram
+from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
 from . import board_protocol as proto
 from .backend import SerialBoard
@@ -64,6 +67,23 @@ class DriverNode(LifecycleNode):
         self.frame_id = p['frame_id']
         self.params = p
         self.board = SerialBoard(p['port'], p['baud'])
+        self.controller = None
+        if p['controller'] == 'hosted':
+            cls = hosting.load(p['hosted_controller'])
+            self.controller = cls(self, self.rate, p['controller_config'], p['variant'])
+            self.block = BlockBuilder(
+                max(1, round(p['block_period'] * self.rate)), 1.0 / self.rate, self.frame_id
+            )
+            self.block.variant = self.controller.variant
+            self.live_every = max(1, round(self.rate / min(p['live_rate'], self.rate)))
+        self.arbiter = CommandArbiter(
+            p['command_source'],
+            p['owner_timeout'],
+            max(1, round(p['command_max_age'] * self.rate)),
+            hosted=self.controller is not None,
+        )
+        self.last_owner = None
+        self.compute = Histogram()
 
         self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
         self.pub_p = [self.create_publisher(FluidPressure, t, PAM_QOS) for t in topics.PRESSURES]
@@ -72,6 +92,8 @@ class DriverNode(LifecycleNode):
         self.create_service(Trigger, '~/estop', self.on_estop)
         self.create_service(Trigger, '~/clear_fault', self.on_clear)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
+        self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
+        self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
         self.create_timer(1.0, self.publish_diagnostics)
         self.lock = threading.Lock()  # the supervisor and the sample state
         self.write_lock = threading.Lock()  # the serial port, written by two threads
@@ -238,22 +260,70 @@ class DriverNode(LifecycleNode):
         self.stats['samples'] += 1
         if not self.active:
             return
+        stamp = self.get_clock().now()
+        if self.controller is not None:
+            self.hosted_sample(seq, stamp, s, x, p1, p2, safe)
+            return
+        self.publish_sample(stamp.to_msg(), seq, s.encoder, p1, p2)
+
+    def publish_sample(self, stamp, seq, raw, p1, p2):
         msg = encoder_sample(
-            self.get_clock().now().to_msg(),
-            self.frame_id,
-            seq,
-            self.encoder.counts(s.encoder),
-            self.encoder.resolution,
+            stamp, self.frame_id, seq, self.encoder.counts(raw), self.encoder.resolution
         )
         self.pub_enc.publish(msg)
-        for pub, p, sensor in zip(self.pub_p, (p1, p2), self.sensors, strict=False):
+        for pub, p, sensor in zip(self.pub_p, (p1, p2), self.sensors, strict=True):
             pub.publish(fluid_pressure(msg.header, p, sensor.resolution**2 / 12.0))
+        return msg
+
+    def hosted_sample(self, seq, stamp, s, x, p1, p2, safe):
+        """The hosted controller answers the sample at once, in this I/O thread."""
+        t0 = time.perf_counter()
+        stamp_ns = stamp.nanoseconds
+        u = self.controller.on_sample(stamp_ns, x)
+        if u is not None:  # the supervisor refuses it while a fault is latched
+            with self.lock:
+                v = self.supervisor.on_command(u, time.monotonic(), self.dac.clamp)
+            if v is not None:
+                try:
+                    with self.write_lock:
+                        self.board.command(self.dac.counts(v), s.counter)
+                except ConnectionError:
+                    pass  # the I/O loop notices and reconnects
+        self.compute.add(time.perf_counter() - t0)
+        b = self.block
+        self.controller.parts(b.parts)
+        b.add(
+            seq,
+            stamp_ns,
+            self.encoder.counts(s.encoder),
+            x,
+            p1,
+            p2,
+            self.controller.safe_voltage if u is None or safe else u,
+            time.perf_counter() - t0,
+        )
+        if b.full:
+            self.pub_block.publish(b.take())
+        if seq % self.live_every == 0:
+            msg = self.publish_sample(stamp.to_msg(), seq, s.encoder, p1, p2)
+            self.controller.publish_state(msg.header, x)
 
     # --- commands and safety ---
     def on_command(self, msg: ValveCommand):
         # straight to the board: waiting for the next sample would add a period
         # of delay, which the controller's loop does not have margin for
         if not self.active:
+            return
+        reason = self.arbiter.accept(
+            msg.source, msg.answered_sequence, self.sequence, time.monotonic()
+        )
+        if self.arbiter.owner != self.last_owner:
+            self.last_owner = self.arbiter.owner
+            self.pub_owner.publish(String(data=self.last_owner or ''))
+        if reason:
+            self.get_logger().warn(
+                f'valve command refused: {self.arbiter.last_refused}', throttle_duration_sec=2.0
+            )
             return
         with self.lock:
             u = self.supervisor.on_command(msg.voltage, time.monotonic(), self.dac.clamp)
@@ -315,6 +385,9 @@ class DriverNode(LifecycleNode):
                 else (DiagnosticStatus.WARN if sup.safe else DiagnosticStatus.OK)
             )
             values['lifecycle'] = self.state_name
+            values.update({f'refused_{k}': n for k, n in self.arbiter.refused.items()})
+            values['valve_owner'] = self.arbiter.owner or ''
+            values.update(self.compute.summary('compute'))
             message = sup.latched or (
                 f'{self.state_name}: valve safe'
                 if not self.active
@@ -325,6 +398,8 @@ class DriverNode(LifecycleNode):
                 else 'running'
             )
         self.pub_diag.publish(diagnostics(self, 'pam_driver: board', level, message, values))
+        if self.controller is not None:
+            self.pub_diag.publish(self.controller.diagnostics())
 
 
 def main(args=None):

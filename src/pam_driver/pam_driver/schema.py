@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pam_common.hosting import host_params
 from pam_common.schema import Param, Schema
 
 DRIVER_SCHEMA = Schema(
@@ -110,5 +111,7 @@ DRIVER_SCHEMA = Schema(
             'valve.centre', float, 5.0, 'V', 'absolute DAC voltage of the valve centre', 0.1, 9.9
         ),
         Param('frame_id', str, 'pam_encoder', '', 'frame of the encoder samples'),
-    ),
+    )
+    + host_params(),
+    free_prefixes=('hosted.',),
 )

@@ -83,13 +83,25 @@ def main(argv=None):
         metavar='PRIO',
         help='run both nodes under SCHED_FIFO at this priority (needs root; 0: off)',
     )
+    ap.add_argument(
+        '--hosted',
+        action='store_true',
+        help='the controller inside sim_node (controller:=hosted), no controller_node',
+    )
+    ap.add_argument(
+        '--spin-wait',
+        type=float,
+        default=0.0,
+        help='hosted real time: sim_node spin_wait [s] (0: sleep only)',
+    )
     args = ap.parse_args(argv)
 
     if args.mode == 'realtime':
-        p50, p99, worst = platform_wakeup_lateness()
+        # the floor under every real-time figure: a bare loop at the same period
+        p50, p99, worst = platform_wakeup_lateness(period=1.0 / args.rate)
         print(
-            f'platform: a bare 1 ms sleep loop wakes late by median {p50 * 1e6:.0f} us, '
-            f'p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us'
+            f'platform floor: a bare {1e3 / args.rate:g} ms sleep loop wakes late by median '
+            f'{p50 * 1e6:.0f} us, p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us'
         )
     env = dict(
         os.environ, ROS_DOMAIN_ID=str(args.domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST'
@@ -110,24 +122,32 @@ def main(argv=None):
                 f'clock_mode:={args.mode}',
                 '-p',
                 f'rate:={args.rate}',
-            ],
-            env,
-            log,
-        ),
-        start(
-            rt
-            + [
-                executable('pam_controller', 'controller_node'),
-                '--ros-args',
-                '-p',
-                f'use_sim_time:={sim_time}',
-                '-p',
-                f'sample_rate:={args.rate}',
-            ],
+            ]
+            + (
+                ['-p', 'controller:=hosted', '-p', f'spin_wait:={args.spin_wait}']
+                if args.hosted
+                else []
+            ),
             env,
             log,
         ),
     ]
+    if not args.hosted:
+        procs.append(
+            start(
+                rt
+                + [
+                    executable('pam_controller', 'controller_node'),
+                    '--ros-args',
+                    '-p',
+                    f'use_sim_time:={sim_time}',
+                    '-p',
+                    f'sample_rate:={args.rate}',
+                ],
+                env,
+                log,
+            )
+        )
     bag = None
     if args.record:
         import tempfile
@@ -180,7 +200,9 @@ def main(argv=None):
 
     samples = int(sim['samples']) - int(first['samples'])
     print(
-        f'graph benchmark: {args.mode}, {args.rate:g} Hz, {args.seconds:g} s wall, '
+        f'graph benchmark: {args.mode}, {args.rate:g} Hz, '
+        f'controller {"hosted in sim_node" if args.hosted else "controller_node (external)"}, '
+        f'{args.seconds:g} s wall, '
         f'{"SCHED_FIFO " + str(args.fifo) if args.fifo else "normal scheduling"}, '
         f'{samples} samples ({samples / args.seconds:.1f} per s)'
     )
@@ -188,9 +210,15 @@ def main(argv=None):
         f"  answered within the period: {float(sim['answered_within_period']) * 100:.3f} % "
         f"of {sim.get('latency_count')} answers"
     )
+    what = 'due time -> command ready' if args.hosted else 'sample out -> command in'
     print(
-        f"  command latency (sample out -> command in): median {sim.get('latency_p50_us')} us, "
+        f"  command latency at the plant ({what}): median {sim.get('latency_p50_us')} us, "
         f"p99 {sim.get('latency_p99_us')} us, max {sim.get('latency_max_us')} us"
+    )
+    print(
+        f"  CPU per sample in sim_node (plant{' + controller' if args.hosted else ''}): "
+        f"median {sim.get('compute_p50_us')} us, p99 {sim.get('compute_p99_us')} us; "
+        f"late samples {sim.get('late_samples')}"
     )
     if args.mode == 'realtime':
         print(

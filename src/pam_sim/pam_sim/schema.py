@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import functools
 
+from pam_common.hosting import host_params
 from pam_common.schema import Param, Schema
 
 from .params import SPECS, PlantParams
@@ -75,37 +76,6 @@ NODE_PARAMS = (
     ),
     Param('frame_id', str, 'pam_encoder', '', 'frame of the encoder samples'),
     Param(
-        'controller',
-        str,
-        'external',
-        '',
-        'external: controller_node answers over the topics; '
-        'hosted: the controller runs inside this node\'s sample loop',
-        choices=('external', 'hosted'),
-    ),
-    Param(
-        'hosted_controller',
-        str,
-        'paper',
-        '',
-        'hosted: the controller\'s name in the entry-point group pam.hosted_controllers',
-    ),
-    Param(
-        'variant',
-        str,
-        '',
-        '',
-        'hosted: the controller variant (empty: the file\'s)',
-        choices=('', 'proposed', 'pid', 'proposed_linear_d'),
-    ),
-    Param(
-        'controller_config',
-        str,
-        '',
-        '',
-        'hosted: the controller file (empty: the installed config/controller.yaml)',
-    ),
-    Param(
         'lockstep_speed',
         float,
         10.0,
@@ -126,51 +96,6 @@ NODE_PARAMS = (
         0.01,
     ),
     Param(
-        'block_period',
-        float,
-        0.01,
-        's',
-        'hosted: a SampleBlock on /pam/samples this often',
-        1.0e-4,
-        1.0,
-    ),
-    Param(
-        'live_rate',
-        float,
-        100.0,
-        'Hz',
-        'hosted: the rate of the per-sample topics (/pam/encoder, pressures, controller '
-        'state, /clock) for live viewers; every sample is in the blocks on /pam/samples',
-        1.0,
-        20000.0,
-    ),
-    Param(
-        'command_source',
-        str,
-        '',
-        '',
-        'external: the only source (ValveCommand.source) the '
-        'valve takes commands from; empty: the first that claims it',
-    ),
-    Param(
-        'owner_timeout',
-        float,
-        1.0,
-        's',
-        'external: an owner silent this long gives the valve up',
-        0.01,
-        3600.0,
-    ),
-    Param(
-        'command_max_age',
-        float,
-        0.02,
-        's',
-        'external: a command answering a sample older than this is refused as stale',
-        1.0e-4,
-        10.0,
-    ),
-    Param(
         'plant_file',
         str,
         '',
@@ -187,4 +112,4 @@ def sim_schema() -> Schema:
         Param(f'plant.{s.name}', float, defaults[s.name], s.unit, s.description, s.low, s.high)
         for s in SPECS
     )
-    return Schema('sim_node', NODE_PARAMS + plant, free_prefixes=('hosted.',))
+    return Schema('sim_node', NODE_PARAMS + host_params() + plant, free_prefixes=('hosted.',))
