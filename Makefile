@@ -32,9 +32,15 @@ test: build lint
 
 bench: build
 	@$(IN_ENV) python -m pam_experiments.bench && \
-	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 && \
-	  python -m pam_experiments.bench_graph --mode realtime --seconds 60 --record && \
-	  python -m pam_experiments.bench_driver --seconds 30
+	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record && \
+	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record --hosted && \
+	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 && \
+	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 --hosted && \
+	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted && \
+	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted \
+	    --spin-wait 0.0003 --record && \
+	  python -m pam_experiments.bench_driver --seconds 30 && \
+	  python -m pam_experiments.bench_driver --seconds 30 --hosted
 
 
 calibrate-sim: build

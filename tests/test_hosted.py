@@ -188,3 +188,31 @@ def test_a_second_controller_is_refused_and_told_why(processes, ros_node):
     ros_node.create_timer(0.01, lambda: stray.publish(ValveCommand(voltage=1.0, source='stray')))
     spin_until(ros_node, lambda: int(diag['refused_foreign']) > n + 5, 30, 'stray refusals')
     assert diag['valve_owner'] == '/controller_node'
+
+
+@pytest.mark.parametrize('signal_name', ['SIGINT', 'SIGTERM'])
+def test_a_signal_at_any_moment_ends_the_nodes_cleanly(processes, ros_node, signal_name):
+    """Ctrl-C or SIGTERM while a real-time hosted loop and an external controller
+    run: every node exits 0, with no traceback."""
+    import os
+    import signal
+
+    sim = processes.start(
+        'sim',
+        ros2run(
+            'pam_sim',
+            'sim_node',
+            '--ros-args',
+            '-p',
+            'clock_mode:=realtime',
+            '-p',
+            'controller:=hosted',
+        ),
+    )
+    ctl = processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    states = collect_states(ros_node)
+    settle_on_target(ros_node, states, 0.2e-3, seconds=0.5)
+    for name, proc in (('sim', sim), ('controller', ctl)):
+        os.killpg(proc.pid, getattr(signal, signal_name))
+        assert proc.wait(timeout=20) == 0, processes.output(name)
+        assert 'Traceback' not in processes.output(name), processes.output(name)

@@ -28,6 +28,12 @@ from .schema import Schema, SchemaError
 PAM_QOS = QoSProfile(
     depth=1000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
 )
+# A real-time loop's input: the newest sample only (a loop that fell behind must
+# answer the present, not a backlog), best effort (a reliable depth-1 reader
+# throttled the writer here).
+NEWEST_QOS = QoSProfile(
+    depth=1, reliability=ReliabilityPolicy.BEST_EFFORT, history=HistoryPolicy.KEEP_LAST
+)
 # Targets: a few, reliable.
 TARGET_QOS = QoSProfile(
     depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
@@ -188,6 +194,11 @@ def run_node(
             executor.spin()
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
+    except Exception:
+        # a callback that was running when SIGINT/SIGTERM shut the context down
+        # fails to publish: that is the shutdown, not an error to print
+        if rclpy.ok():
+            raise
     finally:
         # a second signal during the clean-up must not cut it short
         signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -23,7 +23,7 @@ from rclpy.node import Node
 from std_msgs.msg import String
 
 from pam_common import topics
-from pam_common.node import LATCHED_QOS, PAM_QOS, declare, run_node
+from pam_common.node import LATCHED_QOS, NEWEST_QOS, PAM_QOS, declare, run_node
 from pam_common.schema import read_parameter_file
 from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
@@ -64,7 +64,14 @@ class ControllerNode(Node):
 
         self.pub_cmd = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
-        self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS)
+        # Real time: the newest sample only. A controller that fell behind (a
+        # stall, start-up) answers what is now, not a backlog: a deep queue kept it
+        # a constant 1 s behind at 1 kHz here, every answer stale. Lockstep keeps
+        # every sample (one is in flight at a time, and none may be lost).
+        lockstep = self.get_parameter('use_sim_time').value
+        self.create_subscription(
+            EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS if lockstep else NEWEST_QOS
+        )
         # who the valve takes commands from: a second controller is told it is ignored
         self.name = self.get_fully_qualified_name()
         self.owner = ''

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import csv
 import math
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -72,9 +73,13 @@ def runs_from_bag(data: BagData, window: tuple | None = None) -> list[RunResult]
             t < window[1] - 1e-9
         )  # [3 s, 5 s): the end sample is the next run's
         if not win.any():
-            raise ValueError(
-                f'{data.path}: run {ev["run"]} has no encoder samples in its window {window} s'
+            # samples lost (a recorder that could not keep up): no figure, said loudly
+            print(
+                f'analysis: {data.path}: run {ev["run"]} has no encoder samples in its '
+                f'window {window} s; left out',
+                file=sys.stderr,
             )
+            continue
         ew, tw = err[win], t[win]
         out.append(
             RunResult(

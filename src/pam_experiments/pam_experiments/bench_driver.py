@@ -29,6 +29,18 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--seconds', type=float, default=30.0)
     ap.add_argument('--rate', type=float, default=1000.0)
+    ap.add_argument(
+        '--hosted',
+        action='store_true',
+        help='the controller inside driver_node (controller:=hosted), no controller_node',
+    )
+    ap.add_argument(
+        '--driver-arg',
+        action='append',
+        default=[],
+        metavar='NAME:=VALUE',
+        help='a further driver_node parameter (repeatable)',
+    )
     args = ap.parse_args(argv)
     tmp = tempfile.mkdtemp(prefix='pam_bench_')
     link, ctl = os.path.join(tmp, 'board'), os.path.join(tmp, 'board.ctl')
@@ -53,7 +65,9 @@ def main(argv=None):
     ]
     while not os.path.exists(ctl):
         time.sleep(0.05)
-    procs += [
+    hosted = ['-p', 'controller:=hosted', '-p', 'variant:=pid'] if args.hosted else []
+    hosted += [w for a in args.driver_arg for w in ('-p', a)]
+    procs.append(
         start(
             [
                 executable('pam_driver', 'driver_node'),
@@ -62,25 +76,29 @@ def main(argv=None):
                 f'port:={link}',
                 '-p',
                 f'rate:={args.rate}',
+                *hosted,
             ],
             env,
             log,
-        ),
-        start(
-            [
-                executable('pam_controller', 'controller_node'),
-                '--ros-args',
-                '-p',
-                'variant:=pid',
-                '-p',
-                f'sample_rate:={args.rate}',
-                '-p',
-                'encoder_timeout_periods:=1000',
-            ],
-            env,
-            log,
-        ),
-    ]
+        )
+    )
+    if not args.hosted:
+        procs.append(
+            start(
+                [
+                    executable('pam_controller', 'controller_node'),
+                    '--ros-args',
+                    '-p',
+                    'variant:=pid',
+                    '-p',
+                    f'sample_rate:={args.rate}',
+                    '-p',
+                    'encoder_timeout_periods:=1000',
+                ],
+                env,
+                log,
+            )
+        )
 
     def status():
         with socket.socket(socket.AF_UNIX) as c:
@@ -119,7 +137,9 @@ def main(argv=None):
     sent = last['frames_sent'] - first['frames_sent']
     answered = last['commands'] - first['commands']
     print(
-        f'driver over the pty, {args.rate:g} Hz, {args.seconds:g} s: board sent {sent} samples '
+        f'driver over the pty, {args.rate:g} Hz, '
+        f'controller {"hosted" if args.hosted else "external"}, '
+        f'{args.seconds:g} s: board sent {sent} samples '
         f'({sent / args.seconds:.1f}/s), received {answered} commands '
         f'({100 * answered / max(1, sent):.2f} %)'
     )

@@ -120,7 +120,7 @@ class SimNode(Node):
             overruns=0,
             late_samples=0,
             caught_up=0,
-            encoder_gaps=0,
+            resyncs=0,
         )
         # wall time each recent sample went out, to time the answers
         self.sent_at = [(0, 0.0)] * 4096
@@ -329,7 +329,15 @@ class SimNode(Node):
                 if last is not None:
                     self.intervals.add(now - last)
                 last = now
-                # catch up sample by sample: a stall never changes the physics
+                behind = time.monotonic() - (t0 + k * period)
+                if not self.hosted and behind > 10 * period:
+                    # external: a burst of old samples would only be answered late
+                    # (and refused as stale): re-sync, time stretches over the stall
+                    skip = math.ceil(behind / period)
+                    t0 += skip * period
+                    epoch_ns += skip * self.period_ns
+                    self.stats['resyncs'] += 1
+                # hosted: catch up sample by sample, a stall never changes the physics
                 while self.running and t0 + k * period <= time.monotonic():
                     if k and t0 + k * period < now - period:
                         self.stats['caught_up'] += 1
