@@ -40,7 +40,8 @@ bench: build
 	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted \
 	    --spin-wait 0.0003 --record && \
 	  python -m pam_experiments.bench_driver --seconds 30 && \
-	  python -m pam_experiments.bench_driver --seconds 30 --hosted
+	  python -m pam_experiments.bench_driver --seconds 30 --hosted && \
+	  python -m pam_experiments.bench_driver --seconds 30 --hosted --rate 10000
 
 
 calibrate-sim: build

@@ -82,7 +82,7 @@ class Board:
                 self.dac_counts = min(max(f.fields[0], 0), self.dac.full_scale)
                 if f.fields[1]:
                     # command latency in board periods: sample out -> its answer in
-                    lag = self.counter - f.fields[1] + self.slice / self.SLICES
+                    lag = self.counter - f.fields[1] + self.slice / self.slices
                     self.lags.append(lag)
                 self.last_command = now
                 self.stats['commands'] += 1
@@ -96,6 +96,7 @@ class Board:
                 self.stats['safe_frames'] += 1
 
     SLICES = 4  # the plant is integrated in slices; commands apply between them
+    slices = SLICES
 
     def advance(self, now: float) -> None:
         """One slice of a period: watchdog, vent valve, and the plant under the DAC's output."""
@@ -211,12 +212,17 @@ class Port:
 def serve(args):
     params = PlantParams.from_yaml(args.plant) if args.plant else PlantParams.default()
     period = 1.0 / args.rate
+    # slices per period: commands apply between them (sub-period latency). Python
+    # cannot wake 40 000 times a second: at 10 kHz a command applies from the
+    # next period on (one slice), the latency a faster board would not add.
+    slices = args.slices or (Board.SLICES if args.rate <= 2000.0 else 1)
     board = Board(
-        Plant(params, period / Board.SLICES, seed=args.seed, position=args.position),
+        Plant(params, period / slices, seed=args.seed, position=args.position),
         args.rate,
         args.watchdog,
         proto.SAFE_VENT if args.safe_mode == 'vent' else proto.SAFE_HOLD,
     )
+    board.slices = slices
     port = Port(args.link)
     ctl = None
     if args.control:
@@ -232,8 +238,9 @@ def serve(args):
         f'{args.watchdog * 1e3:.0f} ms, safe mode {args.safe_mode}',
         flush=True,
     )
-    slice_dt = period / Board.SLICES
+    slice_dt = period / slices
     next_t = time.monotonic()
+    next_control = next_t
     k = 0
     while True:
         now = time.monotonic()
@@ -243,9 +250,10 @@ def serve(args):
         next_t += slice_dt
         if now - next_t > 0.1:
             next_t = now + slice_dt  # far behind (the machine stalled): re-sync
-        k = (k + 1) % Board.SLICES
+        k = (k + 1) % slices
         board.slice = k
-        if k == 1:
+        if now >= next_control:  # the control socket every millisecond
+            next_control = now + 1e-3
             serve_control(ctl, clients, board, port, now)
         if board.disconnected_until is not None:
             if now < board.disconnected_until:
@@ -315,6 +323,13 @@ def main(argv=None):
     ap.add_argument('--control', default=None, help='Unix socket for fault injection and status')
     ap.add_argument('--rate', type=float, default=1000.0, help='board sample rate [Hz]')
     ap.add_argument('--watchdog', type=float, default=0.1, help='board watchdog [s]')
+    ap.add_argument(
+        '--slices',
+        type=int,
+        default=0,
+        help='plant slices per period, commands apply between them '
+        '(default 4 up to 2 kHz, else 1)',
+    )
     ap.add_argument('--safe-mode', choices=('hold', 'vent'), default='hold')
     ap.add_argument('--plant', default=None, help='plant YAML (default config/plant.yaml)')
     ap.add_argument('--seed', type=int, default=1)

@@ -64,6 +64,12 @@ def crc16(data: bytes, crc: int = 0xFFFF) -> int:
     return binascii.crc_hqx(data, crc)
 
 
+def frame_size(frame_type: int) -> int:
+    """Bytes of one frame on the wire: SAMPLE 23, COMMAND 16 (so 10 kHz needs
+    230 kB/s up, 160 kB/s down: 3 Mbaud on a UART; 1 Mbaud carries 4.3 kHz)."""
+    return HEADER.size + PAYLOADS[frame_type].size + CRC.size
+
+
 @dataclass(frozen=True)
 class Frame:
     type: int

@@ -67,6 +67,15 @@ class DriverNode(LifecycleNode):
         self.frame_id = p['frame_id']
         self.params = p
         self.board = SerialBoard(p['port'], p['baud'])
+        # a SAMPLE frame up and a COMMAND frame down every period, 10 bits a byte
+        # on a UART (a USB CDC port or a pty ignores the baud rate)
+        need = self.rate * (proto.frame_size(proto.SAMPLE)) * 10
+        if p['baud'] < need:
+            self.get_logger().warn(
+                f'baud {p["baud"]} is below the {need:.0f} that a {proto.frame_size(proto.SAMPLE)}'
+                f'-byte sample frame at {self.rate:g} Hz needs on a UART (fine on USB CDC or a '
+                'pty, which ignore it)'
+            )
         self.controller = None
         if p['controller'] == 'hosted':
             cls = hosting.load(p['hosted_controller'])
