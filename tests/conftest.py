@@ -8,13 +8,13 @@ test's own node), never on fixed sleeps.
 
 import itertools
 import os
-import signal
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 import pytest
+
+from pam_common.graph import Graph
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'tests'))
@@ -39,46 +39,11 @@ def ros_env(domain_id):
     return env
 
 
-class Processes:
-    def __init__(self, env, tmp_path):
-        self.env = env
-        self.tmp_path = tmp_path
-        self.procs = []
-
-    def start(self, name, argv, **kw):
-        log = open(self.tmp_path / f'{name}.log', 'w+')
-        proc = subprocess.Popen(
-            argv,
-            env=kw.pop('env', self.env),
-            stdout=log,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-            **kw,
-        )
-        self.procs.append((name, proc, log))
-        return proc
-
-    def output(self, name):
-        for n, _, log in self.procs:
-            if n == name:
-                if not log.closed:
-                    log.flush()
-                return (self.tmp_path / f'{name}.log').read_text()
-        raise KeyError(name)
+class Processes(Graph):
+    """pam_common.graph's Graph, logs in the test's tmp_path, ended at teardown."""
 
     def stop_all(self):
-        for _name, proc, log in self.procs:
-            if proc.poll() is None:
-                try:
-                    os.killpg(proc.pid, signal.SIGINT)
-                    proc.wait(timeout=5)
-                except (subprocess.TimeoutExpired, ProcessLookupError):
-                    try:
-                        os.killpg(proc.pid, signal.SIGKILL)
-                    except ProcessLookupError:
-                        pass
-                    proc.wait(timeout=5)
-            log.close()
+        self.stop(timeout=5.0)
 
 
 @pytest.fixture

@@ -287,3 +287,23 @@ def test_readme_layout_names_every_package():
     readme = (ROOT / 'README.md').read_text()
     for package in ALLOWED:
         assert re.search(rf'\b{package}\b', readme), package
+
+
+def test_the_valve_takes_commands_from_one_owner_and_never_a_stale_one():
+    from pam_common.arbiter import CommandArbiter
+
+    a = CommandArbiter(release_after=1.0, max_age=20)
+    assert a.accept('/ctl_a', 10, 10, now=0.0) is None  # the first claims it
+    assert a.owner_change() == '/ctl_a' and a.owner_change() is None
+    assert 'from ' in a.accept('/ctl_b', 10, 10, now=0.1)  # a second one: refused
+    assert a.refused['foreign'] == 1 and "'/ctl_b'" in a.last_refused
+    assert 'samples old' in a.accept('/ctl_a', 5, 30, now=0.2)  # 25 samples old: stale
+    assert a.refused['stale'] == 1
+    assert a.accept('/ctl_a', 0, 30, now=0.3) is None  # answers none: open loop
+    assert a.accept('/ctl_b', 40, 40, now=1.5) is None  # the owner went quiet: free
+    assert a.owner == '/ctl_b'
+    named = CommandArbiter(named='/rig_ctl')
+    assert named.accept('/other', 1, 1, now=0.0) and named.owner == '/rig_ctl'
+    assert named.accept('/other', 1, 1, now=100.0)  # a named owner is never freed
+    hosted = CommandArbiter(hosted=True)
+    assert 'hosted' in hosted.accept('/ctl_a', 1, 1, now=0.0)

@@ -26,6 +26,7 @@ class CommandArbiter:
         self.last_seen = None
         self.refused = {k: 0 for k in REFUSALS}
         self.last_refused = ''  # who was refused last, and why
+        self._announced = None
 
     def accept(
         self, source: str, answered_sequence: int, newest_sequence: int, now: float
@@ -61,6 +62,13 @@ class CommandArbiter:
                 f'{self.max_age})',
             )
         return None
+
+    def owner_change(self) -> str | None:
+        """The owner, when it changed since the last call (to publish it); else None."""
+        if self.owner == self._announced:
+            return None
+        self._announced = self.owner
+        return self.owner or ''
 
     def _refuse(self, kind: str, source: str, why: str) -> str:
         self.refused[kind] += 1

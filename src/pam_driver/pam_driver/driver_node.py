@@ -91,7 +91,6 @@ class DriverNode(LifecycleNode):
             max(1, round(p['command_max_age'] * self.rate)),
             hosted=self.controller is not None,
         )
-        self.last_owner = None
         self.compute = Histogram()
 
         self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
@@ -326,9 +325,9 @@ class DriverNode(LifecycleNode):
         reason = self.arbiter.accept(
             msg.source, msg.answered_sequence, self.sequence, time.monotonic()
         )
-        if self.arbiter.owner != self.last_owner:
-            self.last_owner = self.arbiter.owner
-            self.pub_owner.publish(String(data=self.last_owner or ''))
+        owner = self.arbiter.owner_change()
+        if owner is not None:
+            self.pub_owner.publish(String(data=owner))
         if reason:
             self.get_logger().warn(
                 f'valve command refused: {self.arbiter.last_refused}', throttle_duration_sec=2.0

@@ -22,7 +22,7 @@ import time
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 
-from .bench_graph import executable, start, stop
+from pam_common.graph import Graph, executable, isolated_env
 
 
 def main(argv=None):
@@ -44,60 +44,51 @@ def main(argv=None):
     args = ap.parse_args(argv)
     tmp = tempfile.mkdtemp(prefix='pam_bench_')
     link, ctl = os.path.join(tmp, 'board'), os.path.join(tmp, 'board.ctl')
-    domain = str((os.getpid() % 80) + 20)
-    env = dict(os.environ, ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    os.environ.update(ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    log = open(os.devnull, 'w')
-    procs = [
-        start(
-            [
-                executable('pam_driver', 'board_emulator'),
-                '--link',
-                link,
-                '--control',
-                ctl,
-                '--rate',
-                str(args.rate),
-            ],
-            env,
-            log,
-        )
-    ]
+    domain = (os.getpid() % 80) + 20
+    env = isolated_env(domain)
+    os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    graph = Graph(env, tmp)
+    graph.start(
+        'board',
+        [
+            executable('pam_driver', 'board_emulator'),
+            '--link',
+            link,
+            '--control',
+            ctl,
+            '--rate',
+            str(args.rate),
+        ],
+    )
     while not os.path.exists(ctl):
         time.sleep(0.05)
     hosted = ['-p', 'controller:=hosted', '-p', 'variant:=pid'] if args.hosted else []
     hosted += [w for a in args.driver_arg for w in ('-p', a)]
-    procs.append(
-        start(
-            [
-                executable('pam_driver', 'driver_node'),
-                '--ros-args',
-                '-p',
-                f'port:={link}',
-                '-p',
-                f'rate:={args.rate}',
-                *hosted,
-            ],
-            env,
-            log,
-        )
+    graph.start(
+        'driver',
+        [
+            executable('pam_driver', 'driver_node'),
+            '--ros-args',
+            '-p',
+            f'port:={link}',
+            '-p',
+            f'rate:={args.rate}',
+            *hosted,
+        ],
     )
     if not args.hosted:
-        procs.append(
-            start(
-                [
-                    executable('pam_controller', 'controller_node'),
-                    '--ros-args',
-                    '-p',
-                    'variant:=pid',
-                    '-p',
-                    f'sample_rate:={args.rate}',
-                    '-p',
-                    'encoder_timeout_periods:=1000',
-                ],
-                env,
-                log,
-            )
+        graph.start(
+            'controller',
+            [
+                executable('pam_controller', 'controller_node'),
+                '--ros-args',
+                '-p',
+                'variant:=pid',
+                '-p',
+                f'sample_rate:={args.rate}',
+                '-p',
+                'encoder_timeout_periods:=1000',
+            ],
         )
 
     def status():
@@ -129,8 +120,7 @@ def main(argv=None):
             rclpy.spin_once(node, timeout_sec=0.1)
         last = status()
     finally:
-        for p in procs:
-            stop(p)
+        graph.stop()
         node.destroy_node()
         rclpy.try_shutdown()
     d = diag.get('pam_driver: board', {})

@@ -14,37 +14,16 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import signal
-import subprocess
 import sys
+import tempfile
 import time
 
 import rclpy
-from ament_index_python.packages import get_package_prefix
 from diagnostic_msgs.msg import DiagnosticArray
 from std_srvs.srv import Trigger
 
+from pam_common.graph import Graph, executable, isolated_env
 from pam_msgs.msg import PositionTarget
-
-
-def executable(package: str, name: str) -> str:
-    return os.path.join(get_package_prefix(package), 'lib', package, name)
-
-
-def start(argv, env, log):
-    return subprocess.Popen(
-        argv, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
-    )
-
-
-def stop(proc):
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
 
 
 def platform_wakeup_lateness(seconds: float = 5.0, period: float = 1e-3):
@@ -103,63 +82,49 @@ def main(argv=None):
             f'platform floor: a bare {1e3 / args.rate:g} ms sleep loop wakes late by median '
             f'{p50 * 1e6:.0f} us, p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us'
         )
-    env = dict(
-        os.environ, ROS_DOMAIN_ID=str(args.domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST'
-    )
+    env = isolated_env(args.domain)
     os.environ.update(
         ROS_DOMAIN_ID=env['ROS_DOMAIN_ID'], ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST'
     )
     sim_time = 'true' if args.mode == 'lockstep' else 'false'
-    log = open(os.devnull, 'w')
     rt = ['chrt', '-f', str(args.fifo)] if args.fifo > 0 else []
-    procs = [
-        start(
+    logs = tempfile.mkdtemp(prefix='pam_bench_')
+    graph = Graph(env, logs)
+    hosted = (
+        ['-p', 'controller:=hosted', '-p', f'spin_wait:={args.spin_wait}'] if args.hosted else []
+    )
+    graph.start(
+        'sim',
+        rt
+        + [
+            executable('pam_sim', 'sim_node'),
+            '--ros-args',
+            '-p',
+            f'clock_mode:={args.mode}',
+            '-p',
+            f'rate:={args.rate}',
+            *hosted,
+        ],
+    )
+    if not args.hosted:
+        graph.start(
+            'controller',
             rt
             + [
-                executable('pam_sim', 'sim_node'),
+                executable('pam_controller', 'controller_node'),
                 '--ros-args',
                 '-p',
-                f'clock_mode:={args.mode}',
+                f'use_sim_time:={sim_time}',
                 '-p',
-                f'rate:={args.rate}',
-            ]
-            + (
-                ['-p', 'controller:=hosted', '-p', f'spin_wait:={args.spin_wait}']
-                if args.hosted
-                else []
-            ),
-            env,
-            log,
-        ),
-    ]
-    if not args.hosted:
-        procs.append(
-            start(
-                rt
-                + [
-                    executable('pam_controller', 'controller_node'),
-                    '--ros-args',
-                    '-p',
-                    f'use_sim_time:={sim_time}',
-                    '-p',
-                    f'sample_rate:={args.rate}',
-                ],
-                env,
-                log,
-            )
+                f'sample_rate:={args.rate}',
+            ],
         )
     bag = None
     if args.record:
-        import tempfile
-
-        bag = os.path.join(tempfile.mkdtemp(prefix='pam_bench_'), 'bag')
-        rec_log = open(bag + '.log', 'w')
-        procs.append(
-            start(
-                [executable('pam_experiments', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
-                env,
-                rec_log,
-            )
+        bag = os.path.join(logs, 'bag')
+        graph.start(
+            'recorder',
+            [executable('pam_experiments', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
         )
     rclpy.init()
     node = rclpy.create_node('bench_graph')
@@ -193,8 +158,7 @@ def main(argv=None):
         sim = last['pam_sim: plant']
         ctrl = last.get('pam_controller: loop', {})
     finally:
-        for p in procs:
-            stop(p)
+        graph.stop()
         node.destroy_node()
         rclpy.try_shutdown()
 

@@ -137,7 +137,6 @@ class SimNode(Node):
             self.block.variant = self.controller.variant
             self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
             self.live_every = max(1, round(self.rate / min(p['live_rate'], self.rate)))
-        self.last_owner = None
         self.create_timer(1.0, self.publish_diagnostics)
         self.running = True
         self.thread = None
@@ -225,9 +224,9 @@ class SimNode(Node):
         reason = self.arbiter.accept(
             msg.source, msg.answered_sequence, self.sim.sequence, time.monotonic()
         )
-        if self.arbiter.owner != self.last_owner:
-            self.last_owner = self.arbiter.owner
-            self.pub_owner.publish(String(data=self.last_owner or ''))
+        owner = self.arbiter.owner_change()
+        if owner is not None:
+            self.pub_owner.publish(String(data=owner))
         if reason:
             self.get_logger().warn(
                 f'valve command refused: {self.arbiter.last_refused}', throttle_duration_sec=2.0
