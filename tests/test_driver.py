@@ -343,8 +343,9 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
     they trip (the following-error trip, next test); issue 13's margin."""
     # A stall of this machine holds the emulated valve for tens of ms while the
     # board runs on in real time: a 0.1 mm excursion, which the following-error
-    # trip rightly calls a fault (on a rig it is one). Here the trip is widened
-    # to 1 mm, so that the loop's hold is what is judged.
+    # trip rightly calls a fault (on a rig it is one), and a mover held still
+    # for 0.3 s by such a stall looks stuck. Here the trip is widened to 1 mm and
+    # the stuck/oscillation check is off, so that the loop's hold is judged.
     from conftest import ROOT
 
     from pam_msgs.msg import ControllerState, PositionTarget
@@ -353,7 +354,8 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
     config.write_text(
         (ROOT / 'config/controller.yaml')
         .read_text()
-        .replace('ros__parameters:\n', 'ros__parameters:\n    following_error_limit: 1.0e-3\n', 1)
+        .replace('ros__parameters:\n', 'ros__parameters:\n    following_error_limit: 1.0e-3\n'
+                 '    oscillation_windows: 0\n', 1)
     )
     board = Board(processes, tmp_path)
     processes.start(
