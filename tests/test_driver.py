@@ -354,8 +354,11 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
     config.write_text(
         (ROOT / 'config/controller.yaml')
         .read_text()
-        .replace('ros__parameters:\n', 'ros__parameters:\n    following_error_limit: 1.0e-3\n'
-                 '    oscillation_windows: 0\n', 1)
+        .replace(
+            'ros__parameters:\n',
+            'ros__parameters:\n    following_error_limit: 1.0e-3\n    oscillation_windows: 0\n',
+            1,
+        )
     )
     board = Board(processes, tmp_path)
     processes.start(
