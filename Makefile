@@ -5,7 +5,7 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build lint test bench calibrate-sim calibrate resolution positioning table2 clean lock
+.PHONY: help setup build lint test bench margin disturbance calibrate-sim calibrate resolution positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build), lint, and run the tests"
@@ -17,6 +17,8 @@ help:
 	@echo "make resolution    the resolution test of Fig. 18 (0.5 um stairs near 0, +/-0.5, +/-1 mm) on the sim"
 	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, write results/calibration/controller.yaml"
 	@echo "                   (ARGS=\"--set mass=2.5\" for a perturbed plant; on a rig: ros2 run pam_controller calibrate)"
+	@echo "make margin        the design's margin check offline: one more sample of delay, the loop gain x1.5"
+	@echo "make disturbance   disturbance rejection offline: a 2 N step on the mover, proposed against PID"
 	@echo "make bench         benchmarks (print figures; never asserted)"
 	@echo "make build         set up and build only"
 	@echo "make clean         remove build/ install/ log/ (the venv stays)"
@@ -50,6 +52,12 @@ calibrate-sim: build
 
 calibrate: build
 	@$(IN_ENV) python -m pam_experiments.calibrate_offline $(ARGS)
+
+margin: build
+	@$(IN_ENV) python -m pam_experiments.margin $(ARGS)
+
+disturbance: build
+	@$(IN_ENV) python -m pam_experiments.disturbance $(ARGS)
 
 positioning: build
 	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)

@@ -216,3 +216,24 @@ def test_a_signal_at_any_moment_ends_the_nodes_cleanly(processes, ros_node, sign
         os.killpg(proc.pid, getattr(signal, signal_name))
         assert proc.wait(timeout=20) == 0, processes.output(name)
         assert 'Traceback' not in processes.output(name), processes.output(name)
+
+
+def test_a_disturbance_force_on_the_sim_pushes_the_mover(processes, ros_node):
+    """/pam/disturbance (std_msgs/Float64, N) on sim_node: a 200 N push while idle
+    at the valve's centre moves the mover by more than 10 um."""
+    from std_msgs.msg import Float64
+
+    from pam_msgs.msg import EncoderSample
+
+    processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
+    )
+    samples = []
+    ros_node.create_subscription(EncoderSample, '/pam/encoder', samples.append, PAM_QOS)
+    pub = ros_node.create_publisher(Float64, '/pam/disturbance', 10)
+    spin_until(
+        ros_node, lambda: len(samples) > 100 and pub.get_subscription_count() > 0, 60, 'samples'
+    )
+    x0 = samples[-1].position
+    pub.publish(Float64(data=200.0))
+    spin_until(ros_node, lambda: abs(samples[-1].position - x0) > 10e-6, 20, 'the push')

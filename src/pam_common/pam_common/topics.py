@@ -16,3 +16,4 @@ CLOCK = '/clock'
 MOVE_TO = 'move_to'
 SAMPLES = '/pam/samples'  # pam_msgs/SampleBlock: every loop sample, in blocks
 VALVE_OWNER = '/pam/valve_owner'  # std_msgs/String (latched): who the valve takes commands from
+DISTURBANCE = '/pam/disturbance'  # std_msgs/Float64 [N]: external force on the simulated mover

@@ -18,6 +18,30 @@ from pam_controller.config import ControllerConfig
 from pam_sim import model as plant_model
 from pam_sim.params import PlantParams, steps_per_period
 
+# the probe vector: what the design procedure's checks do to a run (issue 13)
+P_DELAY = 0  # extra samples of command delay
+P_GAIN_SCALE = 1  # factor on the feedback part of the command
+P_DIST_KIND = 2  # 0 none, 1 step, 2 pulse, 3 sinusoid
+P_DIST_T0 = 3  # sample it starts at
+P_DIST_FORCE = 4  # [N] on the mover
+P_DIST_LEN = 5  # pulse length [samples]
+P_DIST_W = 6  # sinusoid: angular frequency [rad per sample]
+N_PROBE = 7
+DISTURBANCES = {'none': 0, 'step': 1, 'pulse': 2, 'sine': 3}
+
+
+@numba.njit(cache=True)
+def _disturbance(probe, k):
+    kind = probe[P_DIST_KIND]
+    t0 = probe[P_DIST_T0]
+    if kind == 0.0 or k < t0:
+        return 0.0
+    if kind == 1.0:
+        return probe[P_DIST_FORCE]
+    if kind == 2.0:
+        return probe[P_DIST_FORCE] if k < t0 + probe[P_DIST_LEN] else 0.0
+    return probe[P_DIST_FORCE] * np.sin(probe[P_DIST_W] * (k - t0))
+
 
 @numba.njit(cache=True)
 def _run_one(
@@ -39,6 +63,7 @@ def _run_one(
     win_end,
     decimate,
     trace,
+    probe,
 ):
     st = np.zeros(plant_model.N_STATE)
     rng = np.zeros(2, dtype=np.uint64)
@@ -50,11 +75,23 @@ def _run_one(
     max_err = 0.0
     err_min = 1e9
     err_max = -1e9
+    delay = int(probe[P_DELAY])
+    scale = probe[P_GAIN_SCALE]
+    held = np.zeros(delay + 1)  # the commands of the last delay samples
     for k in range(n_samples):
         if k == step_sample:
             core.set_target(cfg, cs, target, s_x, s_u)
+        st[plant_model.S_F_EXT] = _disturbance(probe, k)
         x_meas = plant_model.encoder_counts(p, st) * res
         u = core.step(cfg, cs, x_meas, s_x, s_u, d_x, d_p, cpv_p, cpv_u)
+        if scale != 1.0:
+            # the loop gain raised: the feedback part of the command scaled
+            lim = cfg[core.C_U_LIMIT]
+            u = min(max(cs[core.K_U_FF] + scale * (u - cs[core.K_U_FF]), -lim), lim)
+        if delay > 0:
+            # extra samples of command delay: apply what was computed delay samples ago
+            held[k % (delay + 1)] = u
+            u = held[(k + 1) % (delay + 1)] if k >= delay else 0.0
         if win_start <= k < win_end:
             e = target - x_meas
             if abs(e) > max_err:
@@ -71,7 +108,7 @@ def _run_one(
             trace[j, 3] = st[plant_model.S_P1] - st[plant_model.S_P2]
             trace[j, 4] = cs[core.K_PHASE]
         plant_model.advance(p, st, rng, u, n_sub)
-    return max_err, 0.5 * (err_max - err_min), target - st[plant_model.S_X]
+    return max_err, 0.5 * (err_max - err_min), target - st[plant_model.S_X], cs[core.K_PHASE]
 
 
 @numba.njit(cache=True, parallel=True)
@@ -95,9 +132,10 @@ def _run_batch(
     decimate,
     traces,
     out,
+    probe,
 ):
     for r in numba.prange(targets.shape[0]):
-        a, b, c = _run_one(
+        a, b, c, phase = _run_one(
             p,
             n_sub,
             cfg,
@@ -116,10 +154,12 @@ def _run_batch(
             win_end,
             decimate,
             traces[r],
+            probe,
         )
         out[r, 0] = a
         out[r, 1] = b
         out[r, 2] = c
+        out[r, 3] = phase
 
 
 @dataclass
@@ -132,6 +172,7 @@ class PositioningResult:
     traces: np.ndarray | None  # (runs, samples/decimate, 5): x_true, x_meas, u, P1-P2, phase
     sample_period: float
     decimate: int
+    faulted: np.ndarray | None = None  # True where the run ended in FAULT (a trip)
 
 
 def run_positioning(
@@ -145,10 +186,18 @@ def run_positioning(
     window: tuple[float, float] = (3.0, 5.0),
     start_position: float = 1.0e-6,
     trace_decimate: int = 0,
+    extra_delay: int = 0,
+    gain_scale: float = 1.0,
+    disturbance: dict | None = None,
 ) -> PositioningResult:
     """The positioning protocol for each (target, seed) pair, in parallel.
 
     trace_decimate > 0 also returns every trace_decimate-th sample of each run.
+    The checks of the design procedure probe a run: ``extra_delay`` samples of
+    command delay, the feedback part of the command scaled by ``gain_scale``,
+    and ``disturbance``, an external force on the mover: dict(kind='step' |
+    'pulse' | 'sine', time [s], force [N], duration [s] (pulse), frequency
+    [Hz] (sine)).
     """
     targets = np.ascontiguousarray(targets, dtype=np.float64)
     seeds = np.ascontiguousarray(seeds, dtype=np.int64)
@@ -166,9 +215,10 @@ def run_positioning(
     win_end = int(round(window[1] / period))
     if not 0 <= win_start < win_end <= n_samples:
         raise ValueError(f'window {window} s must lie inside the run (0, {duration}] s')
+    probe = make_probe(period, extra_delay, gain_scale, disturbance)
     n_trace = (n_samples + trace_decimate - 1) // trace_decimate if trace_decimate > 0 else 1
     traces = np.zeros((targets.size, n_trace, 5))
-    out = np.zeros((targets.size, 3))
+    out = np.zeros((targets.size, 4))
     _run_batch(
         plant.vector(),
         n_sub,
@@ -184,6 +234,7 @@ def run_positioning(
         int(trace_decimate),
         traces,
         out,
+        probe,
     )
     return PositioningResult(
         targets,
@@ -194,4 +245,39 @@ def run_positioning(
         traces if trace_decimate > 0 else None,
         period,
         trace_decimate,
+        out[:, 3] == core.PHASE_FAULT,
     )
+
+
+def make_probe(
+    period: float, extra_delay: int = 0, gain_scale: float = 1.0, disturbance: dict | None = None
+) -> np.ndarray:
+    """The probe vector of a run; ValueError with what is accepted."""
+    if int(extra_delay) != extra_delay or not 0 <= extra_delay <= 1000:
+        raise ValueError(
+            f'extra_delay {extra_delay!r} must be a whole number of samples in [0, 1000]'
+        )
+    if not (np.isfinite(gain_scale) and 0.0 < gain_scale <= 100.0):
+        raise ValueError(f'gain_scale {gain_scale!r} must be in (0, 100]')
+    probe = np.zeros(N_PROBE)
+    probe[P_DELAY] = extra_delay
+    probe[P_GAIN_SCALE] = gain_scale
+    if disturbance:
+        d = dict(disturbance)
+        kind = d.pop('kind', 'step')
+        if kind not in DISTURBANCES:
+            raise ValueError(f'disturbance kind {kind!r} is not one of {list(DISTURBANCES)}')
+        force = float(d.pop('force'))
+        if not (np.isfinite(force) and abs(force) <= 1.0e3):
+            raise ValueError(f'disturbance force {force!r} N must be finite, within 1e3 N')
+        probe[P_DIST_KIND] = DISTURBANCES[kind]
+        probe[P_DIST_T0] = round(float(d.pop('time')) / period)
+        probe[P_DIST_FORCE] = force
+        probe[P_DIST_LEN] = round(float(d.pop('duration', 0.0)) / period)
+        probe[P_DIST_W] = 2.0 * np.pi * float(d.pop('frequency', 0.0)) * period
+        if d:
+            raise ValueError(
+                f'unknown disturbance keys {sorted(d)}; accepted: kind, time, '
+                'force, duration, frequency'
+            )
+    return probe

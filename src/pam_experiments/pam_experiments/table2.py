@@ -53,13 +53,23 @@ def offline_table2(
     plant=None,
     seed=0,
     targets_mm=TARGETS_MM,
+    extra_delay=0,
+    gain_scale=1.0,
 ):
     plant = plant or PlantParams.default()
     cfg = load_config(config_file or default_config_file(), variant)
     targets = np.repeat(np.array(targets_mm) * 1e-3, runs)
     seeds = np.tile(np.arange(runs), len(targets_mm)) + seed
     t0 = time.perf_counter()
-    res = run_positioning(plant, cfg, targets, seeds, sample_rate=rate)
+    res = run_positioning(
+        plant,
+        cfg,
+        targets,
+        seeds,
+        sample_rate=rate,
+        extra_delay=extra_delay,
+        gain_scale=gain_scale,
+    )
     wall = time.perf_counter() - t0
     m = res.max_abs_error.reshape(len(targets_mm), runs) * 1e6
     h = res.half_range.reshape(len(targets_mm), runs) * 1e6
@@ -72,6 +82,7 @@ def offline_table2(
         mean_um=m.mean(axis=1).tolist(),
         std_um=m.std(axis=1, ddof=1 if runs > 1 else 0).tolist(),
         residual_half_range_um=h.mean(axis=1).tolist(),
+        trips=res.faulted.reshape(len(targets_mm), runs).sum(axis=1).tolist(),
     )
 
 
@@ -100,6 +111,18 @@ def main(argv=None):
         '--config', default=None, help='controller YAML (default: config/controller.yaml)'
     )
     ap.add_argument('--json', help='also write the figures to this JSON file')
+    ap.add_argument(
+        '--extra-delay',
+        type=int,
+        default=0,
+        help='samples of extra command delay (the margin check; default 0)',
+    )
+    ap.add_argument(
+        '--gain-scale',
+        type=float,
+        default=1.0,
+        help='factor on the feedback part of the command (default 1)',
+    )
     args = ap.parse_args(argv)
     if args.runs < 1:
         ap.error('--runs must be at least 1')
@@ -131,6 +154,8 @@ def main(argv=None):
                     seed=args.seed,
                     targets_mm=targets,
                     config_file=args.config,
+                    extra_delay=args.extra_delay,
+                    gain_scale=args.gain_scale,
                 )
             except (ValueError, OSError) as exc:  # ConfigError is a ValueError
                 print(f'table2: {exc}', file=sys.stderr)
@@ -145,6 +170,12 @@ def main(argv=None):
                 + ''.join(f'{v:8.3f}' for v in r['residual_half_range_um'])
                 + f'   ({r["wall_s"]:.1f} s)'
             )
+            if any(r['trips']):
+                print(
+                    f'{"  trips":<24}'
+                    + ''.join(f'{v:8d}' for v in r['trips'])
+                    + '   (runs ended in FAULT: the following-error trip)'
+                )
     print(
         'mean/std: max |x_r - x| over 3-5 s per run [um]; resid.: half the peak-to-peak error '
         'over 3-5 s [um]'

@@ -92,7 +92,8 @@ S_NOISE_PHASE = 9  # internal steps since the last noise draw
 S_STEPS = 10  # internal steps since reset
 S_U_CLAMPED = 11  # commands clamped or replaced since reset
 S_CREEP = 12  # relaxed position z of the creep element [m]
-N_STATE = 13
+S_F_EXT = 13  # external force on the mover [N] (a disturbance; 0 unless set)
+N_STATE = 14
 
 RNG_PROCESS = 0
 RNG_MEASURE = 1
@@ -200,10 +201,12 @@ def muscle_force(p, eps, pressure):
 
 
 @numba.njit(cache=True)
-def applied_force(p, x, p1, p2, z):
-    """F1(eps1, P1) - F2(eps2, P2) with eps1 = x, eps2 = -x [N], eq. (2), and the
-    creep force of the pair, -K_c (x - z)."""
-    return muscle_force(p, x, p1) - muscle_force(p, -x, p2) - p[K_CREEP] * (x - z)
+def applied_force(p, x, p1, p2, z, f_ext):
+    """F1(eps1, P1) - F2(eps2, P2) with eps1 = x, eps2 = -x [N], eq. (2), the
+    creep force of the pair, -K_c (x - z), and an external force on the mover
+    (a disturbance, 0 unless one is set)."""
+    f = muscle_force(p, x, p1) - muscle_force(p, -x, p2) - p[K_CREEP] * (x - z)
+    return f + f_ext if f_ext != 0.0 else f
 
 
 @numba.njit(cache=True)
@@ -232,8 +235,8 @@ def friction_magnitude(p, speed):
 
 
 @numba.njit(cache=True)
-def _acceleration(p, x, v, p1, p2, z, direction):
-    f_app = applied_force(p, x, p1, p2, z)
+def _acceleration(p, x, v, p1, p2, z, direction, f_ext):
+    f_app = applied_force(p, x, p1, p2, z, f_ext)
     return (f_app - p[DAMPING] * v - direction * friction_magnitude(p, abs(v))) / p[MASS]
 
 
@@ -274,13 +277,14 @@ def _slip_part(p, st, u, supply, h, to_stop):
     stop with to_stop=True, which ends the part at v = 0.
     """
     x, v, p1, p2, spool0, z = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
+    f_ext = st[S_F_EXT]
     spool1 = _spool_after(p, spool0, u, h)
     # friction opposes v, or, breaking away from rest, the applied force
     if v != 0.0:
         direction = 1.0 if v > 0.0 else -1.0
     else:
-        direction = 1.0 if applied_force(p, x, p1, p2, z) > 0.0 else -1.0
-    dv_a = _acceleration(p, x, v, p1, p2, z, direction)
+        direction = 1.0 if applied_force(p, x, p1, p2, z, f_ext) > 0.0 else -1.0
+    dv_a = _acceleration(p, x, v, p1, p2, z, direction, f_ext)
     d1a, d2a = pressure_rates(p, x, v, p1, p2, spool0, supply)
     tau = p[T_CREEP]
     dz_a = (x - z) / tau
@@ -288,7 +292,7 @@ def _slip_part(p, st, u, supply, h, to_stop):
     vb = v + h * dv_a
     zb = z + h * dz_a
     d1b, d2b = pressure_rates(p, xb, vb, p1 + h * d1a, p2 + h * d2a, spool1, supply)
-    dv_b = _acceleration(p, xb, vb, p1 + h * d1a, p2 + h * d2a, zb, direction)
+    dv_b = _acceleration(p, xb, vb, p1 + h * d1a, p2 + h * d2a, zb, direction, f_ext)
     v_new = v + 0.5 * h * (dv_a + dv_b)
     if to_stop:
         v_new = 0.0
@@ -316,7 +320,7 @@ def _stop(p, st, u, supply, h, frac):
     if frac > 1e-6:
         _slip_part(p, st, u, supply, frac * h, True)
     st[S_V] = 0.0
-    if abs(applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP])) <= p[F_STATIC]:
+    if abs(applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], st[S_F_EXT])) <= p[F_STATIC]:
         st[S_STUCK] = 1.0
         _stuck_part(p, st, u, supply, (1.0 - frac) * h)
     elif _slip_part(p, st, u, supply, (1.0 - frac) * h, False) < 1.0:
@@ -344,10 +348,10 @@ def step(p, st, rng, u_cmd):
     fs = p[F_STATIC]
 
     if st[S_STUCK] > 0.5:
-        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP])
+        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], st[S_F_EXT])
         p1, p2, spool, z = st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
         _stuck_part(p, st, u, supply, h)
-        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP])
+        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], st[S_F_EXT])
         if abs(f1) > fs:
             # breakaway inside the step: hold until |F| reaches F_s, then slip
             target = fs if f1 > 0.0 else -fs

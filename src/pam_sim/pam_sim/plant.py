@@ -69,6 +69,18 @@ class Plant:
         """Hold the valve command ``voltage`` [V] for one sample period."""
         model.advance(self._p, self.state, self.rng, float(voltage), self._n)
 
+    def set_external_force(self, newtons: float) -> None:
+        """An external force on the mover [N] from now on (a disturbance; 0 removes it)."""
+        if not math.isfinite(newtons) or abs(newtons) > 1.0e4:
+            raise ParameterError(
+                f'external force {newtons!r} N must be finite and within +/-1e4 N'
+            )
+        self.state[model.S_F_EXT] = float(newtons)
+
+    @property
+    def external_force(self) -> float:
+        return float(self.state[model.S_F_EXT])
+
     # --- sensors ---
     def encoder_counts(self) -> int:
         return model.encoder_counts(self._p, self.state)

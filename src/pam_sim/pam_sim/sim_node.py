@@ -40,7 +40,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure
-from std_msgs.msg import String, UInt64
+from std_msgs.msg import Float64, String, UInt64
 from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
@@ -108,6 +108,7 @@ class SimNode(Node):
             self.create_subscription(
                 UInt64, topics.RECORDER_PROGRESS, self.on_recorder_progress, 10
             )
+        self.create_subscription(Float64, topics.DISTURBANCE, self.on_disturbance, 10)
         self.create_service(ResetPlant, '~/reset', self.on_reset)
         self.create_service(Trigger, '~/reset_statistics', self.on_reset_statistics)
         self.add_on_set_parameters_callback(self.on_set_parameters)
@@ -347,6 +348,15 @@ class SimNode(Node):
         except Exception:  # the context went down under us at shutdown
             if self.running and rclpy.ok():
                 raise
+
+    def on_disturbance(self, msg: Float64):
+        """An external force on the mover [N] from the next sample on (0 removes it)."""
+        try:
+            self.plant.set_external_force(msg.data)  # one float: safe beside the loop thread
+        except ParameterError as exc:
+            self.get_logger().warn(f'disturbance refused: {exc}')
+            return
+        self.get_logger().info(f'disturbance: {msg.data:g} N on the mover')
 
     # --- service ---
     def on_reset(self, request, response):

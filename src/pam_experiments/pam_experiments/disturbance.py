@@ -1,0 +1,141 @@
+"""Disturbance rejection (issue 13; the paper's claim that raised PD gains make the loop
+robust to disturbance forces, section 5), offline on the library sim.
+
+    python -m pam_experiments.disturbance [--force 2.0] [--target 0.5] [--rates 10000,1000]
+                                          [--runs 5] [--out DIR]          (make disturbance)
+
+Each run positions at the target as in Table 2 (step at 1 s), then a step of
+``force`` [N] acts on the mover at 3 s, in the following phase, to the end
+of the run (6 s). Per run: the peak |error| after the step, and the
+recovery time: from the step until |error| stays below 1 um (the encoder
+reading). Proposed against the PID baseline, printed, and plotted (Fig.
+disturbance.png). Every figure is offline (compiled sim, seeded).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from pam_controller.config import default_config_file, load_config
+from pam_sim.params import PlantParams
+
+from .offline import run_positioning
+from .table2 import parse_overrides
+
+STEP_AT, DURATION = 3.0, 6.0
+
+
+def rejection(plant, cfg, rate, target, force, runs, seed=0):
+    """(peak |e| [m], recovery [s] (inf: not within the run)) per run, and the traces."""
+    res = run_positioning(
+        plant,
+        cfg,
+        np.full(runs, target),
+        np.arange(runs) + seed,
+        sample_rate=rate,
+        duration=DURATION,
+        window=(2.0, STEP_AT),
+        trace_decimate=1,
+        disturbance=dict(kind='step', time=STEP_AT, force=force),
+    )
+    k0 = int(round(STEP_AT * rate))
+    peaks, recoveries = [], []
+    before = np.array([np.abs(target - tr[int(2.0 * rate) : k0, 1]).max() for tr in res.traces])
+    for tr in res.traces:
+        e = target - tr[k0:, 1]
+        peaks.append(float(np.abs(e).max()))
+        above = np.nonzero(np.abs(e) >= 1e-6)[0]
+        if above.size == 0:
+            recoveries.append(0.0)
+        elif above[-1] >= e.size - int(0.2 * rate):  # still out in the last 0.2 s
+            recoveries.append(float('inf'))
+        else:
+            recoveries.append((above[-1] + 1) / rate)
+    return np.array(peaks), np.array(recoveries), res, before
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--force', type=float, default=2.0, help='step force on the mover [N]')
+    ap.add_argument('--target', type=float, default=0.5, help='target [mm]')
+    ap.add_argument('--rates', default='10000,1000', help='sample rates [Hz]')
+    ap.add_argument('--runs', type=int, default=5)
+    ap.add_argument('--variants', default='proposed,pid')
+    ap.add_argument('--config', default=None, help='controller YAML')
+    ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
+    ap.add_argument('--out', type=Path, default=Path('results/disturbance'))
+    args = ap.parse_args(argv)
+    try:
+        plant = PlantParams.default().replace(**parse_overrides(args.set))
+        rates = [float(r) for r in args.rates.split(',')]
+        rows = []
+        for rate in rates:
+            for v in args.variants.split(','):
+                cfg = load_config(args.config or default_config_file(), v.strip())
+                peaks, rec, res, before = rejection(
+                    plant, cfg, rate, args.target * 1e-3, args.force, args.runs
+                )
+                rows.append((v.strip(), rate, peaks, rec, res, before))
+    except (ValueError, OSError) as exc:
+        print(f'disturbance: {exc}', file=sys.stderr)
+        return 2
+    print(
+        f'disturbance rejection, offline: a {args.force:g} N step on the mover at '
+        f'{STEP_AT:g} s (following phase), target {args.target:g} mm, {args.runs} runs'
+    )
+    print(
+        f'{"variant":<10}{"rate [Hz]":>10}{"before [um]":>13}{"peak |e| [um]":>19}'
+        f'{"recovery to <1 um [s]":>30}{"trips":>7}'
+    )
+    for v, rate, peaks, rec, res, before in rows:
+        finite = rec[np.isfinite(rec)]
+        rec_txt = (
+            f'{np.median(finite):.3f} (max {finite.max():.3f})'
+            if finite.size
+            else 'not within the run'
+        )
+        if finite.size and finite.size < rec.size:
+            rec_txt += f', {rec.size - finite.size} not'
+        peak_txt = f'{np.median(peaks) * 1e6:.2f} (max {peaks.max() * 1e6:.1f})'
+        print(
+            f'{v:<10}{rate:>10g}{np.median(before) * 1e6:>13.2f}{peak_txt:>19}'
+            f'{rec_txt:>30}{int(res.faulted.sum()):>5}/{rec.size}'
+        )
+    print(
+        'before: max |e| over 2-3 s (the residual before the step); peak: max |e| after it; '
+        'median (max) of the runs; recovery: from the step until |e| stays below 1 um'
+    )
+    plot(args.out, rows, args.target * 1e-3)
+    return 0
+
+
+def plot(out: Path, rows, target):
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    out.mkdir(parents=True, exist_ok=True)
+    fig, axes = plt.subplots(
+        len(rows), 1, figsize=(7, 1.9 * len(rows) + 0.6), sharex=True, squeeze=False
+    )
+    for ax, (v, rate, _, _, res, _) in zip(axes[:, 0], rows, strict=True):
+        t = np.arange(res.traces.shape[1]) / rate
+        ax.plot(t, (target - res.traces[0][:, 1]) * 1e6, lw=0.7)
+        ax.axvline(STEP_AT, color='k', ls='--', lw=0.8)
+        ax.set_ylim(-15, 15)
+        ax.set_ylabel('e [um]')
+        ax.set_title(f'{v}, {rate:g} Hz', fontsize=9)
+    axes[-1, 0].set_xlabel('t [s]')
+    fig.tight_layout()
+    fig.savefig(out / 'disturbance.png', dpi=100)
+    plt.close(fig)
+    print(f'wrote {out / "disturbance.png"}')
+
+
+if __name__ == '__main__':
+    sys.exit(main())

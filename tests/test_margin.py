@@ -1,0 +1,108 @@
+"""The design's checks offline (issue 13, first part): extra delay, gain scaling, a
+disturbance force on the mover; and the disturbance topic of sim_node."""
+
+import numpy as np
+import pytest
+
+from pam_controller.config import default_config_file, load_config
+from pam_experiments.offline import make_probe, run_positioning
+from pam_sim.params import PlantParams
+
+TARGETS = np.array([-1e-3, 0.3e-3, 1e-3])
+
+
+@pytest.fixture(scope='module')
+def plant():
+    return PlantParams.default()
+
+
+@pytest.fixture(scope='module')
+def proposed():
+    return load_config(default_config_file())
+
+
+def test_no_probe_changes_nothing(plant, proposed):
+    a = run_positioning(plant, proposed, TARGETS, [0, 1, 2], sample_rate=1000.0)
+    b = run_positioning(
+        plant,
+        proposed,
+        TARGETS,
+        [0, 1, 2],
+        sample_rate=1000.0,
+        extra_delay=0,
+        gain_scale=1.0,
+        disturbance=None,
+    )
+    assert np.array_equal(a.max_abs_error, b.max_abs_error)
+
+
+def test_one_sample_of_delay_breaks_the_shipped_gains_at_1khz_not_at_10khz(plant, proposed):
+    """The shipped file is the paper's 10 kHz design: one extra sample of command
+    delay at 1 kHz is 1 ms, more than it tolerates (the loop trips)."""
+    from pam_experiments.margin import check_margin
+
+    slow = check_margin(plant, proposed, 1000.0, runs=1, targets=TARGETS)
+    fast = check_margin(plant, proposed, 10000.0, runs=1, targets=TARGETS)
+    assert not any(m.stable for m in slow) and all(m.trips for m in slow)
+    assert all(m.stable for m in fast), fast
+
+
+def test_the_delay_probe_delays_the_command_by_whole_samples(plant, proposed):
+    """With a delay of d samples the command trace is the undelayed one shifted by
+    d, as long as the two runs have not parted (open loop: the reaching phase)."""
+    a = run_positioning(plant, proposed, [0.3e-3], [0], sample_rate=1000.0, trace_decimate=1)
+    b = run_positioning(
+        plant, proposed, [0.3e-3], [0], sample_rate=1000.0, trace_decimate=1, extra_delay=3
+    )
+    # the reaching phase (1.0 .. 1.6 s) is open loop: u = S(x_r) whatever x does
+    ua, ub = a.traces[0][:, 2], b.traces[0][:, 2]
+    assert np.array_equal(ub[1003:1500], ua[1000:1497])
+
+
+def test_probes_refuse_what_they_cannot_do():
+    with pytest.raises(ValueError, match='extra_delay'):
+        make_probe(1e-3, extra_delay=-1)
+    with pytest.raises(ValueError, match='gain_scale'):
+        make_probe(1e-3, gain_scale=0.0)
+    with pytest.raises(ValueError, match="kind 'ramp' is not one of"):
+        make_probe(1e-3, disturbance=dict(kind='ramp', time=1.0, force=1.0))
+    with pytest.raises(ValueError, match='unknown disturbance keys'):
+        make_probe(1e-3, disturbance=dict(time=1.0, force=1.0, width=2))
+
+
+def test_a_disturbance_step_moves_the_mover_and_the_proposed_loop_rejects_it(plant, proposed):
+    """A 5 N step (above the guide's 3.2 N static friction) in the following phase:
+    the open loop is pushed off; the proposed loop holds within a few um and is
+    back below 1 um, the PID baseline hunts above 1 um for seconds."""
+    from pam_experiments.disturbance import rejection
+
+    pid = load_config(default_config_file(), 'pid')
+    peaks, recovery, res, before = rejection(plant, proposed, 1.0e4, 0.5e-3, 5.0, runs=2)
+    pid_peaks, pid_recovery, _, _ = rejection(plant, pid, 1.0e4, 0.5e-3, 5.0, runs=2)
+    assert not res.faulted.any()
+    assert np.all(peaks < 5e-6) and np.all(recovery < 0.5), (peaks, recovery)
+    assert np.median(pid_recovery) > 1.0 and np.median(pid_peaks) > np.median(peaks)
+    # the force acted: without the loop's answer (u held), the mover would move
+    off = run_positioning(
+        plant,
+        proposed,
+        [0.5e-3],
+        [0],
+        sample_rate=1.0e4,
+        duration=4.0,
+        window=(2.0, 4.0),
+        trace_decimate=1,
+        disturbance=dict(kind='pulse', time=3.0, force=200.0, duration=0.05),
+    )
+    assert np.abs(0.5e-3 - off.traces[0][30000:, 1]).max() > 5e-6
+
+
+def test_the_plant_refuses_an_absurd_force(plant):
+    from pam_sim.params import ParameterError
+    from pam_sim.plant import Plant
+
+    p = Plant(plant, 1e-3)
+    with pytest.raises(ParameterError, match='external force'):
+        p.set_external_force(float('nan'))
+    p.set_external_force(2.0)
+    assert p.external_force == 2.0
