@@ -333,6 +333,29 @@ def test_the_lifecycle_drives_the_valve_only_while_active(processes, ros_node, t
     spin_board(lambda s: s['safe'] and s['valve_voltage'] == 0.0, 'safe after cleanup', 2.0)
 
 
+def hosted_driver(processes, ros_node, tmp_path, *params):
+    """The emulated board and driver_node hosting the controller; (board, states,
+    target publisher) once the hosted loop publishes its state."""
+    from pam_msgs.msg import ControllerState, PositionTarget
+
+    board = Board(processes, tmp_path)
+    args = [w for p in ('controller:=hosted', *params) for w in ('-p', p)]
+    processes.start(
+        'driver',
+        ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}', *args),
+    )
+    states = []
+    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        ros_node,
+        lambda: len(states) > 10 and pub.get_subscription_count() > 0,
+        60,
+        'the hosted loop',
+    )
+    return board, states, pub
+
+
 def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
     processes, ros_node, tmp_path
 ):
@@ -360,33 +383,13 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
             1,
         )
     )
-    board = Board(processes, tmp_path)
-    processes.start(
-        'driver',
-        ros2run(
-            'pam_driver',
-            'driver_node',
-            '--ros-args',
-            '-p',
-            f'port:={board.link}',
-            '-p',
-            'controller:=hosted',
-            '-p',
-            'variant:=pid',
-            '-p',
-            'live_rate:=1000.0',
-            '-p',
-            f'controller_config:={config}',
-        ),
-    )
-    states = []
-    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
-    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(
+    board, states, pub = hosted_driver(
+        processes,
         ros_node,
-        lambda: len(states) > 10 and pub.get_subscription_count() > 0,
-        60,
-        'the hosted loop',
+        tmp_path,
+        'variant:=pid',
+        'live_rate:=1000.0',
+        f'controller_config:={config}',
     )
     pub.publish(PositionTarget(position=0.3e-3))
     spin_until(ros_node, lambda: states[-1].target == 0.3e-3, 10, 'the target')
@@ -403,30 +406,7 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
 def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, tmp_path):
     from pam_msgs.msg import ControllerState, PositionTarget
 
-    board = Board(processes, tmp_path)
-    processes.start(
-        'driver',
-        ros2run(
-            'pam_driver',
-            'driver_node',
-            '--ros-args',
-            '-p',
-            f'port:={board.link}',
-            '-p',
-            'controller:=hosted',
-            '-p',
-            'hosted.proposed.kd:=0.6',
-        ),
-    )
-    states = []
-    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
-    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(
-        ros_node,
-        lambda: len(states) > 10 and pub.get_subscription_count() > 0,
-        60,
-        'the hosted loop',
-    )
+    board, states, pub = hosted_driver(processes, ros_node, tmp_path, 'hosted.proposed.kd:=0.6')
     pub.publish(PositionTarget(position=0.3e-3))
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the trip')
     assert 'FAULT' in states[-1].message
