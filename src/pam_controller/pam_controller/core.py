@@ -78,12 +78,13 @@ K_U = 14  # the command, after saturation [V]
 K_SATURATED = 15
 K_ERROR = 16  # x_r - x [m]
 K_TRIP = 17  # why the loop tripped (TRIP_*), 0 when it did not
-K_TRIP_PEAK = 18  # max |e| in the current window [m]
-K_TRIP_LAST_PEAK = 19  # max |e| of the last complete window [m]
+K_TRIP_PEAK = 18  # max e in the current window [m]
+K_TRIP_LAST_PEAK = 19  # oscillation amplitude of the last complete window [m]
 K_TRIP_COUNT = 20  # samples in the current window
 K_TRIP_GROWING = 21  # consecutive growing windows
 K_TRIP_ARMED = 22  # 1 once |e| was within the limit since the target changed
-N_STATE = 23
+K_TRIP_LOW = 23  # min e in the current window [m]
+N_STATE = 24
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -155,8 +156,10 @@ def _pressure_node(cfg, cs, e, d_x, d_p):
 @numba.njit(cache=True)
 def _following_error_trips(cfg, cs, e):
     """True when the following phase must trip: |e| beyond the limit, or an
-    oscillation above the floor that does not decay, window after window (an
-    unstable loop, or a limit cycle, caught before it reaches the limit)."""
+    oscillation whose amplitude (half the peak-to-peak of e in a window) stays
+    above the floor without decaying, window after window: an unstable loop or a
+    limit cycle, caught before it reaches the limit. A slow one-sided approach
+    (an integrator removing what the reaching phase left) is no oscillation."""
     a = abs(e)
     limit = cfg[C_TRIP_ERROR]
     if limit > 0.0:
@@ -170,17 +173,18 @@ def _following_error_trips(cfg, cs, e):
     window = cfg[C_TRIP_WINDOW]
     if window <= 0.0:
         return False
-    if a > cs[K_TRIP_PEAK]:
-        cs[K_TRIP_PEAK] = a
+    if cs[K_TRIP_COUNT] == 0.0 or e > cs[K_TRIP_PEAK]:
+        cs[K_TRIP_PEAK] = e
+    if cs[K_TRIP_COUNT] == 0.0 or e < cs[K_TRIP_LOW]:
+        cs[K_TRIP_LOW] = e
     cs[K_TRIP_COUNT] += 1.0
     if cs[K_TRIP_COUNT] >= window:
-        peak = cs[K_TRIP_PEAK]
-        if peak > cfg[C_TRIP_FLOOR] and peak > TRIP_DECAY * cs[K_TRIP_LAST_PEAK]:
+        amplitude = 0.5 * (cs[K_TRIP_PEAK] - cs[K_TRIP_LOW])
+        if amplitude > cfg[C_TRIP_FLOOR] and amplitude > TRIP_DECAY * cs[K_TRIP_LAST_PEAK]:
             cs[K_TRIP_GROWING] += 1.0
         else:
             cs[K_TRIP_GROWING] = 0.0
-        cs[K_TRIP_LAST_PEAK] = peak
-        cs[K_TRIP_PEAK] = 0.0
+        cs[K_TRIP_LAST_PEAK] = amplitude
         cs[K_TRIP_COUNT] = 0.0
         if cs[K_TRIP_GROWING] >= cfg[C_TRIP_WINDOWS]:
             cs[K_TRIP] = TRIP_GROWING

@@ -111,7 +111,7 @@ class ControllerLoop:
             )
         else:
             reason = (
-                f'|e| above {cfg.oscillation_floor * 1e6:g} um, oscillating or stuck, not '
+                f'oscillation above {cfg.oscillation_floor * 1e6:g} um (half peak-to-peak), not '
                 f'decaying over {cfg.oscillation_windows} windows of '
                 f'{cfg.oscillation_window * 1e3:g} ms (error {error * 1e6:+.1f} um)'
             )

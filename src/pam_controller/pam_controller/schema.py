@@ -176,8 +176,8 @@ CONTROLLER_SCHEMA = Schema(
             int,
             6,
             '',
-            'window peaks of |e| above oscillation_floor, none decaying by 10 %, this many '
-            'windows in a row latch FAULT (0 disables)',
+            'this many windows in a row whose oscillation (half the peak-to-peak of e) is '
+            'above oscillation_floor and not 10 % below the last latch FAULT (0 disables)',
             0,
             1000,
         ),
@@ -186,7 +186,7 @@ CONTROLLER_SCHEMA = Schema(
             float,
             1.0e-5,
             'm',
-            'window peaks below this never count (stick-slip hunting of a few um is not a fault)',
+            'oscillations below this never count (stick-slip hunting of a few um is not a fault)',
             0.0,
             1.0e-2,
         ),
