@@ -307,3 +307,28 @@ def test_the_valve_takes_commands_from_one_owner_and_never_a_stale_one():
     assert named.accept('/other', 1, 1, now=100.0)  # a named owner is never freed
     hosted = CommandArbiter(hosted=True)
     assert 'hosted' in hosted.accept('/ctl_a', 1, 1, now=0.0)
+
+
+def test_an_unknown_key_is_refused_by_the_node_and_by_the_offline_command(tmp_path):
+    """The issue's check: `kp_typo: 3.0` in a controller file stops controller_node
+    at start-up and `make table2 ARGS="--config F"`, both naming the key."""
+    lines = (ROOT / 'config/controller.yaml').read_text().splitlines(keepends=True)
+    at = next(k for k, line in enumerate(lines) if line.startswith('    proposed:'))
+    text = ''.join(lines[: at + 1] + ['      kp_typo: 3.0\n'] + lines[at + 1 :])
+    bad = tmp_path / 'typo.yaml'
+    bad.write_text(text)
+    node = subprocess.run(
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', f'config_file:={bad}'),
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert node.returncode == 2, node.stdout + node.stderr
+    assert "'proposed.kp_typo' (did you mean 'proposed.kp'?)" in node.stderr
+    offline = subprocess.run(
+        [sys.executable, '-m', 'pam_experiments.table2', '--config', str(bad), '--runs', '1'],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert offline.returncode == 2 and 'proposed.kp_typo' in offline.stderr, offline.stderr
