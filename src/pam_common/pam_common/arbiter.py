@@ -28,6 +28,16 @@ class CommandArbiter:
         self.last_refused = ''  # who was refused last, and why
         self._announced = None
 
+    @classmethod
+    def from_params(cls, params: dict, rate: float, hosted: bool) -> 'CommandArbiter':
+        """From a host's host_params() (command_source, owner_timeout, command_max_age)."""
+        return cls(
+            params['command_source'],
+            params['owner_timeout'],
+            max(1, round(params['command_max_age'] * rate)),
+            hosted=hosted,
+        )
+
     def accept(
         self, source: str, answered_sequence: int, newest_sequence: int, now: float
     ) -> str | None:

@@ -13,9 +13,19 @@ import numpy as np
 
 from pam_msgs.msg import SampleBlock
 
-from .hosting import PARTS
 from .stamps import stamp_of
 
+# the parts of the loop recorded per sample, in a hosted controller's parts() order
+PARTS = (
+    'phase',
+    'target',
+    'error',
+    'voltage_feedforward',
+    'voltage_feedback',
+    'pressure_pd',
+    'pressure_integral',
+    'pressure_acceleration',
+)
 FLOAT_FIELDS = ('position', 'pressure_1', 'pressure_2', 'voltage', *PARTS[1:], 'latency')
 
 
@@ -65,6 +75,24 @@ class BlockBuilder:
         for k in range(1, len(PARTS)):
             v[PARTS[k]][i] = parts[k]
         self.n = i + 1
+
+    def record(
+        self,
+        controller,
+        sequence: int,
+        stamp_ns: int,
+        counts: int,
+        position: float,
+        p1: float,
+        p2: float,
+        voltage: float,
+        latency: float,
+    ) -> SampleBlock | None:
+        """One hosted sample with the controller's parts of it; the block to publish
+        once it is full, else None."""
+        controller.parts(self.parts)
+        self.add(sequence, stamp_ns, counts, position, p1, p2, voltage, latency)
+        return self.take() if self.full else None
 
     def take(self) -> SampleBlock | None:
         """The filled rows as a message (None when empty); the builder starts afresh."""

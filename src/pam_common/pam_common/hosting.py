@@ -18,21 +18,20 @@ from __future__ import annotations
 import abc
 from importlib.metadata import entry_points
 
+from .blocks import PARTS, BlockBuilder
 from .schema import Param
 
-GROUP = 'pam.hosted_controllers'
+__all__ = [
+    'GROUP',
+    'PARTS',
+    'HostedController',
+    'available',
+    'host_params',
+    'load',
+    'start_hosted',
+]
 
-# the parts of the loop recorded per sample (SampleBlock's fields)
-PARTS = (
-    'phase',
-    'target',
-    'error',
-    'voltage_feedforward',
-    'voltage_feedback',
-    'pressure_pd',
-    'pressure_integral',
-    'pressure_acceleration',
-)
+GROUP = 'pam.hosted_controllers'
 
 
 class HostedController(abc.ABC):
@@ -160,3 +159,15 @@ def host_params() -> tuple:
             10.0,
         ),
     )
+
+
+def start_hosted(node, rate: float, params: dict, frame_id: str):
+    """What a host node needs to run the controller in its loop, from its
+    host_params(): (the controller, the block builder, live decimation)."""
+    controller = load(params['hosted_controller'])(
+        node, rate, params['controller_config'], params['variant']
+    )
+    block = BlockBuilder(max(1, round(params['block_period'] * rate)), 1.0 / rate, frame_id)
+    block.variant = controller.variant
+    live_every = max(1, round(rate / min(params['live_rate'], rate)))
+    return controller, block, live_every

@@ -33,7 +33,6 @@ from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
 from pam_common.arbiter import CommandArbiter
-from pam_common.blocks import BlockBuilder
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import LATCHED_QOS, PAM_QOS, declare, diagnostics, run_node
 from pam_common.timing import Histogram
@@ -78,19 +77,10 @@ class DriverNode(LifecycleNode):
             )
         self.controller = None
         if p['controller'] == 'hosted':
-            cls = hosting.load(p['hosted_controller'])
-            self.controller = cls(self, self.rate, p['controller_config'], p['variant'])
-            self.block = BlockBuilder(
-                max(1, round(p['block_period'] * self.rate)), 1.0 / self.rate, self.frame_id
+            self.controller, self.block, self.live_every = hosting.start_hosted(
+                self, self.rate, p, self.frame_id
             )
-            self.block.variant = self.controller.variant
-            self.live_every = max(1, round(self.rate / min(p['live_rate'], self.rate)))
-        self.arbiter = CommandArbiter(
-            p['command_source'],
-            p['owner_timeout'],
-            max(1, round(p['command_max_age'] * self.rate)),
-            hosted=self.controller is not None,
-        )
+        self.arbiter = CommandArbiter.from_params(p, self.rate, self.controller is not None)
         self.compute = Histogram()
 
         self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
@@ -298,9 +288,8 @@ class DriverNode(LifecycleNode):
                 except ConnectionError:
                     pass  # the I/O loop notices and reconnects
         self.compute.add(time.perf_counter() - t0)
-        b = self.block
-        self.controller.parts(b.parts)
-        b.add(
+        block = self.block.record(
+            self.controller,
             seq,
             stamp_ns,
             self.encoder.counts(s.encoder),
@@ -310,8 +299,8 @@ class DriverNode(LifecycleNode):
             self.controller.safe_voltage if u is None or safe else u,
             time.perf_counter() - t0,
         )
-        if b.full:
-            self.pub_block.publish(b.take())
+        if block is not None:
+            self.pub_block.publish(block)
         if seq % self.live_every == 0:
             msg = self.publish_sample(stamp.to_msg(), seq, s.encoder, p1, p2)
             self.controller.publish_state(msg.header, x)

@@ -45,7 +45,6 @@ from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
 from pam_common.arbiter import CommandArbiter
-from pam_common.blocks import BlockBuilder
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import LATCHED_QOS, PAM_QOS, declare, diagnostics, run_node
 from pam_common.stamps import ns_of, stamp_of
@@ -79,8 +78,9 @@ class SimNode(Node):
         plant = Plant(params, self.period, seed=p['seed'], position=p['initial_position'])
         self.controller = None
         if self.hosted:
-            cls = hosting.load(p['hosted_controller'])
-            self.controller = cls(self, self.rate, p['controller_config'], p['variant'])
+            self.controller, self.block, self.live_every = hosting.start_hosted(
+                self, self.rate, p, self.frame_id
+            )
         self.sim = SimLoop(plant, self.period_ns, self.controller)
         self.plant = plant
         self.pacer = LockstepPacer(
@@ -88,12 +88,7 @@ class SimNode(Node):
         )
         self.lockstep_speed = p['lockstep_speed']
         self.spin_wait = p['spin_wait']
-        self.arbiter = CommandArbiter(
-            p['command_source'],
-            p['owner_timeout'],
-            max(1, round(p['command_max_age'] * self.rate)),
-            hosted=self.hosted,
-        )
+        self.arbiter = CommandArbiter.from_params(p, self.rate, self.hosted)
 
         self.pub_encoder = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
         self.pub_p1 = self.create_publisher(FluidPressure, topics.PRESSURE_1, PAM_QOS)
@@ -132,12 +127,7 @@ class SimNode(Node):
         self.compute = Histogram()  # CPU time of one sample (plant + controller)
         self.window_start = (time.monotonic(), 0)
         if self.hosted:
-            self.block = BlockBuilder(
-                max(1, round(p['block_period'] * self.rate)), self.period, self.frame_id
-            )
-            self.block.variant = self.controller.variant
             self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
-            self.live_every = max(1, round(self.rate / min(p['live_rate'], self.rate)))
         self.create_timer(1.0, self.publish_diagnostics)
         self.running = True
         self.thread = None
@@ -184,10 +174,9 @@ class SimNode(Node):
             self.lateness.add(max(0.0, late))
             if late > self.period:
                 self.stats['late_samples'] += 1
-        b = self.block
-        self.controller.parts(b.parts)
         res = self.plant.params.encoder_resolution
-        b.add(
+        block = self.block.record(
+            self.controller,
             seq,
             stamp_ns,
             sim.counts,
@@ -197,8 +186,8 @@ class SimNode(Node):
             sim.command if u is None else u,
             late,
         )
-        if b.full:
-            self.pub_block.publish(b.take())
+        if block is not None:
+            self.pub_block.publish(block)
         if seq % self.live_every == 0:
             stamp = stamp_of(stamp_ns)
             msg = self.publish_sample(stamp, seq)
