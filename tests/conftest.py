@@ -115,3 +115,17 @@ def collect_diagnostics(node, status_name):
 
     node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
     return values
+
+
+def controller_probe(node, what='the loop', min_states=5, timeout=60):
+    """The test node's view of a controller: its states as they come and a target
+    publisher, once the loop publishes and listens. Returns (states, publisher)."""
+    from pam_msgs.msg import ControllerState, PositionTarget
+
+    states = []
+    node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    pub = node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        node, lambda: len(states) > min_states and pub.get_subscription_count() > 0, timeout, what
+    )
+    return states, pub

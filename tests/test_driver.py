@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import collect_diagnostics, ros2run, spin_until
+from conftest import collect_diagnostics, controller_probe, ros2run, spin_until
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -336,23 +336,13 @@ def test_the_lifecycle_drives_the_valve_only_while_active(processes, ros_node, t
 def hosted_driver(processes, ros_node, tmp_path, *params):
     """The emulated board and driver_node hosting the controller; (board, states,
     target publisher) once the hosted loop publishes its state."""
-    from pam_msgs.msg import ControllerState, PositionTarget
-
     board = Board(processes, tmp_path)
     args = [w for p in ('controller:=hosted', *params) for w in ('-p', p)]
     processes.start(
         'driver',
         ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}', *args),
     )
-    states = []
-    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
-    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(
-        ros_node,
-        lambda: len(states) > 10 and pub.get_subscription_count() > 0,
-        60,
-        'the hosted loop',
-    )
+    states, pub = controller_probe(ros_node, 'the hosted loop', min_states=10)
     return board, states, pub
 
 

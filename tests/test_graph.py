@@ -4,7 +4,7 @@ import math
 import time
 
 import numpy as np
-from conftest import ROOT, collect_diagnostics, ros2run, spin_for, spin_until
+from conftest import ROOT, collect_diagnostics, controller_probe, ros2run, spin_for, spin_until
 from rclpy.action import ActionClient
 
 from pam_msgs.action import MoveTo
@@ -29,14 +29,7 @@ def collect_states(node):
 
 def test_a_target_over_the_topic_settles_within_1um(processes, ros_node):
     start_graph(processes)
-    states = collect_states(ros_node)
-    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(
-        ros_node,
-        lambda: len(states) > 5 and pub.get_subscription_count() > 0,
-        60,
-        'the graph to run',
-    )
+    states, pub = controller_probe(ros_node, 'the graph to run')
     pub.publish(PositionTarget(position=0.5e-3))
     spin_until(ros_node, lambda: states and states[-1].target == 0.5e-3, 10, 'the target')
     start = states[-1].header.stamp.sec + states[-1].header.stamp.nanosec * 1e-9

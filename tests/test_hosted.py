@@ -5,7 +5,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import collect_diagnostics, ros2run, spin_until
+from conftest import collect_diagnostics, controller_probe, ros2run, spin_until
 
 from pam_common.node import PAM_QOS
 from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
@@ -17,46 +17,30 @@ def stamp_s(msg):
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
 
 
-def collect_states(node):
-    states = []
-    node.create_subscription(ControllerState, '/pam/controller_state', states.append, PAM_QOS)
-    return states
+def start_sim(processes, *params):
+    """sim_node with these parameters (name:=value)."""
+    args = [w for p in params for w in ('-p', p)]
+    return processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', *args))
 
 
-def settle_on_target(node, states, target, seconds=3.0, timeout=60):
-    pub = node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(
-        node, lambda: len(states) > 5 and pub.get_subscription_count() > 0, 60, 'the hosted loop'
-    )
+def settle_on_target(node, target, seconds=3.0, timeout=60):
+    """Command a target once the loop runs; return (states, sample time it took)."""
+    states, pub = controller_probe(node, 'the hosted loop')
     pub.publish(PositionTarget(position=target))
     spin_until(node, lambda: states[-1].target == target, 10, 'the target')
     start = stamp_s(states[-1])
     spin_until(
         node, lambda: stamp_s(states[-1]) > start + seconds, timeout, f'{seconds} s of sample time'
     )
-    return start
+    return states, start
 
 
 def test_a_target_settles_below_1um_on_the_hosted_sim_in_real_time_at_10khz(processes, ros_node):
     """The issue's done-when: real time, 10 kHz, the controller hosted. A stall of
     this machine delays samples, never changes the physics (the loop catches up),
     so the figure is judged over the last second of three after the target."""
-    processes.start(
-        'sim',
-        ros2run(
-            'pam_sim',
-            'sim_node',
-            '--ros-args',
-            '-p',
-            'clock_mode:=realtime',
-            '-p',
-            'rate:=10000.0',
-            '-p',
-            'controller:=hosted',
-        ),
-    )
-    states = collect_states(ros_node)
-    start = settle_on_target(ros_node, states, 0.3e-3)
+    start_sim(processes, 'clock_mode:=realtime', 'rate:=10000.0', 'controller:=hosted')
+    states, start = settle_on_target(ros_node, 0.3e-3)
     window = [s for s in states if s.target == 0.3e-3 and stamp_s(s) > start + 2.0]
     errors = np.abs([s.error for s in window])
     assert window[-1].phase == ControllerState.PHASE_FOLLOWING
@@ -111,26 +95,8 @@ def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):
 
 
 def test_an_unstable_hosted_gain_trips_and_holds_the_valve_safe(processes, ros_node):
-    processes.start(
-        'sim',
-        ros2run(
-            'pam_sim',
-            'sim_node',
-            '--ros-args',
-            '-p',
-            'controller:=hosted',
-            '-p',
-            'hosted.proposed.kd:=0.6',
-        ),
-    )
-    states = collect_states(ros_node)
-    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
-    spin_until(
-        ros_node,
-        lambda: len(states) > 5 and pub.get_subscription_count() > 0,
-        60,
-        'the hosted loop',
-    )
+    start_sim(processes, 'controller:=hosted', 'hosted.proposed.kd:=0.6')
+    states, pub = controller_probe(ros_node, 'the hosted loop')
     pub.publish(PositionTarget(position=0.3e-3))
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the trip')
     assert 'following error' in states[-1].message or 'not decaying' in states[-1].message
@@ -197,21 +163,9 @@ def test_a_signal_at_any_moment_ends_the_nodes_cleanly(processes, ros_node, sign
     import os
     import signal
 
-    sim = processes.start(
-        'sim',
-        ros2run(
-            'pam_sim',
-            'sim_node',
-            '--ros-args',
-            '-p',
-            'clock_mode:=realtime',
-            '-p',
-            'controller:=hosted',
-        ),
-    )
+    sim = start_sim(processes, 'clock_mode:=realtime', 'controller:=hosted')
     ctl = processes.start('controller', ros2run('pam_controller', 'controller_node'))
-    states = collect_states(ros_node)
-    settle_on_target(ros_node, states, 0.2e-3, seconds=0.5)
+    settle_on_target(ros_node, 0.2e-3, seconds=0.5)
     for name, proc in (('sim', sim), ('controller', ctl)):
         os.killpg(proc.pid, getattr(signal, signal_name))
         assert proc.wait(timeout=20) == 0, processes.output(name)
