@@ -5,7 +5,7 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build lint test bench margin disturbance calibrate-sim calibrate resolution positioning table2 clean lock
+.PHONY: help setup build lint test bench margin disturbance campaign calibrate-sim calibrate resolution positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build), lint, and run the tests"
@@ -15,10 +15,12 @@ help:
 	@echo "make table2        the same protocol offline on the compiled sim and controller (ARGS=--runs 20 --rates 10000,1000 --set mass=2.0)"
 	@echo "make calibrate-sim the sim beside the paper: open-loop T1-T3 (Fig. 4-8 PNGs) and closed-loop T4-T6"
 	@echo "make resolution    the resolution test of Fig. 18 (0.5 um stairs near 0, +/-0.5, +/-1 mm) on the sim"
-	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, write results/calibration/controller.yaml"
+	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, tune Kp Ki f_d Kd Ka with a margin,"
+	@echo "                   write results/calibration/controller.yaml (ARGS=\"--rate 1000,10000\" designs for both rates)"
 	@echo "                   (ARGS=\"--set mass=2.5\" for a perturbed plant; on a rig: ros2 run pam_controller calibrate)"
 	@echo "make margin        the design's margin check offline: one more sample of delay, the loop gain x1.5"
 	@echo "make disturbance   disturbance rejection offline: a 2 N step on the mover, proposed against PID"
+	@echo "make campaign      the robustness campaign on Dask: the procedure on random plants (ARGS=\"--plants 200 --seed 1\")"
 	@echo "make bench         benchmarks (print figures; never asserted)"
 	@echo "make build         set up and build only"
 	@echo "make clean         remove build/ install/ log/ (the venv stays)"
@@ -58,6 +60,9 @@ margin: build
 
 disturbance: build
 	@$(IN_ENV) python -m pam_experiments.disturbance $(ARGS)
+
+campaign: build
+	@$(IN_ENV) python -m pam_experiments.campaign $(ARGS)
 
 positioning: build
 	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)

@@ -24,7 +24,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <!-- pip only (no rosdep key): numba, rosbags; see the README's full-install section -->
+  <!-- pip only (no rosdep key): numba, rosbags, dask, distributed; see the README's full-install section -->
 
   <test_depend>python3-pytest</test_depend>
 

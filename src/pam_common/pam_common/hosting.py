@@ -113,6 +113,14 @@ def host_params() -> tuple:
             'hosted: the controller file (empty: the installed config/controller.yaml)',
         ),
         Param(
+            'allow_other_rate',
+            bool,
+            False,
+            '',
+            'hosted: run a controller file at a rate it was not designed for (its '
+            'design_rates), with a warning, instead of refusing to start',
+        ),
+        Param(
             'block_period',
             float,
             0.01,

@@ -90,6 +90,7 @@ class ControllerConfig:
     oscillation_window: float = CONTROLLER_SCHEMA['oscillation_window'].default
     oscillation_windows: int = CONTROLLER_SCHEMA['oscillation_windows'].default
     oscillation_floor: float = CONTROLLER_SCHEMA['oscillation_floor'].default
+    design_rates: tuple = ()  # [Hz] the rates it was designed for; () not recorded
     provenance: dict = field(default_factory=dict)
     # the validated ros__parameters mapping it came from (for variants and edits)
     source: dict = field(default_factory=dict, repr=False, compare=False)
@@ -133,6 +134,23 @@ class ControllerConfig:
             self.cpv.y,
         )
 
+    def rate_mismatch(self, rate: float) -> str | None:
+        """None if the file was designed for ``rate`` (within 1 %), else what is wrong:
+        the gains, the filters and the margin depend on the sample rate (issue 13)."""
+        if not self.design_rates:
+            return (
+                f'the controller file records no design_rates; it is used at {rate:g} Hz '
+                'untested (calibrate --rate writes them)'
+            )
+        if any(abs(rate / r - 1.0) <= 0.01 for r in self.design_rates):
+            return None
+        rates = ', '.join(f'{r:g}' for r in self.design_rates)
+        return (
+            f'the controller file was designed for {rates} Hz, not {rate:g} Hz: its gains '
+            f'and filters may be unstable at {rate:g} Hz; design one with '
+            f'`make calibrate ARGS="--rate {rate:g}"` (or calibrate -p sample_rate:={rate:g})'
+        )
+
     def check_target(self, target: float) -> str | None:
         """None if the target is acceptable, else the reason it is refused."""
         if not isinstance(target, (int, float)) or not math.isfinite(target):
@@ -143,6 +161,17 @@ class ControllerConfig:
                 f'[{self.position_min:g}, {self.position_max:g}] m'
             )
         return None
+
+
+def check_design_rate(node, config: ControllerConfig, rate: float, allow: bool) -> None:
+    """At start-up: refuse a file designed for other rates (ConfigError) unless
+    ``allow``; warn on the node's log when allowed or when no rate is recorded."""
+    problem = config.rate_mismatch(rate)
+    if problem is None:
+        return
+    if config.design_rates and not allow:
+        raise ConfigError(problem + '; or set allow_other_rate:=true to run it anyway')
+    node.get_logger().warning(problem)
 
 
 def compensator_table(band: float, slope: float, step: float, span: float) -> Table:
@@ -249,6 +278,7 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
         oscillation_window=v['oscillation_window'],
         oscillation_windows=v['oscillation_windows'],
         oscillation_floor=v['oscillation_floor'],
+        design_rates=tuple(float(r) for r in (v['design_rates'] or ())),
         provenance=provenance,
         source=unflatten(flat),
     )

@@ -29,7 +29,7 @@ from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from . import core
-from .config import ConfigError, default_config_file, load_config_dict
+from .config import ConfigError, check_design_rate, default_config_file, load_config_dict
 from .interface import ControllerInterface, controller_values
 from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, NODE_ONLY
@@ -52,6 +52,7 @@ class ControllerNode(Node):
             {k: v for k, v in values.items() if v is not None and k not in NODE_ONLY}
             | {k: v for k, v in file_values.items() if k.startswith('provenance.')}
         )
+        check_design_rate(self, config, self.sample_rate, values['allow_other_rate'])
         self.loop = ControllerLoop(config, self.period)
         self.ui = ControllerInterface(self, self.loop, self.sample_rate, values)
         self.ui.clear_fault_check = self.encoder_missing

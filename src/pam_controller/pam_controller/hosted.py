@@ -17,7 +17,7 @@ from pam_common.node import descriptor
 from pam_common.schema import read_parameter_file
 
 from . import core
-from .config import ConfigError, default_config_file, load_config_dict
+from .config import ConfigError, check_design_rate, default_config_file, load_config_dict
 from .interface import ControllerInterface, controller_values
 from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
@@ -62,6 +62,10 @@ class PaperController(HostedController):
         config = load_config_dict(
             {k: v for k, v in validated.items() if v is not None and k not in NODE_ONLY}
         )
+        allow = node.has_parameter('allow_other_rate') and bool(
+            node.get_parameter('allow_other_rate').value
+        )
+        check_design_rate(node, config, sample_rate, allow)
         self.loop = ControllerLoop(config, 1.0 / sample_rate)
         self.ui = ControllerInterface(
             node, self.loop, sample_rate, validated, hosted=True, prefix=PREFIX

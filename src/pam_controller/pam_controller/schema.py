@@ -14,7 +14,7 @@ from pam_common.schema import ABSENT, REQUIRED, Param, Schema
 
 VARIANTS = ('pid', 'proposed', 'proposed_linear_d')
 
-NODE_ONLY = ('config_file', 'sample_rate', 'lockstep_encoder_timeout')
+NODE_ONLY = ('config_file', 'sample_rate', 'lockstep_encoder_timeout', 'allow_other_rate')
 
 
 def _gain(name, default, unit, high, desc):
@@ -51,7 +51,25 @@ CONTROLLER_SCHEMA = Schema(
             0.01,
             60.0,
         ),
+        Param(
+            'allow_other_rate',
+            bool,
+            False,
+            '',
+            'run a controller file at a sample_rate it was not designed for (design_rates) '
+            'with a warning instead of refusing to start',
+        ),
         # --- the controller (Fig. 9-11) ---
+        Param(
+            'design_rates',
+            list,
+            ABSENT,
+            'Hz',
+            'the sample rates the gains and filters were designed and margin-checked for '
+            '(written by calibrate --rate); absent: not recorded (a warning)',
+            1.0,
+            20000.0,
+        ),
         Param(
             'variant',
             str,

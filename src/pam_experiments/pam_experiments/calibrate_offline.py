@@ -1,11 +1,16 @@
-"""The design procedure offline: the calibration plan on the library simulator.
+"""The design procedure offline: the calibration plan and the closed-loop tuning
+on the library simulator.
 
-    python -m pam_experiments.calibrate_offline [--set mass=2.0] [--rate R] --output F --report DIR
+    python -m pam_experiments.calibrate_offline [--set mass=2.0] [--rate R[,R2]]
+        [--max-trials N] [--no-tune] --output F --report DIR
     (make calibrate ARGS="...")
 
-The same plan, fits and controller file as ``ros2 run pam_controller
+The same plan, fits, tuning and controller file as ``ros2 run pam_controller
 calibrate`` through the topics of a rig or the sim (pam_controller.calibration),
-played on pam_sim's compiled model instead of a graph.
+played on pam_sim's compiled model instead of a graph: the open-loop
+experiments measure S, C_PV and D (section 3.2, step 1 and 2.2-2.3), then
+closed-loop trials choose Kp, Ki, f_d, Kd and Ka (steps 2.1 and 3) and check
+the margin at every design rate (pam_controller.calibration.tuning).
 """
 
 from __future__ import annotations
@@ -14,12 +19,22 @@ import argparse
 import sys
 
 import numpy as np
+import yaml
 
 from pam_controller.calibration.design import write_controller_file
 from pam_controller.calibration.plan import QUICK, CalibrationPlan
+from pam_controller.calibration.tuning import (
+    TrialMetrics,
+    Tuner,
+    TuningSettings,
+    dominant_frequency,
+    tuned_parameters,
+)
+from pam_controller.config import load_config_dict
 from pam_sim.openloop import run_open_loop
 from pam_sim.params import PlantParams
 
+from .offline import run_positioning
 from .table2 import parse_overrides
 
 
@@ -34,6 +49,126 @@ def run_offline(plant, plan: CalibrationPlan, rate: float = 1000.0, seed: int = 
     return out
 
 
+class OfflineTrials:
+    """Closed-loop trials on the library simulator (a TrialRunner): the Table 2
+    protocol per target, run by the compiled batch kernel."""
+
+    def __init__(self, plant: PlantParams, settings: TuningSettings, seed: int = 0):
+        self.plant = plant
+        self.s = settings
+        self.seed = seed
+
+    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
+        s = self.s
+        decimate = max(1, int(rate // 2000))  # the error at >= 2 kHz for its spectrum
+        r = run_positioning(
+            self.plant,
+            config,
+            targets,
+            np.asarray(seeds) + self.seed,
+            sample_rate=rate,
+            duration=s.duration,
+            step_time=s.step_time,
+            window=s.window,
+            trace_decimate=decimate,
+            extra_delay=extra_delay,
+            gain_scale=gain_scale,
+        )
+        trace_rate = rate / decimate
+        a, b = (int(round(w * trace_rate)) for w in s.window)
+        e = targets[:, None] - r.traces[:, a:b, 1]
+        freq = np.array([dominant_frequency(run, trace_rate) for run in e])
+        return TrialMetrics(r.max_abs_error, r.half_range, e.mean(axis=1), r.faulted, freq)
+
+
+def make_tuning(runner, rates, settings, progress=print):
+    """The ``tune`` hook of write_controller_file: tune on the measured tables."""
+
+    def tune(params: dict):
+        base = load_config_dict(params, 'proposed')
+        progress(
+            f'tuning: at most {settings.max_trials} trials of {len(settings.targets)} x '
+            f'{settings.runs_per_target} runs at {", ".join(f"{r:g}" for r in rates)} Hz '
+            f'(on a rig ~{settings.rig_seconds(settings.max_trials) / 60:.0f} min per rate)'
+        )
+        result = Tuner(base, runner, rates, settings, progress).run()
+        values = tuned_parameters(result)
+        progress('tuning: ' + result.reason)
+        trials = [t.record() for t in result.trials]
+        provenance = dict(
+            tuning=result.reason,
+            tuning_start=yaml.safe_dump(result.start, default_flow_style=True).strip(),
+            tuning_settings=yaml.safe_dump(
+                {k: list(v) if isinstance(v, tuple) else v for k, v in vars(settings).items()},
+                default_flow_style=True,
+            ).strip(),
+            tuning_trials=yaml.safe_dump(trials, default_flow_style=True, width=10**6).strip(),
+        )
+        lines = [
+            '',
+            '## Closed-loop tuning (steps 2.1 and 3)',
+            '',
+            result.reason + '.',
+            '',
+            '| # | stage | probe | kp | ki | kd | ka | f_d [Hz] | mean [um] | worst [um] '
+            '| stable |',
+            '|---|---|---|---|---|---|---|---|---|---|---|',
+        ]
+        for t in result.trials:
+            v = t.values
+            lines.append(
+                f'| {t.index} | {t.stage} | {t.probe} | {v["proposed.kp"]:.3g} | '
+                f'{v["proposed.ki"]:.3g} | {v["proposed.kd"]:.3g} | {v["proposed.ka"]:.3g} | '
+                f'{v["derivative_cutoff"]:.0f} | {t.score_um:.3f} | {t.worst_um:.3f} | '
+                f'{"yes" if t.stable else "NO"} |'
+            )
+        lines.append('')
+        return values, provenance, rates, lines, result.margin_met
+
+    return tune
+
+
+def parse_rates(text: str) -> list[float]:
+    try:
+        rates = [float(r) for r in str(text).split(',') if r.strip()]
+    except ValueError:
+        raise ValueError(f'--rate {text!r}: expected Hz, e.g. 1000 or 1000,10000') from None
+    if not rates or any(not (1.0 <= r <= 20000.0) for r in rates):
+        raise ValueError(f'--rate {text!r}: every rate must be in [1, 20000] Hz')
+    return rates
+
+
+def calibrate(
+    plant,
+    rates,
+    output,
+    report,
+    quick=False,
+    seed=0,
+    position_limit=CalibrationPlan.position_limit,
+    settings: TuningSettings | None = None,
+    tune=True,
+    source='',
+    progress=print,
+) -> int:
+    """The whole procedure on ``plant``: the exit code of write_controller_file."""
+    plan = CalibrationPlan(**{**(QUICK if quick else {}), 'position_limit': position_limit})
+    settings = settings or TuningSettings()
+    # the open-loop relations do not depend on the rate: measured once, at the first
+    recs = run_offline(plant, plan, rates[0], seed)
+    hook = make_tuning(OfflineTrials(plant, settings, seed), rates, settings, progress)
+    return write_controller_file(
+        recs,
+        plan,
+        rates[0],
+        plant.encoder_resolution,
+        source or 'library simulator',
+        output,
+        report,
+        tune=hook if tune else None,
+    )
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(
         prog='calibrate_offline', description='the procedure on the library sim'
@@ -42,9 +177,31 @@ def main(argv=None) -> int:
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
     ap.add_argument('--output', default='results/calibration/controller.yaml')
     ap.add_argument('--report', default='results/calibration')
-    ap.add_argument('--rate', type=float, default=1000.0)
+    ap.add_argument(
+        '--rate',
+        default='1000',
+        help='design rate(s) [Hz], comma separated: the gains must hold at each (default 1000)',
+    )
     ap.add_argument('--seed', type=int, default=0)
-    ap.add_argument('--quick', action='store_true', help='a shorter plan')
+    ap.add_argument('--quick', action='store_true', help='a shorter open-loop plan')
+    ap.add_argument(
+        '--no-tune', action='store_true', help='measure the tables only; keep the base gains'
+    )
+    ap.add_argument(
+        '--max-trials', type=int, default=TuningSettings.max_trials, help='tuning trial budget'
+    )
+    ap.add_argument(
+        '--margin-delay',
+        type=int,
+        default=TuningSettings.margin_delay,
+        help='extra samples of delay the gains must tolerate (default %(default)s)',
+    )
+    ap.add_argument(
+        '--margin-gain',
+        type=float,
+        default=TuningSettings.margin_gain,
+        help='factor on the feedback the gains must tolerate (default %(default)s)',
+    )
     ap.add_argument(
         '--position-limit',
         type=float,
@@ -54,22 +211,30 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     try:
         plant = PlantParams.default().replace(**parse_overrides(args.set))
-    except ValueError as exc:
-        print(f'calibrate: {exc}', file=sys.stderr)
-        return 2
-    try:
-        plan = CalibrationPlan(
-            **{**(QUICK if args.quick else {}), 'position_limit': args.position_limit}
+        rates = parse_rates(args.rate)
+        settings = TuningSettings(
+            max_trials=args.max_trials,
+            margin_delay=args.margin_delay,
+            margin_gain=args.margin_gain,
         )
+        CalibrationPlan(position_limit=args.position_limit)
     except ValueError as exc:
         print(f'calibrate: {exc}', file=sys.stderr)
         return 2
-    recs = run_offline(plant, plan, args.rate, args.seed)
     source = 'library simulator' + (
         f' ({", ".join(args.set)})' if args.set else ' (config/plant.yaml)'
     )
-    return write_controller_file(
-        recs, plan, args.rate, plant.encoder_resolution, source, args.output, args.report
+    return calibrate(
+        plant,
+        rates,
+        args.output,
+        args.report,
+        args.quick,
+        args.seed,
+        args.position_limit,
+        settings,
+        not args.no_tune,
+        source,
     )
 
 

@@ -110,6 +110,9 @@ def main(argv=None):
         f'Table 2 targets x {args.runs} runs'
     )
     print(f'{"rate [Hz]":>10}  {"probe":<16}{"worst [um]":>11}{"trips":>7}  verdict')
+    for rate in rates:
+        if cfg.rate_mismatch(rate):
+            print(f'  WARNING: {cfg.rate_mismatch(rate)}')
     for m in results:
         print(
             f'{m.rate:>10g}  {m.probe:<16}{m.worst_um:>11.2f}{m.trips:>4}/{m.runs:<3} '

@@ -71,6 +71,8 @@ def offline_table2(
         gain_scale=gain_scale,
     )
     wall = time.perf_counter() - t0
+    # a file designed for other rates is run all the same (people script this), and said so
+    rate_warning = cfg.rate_mismatch(rate)
     m = res.max_abs_error.reshape(len(targets_mm), runs) * 1e6
     h = res.half_range.reshape(len(targets_mm), runs) * 1e6
     return dict(
@@ -83,6 +85,8 @@ def offline_table2(
         std_um=m.std(axis=1, ddof=1 if runs > 1 else 0).tolist(),
         residual_half_range_um=h.mean(axis=1).tolist(),
         trips=res.faulted.reshape(len(targets_mm), runs).sum(axis=1).tolist(),
+        design_rates_hz=list(cfg.design_rates),
+        rate_warning=rate_warning or '',
     )
 
 
@@ -163,6 +167,8 @@ def main(argv=None):
             r['plant_overrides'] = overrides
             results.append(r)
             print(f'{variant} at {rate:g} Hz')
+            if r['rate_warning'] and variant.strip() != 'pid':
+                print(f'  WARNING: {r["rate_warning"]}')
             print(f'{"  mean":<24}' + ''.join(f'{v:8.3f}' for v in r['mean_um']))
             print(f'{"  std":<24}' + ''.join(f'{v:8.3f}' for v in r['std_um']))
             print(

@@ -20,6 +20,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from pam_common.schema import flatten, unflatten
+
 from ..config import default_config_file, load_config
 from .fitting import FitError, fit_compensator, fit_cpv, fit_feedforward
 from .plan import CalibrationPlan, Experiment
@@ -148,16 +150,16 @@ def _plain(value):
     return value
 
 
-def controller_yaml(
+def controller_parameters(
     result: CalibrationResult,
     base: dict,
     source: str,
     plan: CalibrationPlan,
     rate: float,
     extra: dict | None = None,
-) -> str:
-    """The controller file: ``base`` (the ros__parameters of a controller file)
-    with the measured tables, and the provenance of the measurement."""
+) -> dict:
+    """The ros__parameters of a controller file: ``base`` with the measured
+    tables, and the provenance of the measurement."""
     params = dict(base)
     tables = dict(params.get('tables', {}))
     for key in ('cpv_pressure', 'cpv_voltage', 'compensator_input', 'compensator_output'):
@@ -193,18 +195,36 @@ def controller_yaml(
         warnings='; '.join(result.warnings) or 'none',
         **{k: str(v) for k, v in (extra or {}).items()},
     )
+    return params
+
+
+def controller_yaml(
+    result: CalibrationResult,
+    base: dict,
+    source: str,
+    plan: CalibrationPlan,
+    rate: float,
+    extra: dict | None = None,
+) -> str:
+    """The controller file: ``base`` (the ros__parameters of a controller file)
+    with the measured tables, and the provenance of the measurement."""
+    return parameters_yaml(controller_parameters(result, base, source, plan, rate, extra))
+
+
+def parameters_yaml(params: dict) -> str:
     header = (
         '# Controller parameters measured by the design procedure of the paper\n'
         '# (section 3.2): S from the static x-u staircase (Fig. 5a), C_PV from P1-P2 vs u\n'
         '# (Fig. 5b, 13), Compensator D from the amplitude relation (Fig. 8, eq. 3-4).\n'
-        '# Written by pam_controller calibrate; see provenance below. SI units.\n'
+        '# Kp, Ki, Kd, f_d and Ka by its closed-loop trials (steps 2.1 and 3) where\n'
+        '# provenance.tuning says so. Written by pam_controller calibrate; SI units.\n'
     )
     return header + yaml.safe_dump(
         {'controller_node': {'ros__parameters': params}}, sort_keys=False, width=100
     )
 
 
-def write_report(out, result: CalibrationResult, source: str) -> list:
+def write_report(out, result: CalibrationResult, source: str, tuning_lines=()) -> list:
     """PNG figures like Fig. 5a, 5b, 8, 12, 13 and a Markdown summary."""
     import matplotlib
 
@@ -305,6 +325,7 @@ def write_report(out, result: CalibrationResult, source: str) -> list:
         'Warnings: ' + ('; '.join(result.warnings) or 'none'),
         '',
     ]
+    md += list(tuning_lines)
     md += [f'![{p.stem}]({p.name})' for p in files]
     (out / 'report.md').write_text('\n'.join(md) + '\n')
     return [out / 'report.md'] + files
@@ -315,10 +336,38 @@ def base_parameters(path=None) -> dict:
     return doc['controller_node']['ros__parameters']
 
 
+def design_parameters(result: CalibrationResult, plan, rate, source, stopped='', tune=None):
+    """The controller file's parameters from the fitted relations, tuned by
+    ``tune`` if given (see write_controller_file): (params, report lines, margin met)."""
+    params = controller_parameters(
+        result, base_parameters(), source, plan, rate, {'stopped': stopped} if stopped else None
+    )
+    tuning_lines, margin_met = [], True
+    if tune is not None:
+        values, provenance, design_rates, tuning_lines, margin_met = tune(params)
+        params = unflatten({**flatten(params), **values})
+        params['design_rates'] = [float(r) for r in design_rates]
+        params['sample_rate'] = float(design_rates[0])  # controller_node's default rate
+        params['provenance'] = params.pop('provenance')  # last, for the reader
+        params['provenance'].update({k: str(v) for k, v in provenance.items()})
+    else:
+        params['provenance']['tuning'] = (
+            "none: the gains are the base file's, not tuned on this plant"
+        )
+    return params, tuning_lines, margin_met
+
+
 def write_controller_file(
-    recordings, plan, rate, resolution, source, output, report, stopped=''
+    recordings, plan, rate, resolution, source, output, report, stopped='', tune=None
 ) -> int:
-    """Fit what was measured, write YAML and report; 0 on success, 3 if the data do not suffice."""
+    """Fit what was measured, tune, write YAML and report.
+
+    ``tune``, if given, is called with the parameters holding the measured tables
+    and returns (values, provenance, design_rates, report_lines, margin_met):
+    the tuned flat parameters, provenance entries, the rates the file is designed
+    for, Markdown lines for the report. 0 on success, 3 if the data do not
+    suffice, 5 if the tuned gains miss the margin (the file is written all the
+    same, marked so in its provenance)."""
     try:
         result = analyse(plan, recordings, resolution)
     except FitError as exc:
@@ -327,13 +376,11 @@ def write_controller_file(
             file=sys.stderr,
         )
         return 3
-    text = controller_yaml(
-        result, base_parameters(), source, plan, rate, {'stopped': stopped} if stopped else None
-    )
+    params, tuning_lines, margin_met = design_parameters(result, plan, rate, source, stopped, tune)
     Path(output).parent.mkdir(parents=True, exist_ok=True)
-    Path(output).write_text(text)
+    Path(output).write_text(parameters_yaml(params))
     load_config(output)  # what we wrote must load (it would refuse otherwise)
-    files = write_report(report, result, source) if report else []
+    files = write_report(report, result, source, tuning_lines) if report else []
     f = result.fits
     print(f'calibrate ({source}):')
     print(
@@ -357,6 +404,9 @@ def write_controller_file(
     for w in result.warnings:
         print(f'  warning: {w}')
     print(f'wrote {output}' + (f' and {len(files)} report files in {report}' if files else ''))
+    if not margin_met:
+        print('calibrate: the tuned gains miss the margin (see provenance)', file=sys.stderr)
+        return 5
     return 0
 
 

@@ -1,0 +1,420 @@
+"""Closed-loop tuning of the following phase (paper 3.2, steps 2.1 and 3), no rclpy.
+
+After the open-loop experiments have measured S, C_PV and D, the paper
+calibrates "the PD elements to reduce the residual vibration and the
+integrator to reduce the steady-state error", sets f_d to ten times the
+highest residual vibration frequency, and fine-tunes the acceleration
+feedback. ``tune`` does that with short positioning trials, in the paper's
+order, as a structured search:
+
+1. Kp with Ki in proportion (the integral time kept), then Ki alone;
+2. f_d (and the acceleration filter) = 10 x the highest residual vibration
+   frequency of the best trial so far, below ``nyquist_fraction`` of the
+   Nyquist frequency; then Kd;
+3. Ka, from 0 (none) through a reference value up and down.
+
+Each step is a line search: from the best so far, multiply by
+``step_factor`` while the score improves, the other way if the first
+step did not. A trial is judged as the paper judges a run (Table 2): the
+max |error| over the window after the step, over a few targets; a trial in
+which any run trips (the core's following-error or oscillation trip, which
+commands the safe voltage) or exceeds ``stable_limit`` is unstable, and the
+search backs off from that direction. Then the margin (issue 13): the
+winner must stay stable with ``margin_delay`` more samples of command delay
+and with the feedback part of the command raised by ``margin_gain``; if it
+does not, every feedback gain is multiplied by ``backoff`` until it does.
+
+The trials are run by a ``runner`` (offline on the library simulator:
+pam_experiments.calibrate_offline; on a rig or the sim graph: calibrate),
+the same search either way. Every trial is recorded (``TuningResult``) and
+goes into the controller file's provenance, with the reason the gains won.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+import numpy as np
+
+from pam_common.schema import flatten
+
+from ..config import ControllerConfig, load_config_dict
+from ..schema import CONTROLLER_SCHEMA
+
+# the gains the search moves, and the filters it sets (step 2.1)
+TUNED = ('proposed.kp', 'proposed.ki', 'proposed.kd', 'proposed.ka')
+FILTERS = ('derivative_cutoff', 'acceleration_cutoff')
+
+
+@dataclass(frozen=True)
+class TrialMetrics:
+    """What a runner measured in one trial at one rate, one entry per run."""
+
+    max_abs_error: np.ndarray  # [m] max |x_r - x| over the window (Table 2's figure)
+    half_range: np.ndarray  # [m] half the peak-to-peak of the error: residual vibration
+    steady_error: np.ndarray  # [m] mean error over the window: what the integrator removes
+    faulted: np.ndarray  # bool: the run tripped (safe command)
+    residual_hz: np.ndarray  # [Hz] dominant frequency of the error over the window (0: none)
+
+
+class TrialRunner(Protocol):
+    def __call__(
+        self,
+        config: ControllerConfig,
+        rate: float,
+        targets: np.ndarray,
+        seeds: np.ndarray,
+        extra_delay: int = 0,
+        gain_scale: float = 1.0,
+    ) -> TrialMetrics: ...
+
+
+@dataclass(frozen=True)
+class TuningSettings:
+    targets: tuple = (-1.0e-3, -0.3e-3, 0.5e-3, 1.0e-3)  # [m] the trial's targets
+    runs_per_target: int = 2  # seeds 0..n-1
+    max_trials: int = 60  # nominal trials (one per gain set, all rates); margin probes count too
+    step_factor: float = math.sqrt(2.0)  # line-search step
+    max_steps: int = 4  # per direction
+    improvement: float = 0.02  # a step must lower the score by this fraction to count
+    stable_limit: float = 5.0e-6  # [m] any run beyond: unstable (the campaign's "stable")
+    margin_delay: int = 1  # [samples] extra command delay the winner must tolerate
+    margin_gain: float = 1.5  # factor on the feedback part the winner must tolerate
+    backoff: float = 0.8  # factor on every feedback gain while the margin fails
+    max_backoffs: int = 5
+    nyquist_fraction: float = 0.6  # f_d at most this fraction of the Nyquist frequency
+    cutoff_floor: float = 20.0  # [Hz] f_d at least this
+    residual_factor: float = 10.0  # paper: f_d = 10 f_vmax
+    ka_reference: float = 1.25e5  # [Pa/(m/s^2)] first Ka tried (the default plant's step 3)
+    # a trial run: Table 2's judgement (max |e| over 2-4 s after the step) with less rest
+    # before the step (the runs start at rest), to spend less rig and CPU time
+    duration: float = 4.2  # [s]
+    step_time: float = 0.2  # [s]
+    window: tuple = (2.2, 4.2)  # [s]
+
+    def __post_init__(self):
+        checks = (
+            (len(self.targets) >= 1, 'targets must name at least one target'),
+            (self.runs_per_target >= 1, 'runs_per_target must be >= 1'),
+            (self.max_trials >= 3, 'max_trials must be >= 3 (start, one step, margin)'),
+            (self.step_factor > 1.0, 'step_factor must be > 1'),
+            (0.0 < self.backoff < 1.0, 'backoff must be in (0, 1)'),
+            (self.margin_delay >= 0, 'margin_delay must be >= 0 samples'),
+            (self.margin_gain >= 1.0, 'margin_gain must be >= 1'),
+            (0.0 < self.nyquist_fraction <= 1.0, 'nyquist_fraction must be in (0, 1]'),
+            (self.stable_limit > 0.0, 'stable_limit must be > 0'),
+        )
+        for ok, message in checks:
+            if not ok:
+                raise ValueError(f'tuning: {message}')
+
+    def rig_seconds(self, trials: int) -> float:
+        """Rig time of ``trials`` trials: each run returns to the start, rests, steps."""
+        return trials * len(self.targets) * self.runs_per_target * (2.0 + self.duration)
+
+
+@dataclass
+class Trial:
+    index: int
+    stage: str  # 'start', 'kp', 'ki', 'kd', 'ka', 'margin', 'backoff'
+    values: dict  # the tuned gains and filters
+    probe: str  # 'nominal', 'extra_delay=1', 'gain_scale=1.5'
+    score_um: float  # worst over the rates of the mean max |e|
+    worst_um: float  # worst run
+    vibration_um: float  # worst mean half-range (residual vibration)
+    steady_um: float  # worst mean |steady error|
+    residual_hz: float  # highest residual vibration frequency seen
+    trips: int
+    stable: bool
+    per_rate: dict = field(default_factory=dict)  # rate -> mean max |e| [um]
+
+    def line(self) -> str:
+        gains = ' '.join(f'{k.split(".")[-1]}={v:.4g}' for k, v in self.values.items())
+        verdict = 'stable' if self.stable else f'UNSTABLE ({self.trips} trips)'
+        return (
+            f'{self.stage:<8}{self.probe:<16}{gains}: mean {self.score_um:.3f} um, worst '
+            f'{self.worst_um:.3f} um, vibration {self.vibration_um:.3f} um, f_v '
+            f'{self.residual_hz:.0f} Hz, {verdict}'
+        )
+
+    def record(self) -> dict:
+        return dict(
+            index=self.index,
+            stage=self.stage,
+            probe=self.probe,
+            score_um=round(self.score_um, 4),
+            worst_um=round(self.worst_um, 4),
+            vibration_um=round(self.vibration_um, 4),
+            steady_um=round(self.steady_um, 4),
+            residual_hz=round(self.residual_hz, 1),
+            trips=self.trips,
+            stable=self.stable,
+            **{k: float(f'{v:.5g}') for k, v in self.values.items()},
+        )
+
+
+@dataclass
+class TuningResult:
+    values: dict  # chosen gains and filters (flat controller parameter names)
+    start: dict  # where the search started
+    trials: list  # [Trial]
+    margin_met: bool
+    reason: str  # why these won, in words
+    rates: tuple
+
+    def best_nominal(self) -> Trial:
+        return min(
+            (t for t in self.trials if t.probe == 'nominal' and t.values == self.values),
+            key=lambda t: t.score_um,
+        )
+
+
+class TuningBudget(Exception):
+    """The trial budget ran out; the search keeps the best so far."""
+
+
+def derivative_cutoff_for(residual_hz: float, rate: float, s: TuningSettings) -> float:
+    """The paper's f_d = 10 f_vmax, kept below a fraction of the Nyquist frequency."""
+    nyquist_cap = s.nyquist_fraction * 0.5 * rate
+    wanted = s.residual_factor * residual_hz if residual_hz > 0.0 else nyquist_cap
+    return float(min(max(wanted, s.cutoff_floor), nyquist_cap))
+
+
+def dominant_frequency(e: np.ndarray, rate: float) -> float:
+    """[Hz] the strongest frequency of the error (mean removed), 0 if it is flat."""
+    e = np.asarray(e, dtype=float)
+    e = e - e.mean()
+    if e.size < 8 or not np.any(e):
+        return 0.0
+    spectrum = np.abs(np.fft.rfft(e * np.hanning(e.size)))
+    spectrum[0] = 0.0
+    k = int(np.argmax(spectrum))
+    return float(k * rate / e.size)
+
+
+def with_values(base: ControllerConfig, values: dict) -> ControllerConfig:
+    """``base`` with some flat parameters replaced, validated as a whole."""
+    flat = flatten(base.source)
+    flat.update(values)
+    return load_config_dict(flat)
+
+
+class Tuner:
+    def __init__(
+        self,
+        base: ControllerConfig,
+        runner: TrialRunner,
+        rates,
+        settings: TuningSettings | None = None,
+        progress: Callable[[str], None] | None = None,
+    ):
+        if base.variant != 'proposed':
+            base = load_config_dict(flatten(base.source), 'proposed')
+        self.base = base
+        self.runner = runner
+        self.rates = tuple(float(r) for r in rates)
+        if not self.rates:
+            raise ValueError('tuning: no sample rate to design for')
+        self.s = settings or TuningSettings()
+        self.progress = progress or (lambda line: None)
+        self.trials: list[Trial] = []
+        self.cache: dict = {}
+        n = self.s.runs_per_target
+        self.targets = np.repeat(np.array(self.s.targets, dtype=float), n)
+        self.seeds = np.tile(np.arange(n), len(self.s.targets))
+        outer = sorted(set(self.s.targets), key=abs)[-2:]
+        self.probe_runs = (np.array(outer, dtype=float), np.zeros(len(outer), dtype=int))
+
+    # --- trials ---
+    def evaluate(self, values: dict, stage: str, probe: tuple = ('nominal', 0, 1.0)) -> Trial:
+        key = (tuple(sorted(values.items())), probe)
+        if key in self.cache:
+            return self.cache[key]
+        if len(self.trials) >= self.s.max_trials:
+            raise TuningBudget()
+        name, delay, scale = probe
+        cfg = with_values(self.base, values)
+        scores, worst, vib, steady, freq, trips, per_rate = [], 0.0, [], [], 0.0, 0, {}
+        # the margin probes ask stable or not: the two outermost targets, one run each, suffice
+        targets, seeds = (self.targets, self.seeds) if name == 'nominal' else self.probe_runs
+        for rate in self.rates:
+            m = self.runner(cfg, rate, targets, seeds, delay, scale)
+            scores.append(float(np.mean(m.max_abs_error)))
+            per_rate[rate] = round(scores[-1] * 1e6, 4)
+            worst = max(worst, float(np.max(m.max_abs_error)))
+            vib.append(float(np.mean(m.half_range)))
+            steady.append(float(np.mean(np.abs(m.steady_error))))
+            freq = max(freq, float(np.max(m.residual_hz)))
+            trips += int(np.count_nonzero(m.faulted))
+        stable = trips == 0 and worst < self.s.stable_limit and math.isfinite(worst)
+        t = Trial(
+            len(self.trials) + 1,
+            stage,
+            dict(values),
+            name,
+            max(scores) * 1e6,
+            worst * 1e6,
+            max(vib) * 1e6,
+            max(steady) * 1e6,
+            freq,
+            trips,
+            stable,
+            per_rate,
+        )
+        self.trials.append(t)
+        self.cache[key] = t
+        self.progress(f'trial {t.index:>3}/{self.s.max_trials} {t.line()}')
+        return t
+
+    @staticmethod
+    def better(a: Trial, b: Trial, improvement: float) -> bool:
+        """a beats b: stable where b is not, or a score lower by the improvement fraction."""
+        if a.stable != b.stable:
+            return a.stable
+        return a.score_um < b.score_um * (1.0 - improvement)
+
+    def line_search(self, best: Trial, stage: str, keys: tuple) -> Trial:
+        """Multiply ``keys`` (together) by the step factor while the score improves."""
+        f = self.s.step_factor
+        for direction in (f, 1.0 / f):
+            moved = False
+            current = best
+            for _ in range(self.s.max_steps):
+                values = dict(current.values)
+                for k in keys:
+                    values[k] = values[k] * direction
+                trial = self.evaluate(values, stage)
+                if not trial.stable or not self.better(trial, current, self.s.improvement):
+                    break  # back off: this direction got worse or unstable
+                if not self.margin(trial.values, 'margin')[0]:
+                    break  # better, but without the margin: not a step to take
+                current, moved = trial, True
+            if moved:
+                return current
+        return best
+
+    def margin(self, values: dict, stage: str) -> tuple[bool, list]:
+        probes = [
+            (f'extra_delay={self.s.margin_delay}', self.s.margin_delay, 1.0),
+            (f'gain_scale={self.s.margin_gain:g}', 0, self.s.margin_gain),
+        ]
+        out = [self.evaluate(values, stage, p) for p in probes]
+        return all(t.stable for t in out), out
+
+    # --- the procedure ---
+    def run(self) -> TuningResult:
+        base = self.base
+        # from the paper's Table 1 (the schema's defaults), whatever the base file holds,
+        # so that a re-run does not depend on what an earlier one chose
+        start = {
+            'proposed.kp': CONTROLLER_SCHEMA['proposed.kp'].default,
+            'proposed.ki': CONTROLLER_SCHEMA['proposed.ki'].default,
+            'proposed.kd': CONTROLLER_SCHEMA['proposed.kd'].default,
+            'proposed.ka': 0.0,  # step 3 adds it
+            'derivative_cutoff': min(
+                base.derivative_cutoff, derivative_cutoff_for(0.0, min(self.rates), self.s)
+            ),
+            'acceleration_cutoff': min(
+                base.acceleration_cutoff, derivative_cutoff_for(0.0, min(self.rates), self.s)
+            ),
+        }
+        notes = []
+        best = None
+        try:
+            best = self.evaluate(start, 'start')
+            backoffs = 0
+            while backoffs < self.s.max_backoffs and not (
+                best.stable and self.margin(best.values, 'margin')[0]
+            ):
+                # back off until the starting point holds with its margin: a search from
+                # an unstable point learns nothing (and on a rig, every trial would trip)
+                backoffs += 1
+                values = {
+                    k: (v * self.s.backoff if k in TUNED else v) for k, v in best.values.items()
+                }
+                best = self.evaluate(values, 'backoff')
+            if backoffs:
+                notes.append(
+                    f"Table 1's gains lacked the margin here and were scaled by "
+                    f'{self.s.backoff:g}^{backoffs} before the search'
+                )
+            # step 2.1: Kp with Ki (integral time kept), then Ki alone
+            best = self.line_search(best, 'kp', ('proposed.kp', 'proposed.ki'))
+            best = self.line_search(best, 'ki', ('proposed.ki',))
+            # step 2.1: f_d from the residual vibration, then Kd
+            fd = derivative_cutoff_for(best.residual_hz, min(self.rates), self.s)
+            if abs(fd - best.values['derivative_cutoff']) > 0.05 * fd:
+                values = dict(best.values, derivative_cutoff=fd, acceleration_cutoff=fd)
+                trial = self.evaluate(values, 'f_d')
+                if (
+                    trial.stable
+                    and trial.score_um <= best.score_um * 1.1
+                    and self.margin(trial.values, 'margin')[0]
+                ):
+                    best = trial
+                    notes.append(
+                        f'f_d = {fd:.0f} Hz from the residual vibration '
+                        f'({best.residual_hz:.0f} Hz measured)'
+                    )
+            best = self.line_search(best, 'kd', ('proposed.kd',))
+            # step 3: acceleration feedback, from none: the reference, then less of it
+            for fraction in (1.0, 0.5, 0.25):
+                values = dict(best.values, **{'proposed.ka': self.s.ka_reference * fraction})
+                trial = self.evaluate(values, 'ka')
+                if (
+                    trial.stable
+                    and self.better(trial, best, self.s.improvement)
+                    and self.margin(trial.values, 'margin')[0]
+                ):
+                    best = self.line_search(trial, 'ka', ('proposed.ka',))
+                    break
+        except TuningBudget:
+            notes.append(f'the trial budget ({self.s.max_trials}) ran out; the best so far kept')
+            # best is the last set accepted with its margin
+        try:
+            margin_met = best.stable and self.margin(best.values, 'margin')[0]
+        except TuningBudget:
+            margin_met = False
+            notes.append('the trial budget ran out before the margin check')
+        reason = (
+            f'lowest mean max |e| ({best.score_um:.3f} um over {len(self.targets)} runs'
+            f' at {", ".join(f"{r:g}" for r in self.rates)} Hz) among '
+            f'{sum(t.probe == "nominal" for t in self.trials)} stable-checked gain sets'
+            + (
+                f'; margin met (+{self.s.margin_delay} sample, x{self.s.margin_gain:g})'
+                if margin_met
+                else '; MARGIN NOT MET'
+            )
+            + ('; ' + '; '.join(notes) if notes else '')
+        )
+        return TuningResult(best.values, start, self.trials, margin_met, reason, self.rates)
+
+
+def tune(base, runner, rates, settings=None, progress=None) -> TuningResult:
+    return Tuner(base, runner, rates, settings, progress).run()
+
+
+def tuned_parameters(result: TuningResult) -> dict:
+    """The flat controller parameters the tuning chose, rounded for a file."""
+    out = {}
+    for k, v in result.values.items():
+        p = CONTROLLER_SCHEMA[k]
+        out[k] = float(f'{v:.4g}') if p.type is float else v
+    return out
+
+
+__all__ = [
+    'TrialMetrics',
+    'TrialRunner',
+    'TuningSettings',
+    'Trial',
+    'TuningResult',
+    'Tuner',
+    'tune',
+    'tuned_parameters',
+    'dominant_frequency',
+    'derivative_cutoff_for',
+    'with_values',
+]

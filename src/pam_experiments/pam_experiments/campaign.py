@@ -1,0 +1,370 @@
+"""The robustness campaign (issue 13): the whole design procedure, untouched, on
+random plants around the default, at each design rate, then Table 2 there.
+
+    python -m pam_experiments.campaign --plants N --seed S [--rates 1000,10000]
+        [--scheduler tcp://host:8786] [--workers 2] [--out results/campaign]
+    (make campaign ARGS="--plants 200 --seed 1")
+
+Each plant is one Dask task, deterministic from (seed, index): the plant is
+drawn from ``RANGES`` with numpy's generator seeded by both, the procedure
+(calibrate_offline: open-loop plan, fits, closed-loop tuning with its
+margin) runs at each rate, then the Table 2 protocol at that rate. Tasks run
+on a dask.distributed LocalCluster (one single-threaded worker per core) by
+default, or on any scheduler by address, so a lab cluster runs it unchanged
+(its workers need this workspace installed). A result is appended to
+``<out>/results.jsonl`` the moment it arrives: a crash loses nothing done, and
+a re-run with the same seed skips what is there. The report (the
+distribution, the worst plants with their parameters, a figure) is printed
+and written as ``<out>/report.md`` and ``<out>/campaign.png``. Every figure
+is offline (compiled sim), no clock involved but the wall time printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from pam_common import paper
+
+# What differs between real rigs, and by how much. kind: 'rel' a factor uniform
+# in [1 - a, 1 + a]; 'log' a factor log-uniform in [low, high]; 'abs' the value
+# uniform in [low, high] (SI).
+RANGES = {
+    'mass': ('rel', 0.4, None, 'another mover or payload: 1.05-2.45 kg'),
+    'damping': ('rel', 0.4, None, 'guide lubrication and temperature'),
+    'coulomb_friction': ('rel', 0.4, None, 'guide preload, wear, lubrication'),
+    'static_friction': ('rel', 0.4, None, 'the same (kept >= 1.05 x the Coulomb level)'),
+    'muscle_volume': ('rel', 0.4, None, 'another muscle size or length'),
+    'tube_volume': ('rel', 0.4, None, 'tube length and fittings of each installation'),
+    'valve_max_area': ('rel', 0.4, None, 'another valve size or supply line'),
+    'valve_edge_width': ('log', 0.5, 2.0, "spool overlap and clearance: each valve's own"),
+    'valve_bandwidth': ('rel', 0.4, None, 'another valve, or its supply pressure'),
+    'supply_pressure': ('abs', 4.0e5, 6.0e5, 'the shop air: 0.4-0.6 MPa'),
+    'a1': ('rel', 0.2, None, 'muscle batch and braid angle (the contraction slope follows)'),
+    'b0': ('rel', 0.2, None, 'muscle stiffness: batch, pre-strain'),
+    'creep_stiffness': ('rel', 0.3, None, 'rubber compound and temperature'),
+    'creep_time': ('log', 0.5, 2.0, 'rubber compound and temperature'),
+    'pressure_resolution': ('log', 0.5, 2.0, 'another pressure sensor or ADC'),
+    'pressure_noise': ('log', 0.5, 2.0, 'sensor, cabling, grounding'),
+    'command_noise': ('log', 0.5, 2.0, 'the DAC and the valve driver'),
+    'supply_ripple': ('log', 0.5, 2.0, 'compressor and regulator'),
+    'encoder_resolution': ('choice', (5.0e-8, 1.0e-7), None, 'a 50 or a 100 nm scale'),
+}
+
+STABLE_LIMIT_UM = 5.0  # a plant is stable at a rate when no Table 2 run exceeds this
+GOAL_UM = 1.0
+
+
+@dataclass(frozen=True)
+class CampaignSettings:
+    rates: tuple = (1000.0, 10000.0)
+    table2_runs: int = 3  # runs per Table 2 target
+    max_trials: int = 30  # tuning budget per plant and rate
+    trial_runs: int = 1  # runs per tuning target
+    quick_plan: bool = False  # the full open-loop plan by default
+
+
+def draw_plant(seed: int, index: int):
+    """(PlantParams, the drawn values) of plant ``index`` of campaign ``seed``."""
+    from pam_sim.params import PlantParams
+
+    base = PlantParams.default()
+    rng = np.random.default_rng([int(seed), int(index)])
+    drawn = {}
+    for name, (kind, a, b, _why) in RANGES.items():
+        value = getattr(base, name)
+        if kind == 'rel':
+            drawn[name] = value * rng.uniform(1.0 - a, 1.0 + a)
+        elif kind == 'log':
+            drawn[name] = value * math.exp(rng.uniform(math.log(a), math.log(b)))
+        elif kind == 'abs':
+            drawn[name] = rng.uniform(a, b)
+        else:
+            drawn[name] = a[int(rng.integers(len(a)))]
+    # an ideal muscle has dV/deps = a1 (F = P dV/deps): the two move together
+    drawn['volume_per_contraction'] = base.volume_per_contraction * drawn['a1'] / base.a1
+    drawn['static_friction'] = max(drawn['static_friction'], 1.05 * drawn['coulomb_friction'])
+    drawn = {k: float(f'{v:.6g}') for k, v in drawn.items()}
+    return base.replace(**drawn), drawn
+
+
+def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
+    """One task: the procedure and Table 2 at each rate on one random plant."""
+    import numba
+
+    numba.set_num_threads(1)  # one core per task: the cluster's workers are the parallelism
+    from pam_controller.calibration.design import analyse, design_parameters
+    from pam_controller.calibration.fitting import FitError
+    from pam_controller.calibration.plan import QUICK, CalibrationPlan
+    from pam_controller.calibration.tuning import TuningSettings
+    from pam_controller.config import load_config_dict
+
+    from .calibrate_offline import OfflineTrials, make_tuning, run_offline
+    from .offline import run_positioning
+
+    t0 = time.perf_counter()
+    plant, drawn = draw_plant(seed, index)
+    record = dict(seed=seed, index=index, plant=drawn, rates={})
+    plan = CalibrationPlan(**(QUICK if settings.quick_plan else {}))
+    tuning = TuningSettings(max_trials=settings.max_trials, runs_per_target=settings.trial_runs)
+    plant_seed = int(seed) * 100003 + int(index)
+    # the open-loop relations (S, C_PV, D) do not depend on the loop's rate: measured
+    # once per plant, at the first rate; the closed-loop design is per rate
+    try:
+        recs = run_offline(plant, plan, settings.rates[0], plant_seed)
+        result = analyse(plan, recs, plant.encoder_resolution)
+    except FitError as exc:
+        result = None
+        record['error'] = f'the procedure could not fit: {exc}'
+    for rate in settings.rates:
+        out = dict(stable=False, below_goal=False)
+        record['rates'][f'{rate:g}'] = out
+        if result is None:
+            out['error'] = record['error']
+            continue
+        hook = make_tuning(
+            OfflineTrials(plant, tuning, plant_seed), [rate], tuning, progress=lambda _: None
+        )
+        params, _lines, margin_met = design_parameters(result, plan, rate, 'campaign', '', hook)
+        cfg = load_config_dict(params, 'proposed')
+        n = settings.table2_runs
+        targets = np.repeat(np.array(paper.TABLE2_TARGETS), n)
+        runs = run_positioning(
+            plant,
+            cfg,
+            targets,
+            np.tile(np.arange(n), len(paper.TABLE2_TARGETS)) + plant_seed + 1000,
+            sample_rate=rate,
+        )
+        m = runs.max_abs_error.reshape(len(paper.TABLE2_TARGETS), n) * 1e6
+        means = m.mean(axis=1)
+        trials = params['provenance']['tuning_trials']
+        out.update(
+            mean_um=[round(float(v), 4) for v in means],
+            worst_mean_um=round(float(means.max()), 4),
+            worst_run_um=round(float(m.max()), 4),
+            trips=int(runs.faulted.sum()),
+            stable=bool(runs.faulted.sum() == 0 and m.max() < STABLE_LIMIT_UM),
+            below_goal=bool(means.max() < GOAL_UM),
+            margin_met=bool(margin_met),
+            gains={k: params['proposed'][k] for k in ('kp', 'ki', 'kd', 'ka')},
+            derivative_cutoff=params['derivative_cutoff'],
+            trials=trials.count('index:'),
+        )
+    record['seconds'] = round(time.perf_counter() - t0, 2)
+    return record
+
+
+# --- the results file ---------------------------------------------------------
+def load_results(path: Path, seed: int) -> dict:
+    """{index: record} of the results already in ``path`` for ``seed``."""
+    done = {}
+    if path.is_file():
+        for line in path.read_text().splitlines():
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError:
+                continue  # a line cut by a crash: that plant is run again
+            if r.get('seed') == seed:
+                done[r['index']] = r
+    return done
+
+
+def run_campaign(
+    plants: int,
+    seed: int,
+    settings: CampaignSettings,
+    out: Path,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    progress=print,
+) -> list[dict]:
+    """Run what is not yet in ``out/results.jsonl`` on Dask; return every record."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / 'results.jsonl'
+    done = load_results(path, seed)
+    todo = [i for i in range(plants) if i not in done]
+    progress(
+        f'campaign seed {seed}: {plants} plants at {", ".join(f"{r:g}" for r in settings.rates)}'
+        f' Hz; {len(done)} already in {path}, {len(todo)} to run'
+    )
+    if todo:
+        cluster = None
+        if scheduler:
+            client = Client(scheduler)
+        else:
+            n = workers or os.cpu_count() or 1
+            cluster = LocalCluster(
+                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
+            )
+            client = Client(cluster)
+        progress(
+            f'dask: {client.scheduler.address if scheduler else "LocalCluster"}, '
+            f'{len(client.scheduler_info()["workers"])} workers'
+        )
+        t0 = time.perf_counter()
+        try:
+            futures = [client.submit(run_plant, seed, i, settings, pure=False) for i in todo]
+            with path.open('a') as f:
+                for k, fut in enumerate(as_completed(futures), 1):
+                    r = fut.result()
+                    f.write(json.dumps(r) + '\n')
+                    f.flush()
+                    done[r['index']] = r
+                    if k % max(1, len(todo) // 20) == 0 or k == len(todo):
+                        rate = k / (time.perf_counter() - t0)
+                        progress(
+                            f'  {k}/{len(todo)} plants ({rate * 3600:.0f} per hour wall, '
+                            f'{r["seconds"]:.1f} s for plant {r["index"]})'
+                        )
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    return [done[i] for i in range(plants)]
+
+
+# --- the report ---------------------------------------------------------------
+def summarize(records: list[dict], rates) -> dict:
+    out = {}
+    for rate in rates:
+        key = f'{rate:g}'
+        rs = [r['rates'].get(key, {}) for r in records]
+        worst = np.array([x.get('worst_mean_um', math.inf) for x in rs])
+        out[key] = dict(
+            plants=len(rs),
+            below_goal=float(np.mean([x.get('below_goal', False) for x in rs])),
+            stable=float(np.mean([x.get('stable', False) for x in rs])),
+            margin_met=float(np.mean([x.get('margin_met', False) for x in rs])),
+            median_worst_mean_um=float(np.median(worst)),
+            p95_worst_mean_um=float(np.percentile(worst, 95)),
+        )
+    return out
+
+
+def worst_plants(records, rate, n=5):
+    key = f'{rate:g}'
+    return sorted(records, key=lambda r: -r['rates'].get(key, {}).get('worst_mean_um', math.inf))[
+        :n
+    ]
+
+
+def report(records, settings: CampaignSettings, out: Path, wall: float | None = None) -> str:
+    summary = summarize(records, settings.rates)
+    lines = [
+        f'# Robustness campaign: {len(records)} random plants',
+        '',
+        'Each plant: the design procedure untouched (open-loop plan, fits, closed-loop tuning '
+        f'with its margin) at each rate, then Table 2 ({settings.table2_runs} runs per target) '
+        'at that rate; offline (compiled sim).',
+        '',
+        '| rate [Hz] | below 1 um (all 7 means) | stable (no run > 5 um, no trip) | '
+        'margin met | median worst mean [um] | 95th pct [um] |',
+        '|---|---|---|---|---|---|',
+    ]
+    for key, s in summary.items():
+        lines.append(
+            f'| {key} | {100 * s["below_goal"]:.1f} % | {100 * s["stable"]:.1f} % | '
+            f'{100 * s["margin_met"]:.1f} % | {s["median_worst_mean_um"]:.3f} | '
+            f'{s["p95_worst_mean_um"]:.3f} |'
+        )
+    seconds = [r.get('seconds', 0.0) for r in records]
+    lines += [
+        '',
+        f'CPU per plant (all rates, one core): median {np.median(seconds):.1f} s, max '
+        f'{np.max(seconds):.1f} s' + (f'; wall {wall:.0f} s for this run' if wall else ''),
+        '',
+        'Goals (printed, not asserted): >= 95 % below 1 um at 10 kHz; 100 % stable at every rate.',
+    ]
+    for rate in settings.rates:
+        lines += ['', f'Worst plants at {rate:g} Hz (their draws, relative to config/plant.yaml):']
+        for r in worst_plants(records, rate):
+            x = r['rates'].get(f'{rate:g}', {})
+            lines.append(
+                f'- plant {r["index"]}: worst mean {x.get("worst_mean_um", math.nan):.3f} um, '
+                f'worst run {x.get("worst_run_um", math.nan):.3f} um, trips '
+                f'{x.get("trips", "-")}, gains {x.get("gains", x.get("error", ""))}; '
+                + ', '.join(f'{k}={v:g}' for k, v in _relative(r['plant']).items())
+            )
+    text = '\n'.join(lines) + '\n'
+    (out / 'report.md').write_text(text)
+    _figure(records, settings.rates, out / 'campaign.png')
+    return text
+
+
+def _relative(drawn: dict) -> dict:
+    from pam_sim.params import PlantParams
+
+    base = PlantParams.default()
+    return {
+        k: round(v / getattr(base, k), 3) if k != 'supply_pressure' else v
+        for k, v in drawn.items()
+        if k != 'volume_per_contraction'
+    }
+
+
+def _figure(records, rates, path: Path):
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for rate in rates:
+        w = np.sort(
+            [r['rates'].get(f'{rate:g}', {}).get('worst_mean_um', np.nan) for r in records]
+        )
+        ax.step(w, np.arange(1, w.size + 1) / w.size, where='post', label=f'{rate:g} Hz')
+    ax.axvline(GOAL_UM, color='k', ls='--', lw=0.8, label='1 um')
+    ax.set_xscale('log')
+    ax.set(
+        xlabel='worst Table 2 mean of the plant [um]',
+        ylabel='fraction of plants',
+        title=f'Robustness campaign: {len(records)} random plants',
+    )
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--plants', type=int, default=200, help='random plants (default 200)')
+    ap.add_argument('--seed', type=int, default=1, help='campaign seed (default 1)')
+    ap.add_argument('--rates', default='1000,10000', help='design rates [Hz], comma separated')
+    ap.add_argument('--scheduler', default=None, help='a Dask scheduler address; default: local')
+    ap.add_argument('--workers', type=int, default=None, help='LocalCluster workers (cores)')
+    ap.add_argument('--out', default='results/campaign', help='results folder')
+    ap.add_argument('--table2-runs', type=int, default=CampaignSettings.table2_runs)
+    ap.add_argument('--max-trials', type=int, default=CampaignSettings.max_trials)
+    ap.add_argument('--quick-plan', action='store_true', help='the short open-loop plan')
+    args = ap.parse_args(argv)
+    try:
+        if args.plants < 1:
+            raise ValueError('--plants must be at least 1')
+        rates = tuple(float(r) for r in args.rates.split(','))
+        settings = CampaignSettings(rates, args.table2_runs, args.max_trials, 1, args.quick_plan)
+    except ValueError as exc:
+        print(f'campaign: {exc}', file=sys.stderr)
+        return 2
+    out = Path(args.out) / f'seed{args.seed}'
+    t0 = time.perf_counter()
+    records = run_campaign(args.plants, args.seed, settings, out, args.scheduler, args.workers)
+    print(report(records, settings, out, time.perf_counter() - t0))
+    print(f'wrote {out / "report.md"}, {out / "campaign.png"}, {out / "results.jsonl"}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
