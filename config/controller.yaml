@@ -1,52 +1,189 @@
-# Parameters of pam_controller's controller_node: the reaching/following
-# controller of the paper (section 3, Fig. 9-11). SI units (REP 103); the
-# paper's values in its own units are in the comments.
-# The tables S, C_PV and D are measured relations (section 3.2), not a model.
-# These were measured on the default simulated plant (config/plant.yaml) by
-# `make calibrate` (pam_controller calibrate --offline: staircase of u in
-# 0.1 V stairs of 1 s, up and down; sinusoids at -0.5/0/+0.5 V, 5 and 10 Hz,
-# 5-50 mV); the full provenance is in the file that command writes.
-# Compensator D keeps the paper's eq. (4), which the measurement confirms (below).
+# Controller parameters measured by the design procedure of the paper
+# (section 3.2): S from the static x-u staircase (Fig. 5a), C_PV from P1-P2 vs u
+# (Fig. 5b, 13), Compensator D from the amplitude relation (Fig. 8, eq. 3-4).
+# Kp, Ki, Kd, f_d and Ka by its closed-loop trials (steps 2.1 and 3) where
+# provenance.tuning says so. Written by pam_controller calibrate; SI units.
 controller_node:
   ros__parameters:
-    sample_rate: 1000.0         # [Hz] encoder rate the controller is discretised for (the source's rate)
-    variant: "proposed"        # "proposed", "pid" (conventional baseline) or "proposed_linear_d"
-    position_min: -1.0e-3      # [m] working range: targets outside it are rejected
-    position_max: 1.0e-3       # [m]
-    voltage_limit: 2.0         # [V] output saturation (anti-windup by conditional integration)
-    safe_voltage: 0.0          # [V] command in IDLE and FAULT (valve centre)
-    encoder_timeout_periods: 20  # [samples] no encoder sample for this many periods -> FAULT
-    reach_time: 0.6            # [s] reaching phase length after a target change (Fig. 10: i Ts >= reach_time)
-    switch_band: 2.0e-6        # [m] switch earlier once |e| <= band for switch_count samples; 0 disables
-    switch_count: 50           # [samples]
-    derivative_cutoff: 300.0   # [Hz] f_d, low-pass of the derivative (paper 3.2)
-    acceleration_cutoff: 300.0 # [Hz] low-pass of the acceleration estimate
-    pid:                       # conventional PID baseline, u = Kp e + Ki int(e) - Kd v   (Table 1)
-      kp: 1200.0               # [V/m]       (1.2 V/mm)
-      ki: 3.0e+4               # [V/(m s)]   (30 V/(mm s))
-      kd: 5.0                  # [V s/m]     (0.005 V s/mm)
-    proposed:                  # Fig. 11 (Table 1)
-      kp: 4.0                  # [1]         (4: position amplitude per error)
-      ki: 4.0e+10              # [Pa/(m s)]  (40 MPa/(mm s)), bypasses D
-      kd: 0.15                 # [s]         (0.15)
-      ka: 1.25e+5              # [Pa/(m/s^2)] acceleration feedback at the pressure node (step 3 of 3.2,
-                               # tuned on the sim: 1.25e5 takes ~0.3 um off Table 2; at 1 kHz 1.5e5 had a
-                               # 20 um excursion in 140 runs and 2e5 is unstable)
+    sample_rate: 1000.0
+    variant: proposed
+    position_min: -0.001
+    position_max: 0.001
+    voltage_limit: 2.0
+    safe_voltage: 0.0
+    encoder_timeout_periods: 20
+    reach_time: 0.6
+    switch_band: 2.0e-06
+    switch_count: 50
+    derivative_cutoff: 300.0
+    acceleration_cutoff: 300.0
+    pid:
+      kp: 1200.0
+      ki: 30000.0
+      kd: 5.0
+    proposed:
+      kp: 2.263
+      ki: 22630000000.0
+      kd: 0.12
+      ka: 88390.0
     tables:
-      # Feed-forward element S (Fig. 5a inverted): position [m] -> voltage [V]
-      # (up and down branches averaged; fitted monotone)
-      feedforward_position: [-1.42030e-03, -1.38938e-03, -1.34261e-03, -1.27739e-03, -1.17965e-03, -1.04106e-03, -8.63375e-04, -6.50280e-04, -4.31923e-04, -2.14632e-04, 2.26000e-08, 2.14323e-04, 4.31466e-04, 6.50709e-04, 8.64039e-04, 1.03956e-03, 1.17949e-03, 1.27691e-03, 1.34316e-03, 1.38827e-03, 1.41934e-03]
-      feedforward_voltage: [-1.000, -0.900, -0.800, -0.700, -0.600, -0.500, -0.400, -0.300, -0.200, -0.100, 0.000, 0.100, 0.200, 0.300, 0.400, 0.500, 0.600, 0.700, 0.800, 0.900, 1.000]
-      # C_PV (Fig. 13): linearised pressure-to-voltage gain [V/Pa]
-      # (least squares of P1-P2 against u over |u| <= 1 V: 0.451 MPa/V)
-      cpv_gain: 2.21490e-06
-      # Compensator D (eq. 4): inside +/-band slope (step/band + slope),
-      # outside slope with the dead-zone step. The paper's eq. (4): 0.4 MPa/mm,
-      # 0.002 MPa, 0.1 um. The sinusoids measure 0.402 MPa/mm and
-      # 0.0014 MPa here; the measured dead zone is below the pressure that
-      # overcomes the guide's friction (a1 x F_c = 0.002 MPa), and with it 3 of
-      # 120 runs at +/-1 mm reach 1.0-1.4 um against none with 0.002 (docs/plant.md).
-      compensator_band: 1.0e-7   # [m]   (0.0001 mm)
-      compensator_slope: 4.0e+8  # [Pa/m] (0.4 MPa/mm)
-      compensator_step: 2000.0   # [Pa]  (0.002 MPa)
-      compensator_span: 1.420e-03   # [m] end of the table (linear beyond)
+      feedforward_position:
+      - -0.001420298
+      - -0.001389383
+      - -0.001342608
+      - -0.001277393
+      - -0.001179651
+      - -0.001041062
+      - -0.0008633754
+      - -0.0006502799
+      - -0.0004319232
+      - -0.0002146322
+      - 2.26e-08
+      - 0.0002143226
+      - 0.0004314661
+      - 0.0006507085
+      - 0.0008640394
+      - 0.001039558
+      - 0.001179489
+      - 0.001276914
+      - 0.001343163
+      - 0.001388272
+      - 0.001419335
+      feedforward_voltage:
+      - -1.0
+      - -0.9
+      - -0.8
+      - -0.7
+      - -0.6
+      - -0.5
+      - -0.4
+      - -0.3
+      - -0.2
+      - -0.1
+      - 0.0
+      - 0.1
+      - 0.2
+      - 0.3
+      - 0.4
+      - 0.5
+      - 0.6
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      cpv_gain: 2.2149e-06
+      compensator_band: 1.0e-07
+      compensator_slope: 401976000.0
+      compensator_step: 1396.3
+      compensator_span: 0.00142
+    design_rates:
+    - 1000.0
+    provenance:
+      date: '2026-12-15T01:46:07+00:00'
+      source: library simulator (config/plant.yaml)
+      sample_rate_hz: 1000.0
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
+        \  0.005, 0.01, 0.02, 0.03, 0.05], sine_duration: 2.0, sine_frequencies: [5.0, 10.0],\n  sine_offsets:\
+        \ [-0.5, 0.0, 0.5], step: 0.1, voltage_limit: 2.0}"
+      fits: "{compensator: {dead_zone_pa: 1396.3413399976216, dead_zone_stderr: 109.01468570759786,\n\
+        \    points: 28, residual_rms_pa: 387.77213136809553, slope_pa_per_m: 401976449.7781887,\n   \
+        \ slope_stderr: 6988694.589383439}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149036436373067e-06,\n\
+        \    points: 21, residual_rms_pa: 39632.094341230666, stderr: 7.179694830562778e-08},\n  feedforward:\
+        \ {hysteresis_m: 3.553720000000002e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
+        \ 1.1, saturated_below_v: -1.1}}"
+      warnings: none
+      tuning: lowest mean max |e| (0.742 um over 12 runs at 1000 Hz) among 14 stable-checked gain sets;
+        margin met (+1 sample, x1.5); Table 1's gains lacked the margin here and were scaled by 0.8^1
+        before the search
+      tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
+        \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
+      tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
+        \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
+        \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
+        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0003, 0.0005,\n    0.001],\
+        \ window: [2.2, 4.2]}"
+      tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
+        7.0, score_um: 0.9417, stable: true, stage: start, steady_um: 0.0125, trips: 0, vibration_um:
+        0.85, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe:
+        extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0,
+        residual_hz: 0.5, score_um: 988.8, stable: false, stage: margin, steady_um: 988.4898, trips: 2,
+        vibration_um: 2.2, worst_um: 988.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        3, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp:
+        4.0, residual_hz: 0.5, score_um: 1510.85, stable: false, stage: margin, steady_um: 1507.7896,
+        trips: 2, vibration_um: 5.875, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 4, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
+        proposed.kp: 3.2, residual_hz: 6.0, score_um: 0.9833, stable: true, stage: backoff, steady_um:
+        0.0099, trips: 0, vibration_um: 0.8292, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 5, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
+        proposed.kp: 3.2, residual_hz: 3.0, score_um: 0.75, stable: true, stage: margin, steady_um: 0.0048,
+        trips: 0, vibration_um: 0.75, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 6, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
+        proposed.kp: 3.2, residual_hz: 6.5, score_um: 0.4, stable: true, stage: margin, steady_um: 0.0032,
+        trips: 0, vibration_um: 0.375, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 7, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 45255000000.0,
+        proposed.kp: 4.5255, residual_hz: 7.0, score_um: 0.9667, stable: true, stage: kp, steady_um: 0.0082,
+        trips: 0, vibration_um: 0.8083, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 8, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.8417, stable: true, stage: kp, steady_um: 0.022,
+        trips: 0, vibration_um: 0.7208, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 9, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 2.5, score_um: 1.45, stable: true, stage: margin, steady_um:
+        0.0333, trips: 0, vibration_um: 1.05, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 10, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 6.5, score_um: 1.0, stable: true, stage: margin, steady_um:
+        0.0311, trips: 0, vibration_um: 0.85, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 11, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 16000000000.0,
+        proposed.kp: 1.6, residual_hz: 3.5, score_um: 0.95, stable: true, stage: kp, steady_um: 0.0171,
+        trips: 0, vibration_um: 0.775, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 12, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.8583, stable: true, stage: ki, steady_um: 0.0142,
+        trips: 0, vibration_um: 0.7875, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 13, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 16000000000.0,
+        proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.8333, stable: true, stage: ki, steady_um: 0.0126,
+        trips: 0, vibration_um: 0.7125, worst_um: 1.1}, {acceleration_cutoff: 45.0, derivative_cutoff:
+        45.0, index: 14, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 5.0, score_um: 1.2333, stable: true, stage: f_d, steady_um:
+        0.0182, trips: 0, vibration_um: 1.0292, worst_um: 1.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 15, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.16971, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.0, score_um: 0.8417, stable: true, stage: kd, steady_um: 0.0241,
+        trips: 0, vibration_um: 0.625, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 16, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.084853, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 1.0417, stable: true, stage: kd, steady_um: 0.0098,
+        trips: 0, vibration_um: 0.8667, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 17, probe: nominal, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 3.0, score_um: 0.6917, stable: true, stage: ka, steady_um: 0.0131,
+        trips: 0, vibration_um: 0.4708, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 18, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki:
+        22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.1, stable: true, stage: margin,
+        steady_um: 0.0103, trips: 0, vibration_um: 1.0, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 19, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki:
+        22627000000.0, proposed.kp: 2.2627, residual_hz: 0.5, score_um: 1510.85, stable: false, stage:
+        margin, steady_um: 1507.8043, trips: 2, vibration_um: 5.8, worst_um: 1511.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 20, probe: nominal, proposed.ka: 62500.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7583, stable:
+        true, stage: ka, steady_um: 0.0201, trips: 0, vibration_um: 0.6, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 21, probe: extra_delay=1, proposed.ka: 62500.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.1, stable:
+        true, stage: margin, steady_um: 0.0358, trips: 0, vibration_um: 1.025, worst_um: 1.1}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 22, probe: gain_scale=1.5, proposed.ka: 62500.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 5.0, score_um: 0.8, stable:
+        true, stage: margin, steady_um: 0.0166, trips: 0, vibration_um: 0.625, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 23, probe: nominal, proposed.ka: 88388.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7417, stable:
+        true, stage: ka, steady_um: 0.0185, trips: 0, vibration_um: 0.5583, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 24, probe: extra_delay=1, proposed.ka: 88388.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.0, stable:
+        true, stage: margin, steady_um: 0.0223, trips: 0, vibration_um: 0.9, worst_um: 1.1}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 25, probe: gain_scale=1.5, proposed.ka: 88388.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.85, stable:
+        true, stage: margin, steady_um: 0.0119, trips: 0, vibration_um: 0.625, worst_um: 0.9}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 26, probe: nominal, proposed.ka: 125000.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.0, score_um: 0.6917, stable:
+        true, stage: ka, steady_um: 0.0131, trips: 0, vibration_um: 0.4708, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 27, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.1, stable:
+        true, stage: margin, steady_um: 0.0103, trips: 0, vibration_um: 1.0, worst_um: 1.3}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 28, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
+        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 0.5, score_um: 1510.85, stable:
+        false, stage: margin, steady_um: 1507.8043, trips: 2, vibration_um: 5.8, worst_um: 1511.2}]'

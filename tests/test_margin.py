@@ -36,15 +36,23 @@ def test_no_probe_changes_nothing(plant, proposed):
     assert np.array_equal(a.max_abs_error, b.max_abs_error)
 
 
-def test_one_sample_of_delay_breaks_the_shipped_gains_at_1khz_not_at_10khz(plant, proposed):
-    """The shipped file is the paper's 10 kHz design: one extra sample of command
-    delay at 1 kHz is 1 ms, more than it tolerates (the loop trips)."""
+def test_one_sample_of_delay_breaks_the_fixed_gains_at_1khz_not_the_1khz_design(plant, proposed):
+    """Table 1's gains (with Ka) are a 10 kHz design: one extra sample of command
+    delay at 1 kHz is 1 ms, more than they tolerate (the loop trips). The shipped
+    1 kHz file, made by the procedure with its margin, holds the same probes;
+    at 10 kHz the fixed gains tolerate them."""
+    from test_tuning import FIXED_GAINS
+
+    from pam_controller.calibration.tuning import with_values
     from pam_experiments.margin import check_margin
 
-    slow = check_margin(plant, proposed, 1000.0, runs=1, targets=TARGETS)
-    fast = check_margin(plant, proposed, 10000.0, runs=1, targets=TARGETS)
+    fixed = with_values(proposed, FIXED_GAINS)
+    slow = check_margin(plant, fixed, 1000.0, runs=1, targets=TARGETS)
+    fast = check_margin(plant, fixed, 10000.0, runs=1, targets=TARGETS)
     assert not any(m.stable for m in slow) and all(m.trips for m in slow)
     assert all(m.stable for m in fast), fast
+    designed = check_margin(plant, proposed, 1000.0, runs=1, targets=TARGETS)
+    assert all(m.stable for m in designed), designed
 
 
 def test_the_delay_probe_delays_the_command_by_whole_samples(plant, proposed):

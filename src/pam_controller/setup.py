@@ -1,3 +1,5 @@
+import glob
+
 from setuptools import find_packages, setup
 
 package_name = 'pam_controller'
@@ -10,7 +12,8 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         # the parameter files live in the workspace's config/ (one place for people to edit)
-        ('share/' + package_name + '/config', ['../../config/controller.yaml']),
+        # controller.yaml is the 1 kHz design; controller_<rate>hz.yaml the other rates'
+        ('share/' + package_name + '/config', sorted(glob.glob('../../config/controller*.yaml'))),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -167,8 +167,8 @@ def check_design_rate(node, config: ControllerConfig, rate: float, allow: bool) 
     """At start-up: refuse a file designed for other rates (ConfigError) unless
     ``allow``; warn on the node's log when allowed or when no rate is recorded."""
     problem = config.rate_mismatch(rate)
-    if problem is None:
-        return
+    if problem is None or config.variant == 'pid':
+        return  # the procedure designs the proposed gains; the PID baseline's are Table 1's
     if config.design_rates and not allow:
         raise ConfigError(problem + '; or set allow_other_rate:=true to run it anyway')
     node.get_logger().warning(problem)
@@ -317,13 +317,25 @@ def load_config(
         raise ConfigError(f'{path}: {exc}') from None
 
 
-def default_config_file() -> Path:
+def config_dir() -> Path:
     try:
         from ament_index_python.packages import get_package_share_directory
 
-        share = Path(get_package_share_directory('pam_controller')) / 'config' / 'controller.yaml'
-        if share.is_file():
+        share = Path(get_package_share_directory('pam_controller')) / 'config'
+        if (share / 'controller.yaml').is_file():
             return share
     except Exception:
         pass
-    return Path(__file__).resolve().parents[3] / 'config' / 'controller.yaml'
+    return Path(__file__).resolve().parents[3] / 'config'
+
+
+def default_config_file(rate: float | None = None) -> Path:
+    """The installed controller file for ``rate`` [Hz]: ``controller_<rate>hz.yaml``
+    where the design procedure made one for that rate, else ``controller.yaml``
+    (the 1 kHz design: the graph's default rate). Gains depend on the rate."""
+    folder = config_dir()
+    if rate is not None and math.isfinite(rate) and rate > 0:
+        per_rate = folder / f'controller_{rate:.0f}hz.yaml'
+        if abs(rate - round(rate)) < 1e-6 and per_rate.is_file():
+            return per_rate
+    return folder / 'controller.yaml'

@@ -41,7 +41,10 @@ class ControllerNode(Node):
         # the controller file gives the values; -p / --params-file override them
         overrides = getattr(self, '_parameter_overrides', {})
         source = overrides['config_file'].value if 'config_file' in overrides else ''
-        source = source or str(default_config_file())
+        if not source:
+            # the installed design for the rate asked for (-p sample_rate), else the 1 kHz one
+            rate = overrides['sample_rate'].value if 'sample_rate' in overrides else None
+            source = str(default_config_file(rate))
         file_values = controller_values(read_parameter_file(source, 'controller_node'), source)
         file_values.pop('config_file', None)
         values = declare(self, CONTROLLER_SCHEMA, file_values)

@@ -27,7 +27,7 @@ PREFIX = 'hosted.'
 
 class PaperController(HostedController):
     def __init__(self, node, sample_rate: float, config_file: str = '', variant: str = ''):
-        source = config_file or str(default_config_file())
+        source = config_file or str(default_config_file(sample_rate))
         values = controller_values(read_parameter_file(source, 'controller_node'), source)
         values.pop('config_file', None)
         if variant:

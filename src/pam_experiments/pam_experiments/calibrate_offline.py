@@ -191,6 +191,12 @@ def main(argv=None) -> int:
         '--max-trials', type=int, default=TuningSettings.max_trials, help='tuning trial budget'
     )
     ap.add_argument(
+        '--trial-runs',
+        type=int,
+        default=TuningSettings.runs_per_target,
+        help='runs per target in each tuning trial (more: less noise, more time)',
+    )
+    ap.add_argument(
         '--margin-delay',
         type=int,
         default=TuningSettings.margin_delay,
@@ -214,6 +220,7 @@ def main(argv=None) -> int:
         rates = parse_rates(args.rate)
         settings = TuningSettings(
             max_trials=args.max_trials,
+            runs_per_target=args.trial_runs,
             margin_delay=args.margin_delay,
             margin_gain=args.margin_gain,
         )

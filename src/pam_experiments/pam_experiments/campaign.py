@@ -136,7 +136,15 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
         params, _lines, margin_met = design_parameters(result, plan, rate, 'campaign', '', hook)
         cfg = load_config_dict(params, 'proposed')
         n = settings.table2_runs
-        targets = np.repeat(np.array(paper.TABLE2_TARGETS), n)
+        # a plant whose measured S spans less than +/-1 mm: Table 2 inside its working range
+        wanted = np.array(paper.TABLE2_TARGETS)
+        inside = np.clip(wanted, cfg.position_min, cfg.position_max)
+        out['working_range_mm'] = [
+            round(cfg.position_min * 1e3, 4),
+            round(cfg.position_max * 1e3, 4),
+        ]
+        out['targets_clipped'] = bool(np.any(inside != wanted))
+        targets = np.repeat(inside, n)
         runs = run_positioning(
             plant,
             cfg,

@@ -75,7 +75,7 @@ def main(argv=None):
         rows = []
         for rate in rates:
             for v in args.variants.split(','):
-                cfg = load_config(args.config or default_config_file(), v.strip())
+                cfg = load_config(args.config or default_config_file(rate), v.strip())
                 peaks, rec, res, before = rejection(
                     plant, cfg, rate, args.target * 1e-3, args.force, args.runs
                 )

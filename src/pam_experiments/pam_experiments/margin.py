@@ -95,24 +95,28 @@ def main(argv=None):
     args = ap.parse_args(argv)
     try:
         plant = PlantParams.default().replace(**parse_overrides(args.set))
-        cfg = load_config(args.config or default_config_file(), args.variant)
         rates = [float(r) for r in args.rates.split(',')]
+        # each rate's own design unless a file is named (then it is checked at every rate)
+        configs = {
+            r: load_config(args.config or default_config_file(r), args.variant) for r in rates
+        }
         results = [
             m
             for rate in rates
-            for m in check_margin(plant, cfg, rate, args.extra_delay, args.gain_scale, args.runs)
+            for m in check_margin(
+                plant, configs[rate], rate, args.extra_delay, args.gain_scale, args.runs
+            )
         ]
     except (ValueError, OSError) as exc:
         print(f'margin: {exc}', file=sys.stderr)
         return 2
-    print(
-        f'margin check of {args.config or default_config_file()} ({cfg.variant}), offline, '
-        f'Table 2 targets x {args.runs} runs'
-    )
-    print(f'{"rate [Hz]":>10}  {"probe":<16}{"worst [um]":>11}{"trips":>7}  verdict')
+    print(f'margin check, offline, Table 2 targets x {args.runs} runs')
     for rate in rates:
+        cfg = configs[rate]
+        print(f'  {rate:g} Hz: {args.config or default_config_file(rate)} ({cfg.variant})')
         if cfg.rate_mismatch(rate):
             print(f'  WARNING: {cfg.rate_mismatch(rate)}')
+    print(f'{"rate [Hz]":>10}  {"probe":<16}{"worst [um]":>11}{"trips":>7}  verdict')
     for m in results:
         print(
             f'{m.rate:>10g}  {m.probe:<16}{m.worst_um:>11.2f}{m.trips:>4}/{m.runs:<3} '

@@ -57,7 +57,7 @@ def offline_table2(
     gain_scale=1.0,
 ):
     plant = plant or PlantParams.default()
-    cfg = load_config(config_file or default_config_file(), variant)
+    cfg = load_config(config_file or default_config_file(rate), variant)
     targets = np.repeat(np.array(targets_mm) * 1e-3, runs)
     seeds = np.tile(np.arange(runs), len(targets_mm)) + seed
     t0 = time.perf_counter()

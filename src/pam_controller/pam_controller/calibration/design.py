@@ -351,6 +351,7 @@ def design_parameters(result: CalibrationResult, plan, rate, source, stopped='',
         params['provenance'] = params.pop('provenance')  # last, for the reader
         params['provenance'].update({k: str(v) for k, v in provenance.items()})
     else:
+        params.pop('design_rates', None)  # the base file's design is not this one
         params['provenance']['tuning'] = (
             "none: the gains are the base file's, not tuned on this plant"
         )

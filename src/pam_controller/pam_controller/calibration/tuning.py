@@ -222,9 +222,11 @@ class Tuner:
         self.trials: list[Trial] = []
         self.cache: dict = {}
         n = self.s.runs_per_target
-        self.targets = np.repeat(np.array(self.s.targets, dtype=float), n)
+        # a rig with a shorter stroke than the trial's targets: the trials inside its range
+        wanted = np.array(self.s.targets, dtype=float)
+        self.targets = np.repeat(np.clip(wanted, base.position_min, base.position_max), n)
         self.seeds = np.tile(np.arange(n), len(self.s.targets))
-        outer = sorted(set(self.s.targets), key=abs)[-2:]
+        outer = sorted(set(self.targets.tolist()), key=abs)[-2:]
         self.probe_runs = (np.array(outer, dtype=float), np.zeros(len(outer), dtype=int))
 
     # --- trials ---

@@ -1,0 +1,161 @@
+# Controller parameters measured by the design procedure of the paper
+# (section 3.2): S from the static x-u staircase (Fig. 5a), C_PV from P1-P2 vs u
+# (Fig. 5b, 13), Compensator D from the amplitude relation (Fig. 8, eq. 3-4).
+# Kp, Ki, Kd, f_d and Ka by its closed-loop trials (steps 2.1 and 3) where
+# provenance.tuning says so. Written by pam_controller calibrate; SI units.
+controller_node:
+  ros__parameters:
+    sample_rate: 2000.0
+    variant: proposed
+    position_min: -0.001
+    position_max: 0.001
+    voltage_limit: 2.0
+    safe_voltage: 0.0
+    encoder_timeout_periods: 20
+    reach_time: 0.6
+    switch_band: 2.0e-06
+    switch_count: 50
+    derivative_cutoff: 300.0
+    acceleration_cutoff: 300.0
+    pid:
+      kp: 1200.0
+      ki: 30000.0
+      kd: 5.0
+    proposed:
+      kp: 5.657
+      ki: 80000000000.0
+      kd: 0.15
+      ka: 0.0
+    tables:
+      feedforward_position:
+      - -0.001420298
+      - -0.001389384
+      - -0.001342609
+      - -0.001277393
+      - -0.00117965
+      - -0.001041063
+      - -0.0008633749
+      - -0.0006502797
+      - -0.0004319232
+      - -0.000214633
+      - 2.275e-08
+      - 0.000214322
+      - 0.0004314664
+      - 0.0006507082
+      - 0.0008640392
+      - 0.001039559
+      - 0.001179489
+      - 0.001276915
+      - 0.001343163
+      - 0.001388272
+      - 0.001419335
+      feedforward_voltage:
+      - -1.0
+      - -0.9
+      - -0.8
+      - -0.7
+      - -0.6
+      - -0.5
+      - -0.4
+      - -0.3
+      - -0.2
+      - -0.1
+      - 0.0
+      - 0.1
+      - 0.2
+      - 0.3
+      - 0.4
+      - 0.5
+      - 0.6
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      cpv_gain: 2.21494e-06
+      compensator_band: 1.0e-07
+      compensator_slope: 401514000.0
+      compensator_step: 1403.5
+      compensator_span: 0.00142
+    design_rates:
+    - 2000.0
+    provenance:
+      date: '2026-12-15T01:47:12+00:00'
+      source: library simulator (config/plant.yaml)
+      sample_rate_hz: 2000.0
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
+        \  0.005, 0.01, 0.02, 0.03, 0.05], sine_duration: 2.0, sine_frequencies: [5.0, 10.0],\n  sine_offsets:\
+        \ [-0.5, 0.0, 0.5], step: 0.1, voltage_limit: 2.0}"
+      fits: "{compensator: {dead_zone_pa: 1403.450036021588, dead_zone_stderr: 109.68359896019015,\n \
+        \   points: 28, residual_rms_pa: 390.33368119951194, slope_pa_per_m: 401514343.27913547,\n   \
+        \ slope_stderr: 7030475.089867126}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149409538163987e-06,\n\
+        \    points: 21, residual_rms_pa: 39635.44663848072, stderr: 7.180544035289193e-08},\n  feedforward:\
+        \ {hysteresis_m: 3.552360000000005e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
+        \ 1.1, saturated_below_v: -1.1}}"
+      warnings: none
+      tuning: lowest mean max |e| (0.667 um over 12 runs at 2000 Hz) among 11 stable-checked gain sets;
+        margin met (+1 sample, x1.5)
+      tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
+        \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
+      tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
+        \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
+        \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
+        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0003, 0.0005,\n    0.001],\
+        \ window: [2.2, 4.2]}"
+      tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
+        6.0, score_um: 0.8, stable: true, stage: start, steady_um: 0.0072, trips: 0, vibration_um: 0.6708,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe: extra_delay=1,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
+        4.5, score_um: 1.15, stable: true, stage: margin, steady_um: 0.0314, trips: 0, vibration_um: 0.925,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe: gain_scale=1.5,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
+        6.5, score_um: 0.8, stable: true, stage: margin, steady_um: 0.011, trips: 0, vibration_um: 0.75,
+        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 4, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
+        8.5, score_um: 0.7083, stable: true, stage: kp, steady_um: 0.0078, trips: 0, vibration_um: 0.6208,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 5, probe: extra_delay=1,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
+        6.0, score_um: 1.3, stable: true, stage: margin, steady_um: 0.0206, trips: 0, vibration_um: 0.925,
+        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 6, probe: gain_scale=1.5,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
+        8.0, score_um: 0.8, stable: true, stage: margin, steady_um: 0.0031, trips: 0, vibration_um: 0.725,
+        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 7, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 8.0, residual_hz:
+        11.5, score_um: 0.75, stable: true, stage: kp, steady_um: 0.0058, trips: 0, vibration_um: 0.675,
+        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 8, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        8.5, score_um: 0.6667, stable: true, stage: ki, steady_um: 0.0096, trips: 0, vibration_um: 0.5917,
+        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 9, probe: extra_delay=1,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        6.5, score_um: 1.15, stable: true, stage: margin, steady_um: 0.002, trips: 0, vibration_um: 1.1,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 10, probe: gain_scale=1.5,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        10.0, score_um: 0.9, stable: true, stage: margin, steady_um: 0.0031, trips: 0, vibration_um: 0.75,
+        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 11, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 113140000000.0, proposed.kp: 5.6569, residual_hz:
+        9.5, score_um: 0.825, stable: true, stage: ki, steady_um: 0.0055, trips: 0, vibration_um: 0.7458,
+        worst_um: 1.2}, {acceleration_cutoff: 85.0, derivative_cutoff: 85.0, index: 12, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        11.0, score_um: 0.9417, stable: true, stage: f_d, steady_um: 0.0064, trips: 0, vibration_um: 0.8417,
+        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 13, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        8.5, score_um: 0.7667, stable: true, stage: kd, steady_um: 0.0096, trips: 0, vibration_um: 0.6708,
+        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 14, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.10607, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        9.0, score_um: 0.8917, stable: true, stage: kd, steady_um: 0.0075, trips: 0, vibration_um: 0.825,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 15, probe: nominal,
+        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        5.5, score_um: 0.6083, stable: true, stage: ka, steady_um: 0.0074, trips: 0, vibration_um: 0.4917,
+        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 16, probe: extra_delay=1,
+        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        5.0, score_um: 0.95, stable: true, stage: margin, steady_um: 0.0237, trips: 0, vibration_um: 0.775,
+        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 17, probe: gain_scale=1.5,
+        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
+        161.0, score_um: 15.0, stable: false, stage: margin, steady_um: 0.2631, trips: 0, vibration_um:
+        13.325, worst_um: 15.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 18, probe:
+        nominal, proposed.ka: 62500.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569,
+        residual_hz: 7.0, score_um: 0.6917, stable: true, stage: ka, steady_um: 0.008, trips: 0, vibration_um:
+        0.5917, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 19, probe:
+        nominal, proposed.ka: 31250.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569,
+        residual_hz: 8.5, score_um: 0.6917, stable: true, stage: ka, steady_um: 0.006, trips: 0, vibration_um:
+        0.6, worst_um: 1.1}]'

@@ -1,0 +1,312 @@
+"""The closed-loop design procedure (issue 13): the tuner, the margin, per-rate
+files, the campaign on a LocalCluster."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+from conftest import ROOT, ros2run
+
+from pam_controller.calibration.tuning import (
+    TrialMetrics,
+    Tuner,
+    TuningSettings,
+    derivative_cutoff_for,
+    dominant_frequency,
+    with_values,
+)
+from pam_controller.config import ConfigError, default_config_file, load_config
+from pam_experiments import calibrate_offline, campaign
+from pam_experiments.calibrate_offline import OfflineTrials
+from pam_experiments.offline import run_positioning
+from pam_sim.params import PlantParams
+
+# Table 1 of the paper with the acceleration feedback the first release shipped
+FIXED_GAINS = {
+    'proposed.kp': 4.0,
+    'proposed.ki': 4.0e10,
+    'proposed.kd': 0.15,
+    'proposed.ka': 1.25e5,
+    'derivative_cutoff': 300.0,
+    'acceleration_cutoff': 300.0,
+}
+
+
+def test_dominant_frequency_and_the_nyquist_cap():
+    rate = 2000.0
+    t = np.arange(2000) / rate
+    assert dominant_frequency(np.sin(2 * np.pi * 37.0 * t) + 5.0, rate) == pytest.approx(
+        37.0, abs=1
+    )
+    assert dominant_frequency(np.full(100, 3.0), rate) == 0.0
+    s = TuningSettings()
+    # the paper's rule, f_d = 10 f_vmax (30 Hz -> 300 Hz) where Nyquist allows it
+    assert derivative_cutoff_for(30.0, 10000.0, s) == pytest.approx(300.0)
+    # at 500 Hz the same vibration may not push f_d beyond 0.6 x 250 Hz
+    assert derivative_cutoff_for(30.0, 500.0, s) == pytest.approx(150.0)
+    assert derivative_cutoff_for(30.0, 500.0, s) < 250.0
+
+
+class ToyLoop:
+    """A runner whose score has its minimum at kp = 8 and that goes unstable
+    beyond a loop gain of 10 (kp times the probe's gain scale, +2 per sample of
+    delay): the tuner's logic without a simulator."""
+
+    def __init__(self, limit=10.0):
+        self.limit = limit
+        self.calls = []
+
+    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
+        kp = config.gains.kp
+        self.calls.append((kp, extra_delay, gain_scale))
+        loop_gain = kp * gain_scale + 2.0 * extra_delay
+        n = len(targets)
+        if loop_gain > self.limit:
+            err = np.full(n, 500e-6)
+            return TrialMetrics(err, err, err, np.ones(n, bool), np.zeros(n))
+        err = np.full(n, (0.5 + 0.05 * (kp - 8.0) ** 2) * 1e-6)
+        return TrialMetrics(err, err, err * 0.1, np.zeros(n, bool), np.full(n, 20.0))
+
+
+def test_the_tuner_climbs_to_the_best_gain_that_keeps_the_margin():
+    base = load_config(default_config_file())
+    toy = ToyLoop()
+    result = Tuner(base, toy, [1000.0], TuningSettings(max_trials=60)).run()
+    kp = result.values['proposed.kp']
+    # kp = 8 is best nominally and stable, but x1.5 must stay below a loop gain of 10
+    # (kp <= 6.67): of the search's sqrt(2) steps from 4 (5.66, 8) only 5.66 keeps it.
+    assert kp == pytest.approx(4.0 * 2**0.5)
+    assert result.margin_met
+    assert 'margin met' in result.reason
+    # never a step into an unstable set: every accepted nominal trial is stable
+    assert all(t.stable for t in result.trials if t.probe == 'nominal' and t.stage != 'start')
+    # the unstable probes were seen, and stopped the climb
+    assert any(not t.stable for t in result.trials if t.probe != 'nominal')
+
+
+def test_a_start_without_margin_is_backed_off_and_a_budget_is_kept():
+    """On a loop that tolerates a loop gain of 5 only, Table 1's kp = 4 lacks the
+    margin (x1.5 = 6): the tuner scales it down before searching; a budget of 8
+    trials is never exceeded."""
+    base = load_config(default_config_file())
+    result = Tuner(base, ToyLoop(limit=5.0), [1000.0], TuningSettings(max_trials=30)).run()
+    assert result.values['proposed.kp'] == pytest.approx(4.0 * 0.8 * 0.8)
+    assert 'scaled by 0.8^2 before the search' in result.reason and result.margin_met
+    small = Tuner(base, ToyLoop(limit=5.0), [1000.0], TuningSettings(max_trials=8)).run()
+    assert len(small.trials) <= 8
+    assert 'budget' in small.reason
+
+
+def test_an_unstable_trial_is_stopped_safe_and_not_taken():
+    """A trial with gains far too high trips (the core's oscillation or
+    following-error trip): the valve gets the safe command, and the tuner marks
+    the set unstable."""
+    plant = PlantParams.default()
+    cfg = with_values(load_config(default_config_file()), {**FIXED_GAINS, 'proposed.kd': 0.6})
+    s = TuningSettings()
+    runs = run_positioning(
+        plant,
+        cfg,
+        np.array([1e-3]),
+        np.array([0]),
+        sample_rate=1000.0,
+        duration=s.duration,
+        step_time=s.step_time,
+        window=s.window,
+        trace_decimate=1,
+    )
+    assert runs.faulted[0]
+    tail = runs.traces[0, -100:]
+    assert np.all(tail[:, 2] == cfg.safe_voltage)  # the safe command, held
+    # the mover did not run to the stops before the trip (end stops at 3 mm)
+    assert np.max(np.abs(runs.traces[0, :, 0])) < 2.5e-3
+    trial = OfflineTrials(plant, s)(cfg, 1000.0, np.array([1e-3]), np.array([0]))
+    assert trial.faulted.all()
+
+
+def test_the_margin_refuses_the_fixed_gains_at_1khz(tmp_path):
+    """Table 1's gains (with Ka) hold nominally at 1 kHz on the default plant,
+    but not with one more sample of delay: the procedure's margin refuses them."""
+    plant = PlantParams.default()
+    base = load_config(default_config_file())
+    tuner = Tuner(base, OfflineTrials(plant, TuningSettings()), [1000.0])
+    ok, probes = tuner.margin(dict(FIXED_GAINS), 'margin')
+    assert not ok
+    assert not probes[0].stable and probes[0].probe == 'extra_delay=1'
+
+
+def test_a_plant_the_fixed_gains_cannot_hold_at_1khz_is_held_by_the_procedure(tmp_path):
+    """+40 % valve area: the shipped gains with freshly measured tables trip at
+    1 kHz; the procedure (tables, then tuning with its margin) holds every
+    Table 2 target, and writes why into the file."""
+    plant = PlantParams.default().replace(valve_max_area=8.1e-6)
+    targets = np.array([-1e-3, -0.5e-3, 0.0, 0.3e-3, 0.5e-3, 0.7e-3, 1e-3])
+    untuned = tmp_path / 'untuned.yaml'
+    code = calibrate_offline.calibrate(
+        plant, [1000.0], str(untuned), '', quick=True, tune=False, progress=lambda _: None
+    )
+    assert code == 0
+    fixed = with_values(load_config(untuned), FIXED_GAINS)
+    before = run_positioning(plant, fixed, targets, np.zeros(7, int), sample_rate=1000.0)
+    assert before.faulted.any() or before.max_abs_error.max() > 5e-6
+
+    tuned = tmp_path / 'tuned.yaml'
+    code = calibrate_offline.calibrate(
+        plant,
+        [1000.0],
+        str(tuned),
+        '',
+        quick=True,
+        settings=TuningSettings(max_trials=30),
+        progress=lambda _: None,
+    )
+    assert code == 0
+    cfg = load_config(tuned)
+    after = run_positioning(plant, cfg, targets, np.zeros(7, int), sample_rate=1000.0)
+    assert not after.faulted.any()
+    assert after.max_abs_error.max() < 5e-6
+    doc = yaml.safe_load(tuned.read_text())['controller_node']['ros__parameters']
+    assert doc['design_rates'] == [1000.0]
+    assert 'margin met' in doc['provenance']['tuning']
+    trials = yaml.safe_load(doc['provenance']['tuning_trials'])
+    assert len(trials) <= 30 and {'proposed.kp', 'stage', 'stable'} <= set(trials[0])
+
+
+def test_calibrate_says_when_the_margin_cannot_be_met(tmp_path):
+    """A margin no gain set meets (the feedback x20): exit code 5, and the file
+    says MARGIN NOT MET."""
+    out = tmp_path / 'c.yaml'
+    code = calibrate_offline.main(
+        [
+            '--quick',
+            '--rate',
+            '1000',
+            '--max-trials',
+            '8',
+            '--margin-gain',
+            '20',
+            '--output',
+            str(out),
+            '--report',
+            '',
+        ]
+    )
+    assert code == 5
+    assert (
+        'MARGIN NOT MET'
+        in yaml.safe_load(out.read_text())['controller_node']['ros__parameters']['provenance'][
+            'tuning'
+        ]
+    )
+
+
+def test_bad_rates_are_refused_with_what_is_accepted(capsys):
+    assert calibrate_offline.main(['--rate', '1000,fast']) == 2
+    assert 'expected Hz' in capsys.readouterr().err
+    assert calibrate_offline.main(['--rate', '0']) == 2
+    assert '[1, 20000] Hz' in capsys.readouterr().err
+
+
+def _file_designed_for(tmp_path, rates):
+    doc = yaml.safe_load((ROOT / 'config/controller.yaml').read_text())
+    doc['controller_node']['ros__parameters']['design_rates'] = rates
+    path = tmp_path / 'designed.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
+    path = _file_designed_for(tmp_path, [1000.0])
+    cfg = load_config(path)
+    assert cfg.rate_mismatch(1000.0) is None
+    assert cfg.rate_mismatch(1005.0) is None  # within 1 %
+    assert 'designed for 1000 Hz, not 10000 Hz' in cfg.rate_mismatch(10000.0)
+    node = subprocess.run(
+        ros2run(
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            f'config_file:={path}',
+            '-p',
+            'sample_rate:=10000.0',
+        ),
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert node.returncode == 2, node.stdout + node.stderr
+    assert 'designed for 1000 Hz, not 10000 Hz' in node.stderr
+    assert 'allow_other_rate' in node.stderr
+    offline = subprocess.run(
+        [
+            sys.executable,
+            '-m',
+            'pam_experiments.table2',
+            '--config',
+            str(path),
+            '--runs',
+            '1',
+            '--rates',
+            '10000',
+            '--variants',
+            'proposed',
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert offline.returncode == 0
+    assert 'WARNING: the controller file was designed for 1000 Hz, not 10000 Hz' in offline.stdout
+
+
+def test_design_rates_are_validated():
+    doc = yaml.safe_load((ROOT / 'config/controller.yaml').read_text())
+    params = doc['controller_node']['ros__parameters']
+    params['design_rates'] = [1000.0, -5.0]
+    from pam_controller.config import load_config_dict
+
+    with pytest.raises(ConfigError, match='design_rates'):
+        load_config_dict(params)
+
+
+def test_the_draws_are_deterministic_and_inside_their_ranges():
+    a, drawn_a = campaign.draw_plant(7, 3)
+    b, drawn_b = campaign.draw_plant(7, 3)
+    assert drawn_a == drawn_b
+    assert campaign.draw_plant(7, 4)[1] != drawn_a
+    base = PlantParams.default()
+    for _ in range(20):
+        _, d = campaign.draw_plant(7, _)
+        assert 0.6 <= d['mass'] / base.mass <= 1.4
+        assert 0.5 <= d['valve_edge_width'] / base.valve_edge_width <= 2.0
+        assert 4e5 <= d['supply_pressure'] <= 6e5
+        assert d['static_friction'] >= d['coulomb_friction']
+
+
+@pytest.mark.graph
+def test_a_four_plant_campaign_on_a_local_cluster_resumes(tmp_path):
+    """4 plants on a 2-worker LocalCluster (a small budget), the report printed;
+    a re-run finds them done and runs nothing."""
+    args = [
+        sys.executable, '-m', 'pam_experiments.campaign', '--plants', '4', '--seed', '3',
+        '--rates', '1000', '--max-trials', '4', '--table2-runs', '1', '--quick-plan',
+        '--workers', '2', '--out', str(tmp_path),
+    ]  # fmt: skip
+    first = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert '0 already in' in first.stdout and '4 to run' in first.stdout
+    assert '| 1000 |' in first.stdout and 'Worst plants at 1000 Hz' in first.stdout
+    lines = (tmp_path / 'seed3' / 'results.jsonl').read_text().splitlines()
+    records = [json.loads(x) for x in lines]
+    assert sorted(r['index'] for r in records) == [0, 1, 2, 3]
+    assert all('mean_um' in r['rates']['1000'] or 'error' in r['rates']['1000'] for r in records)
+    assert (tmp_path / 'seed3' / 'campaign.png').stat().st_size > 1000
+    again = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0
+    assert '4 already in' in again.stdout and '0 to run' in again.stdout
+    # the same seed draws the same plants: the records are repeatable
+    assert campaign.draw_plant(3, 2)[1] == next(r for r in records if r['index'] == 2)['plant']
