@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import yaml
 from conftest import ros2run
 
 from pam_controller.calibration.design import analyse, base_parameters, controller_yaml
@@ -148,11 +149,27 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
             f'report:={tmp_path / "cal"}',
             '-p',
             'source:=sim graph',
+            '-p',
+            'max_trials:=6',
         ),
     )
-    assert cal.wait(timeout=240) == 0, processes.output('calibrate')
+    assert cal.wait(timeout=600) == 0, processes.output('calibrate')
     cfg = load_config(out)
     assert cfg.provenance['source'] == 'sim graph'
+    # the closed-loop trials ran through the topics, within their budget: Table 1
+    # at 1 kHz on these tables trips or lacks the margin, so the tuner backed off
+    # first, and the gains it kept passed both probes
+    assert cfg.design_rates == (1000.0,)
+    trials = yaml.safe_load(cfg.provenance['tuning_trials'])
+    assert len(trials) == 6
+    assert trials[0]['stage'] == 'start' and any(t['stage'] == 'backoff' for t in trials)
+    assert 'margin met' in cfg.provenance['tuning']
+    kept = [
+        t
+        for t in trials
+        if abs(t['proposed.kp'] / cfg.gains.kp - 1.0) < 1e-3 and t['probe'] != 'nominal'
+    ]
+    assert len(kept) == 2 and all(t['stable'] for t in kept)
     assert 0.3e9 < cfg.compensator.y[-1] / cfg.compensator.x[-1] < 0.6e9
     assert (tmp_path / 'cal' / 'controller.measurements.npz').is_file()
     assert (tmp_path / 'cal' / 'fig8_amplitude.png').is_file()

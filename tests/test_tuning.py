@@ -263,6 +263,33 @@ def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
     assert 'WARNING: the controller file was designed for 1000 Hz, not 10000 Hz' in offline.stdout
 
 
+def test_a_filter_above_nyquist_is_refused_at_start_up(tmp_path):
+    doc = yaml.safe_load((ROOT / 'config/controller_500hz.yaml').read_text())
+    doc['controller_node']['ros__parameters']['derivative_cutoff'] = 300.0
+    path = tmp_path / 'f.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    cfg = load_config(path)
+    assert 'at or above the Nyquist frequency of 500 Hz' in cfg.nyquist_problem(500.0)
+    assert cfg.nyquist_problem(1000.0) is None
+    node = subprocess.run(
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', f'config_file:={path}',
+                '-p', 'sample_rate:=500.0'),
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )  # fmt: skip
+    assert node.returncode == 2 and 'derivative_cutoff = 300 Hz' in node.stderr, node.stderr
+
+
+def test_the_installed_design_is_picked_by_rate():
+    from pam_controller.config import default_config_file
+
+    for rate in (500.0, 1000.0, 2000.0, 10000.0):
+        cfg = load_config(default_config_file(rate))
+        assert cfg.rate_mismatch(rate) is None and cfg.nyquist_problem(rate) is None
+    assert default_config_file(1234.0).name == 'controller.yaml'
+
+
 def test_design_rates_are_validated():
     doc = yaml.safe_load((ROOT / 'config/controller.yaml').read_text())
     params = doc['controller_node']['ros__parameters']
@@ -310,3 +337,38 @@ def test_a_four_plant_campaign_on_a_local_cluster_resumes(tmp_path):
     assert '4 already in' in again.stdout and '0 to run' in again.stdout
     # the same seed draws the same plants: the records are repeatable
     assert campaign.draw_plant(3, 2)[1] == next(r for r in records if r['index'] == 2)['plant']
+
+
+def _play(player, plant):
+    """Feed a TrialPlayer from the library plant, one sample at a time."""
+    commands = []
+    while not player.finished:
+        u = player.command(plant.measured_position())
+        commands.append(u)
+        plant.step(u)
+    return np.array(commands)
+
+
+def test_the_trial_player_plays_the_trials_a_rig_would_run():
+    """The runner the calibrate node uses through the topics, here fed by the
+    library plant: a trial holds sub-5 um at both targets after returning home;
+    an unstable set trips, and the player sends the safe command from then on."""
+    from pam_controller.calibration.trials import TrialPlayer
+    from pam_sim.plant import Plant
+
+    base = load_config(default_config_file())
+    s = TuningSettings()
+    player = TrialPlayer(base, 1000.0, [0.5e-3, -0.3e-3], s)
+    assert player.samples == 2 * (2000 + 4200)
+    _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
+    m = player.metrics()
+    assert not m.faulted.any() and np.all(m.max_abs_error < 5e-6), m
+
+    unstable = with_values(base, {**FIXED_GAINS, 'proposed.kd': 0.6})
+    player = TrialPlayer(unstable, 1000.0, [1e-3], s)
+    u = _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
+    m = player.metrics()
+    assert m.faulted.all()
+    assert np.all(u[-500:] == base.safe_voltage)
+    with pytest.raises(ValueError, match='working range'):
+        TrialPlayer(base, 1000.0, [5e-3], s)

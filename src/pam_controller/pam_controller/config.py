@@ -151,6 +151,18 @@ class ControllerConfig:
             f'`make calibrate ARGS="--rate {rate:g}"` (or calibrate -p sample_rate:={rate:g})'
         )
 
+    def nyquist_problem(self, rate: float) -> str | None:
+        """None if the filters lie below the Nyquist frequency of ``rate``, else why not."""
+        for name in ('derivative_cutoff', 'acceleration_cutoff'):
+            f = getattr(self, name)
+            if f >= 0.5 * rate:
+                return (
+                    f'{name} = {f:g} Hz is at or above the Nyquist frequency of {rate:g} Hz '
+                    f'({0.5 * rate:g} Hz); accepted: below it (the procedure keeps f_d <= '
+                    f'{0.3 * rate:g} Hz at this rate)'
+                )
+        return None
+
     def check_target(self, target: float) -> str | None:
         """None if the target is acceptable, else the reason it is refused."""
         if not isinstance(target, (int, float)) or not math.isfinite(target):
@@ -166,6 +178,9 @@ class ControllerConfig:
 def check_design_rate(node, config: ControllerConfig, rate: float, allow: bool) -> None:
     """At start-up: refuse a file designed for other rates (ConfigError) unless
     ``allow``; warn on the node's log when allowed or when no rate is recorded."""
+    nyquist = config.nyquist_problem(rate)
+    if nyquist:
+        raise ConfigError(nyquist)
     problem = config.rate_mismatch(rate)
     if problem is None or config.variant == 'pid':
         return  # the procedure designs the proposed gains; the PID baseline's are Table 1's

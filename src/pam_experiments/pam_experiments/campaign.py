@@ -104,10 +104,10 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     from pam_controller.calibration.design import analyse, design_parameters
     from pam_controller.calibration.fitting import FitError
     from pam_controller.calibration.plan import QUICK, CalibrationPlan
-    from pam_controller.calibration.tuning import TuningSettings
+    from pam_controller.calibration.tuning import TuningSettings, make_tuning_hook
     from pam_controller.config import load_config_dict
 
-    from .calibrate_offline import OfflineTrials, make_tuning, run_offline
+    from .calibrate_offline import OfflineTrials, run_offline
     from .offline import run_positioning
 
     t0 = time.perf_counter()
@@ -130,7 +130,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
         if result is None:
             out['error'] = record['error']
             continue
-        hook = make_tuning(
+        hook = make_tuning_hook(
             OfflineTrials(plant, tuning, plant_seed), [rate], tuning, progress=lambda _: None
         )
         params, _lines, margin_met = design_parameters(result, plan, rate, 'campaign', '', hook)

@@ -72,7 +72,7 @@ def offline_table2(
     )
     wall = time.perf_counter() - t0
     # a file designed for other rates is run all the same (people script this), and said so
-    rate_warning = cfg.rate_mismatch(rate)
+    rate_warning = cfg.nyquist_problem(rate) or cfg.rate_mismatch(rate)
     m = res.max_abs_error.reshape(len(targets_mm), runs) * 1e6
     h = res.half_range.reshape(len(targets_mm), runs) * 1e6
     return dict(

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -30,6 +31,8 @@ from pam_msgs.msg import EncoderSample, ValveCommand
 
 from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
+from .trials import TrialPlayer
+from .tuning import TuningSettings, make_tuning_hook
 
 CALIBRATE_SCHEMA = Schema(
     'calibrate',
@@ -68,8 +71,63 @@ CALIBRATE_SCHEMA = Schema(
             0.01,
             600.0,
         ),
+        # --- the closed-loop trials after the open-loop experiments (steps 2.1 and 3) ---
+        Param('tune', bool, True, '', 'tune Kp, Ki, f_d, Kd, Ka in closed-loop trials'),
+        Param(
+            'max_trials', int, 40, '', 'the trial budget (the rig time is logged first)', 3, 1000
+        ),
+        Param('trial_runs', int, 1, '', 'runs per target in each trial', 1, 20),
+        Param(
+            'margin_delay',
+            int,
+            1,
+            'samples',
+            'extra command delay the chosen gains must tolerate',
+            0,
+            100,
+        ),
+        Param(
+            'margin_gain',
+            float,
+            1.5,
+            '',
+            'factor on the feedback part the chosen gains must tolerate',
+            1.0,
+            10.0,
+        ),
+        Param(
+            'home',
+            float,
+            0.0,
+            'm',
+            'where every trial run starts from (it returns there first)',
+            -0.01,
+            0.01,
+        ),
     ),
 )
+
+
+class GraphTrials:
+    """A TrialRunner through the topics: each trial is played by the node's
+    sample callback (TrialPlayer) while the tuner waits in its own thread."""
+
+    def __init__(self, node, settings):
+        self.node = node
+        self.s = settings
+
+    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
+        player = TrialPlayer(
+            config, rate, targets, self.s, extra_delay, gain_scale, home=self.node.home
+        )
+        self.node.trial = player
+        while not player.finished:
+            if self.node.aborted:
+                player.stop()
+                break
+            time.sleep(0.05)
+        self.node.trial = None
+        return player.metrics()
 
 
 class CalibrateNode(Node):
@@ -98,6 +156,9 @@ class CalibrateNode(Node):
         )
         self.last_report = -1
         self.last_sample_wall = None
+        self.trial = None  # the closed-loop trial being played (tuning)
+        self.aborted = False
+        self.home = float(g('home'))
         self.create_timer(0.1, self.watch_encoder)
         self.done = rclpy.task.Future()
         self.get_logger().info(
@@ -112,6 +173,13 @@ class CalibrateNode(Node):
     def watch_encoder(self):
         limit = self.values['encoder_timeout']
         if (
+            self.trial is not None
+            and self.last_sample_wall is not None
+            and time.monotonic() - self.last_sample_wall > limit
+        ):
+            self.aborted = True  # the tuner stops; the valve gets the safe command
+            self.pub.publish(ValveCommand(voltage=0.0, source=self.get_fully_qualified_name()))
+        if (
             self.last_sample_wall is not None
             and not self.player.finished
             and time.monotonic() - self.last_sample_wall > limit
@@ -124,15 +192,14 @@ class CalibrateNode(Node):
     def on_sample(self, msg: EncoderSample):
         self.last_sample_wall = time.monotonic()
         self.resolution = msg.resolution
+        if self.player.finished:
+            # after the open-loop plan: a closed-loop trial, or the safe command between them
+            trial = self.trial
+            u = trial.command(msg.position) if trial is not None else 0.0
+            self._answer(msg, u)
+            return
         u = self.player.command(msg.position, (msg.header.stamp.sec, msg.header.stamp.nanosec))
-        cmd = ValveCommand(
-            voltage=u,
-            answered_stamp=msg.header.stamp,
-            answered_sequence=msg.sequence,
-            source=self.get_fully_qualified_name(),
-        )
-        cmd.header.stamp = msg.header.stamp
-        self.pub.publish(cmd)
+        self._answer(msg, u)
         pct = int(100 * self.player.progress())
         if pct // 10 != self.last_report // 10:
             self.last_report = pct
@@ -141,6 +208,16 @@ class CalibrateNode(Node):
             )
         if self.player.finished and not self.done.done():
             self.done.set_result(True)
+
+    def _answer(self, msg, u):
+        cmd = ValveCommand(
+            voltage=float(u),
+            answered_stamp=msg.header.stamp,
+            answered_sequence=msg.sequence,
+            source=self.get_fully_qualified_name(),
+        )
+        cmd.header.stamp = msg.header.stamp
+        self.pub.publish(cmd)
 
 
 def run(argv):
@@ -166,10 +243,9 @@ def run(argv):
     while rclpy.ok() and time.monotonic() < end:
         rclpy.spin_once(node, timeout_sec=0.05)
     recs = player.recordings({k: tuple(v) for k, v in node.pressures.items()})
-    out, report, source = node.values['output'], node.values['report'], node.values['source']
+    v = node.values
+    out, report, source = v['output'], v['report'], v['source']
     resolution = node.resolution or 1e-7
-    node.destroy_node()
-    rclpy.try_shutdown()
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     save_measurements(str(Path(out).with_suffix('.measurements.npz')), recs)
     if stopped:
@@ -178,9 +254,43 @@ def run(argv):
             f'{Path(out).with_suffix(".measurements.npz")}',
             file=sys.stderr,
         )
-    code = write_controller_file(
-        recs, player.plan, player.rate, resolution, source, out, report, stopped
-    )
+    hook = None
+    if v['tune'] and not stopped and rclpy.ok():
+        settings = TuningSettings(
+            max_trials=v['max_trials'],
+            runs_per_target=v['trial_runs'],
+            margin_delay=v['margin_delay'],
+            margin_gain=v['margin_gain'],
+        )
+        log = node.get_logger()
+        hook = make_tuning_hook(GraphTrials(node, settings), [player.rate], settings, log.info)
+    result = {}
+
+    def design():
+        result['code'] = write_controller_file(
+            recs, player.plan, player.rate, resolution, source, out, report, stopped, tune=hook
+        )
+
+    # the tuner runs in its own thread; this one answers the samples of its trials
+    worker = threading.Thread(target=design, name='calibrate-design')
+    worker.start()
+    try:
+        while worker.is_alive():
+            if rclpy.ok():
+                rclpy.spin_once(node, timeout_sec=0.05)
+            else:
+                worker.join(0.05)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        node.aborted = True
+        stopped = stopped or 'interrupted during the closed-loop trials'
+        worker.join()
+    if rclpy.ok():
+        node.pub.publish(ValveCommand(voltage=0.0, source=node.get_fully_qualified_name()))
+    node.destroy_node()
+    rclpy.try_shutdown()
+    code = result.get('code', 3)
+    if node.aborted and not code:
+        code = 4  # the file was written from what the trials saw before they stopped
     return code if not stopped or code else 4
 
 

@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
 import numpy as np
+import yaml
 
 from pam_common.schema import flatten
 
@@ -407,6 +408,53 @@ def tuned_parameters(result: TuningResult) -> dict:
     return out
 
 
+def make_tuning_hook(runner, rates, settings, progress=print):
+    """The ``tune`` hook of write_controller_file: tune on the measured tables."""
+
+    def tune(params: dict):
+        base = load_config_dict(params, 'proposed')
+        progress(
+            f'tuning: at most {settings.max_trials} trials of {len(settings.targets)} x '
+            f'{settings.runs_per_target} runs at {", ".join(f"{r:g}" for r in rates)} Hz '
+            f'(on a rig ~{settings.rig_seconds(settings.max_trials) / 60:.0f} min per rate)'
+        )
+        result = Tuner(base, runner, rates, settings, progress).run()
+        values = tuned_parameters(result)
+        progress('tuning: ' + result.reason)
+        trials = [t.record() for t in result.trials]
+        provenance = dict(
+            tuning=result.reason,
+            tuning_start=yaml.safe_dump(result.start, default_flow_style=True).strip(),
+            tuning_settings=yaml.safe_dump(
+                {k: list(v) if isinstance(v, tuple) else v for k, v in vars(settings).items()},
+                default_flow_style=True,
+            ).strip(),
+            tuning_trials=yaml.safe_dump(trials, default_flow_style=True, width=10**6).strip(),
+        )
+        lines = [
+            '',
+            '## Closed-loop tuning (steps 2.1 and 3)',
+            '',
+            result.reason + '.',
+            '',
+            '| # | stage | probe | kp | ki | kd | ka | f_d [Hz] | mean [um] | worst [um] '
+            '| stable |',
+            '|---|---|---|---|---|---|---|---|---|---|---|',
+        ]
+        for t in result.trials:
+            v = t.values
+            lines.append(
+                f'| {t.index} | {t.stage} | {t.probe} | {v["proposed.kp"]:.3g} | '
+                f'{v["proposed.ki"]:.3g} | {v["proposed.kd"]:.3g} | {v["proposed.ka"]:.3g} | '
+                f'{v["derivative_cutoff"]:.0f} | {t.score_um:.3f} | {t.worst_um:.3f} | '
+                f'{"yes" if t.stable else "NO"} |'
+            )
+        lines.append('')
+        return values, provenance, rates, lines, result.margin_met
+
+    return tune
+
+
 __all__ = [
     'TrialMetrics',
     'TrialRunner',
@@ -416,6 +464,7 @@ __all__ = [
     'Tuner',
     'tune',
     'tuned_parameters',
+    'make_tuning_hook',
     'dominant_frequency',
     'derivative_cutoff_for',
     'with_values',

@@ -1,0 +1,122 @@
+"""Closed-loop trials one sample at a time, for a rig or the sim graph (no rclpy).
+
+``TrialPlayer`` plays what ``tuning`` asks of a runner -- a few positioning
+runs with a gain set, optionally with extra samples of command delay or the
+feedback part scaled (the margin probes) -- as a loop answers encoder
+samples: the calibrate node feeds it every sample and sends what it returns.
+A rig cannot be reset, so every run first returns to ``home`` and rests
+there (``return_time``), then steps to its target at ``settings.step_time``
+after the rest began and is judged over ``settings.window`` (Table 2's
+max |error|). The paper's controller core computes every command, with its
+trips: a run that trips gets the safe command to its end and counts as
+unstable; the next run starts with a fresh controller.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import core
+from ..config import ControllerConfig
+from ..controller import Controller
+from .tuning import TrialMetrics, TuningSettings, dominant_frequency
+
+
+class TrialPlayer:
+    def __init__(
+        self,
+        config: ControllerConfig,
+        rate: float,
+        targets,
+        settings: TuningSettings,
+        extra_delay: int = 0,
+        gain_scale: float = 1.0,
+        home: float = 0.0,
+        return_time: float = 2.0,
+    ):
+        self.config = config
+        self.rate = float(rate)
+        self.targets = [float(t) for t in targets]
+        for t in self.targets + [home]:
+            reason = config.check_target(t)
+            if reason:
+                raise ValueError(f'trial: {reason}')
+        self.s = settings
+        self.delay = int(extra_delay)
+        self.scale = float(gain_scale)
+        self.home = float(home)
+        self.n_return = int(round(return_time * rate))
+        self.n_step = int(round(settings.step_time * rate))
+        self.n_run = int(round(settings.duration * rate))
+        self.win = (int(round(settings.window[0] * rate)), int(round(settings.window[1] * rate)))
+        self.run = 0
+        self.k = 0  # sample within the current run (return included)
+        self.errors = [[] for _ in self.targets]
+        self.faulted = [False] * len(self.targets)
+        self.held = np.zeros(self.delay + 1)
+        self.finished = not self.targets
+        self._new_controller()
+
+    @property
+    def samples(self) -> int:
+        """Samples the whole trial takes (rig time x rate)."""
+        return len(self.targets) * (self.n_return + self.n_run)
+
+    def _new_controller(self):
+        self.ctrl = Controller(self.config, 1.0 / self.rate)
+        self.ctrl.set_target(self.home)  # return home first
+        self.held[:] = 0.0
+
+    def command(self, x: float) -> float:
+        """The command for this encoder sample [m]; the safe voltage once finished."""
+        if self.finished:
+            return self.config.safe_voltage
+        k_run = self.k - self.n_return  # sample within the judged run (the rest is < 0)
+        if k_run == self.n_step:
+            if self.ctrl.phase == core.PHASE_FAULT:
+                self.faulted[self.run] = True  # it tripped on the way home: no run
+            else:
+                self.ctrl.restart()  # a run starts from rest, as in Table 2
+                self.ctrl.set_target(self.targets[self.run])
+        u = self.ctrl.step(float(x))
+        if self.ctrl.phase == core.PHASE_FAULT:
+            self.faulted[self.run] = self.faulted[self.run] or k_run >= self.n_step
+            u = self.config.safe_voltage
+        elif k_run >= 0:
+            if self.scale != 1.0:
+                ff = self.ctrl.state[core.K_U_FF]
+                lim = self.config.voltage_limit
+                u = min(max(ff + self.scale * (u - ff), -lim), lim)
+            if self.delay > 0:
+                self.held[self.k % (self.delay + 1)] = u
+                u = self.held[(self.k + 1) % (self.delay + 1)]
+        if self.win[0] <= k_run < self.win[1]:
+            self.errors[self.run].append(self.targets[self.run] - float(x))
+        self.k += 1
+        if k_run + 1 >= self.n_run:
+            self.run += 1
+            self.k = 0
+            if self.run >= len(self.targets):
+                self.finished = True
+            else:
+                self._new_controller()
+        return u
+
+    def stop(self) -> None:
+        """Give up (an interrupt, a lost encoder): what is not done counts as unstable."""
+        for i in range(self.run, len(self.targets)):
+            self.faulted[i] = True
+        self.finished = True
+
+    def metrics(self) -> TrialMetrics:
+        n = len(self.targets)
+        worst = np.full(n, np.inf)
+        half, mean, freq = np.zeros(n), np.zeros(n), np.zeros(n)
+        for i, e in enumerate(self.errors):
+            if e:
+                e = np.asarray(e)
+                worst[i] = np.max(np.abs(e))
+                half[i] = 0.5 * (e.max() - e.min())
+                mean[i] = e.mean()
+                freq[i] = dominant_frequency(e, self.rate)
+        return TrialMetrics(worst, half, mean, np.array(self.faulted), freq)
