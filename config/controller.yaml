@@ -23,9 +23,9 @@ controller_node:
       kd: 5.0
     proposed:
       kp: 2.263
-      ki: 22630000000.0
+      ki: 11310000000.0
       kd: 0.12
-      ka: 88390.0
+      ka: 125000.0
     tables:
       feedforward_position:
       - -0.001420298
@@ -79,7 +79,7 @@ controller_node:
     design_rates:
     - 1000.0
     provenance:
-      date: '2026-12-15T01:46:07+00:00'
+      date: '2026-12-15T02:02:18+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 1000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
@@ -92,7 +92,7 @@ controller_node:
         \ {hysteresis_m: 3.553720000000002e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
         \ 1.1, saturated_below_v: -1.1}}"
       warnings: none
-      tuning: lowest mean max |e| (0.742 um over 12 runs at 1000 Hz) among 14 stable-checked gain sets;
+      tuning: lowest mean max |e| (0.667 um over 15 runs at 1000 Hz) among 15 stable-checked gain sets;
         margin met (+1 sample, x1.5); Table 1's gains lacked the margin here and were scaled by 0.8^1
         before the search
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
@@ -100,90 +100,93 @@ controller_node:
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
         \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
         \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
-        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0003, 0.0005,\n    0.001],\
-        \ window: [2.2, 4.2]}"
+        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0005, 0.0003,\n    0.0007,\
+        \ 0.001], window: [2.2, 4.2]}"
       tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        7.0, score_um: 0.9417, stable: true, stage: start, steady_um: 0.0125, trips: 0, vibration_um:
-        0.85, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe:
+        8.0, score_um: 0.8667, stable: true, stage: start, steady_um: 0.0117, trips: 0, vibration_um:
+        0.7733, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe:
         extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0,
-        residual_hz: 0.5, score_um: 988.8, stable: false, stage: margin, steady_um: 988.4898, trips: 2,
-        vibration_um: 2.2, worst_um: 988.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        residual_hz: 0.5, score_um: 689.48, stable: false, stage: margin, steady_um: 689.155, trips: 5,
+        vibration_um: 1.52, worst_um: 988.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
         3, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp:
-        4.0, residual_hz: 0.5, score_um: 1510.85, stable: false, stage: margin, steady_um: 1507.7896,
-        trips: 2, vibration_um: 5.875, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        4.0, residual_hz: 0.5, score_um: 1048.82, stable: false, stage: margin, steady_um: 1046.6442,
+        trips: 5, vibration_um: 3.79, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 4, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
-        proposed.kp: 3.2, residual_hz: 6.0, score_um: 0.9833, stable: true, stage: backoff, steady_um:
-        0.0099, trips: 0, vibration_um: 0.8292, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 3.2, residual_hz: 5.5, score_um: 0.9533, stable: true, stage: backoff, steady_um:
+        0.0121, trips: 0, vibration_um: 0.7767, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 5, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
-        proposed.kp: 3.2, residual_hz: 3.0, score_um: 0.75, stable: true, stage: margin, steady_um: 0.0048,
-        trips: 0, vibration_um: 0.75, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 3.2, residual_hz: 7.0, score_um: 1.02, stable: true, stage: margin, steady_um: 0.011,
+        trips: 0, vibration_um: 0.89, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 6, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
-        proposed.kp: 3.2, residual_hz: 6.5, score_um: 0.4, stable: true, stage: margin, steady_um: 0.0032,
-        trips: 0, vibration_um: 0.375, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 7, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 45255000000.0,
-        proposed.kp: 4.5255, residual_hz: 7.0, score_um: 0.9667, stable: true, stage: kp, steady_um: 0.0082,
-        trips: 0, vibration_um: 0.8083, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 8, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.8417, stable: true, stage: kp, steady_um: 0.022,
-        trips: 0, vibration_um: 0.7208, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 9, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 2.5, score_um: 1.45, stable: true, stage: margin, steady_um:
-        0.0333, trips: 0, vibration_um: 1.05, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 3.2, residual_hz: 12.5, score_um: 0.64, stable: true, stage: margin, steady_um: 0.0043,
+        trips: 0, vibration_um: 0.6, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 7, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 45255000000.0, proposed.kp:
+        4.5255, residual_hz: 8.0, score_um: 0.9467, stable: true, stage: kp, steady_um: 0.0086, trips:
+        0, vibration_um: 0.76, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 8, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0, proposed.kp:
+        2.2627, residual_hz: 5.0, score_um: 0.8933, stable: true, stage: kp, steady_um: 0.017, trips:
+        0, vibration_um: 0.7333, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 9, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
+        proposed.kp: 2.2627, residual_hz: 5.0, score_um: 0.98, stable: true, stage: margin, steady_um:
+        0.024, trips: 0, vibration_um: 0.76, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 10, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 6.5, score_um: 1.0, stable: true, stage: margin, steady_um:
-        0.0311, trips: 0, vibration_um: 0.85, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 2.2627, residual_hz: 8.0, score_um: 0.58, stable: true, stage: margin, steady_um:
+        0.0129, trips: 0, vibration_um: 0.49, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 11, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 16000000000.0,
-        proposed.kp: 1.6, residual_hz: 3.5, score_um: 0.95, stable: true, stage: kp, steady_um: 0.0171,
-        trips: 0, vibration_um: 0.775, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 1.6, residual_hz: 3.5, score_um: 0.88, stable: true, stage: kp, steady_um: 0.0194,
+        trips: 0, vibration_um: 0.71, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 12, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
-        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.8583, stable: true, stage: ki, steady_um: 0.0142,
-        trips: 0, vibration_um: 0.7875, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.9267, stable: true, stage: ki, steady_um: 0.0165,
+        trips: 0, vibration_um: 0.82, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 13, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 16000000000.0,
-        proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.8333, stable: true, stage: ki, steady_um: 0.0126,
-        trips: 0, vibration_um: 0.7125, worst_um: 1.1}, {acceleration_cutoff: 45.0, derivative_cutoff:
-        45.0, index: 14, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 5.0, score_um: 1.2333, stable: true, stage: f_d, steady_um:
-        0.0182, trips: 0, vibration_um: 1.0292, worst_um: 1.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 15, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.16971, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 4.0, score_um: 0.8417, stable: true, stage: kd, steady_um: 0.0241,
-        trips: 0, vibration_um: 0.625, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 16, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.084853, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 1.0417, stable: true, stage: kd, steady_um: 0.0098,
-        trips: 0, vibration_um: 0.8667, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 17, probe: nominal, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki: 22627000000.0,
-        proposed.kp: 2.2627, residual_hz: 3.0, score_um: 0.6917, stable: true, stage: ka, steady_um: 0.0131,
-        trips: 0, vibration_um: 0.4708, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 18, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki:
-        22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.1, stable: true, stage: margin,
-        steady_um: 0.0103, trips: 0, vibration_um: 1.0, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 19, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki:
-        22627000000.0, proposed.kp: 2.2627, residual_hz: 0.5, score_um: 1510.85, stable: false, stage:
-        margin, steady_um: 1507.8043, trips: 2, vibration_um: 5.8, worst_um: 1511.2}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 20, probe: nominal, proposed.ka: 62500.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7583, stable:
-        true, stage: ka, steady_um: 0.0201, trips: 0, vibration_um: 0.6, worst_um: 1.0}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 21, probe: extra_delay=1, proposed.ka: 62500.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.1, stable:
-        true, stage: margin, steady_um: 0.0358, trips: 0, vibration_um: 1.025, worst_um: 1.1}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 22, probe: gain_scale=1.5, proposed.ka: 62500.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 5.0, score_um: 0.8, stable:
-        true, stage: margin, steady_um: 0.0166, trips: 0, vibration_um: 0.625, worst_um: 0.8}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 23, probe: nominal, proposed.ka: 88388.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7417, stable:
-        true, stage: ka, steady_um: 0.0185, trips: 0, vibration_um: 0.5583, worst_um: 1.0}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 24, probe: extra_delay=1, proposed.ka: 88388.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.0, stable:
-        true, stage: margin, steady_um: 0.0223, trips: 0, vibration_um: 0.9, worst_um: 1.1}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 25, probe: gain_scale=1.5, proposed.ka: 88388.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.85, stable:
-        true, stage: margin, steady_um: 0.0119, trips: 0, vibration_um: 0.625, worst_um: 0.9}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 26, probe: nominal, proposed.ka: 125000.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.0, score_um: 0.6917, stable:
-        true, stage: ka, steady_um: 0.0131, trips: 0, vibration_um: 0.4708, worst_um: 1.0}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 27, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 1.1, stable:
-        true, stage: margin, steady_um: 0.0103, trips: 0, vibration_um: 1.0, worst_um: 1.3}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 28, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
-        0.12, proposed.ki: 22627000000.0, proposed.kp: 2.2627, residual_hz: 0.5, score_um: 1510.85, stable:
-        false, stage: margin, steady_um: 1507.8043, trips: 2, vibration_um: 5.8, worst_um: 1511.2}]'
+        proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7533, stable: true, stage: ki, steady_um: 0.0155,
+        trips: 0, vibration_um: 0.6233, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 14, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 16000000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 1.02, stable: true, stage: margin, steady_um:
+        0.03, trips: 0, vibration_um: 0.82, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 15, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 16000000000.0,
+        proposed.kp: 2.2627, residual_hz: 12.5, score_um: 0.94, stable: true, stage: margin, steady_um:
+        0.0138, trips: 0, vibration_um: 0.75, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 16, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 11314000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.7067, stable: true, stage: ki, steady_um: 0.0203,
+        trips: 0, vibration_um: 0.4933, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 17, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 11314000000.0,
+        proposed.kp: 2.2627, residual_hz: 6.0, score_um: 1.46, stable: true, stage: margin, steady_um:
+        0.0279, trips: 0, vibration_um: 1.11, worst_um: 1.9}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 18, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 11314000000.0,
+        proposed.kp: 2.2627, residual_hz: 9.0, score_um: 0.72, stable: true, stage: margin, steady_um:
+        0.0136, trips: 0, vibration_um: 0.67, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 19, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 8000000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.0, score_um: 0.9867, stable: true, stage: ki, steady_um: 0.0291,
+        trips: 0, vibration_um: 0.67, worst_um: 1.4}, {acceleration_cutoff: 45.0, derivative_cutoff: 45.0,
+        index: 20, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 11314000000.0, proposed.kp:
+        2.2627, residual_hz: 4.5, score_um: 1.22, stable: true, stage: f_d, steady_um: 0.0188, trips:
+        0, vibration_um: 0.9033, worst_um: 1.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 21, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.16971, proposed.ki: 11314000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.8733, stable: true, stage: kd, steady_um: 0.0289,
+        trips: 0, vibration_um: 0.7, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 22, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.084853, proposed.ki: 11314000000.0,
+        proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.9667, stable: true, stage: kd, steady_um: 0.026,
+        trips: 0, vibration_um: 0.8133, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 23, probe: nominal, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki: 11314000000.0,
+        proposed.kp: 2.2627, residual_hz: 4.5, score_um: 0.6667, stable: true, stage: ka, steady_um: 0.0246,
+        trips: 0, vibration_um: 0.55, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 24, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd: 0.12, proposed.ki:
+        11314000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.98, stable: true, stage: margin,
+        steady_um: 0.0225, trips: 0, vibration_um: 0.68, worst_um: 1.4}, {acceleration_cutoff: 300.0,
+        derivative_cutoff: 300.0, index: 25, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
+        0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 8.0, score_um: 0.74, stable:
+        true, stage: margin, steady_um: 0.0223, trips: 0, vibration_um: 0.66, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 26, probe: nominal, proposed.ka: 176780.0, proposed.kd:
+        0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.58, stable:
+        true, stage: ka, steady_um: 0.0191, trips: 0, vibration_um: 0.42, worst_um: 0.9}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 27, probe: extra_delay=1, proposed.ka: 176780.0, proposed.kd:
+        0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 138.96, stable:
+        false, stage: margin, steady_um: 137.9682, trips: 1, vibration_um: 1.09, worst_um: 690.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 28, probe: gain_scale=1.5, proposed.ka: 176780.0, proposed.kd:
+        0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 5.5, score_um: 960.42, stable:
+        false, stage: margin, steady_um: 958.815, trips: 4, vibration_um: 3.41, worst_um: 1511.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 29, probe: nominal, proposed.ka: 88388.0, proposed.kd:
+        0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7267, stable:
+        true, stage: ka, steady_um: 0.0152, trips: 0, vibration_um: 0.5433, worst_um: 1.0}]'

@@ -22,8 +22,8 @@ controller_node:
       ki: 30000.0
       kd: 5.0
     proposed:
-      kp: 5.657
-      ki: 80000000000.0
+      kp: 4.0
+      ki: 56570000000.0
       kd: 0.15
       ka: 176800.0
     tables:
@@ -79,7 +79,7 @@ controller_node:
     design_rates:
     - 10000.0
     provenance:
-      date: '2026-12-15T01:46:26+00:00'
+      date: '2026-12-15T02:02:37+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 10000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
@@ -92,82 +92,82 @@ controller_node:
         \ {hysteresis_m: 3.551334000000001e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
         \ 1.1, saturated_below_v: -1.1}}"
       warnings: none
-      tuning: lowest mean max |e| (0.392 um over 12 runs at 10000 Hz) among 11 stable-checked gain sets;
+      tuning: lowest mean max |e| (0.447 um over 15 runs at 10000 Hz) among 11 stable-checked gain sets;
         margin met (+1 sample, x1.5)
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
         \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
         \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
-        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0003, 0.0005,\n    0.001],\
-        \ window: [2.2, 4.2]}"
+        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0005, 0.0003,\n    0.0007,\
+        \ 0.001], window: [2.2, 4.2]}"
       tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        5.0, score_um: 0.7833, stable: true, stage: start, steady_um: 0.02, trips: 0, vibration_um: 0.6583,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe: extra_delay=1,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        3.5, score_um: 0.45, stable: true, stage: margin, steady_um: 0.0021, trips: 0, vibration_um: 0.45,
-        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe: gain_scale=1.5,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        6.5, score_um: 0.7, stable: true, stage: margin, steady_um: 0.0191, trips: 0, vibration_um: 0.6,
-        worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 4, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
-        7.5, score_um: 0.7083, stable: true, stage: kp, steady_um: 0.0082, trips: 0, vibration_um: 0.6208,
-        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 5, probe: extra_delay=1,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
-        0.0, score_um: 0.0, stable: true, stage: margin, steady_um: 0.0, trips: 0, vibration_um: 0.0,
-        worst_um: 0.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 6, probe: gain_scale=1.5,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
-        6.5, score_um: 0.65, stable: true, stage: margin, steady_um: 0.0038, trips: 0, vibration_um: 0.625,
-        worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 7, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 8.0, residual_hz:
-        10.5, score_um: 0.7667, stable: true, stage: kp, steady_um: 0.0064, trips: 0, vibration_um: 0.7,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 8, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        8.0, score_um: 0.65, stable: true, stage: ki, steady_um: 0.0075, trips: 0, vibration_um: 0.5833,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 9, probe: extra_delay=1,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        6.0, score_um: 0.95, stable: true, stage: margin, steady_um: 0.0111, trips: 0, vibration_um: 0.875,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 10, probe: gain_scale=1.5,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        8.0, score_um: 0.75, stable: true, stage: margin, steady_um: 0.0049, trips: 0, vibration_um: 0.7,
-        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 11, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 113140000000.0, proposed.kp: 5.6569, residual_hz:
-        8.5, score_um: 0.7583, stable: true, stage: ki, steady_um: 0.0096, trips: 0, vibration_um: 0.7167,
-        worst_um: 1.1}, {acceleration_cutoff: 80.0, derivative_cutoff: 80.0, index: 12, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        10.5, score_um: 0.9917, stable: true, stage: f_d, steady_um: 0.0078, trips: 0, vibration_um: 0.9292,
-        worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 13, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        7.0, score_um: 0.6, stable: true, stage: kd, steady_um: 0.006, trips: 0, vibration_um: 0.525,
-        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 14, probe: extra_delay=1,
-        proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        5.0, score_um: 0.85, stable: true, stage: margin, steady_um: 0.0169, trips: 0, vibration_um: 0.8,
-        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 15, probe: gain_scale=1.5,
-        proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        0.5, score_um: 1510.5, stable: false, stage: margin, steady_um: 1499.1973, trips: 2, vibration_um:
-        31.9, worst_um: 1510.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 16, probe:
-        nominal, proposed.ka: 0.0, proposed.kd: 0.10607, proposed.ki: 80000000000.0, proposed.kp: 5.6569,
-        residual_hz: 8.5, score_um: 0.825, stable: true, stage: kd, steady_um: 0.0066, trips: 0, vibration_um:
-        0.725, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 17, probe:
-        nominal, proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569,
-        residual_hz: 5.0, score_um: 0.6167, stable: true, stage: ka, steady_um: 0.007, trips: 0, vibration_um:
-        0.525, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 18, probe:
-        extra_delay=1, proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp:
-        5.6569, residual_hz: 4.0, score_um: 0.6, stable: true, stage: margin, steady_um: 0.021, trips:
-        0, vibration_um: 0.5, worst_um: 0.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
-        19, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0,
-        proposed.kp: 5.6569, residual_hz: 8.0, score_um: 0.6, stable: true, stage: margin, steady_um:
-        0.0016, trips: 0, vibration_um: 0.575, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 20, probe: nominal, proposed.ka: 176780.0, proposed.kd: 0.15, proposed.ki: 80000000000.0,
-        proposed.kp: 5.6569, residual_hz: 5.0, score_um: 0.3917, stable: true, stage: ka, steady_um: 0.004,
-        trips: 0, vibration_um: 0.3292, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff:
-        300.0, index: 21, probe: extra_delay=1, proposed.ka: 176780.0, proposed.kd: 0.15, proposed.ki:
-        80000000000.0, proposed.kp: 5.6569, residual_hz: 3.5, score_um: 0.5, stable: true, stage: margin,
-        steady_um: 0.0016, trips: 0, vibration_um: 0.475, worst_um: 0.6}, {acceleration_cutoff: 300.0,
-        derivative_cutoff: 300.0, index: 22, probe: gain_scale=1.5, proposed.ka: 176780.0, proposed.kd:
-        0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz: 4.5, score_um: 0.55, stable:
-        true, stage: margin, steady_um: 0.0096, trips: 0, vibration_um: 0.5, worst_um: 0.6}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 23, probe: nominal, proposed.ka: 250000.0, proposed.kd:
-        0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz: 5.0, score_um: 0.4083, stable:
-        true, stage: ka, steady_um: 0.0055, trips: 0, vibration_um: 0.3333, worst_um: 0.7}]'
+        6.0, score_um: 0.7667, stable: true, stage: start, steady_um: 0.0177, trips: 0, vibration_um:
+        0.6667, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe:
+        extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0,
+        residual_hz: 5.0, score_um: 0.64, stable: true, stage: margin, steady_um: 0.0121, trips: 0, vibration_um:
+        0.58, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe:
+        gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp:
+        4.0, residual_hz: 11.0, score_um: 0.64, stable: true, stage: margin, steady_um: 0.0108, trips:
+        0, vibration_um: 0.58, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 4, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
+        5.6569, residual_hz: 7.5, score_um: 0.78, stable: true, stage: kp, steady_um: 0.0067, trips: 0,
+        vibration_um: 0.65, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        5, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0, proposed.kp:
+        2.8284, residual_hz: 3.5, score_um: 0.7867, stable: true, stage: kp, steady_um: 0.0108, trips:
+        0, vibration_um: 0.5967, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 6, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
+        4.0, residual_hz: 6.0, score_um: 0.7267, stable: true, stage: ki, steady_um: 0.009, trips: 0,
+        vibration_um: 0.6233, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        7, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
+        4.0, residual_hz: 6.5, score_um: 0.82, stable: true, stage: margin, steady_um: 0.0108, trips:
+        0, vibration_um: 0.67, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 8, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0,
+        proposed.kp: 4.0, residual_hz: 11.0, score_um: 0.66, stable: true, stage: margin, steady_um: 0.0054,
+        trips: 0, vibration_um: 0.59, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 9, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0,
+        proposed.kp: 4.0, residual_hz: 7.0, score_um: 0.7733, stable: true, stage: ki, steady_um: 0.0079,
+        trips: 0, vibration_um: 0.6933, worst_um: 1.0}, {acceleration_cutoff: 60.0, derivative_cutoff:
+        60.0, index: 10, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0,
+        proposed.kp: 4.0, residual_hz: 8.0, score_um: 0.9933, stable: true, stage: f_d, steady_um: 0.0095,
+        trips: 0, vibration_um: 0.8467, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 11, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 56569000000.0,
+        proposed.kp: 4.0, residual_hz: 6.5, score_um: 0.6067, stable: true, stage: kd, steady_um: 0.0126,
+        trips: 0, vibration_um: 0.53, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 12, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 56569000000.0,
+        proposed.kp: 4.0, residual_hz: 5.0, score_um: 0.44, stable: true, stage: margin, steady_um: 0.001,
+        trips: 0, vibration_um: 0.34, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 13, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki:
+        56569000000.0, proposed.kp: 4.0, residual_hz: 0.5, score_um: 1047.88, stable: false, stage: margin,
+        steady_um: 1033.3578, trips: 5, vibration_um: 45.36, worst_um: 1510.5}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 14, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.10607,
+        proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 6.5, score_um: 0.76, stable: true,
+        stage: kd, steady_um: 0.0128, trips: 0, vibration_um: 0.6767, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 15, probe: nominal, proposed.ka: 125000.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.0, score_um: 0.5, stable: true,
+        stage: ka, steady_um: 0.009, trips: 0, vibration_um: 0.3933, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 16, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.5, score_um: 0.6, stable: true,
+        stage: margin, steady_um: 0.0086, trips: 0, vibration_um: 0.53, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 17, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 7.0, score_um: 0.32, stable:
+        true, stage: margin, steady_um: 0.0025, trips: 0, vibration_um: 0.24, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 18, probe: nominal, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.4467, stable:
+        true, stage: ka, steady_um: 0.0079, trips: 0, vibration_um: 0.3567, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 19, probe: extra_delay=1, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.38, stable:
+        true, stage: margin, steady_um: 0.0025, trips: 0, vibration_um: 0.32, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 20, probe: gain_scale=1.5, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 8.0, score_um: 0.44, stable:
+        true, stage: margin, steady_um: 0.0023, trips: 0, vibration_um: 0.42, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 21, probe: nominal, proposed.ka: 250000.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.5, score_um: 0.4267, stable:
+        true, stage: ka, steady_um: 0.0063, trips: 0, vibration_um: 0.3433, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 22, probe: extra_delay=1, proposed.ka: 250000.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.4, stable: true,
+        stage: margin, steady_um: 0.004, trips: 0, vibration_um: 0.39, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 23, probe: gain_scale=1.5, proposed.ka: 250000.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 202.0, score_um: 16.84, stable:
+        false, stage: margin, steady_um: 0.8744, trips: 0, vibration_um: 15.71, worst_um: 34.0}]'

@@ -22,10 +22,10 @@ controller_node:
       ki: 30000.0
       kd: 5.0
     proposed:
-      kp: 5.657
-      ki: 80000000000.0
+      kp: 2.828
+      ki: 28280000000.0
       kd: 0.15
-      ka: 0.0
+      ka: 125000.0
     tables:
       feedforward_position:
       - -0.001420298
@@ -79,7 +79,7 @@ controller_node:
     design_rates:
     - 2000.0
     provenance:
-      date: '2026-12-15T01:47:12+00:00'
+      date: '2026-12-15T02:03:06+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 2000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
@@ -92,70 +92,85 @@ controller_node:
         \ {hysteresis_m: 3.552360000000005e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
         \ 1.1, saturated_below_v: -1.1}}"
       warnings: none
-      tuning: lowest mean max |e| (0.667 um over 12 runs at 2000 Hz) among 11 stable-checked gain sets;
+      tuning: lowest mean max |e| (0.527 um over 15 runs at 2000 Hz) among 12 stable-checked gain sets;
         margin met (+1 sample, x1.5)
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
         \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
         \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
-        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0003, 0.0005,\n    0.001],\
-        \ window: [2.2, 4.2]}"
+        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0005, 0.0003,\n    0.0007,\
+        \ 0.001], window: [2.2, 4.2]}"
       tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        6.0, score_um: 0.8, stable: true, stage: start, steady_um: 0.0072, trips: 0, vibration_um: 0.6708,
+        7.0, score_um: 0.8, stable: true, stage: start, steady_um: 0.0093, trips: 0, vibration_um: 0.6933,
         worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe: extra_delay=1,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        4.5, score_um: 1.15, stable: true, stage: margin, steady_um: 0.0314, trips: 0, vibration_um: 0.925,
+        7.0, score_um: 1.02, stable: true, stage: margin, steady_um: 0.0177, trips: 0, vibration_um: 0.88,
         worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe: gain_scale=1.5,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        6.5, score_um: 0.8, stable: true, stage: margin, steady_um: 0.011, trips: 0, vibration_um: 0.75,
-        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 4, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
-        8.5, score_um: 0.7083, stable: true, stage: kp, steady_um: 0.0078, trips: 0, vibration_um: 0.6208,
-        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 5, probe: extra_delay=1,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
-        6.0, score_um: 1.3, stable: true, stage: margin, steady_um: 0.0206, trips: 0, vibration_um: 0.925,
-        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 6, probe: gain_scale=1.5,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569, residual_hz:
-        8.0, score_um: 0.8, stable: true, stage: margin, steady_um: 0.0031, trips: 0, vibration_um: 0.725,
-        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 7, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 8.0, residual_hz:
-        11.5, score_um: 0.75, stable: true, stage: kp, steady_um: 0.0058, trips: 0, vibration_um: 0.675,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 8, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        8.5, score_um: 0.6667, stable: true, stage: ki, steady_um: 0.0096, trips: 0, vibration_um: 0.5917,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 9, probe: extra_delay=1,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        6.5, score_um: 1.15, stable: true, stage: margin, steady_um: 0.002, trips: 0, vibration_um: 1.1,
-        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 10, probe: gain_scale=1.5,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        10.0, score_um: 0.9, stable: true, stage: margin, steady_um: 0.0031, trips: 0, vibration_um: 0.75,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 11, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 113140000000.0, proposed.kp: 5.6569, residual_hz:
-        9.5, score_um: 0.825, stable: true, stage: ki, steady_um: 0.0055, trips: 0, vibration_um: 0.7458,
-        worst_um: 1.2}, {acceleration_cutoff: 85.0, derivative_cutoff: 85.0, index: 12, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        11.0, score_um: 0.9417, stable: true, stage: f_d, steady_um: 0.0064, trips: 0, vibration_um: 0.8417,
-        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 13, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        8.5, score_um: 0.7667, stable: true, stage: kd, steady_um: 0.0096, trips: 0, vibration_um: 0.6708,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 14, probe: nominal,
-        proposed.ka: 0.0, proposed.kd: 0.10607, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        9.0, score_um: 0.8917, stable: true, stage: kd, steady_um: 0.0075, trips: 0, vibration_um: 0.825,
-        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 15, probe: nominal,
-        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        5.5, score_um: 0.6083, stable: true, stage: ka, steady_um: 0.0074, trips: 0, vibration_um: 0.4917,
-        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 16, probe: extra_delay=1,
-        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        5.0, score_um: 0.95, stable: true, stage: margin, steady_um: 0.0237, trips: 0, vibration_um: 0.775,
-        worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 17, probe: gain_scale=1.5,
-        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569, residual_hz:
-        161.0, score_um: 15.0, stable: false, stage: margin, steady_um: 0.2631, trips: 0, vibration_um:
-        13.325, worst_um: 15.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 18, probe:
-        nominal, proposed.ka: 62500.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569,
-        residual_hz: 7.0, score_um: 0.6917, stable: true, stage: ka, steady_um: 0.008, trips: 0, vibration_um:
-        0.5917, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 19, probe:
-        nominal, proposed.ka: 31250.0, proposed.kd: 0.15, proposed.ki: 80000000000.0, proposed.kp: 5.6569,
-        residual_hz: 8.5, score_um: 0.6917, stable: true, stage: ka, steady_um: 0.006, trips: 0, vibration_um:
-        0.6, worst_um: 1.1}]'
+        13.0, score_um: 0.48, stable: true, stage: margin, steady_um: 0.0048, trips: 0, vibration_um:
+        0.45, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 4, probe:
+        nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569,
+        residual_hz: 8.0, score_um: 0.74, stable: true, stage: kp, steady_um: 0.0067, trips: 0, vibration_um:
+        0.6533, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 5, probe:
+        extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569,
+        residual_hz: 11.0, score_um: 1.04, stable: true, stage: margin, steady_um: 0.0085, trips: 0, vibration_um:
+        0.85, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 6, probe:
+        gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
+        5.6569, residual_hz: 18.0, score_um: 356.62, stable: false, stage: margin, steady_um: 354.1744,
+        trips: 2, vibration_um: 6.25, worst_um: 1041.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 7, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
+        proposed.kp: 2.8284, residual_hz: 4.0, score_um: 0.7267, stable: true, stage: kp, steady_um: 0.013,
+        trips: 0, vibration_um: 0.64, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 8, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
+        proposed.kp: 2.8284, residual_hz: 6.0, score_um: 0.8, stable: true, stage: margin, steady_um:
+        0.0098, trips: 0, vibration_um: 0.71, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 9, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
+        proposed.kp: 2.8284, residual_hz: 10.5, score_um: 0.7, stable: true, stage: margin, steady_um:
+        0.0076, trips: 0, vibration_um: 0.64, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 10, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 20000000000.0,
+        proposed.kp: 2.0, residual_hz: 4.5, score_um: 0.8667, stable: true, stage: kp, steady_um: 0.0209,
+        trips: 0, vibration_um: 0.59, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 11, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0,
+        proposed.kp: 2.8284, residual_hz: 6.0, score_um: 0.76, stable: true, stage: ki, steady_um: 0.0115,
+        trips: 0, vibration_um: 0.61, worst_um: 1.1}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 12, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 20000000000.0,
+        proposed.kp: 2.8284, residual_hz: 5.0, score_um: 0.78, stable: true, stage: ki, steady_um: 0.0129,
+        trips: 0, vibration_um: 0.5633, worst_um: 1.1}, {acceleration_cutoff: 40.0, derivative_cutoff:
+        40.0, index: 13, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
+        proposed.kp: 2.8284, residual_hz: 6.5, score_um: 1.02, stable: true, stage: f_d, steady_um: 0.0089,
+        trips: 0, vibration_um: 0.88, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 14, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 28284000000.0,
+        proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.66, stable: true, stage: kd, steady_um: 0.0126,
+        trips: 0, vibration_um: 0.5, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 15, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 28284000000.0,
+        proposed.kp: 2.8284, residual_hz: 4.5, score_um: 236.34, stable: false, stage: margin, steady_um:
+        235.6891, trips: 2, vibration_um: 0.89, worst_um: 688.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 16, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki:
+        28284000000.0, proposed.kp: 2.8284, residual_hz: 0.5, score_um: 1048.68, stable: false, stage:
+        margin, steady_um: 1046.8068, trips: 5, vibration_um: 3.64, worst_um: 1511.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 17, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.10607,
+        proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 4.5, score_um: 0.8533, stable: true,
+        stage: kd, steady_um: 0.0132, trips: 0, vibration_um: 0.6567, worst_um: 1.3}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 18, probe: nominal, proposed.ka: 125000.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.5267, stable:
+        true, stage: ka, steady_um: 0.0128, trips: 0, vibration_um: 0.4167, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 19, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.76, stable:
+        true, stage: margin, steady_um: 0.0192, trips: 0, vibration_um: 0.63, worst_um: 0.9}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 20, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 5.0, score_um: 0.34, stable:
+        true, stage: margin, steady_um: 0.0052, trips: 0, vibration_um: 0.29, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 21, probe: nominal, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 4.5, score_um: 0.4733, stable:
+        true, stage: ka, steady_um: 0.013, trips: 0, vibration_um: 0.3733, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 22, probe: extra_delay=1, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 138.68, stable:
+        false, stage: margin, steady_um: 137.9672, trips: 1, vibration_um: 0.94, worst_um: 690.4}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 23, probe: gain_scale=1.5, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 166.5, score_um: 814.78, stable:
+        false, stage: margin, steady_um: 811.1096, trips: 3, vibration_um: 5.1, worst_um: 1511.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 24, probe: nominal, proposed.ka: 88388.0, proposed.kd:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.62, stable:
+        true, stage: ka, steady_um: 0.0095, trips: 0, vibration_um: 0.49, worst_um: 0.9}]'

@@ -74,7 +74,7 @@ class TrialRunner(Protocol):
 
 @dataclass(frozen=True)
 class TuningSettings:
-    targets: tuple = (-1.0e-3, -0.3e-3, 0.5e-3, 1.0e-3)  # [m] the trial's targets
+    targets: tuple = (-1.0e-3, -0.5e-3, 0.3e-3, 0.7e-3, 1.0e-3)  # [m] the trial's targets
     runs_per_target: int = 2  # seeds 0..n-1
     max_trials: int = 60  # nominal trials (one per gain set, all rates); margin probes count too
     step_factor: float = math.sqrt(2.0)  # line-search step
@@ -227,8 +227,8 @@ class Tuner:
         wanted = np.array(self.s.targets, dtype=float)
         self.targets = np.repeat(np.clip(wanted, base.position_min, base.position_max), n)
         self.seeds = np.tile(np.arange(n), len(self.s.targets))
-        outer = sorted(set(self.targets.tolist()), key=abs)[-2:]
-        self.probe_runs = (np.array(outer, dtype=float), np.zeros(len(outer), dtype=int))
+        once = np.unique(self.targets)
+        self.probe_runs = (once, np.zeros(once.size, dtype=int))
 
     # --- trials ---
     def evaluate(self, values: dict, stage: str, probe: tuple = ('nominal', 0, 1.0)) -> Trial:
@@ -240,7 +240,8 @@ class Tuner:
         name, delay, scale = probe
         cfg = with_values(self.base, values)
         scores, worst, vib, steady, freq, trips, per_rate = [], 0.0, [], [], 0.0, 0, {}
-        # the margin probes ask stable or not: the two outermost targets, one run each, suffice
+        # the margin probes ask stable or not: every target, one run each (the outer
+        # targets alone missed a 6 um vibration at 0.7 mm in the gain probe)
         targets, seeds = (self.targets, self.seeds) if name == 'nominal' else self.probe_runs
         for rate in self.rates:
             m = self.runner(cfg, rate, targets, seeds, delay, scale)
