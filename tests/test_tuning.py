@@ -311,7 +311,7 @@ def test_the_draws_are_deterministic_and_inside_their_ranges():
         assert 0.6 <= d['mass'] / base.mass <= 1.4
         assert 0.5 <= d['valve_edge_width'] / base.valve_edge_width <= 2.0
         assert 4e5 <= d['supply_pressure'] <= 6e5
-        assert d['static_friction'] >= d['coulomb_friction']
+        assert 1.2 <= d['static_friction'] / d['coulomb_friction'] <= 1.85
 
 
 @pytest.mark.graph

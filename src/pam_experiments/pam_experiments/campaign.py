@@ -41,7 +41,11 @@ RANGES = {
     'mass': ('rel', 0.4, None, 'another mover or payload: 1.05-2.45 kg'),
     'damping': ('rel', 0.4, None, 'guide lubrication and temperature'),
     'coulomb_friction': ('rel', 0.4, None, 'guide preload, wear, lubrication'),
-    'static_friction': ('rel', 0.4, None, 'the same (kept >= 1.05 x the Coulomb level)'),
+    # the breakaway force moves with the Coulomb level (same guide, same preload):
+    # drawn as the Coulomb level times the default ratio 3.2/2.1 = 1.52 +/-20 %
+    # (1.22-1.83; independent +/-40 % draws gave ratios 0.65-3.5, a dry or damaged
+    # guide); with the level's +/-40 % it spans 1.6-5.4 N (default 3.2 N)
+    'static_friction': ('ratio', 0.2, None, 'breakaway / Coulomb ratio, 1.52 +/-20 %'),
     'muscle_volume': ('rel', 0.4, None, 'another muscle size or length'),
     'tube_volume': ('rel', 0.4, None, 'tube length and fittings of each installation'),
     'valve_max_area': ('rel', 0.4, None, 'another valve size or supply line'),
@@ -87,11 +91,13 @@ def draw_plant(seed: int, index: int):
             drawn[name] = value * math.exp(rng.uniform(math.log(a), math.log(b)))
         elif kind == 'abs':
             drawn[name] = rng.uniform(a, b)
+        elif kind == 'ratio':  # of the Coulomb level drawn before it
+            ratio = base.static_friction / base.coulomb_friction
+            drawn[name] = drawn['coulomb_friction'] * ratio * rng.uniform(1.0 - a, 1.0 + a)
         else:
             drawn[name] = a[int(rng.integers(len(a)))]
     # an ideal muscle has dV/deps = a1 (F = P dV/deps): the two move together
     drawn['volume_per_contraction'] = base.volume_per_contraction * drawn['a1'] / base.a1
-    drawn['static_friction'] = max(drawn['static_friction'], 1.05 * drawn['coulomb_friction'])
     drawn = {k: float(f'{v:.6g}') for k, v in drawn.items()}
     return base.replace(**drawn), drawn
 
