@@ -5,7 +5,7 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build lint test bench margin disturbance campaign calibrate-sim calibrate resolution positioning table2 clean lock
+.PHONY: help setup build lint test bench margin disturbance campaign tracking calibrate-sim calibrate resolution positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build), lint, and run the tests"
@@ -21,6 +21,7 @@ help:
 	@echo "make margin        the design's margin check offline: one more sample of delay, the loop gain x1.5"
 	@echo "make disturbance   disturbance rejection offline: a 2 N step on the mover, proposed against PID"
 	@echo "make campaign      the robustness campaign on Dask: the procedure on random plants (ARGS=\"--plants 200 --seed 1\")"
+	@echo "make tracking      the tracking protocol offline: moves, ramps, sines; tracking vs PID vs positioning (ARGS=\"--json F\")"
 	@echo "make bench         benchmarks (print figures; never asserted)"
 	@echo "make build         set up and build only"
 	@echo "make clean         remove build/ install/ log/ (the venv stays)"
@@ -63,6 +64,9 @@ disturbance: build
 
 campaign: build
 	@$(IN_ENV) python -m pam_experiments.campaign $(ARGS)
+
+tracking: build
+	@$(IN_ENV) python -m pam_experiments.tracking $(ARGS)
 
 positioning: build
 	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)

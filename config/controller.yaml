@@ -78,19 +78,25 @@ controller_node:
       compensator_span: 0.00142
     design_rates:
     - 1000.0
+    tracking:
+      velocity_gain: 56.49
+      acceleration_gain: -2.092
+      ka_scale: 0.5
     provenance:
-      date: '2026-12-15T02:02:18+00:00'
+      date: '2026-12-15T02:19:12+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 1000.0
-      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
-        \  0.005, 0.01, 0.02, 0.03, 0.05], sine_duration: 2.0, sine_frequencies: [5.0, 10.0],\n  sine_offsets:\
-        \ [-0.5, 0.0, 0.5], step: 0.1, voltage_limit: 2.0}"
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
+        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
+        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
+        \ 2.0}"
       fits: "{compensator: {dead_zone_pa: 1396.3413399976216, dead_zone_stderr: 109.01468570759786,\n\
         \    points: 28, residual_rms_pa: 387.77213136809553, slope_pa_per_m: 401976449.7781887,\n   \
         \ slope_stderr: 6988694.589383439}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149036436373067e-06,\n\
         \    points: 21, residual_rms_pa: 39632.094341230666, stderr: 7.179694830562778e-08},\n  feedforward:\
         \ {hysteresis_m: 3.553720000000002e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.091901854837297,\n\
+        \    points: 13910, r2: 0.939454082956739, velocity_gain_v_per_m_s: 56.488505768485474}}"
       warnings: none
       tuning: lowest mean max |e| (0.667 um over 15 runs at 1000 Hz) among 15 stable-checked gain sets;
         margin met (+1 sample, x1.5); Table 1's gains lacked the margin here and were scaled by 0.8^1
@@ -190,3 +196,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 29, probe: nominal, proposed.ka: 88388.0, proposed.kd:
         0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7267, stable:
         true, stage: ka, steady_um: 0.0152, trips: 0, vibration_um: 0.5433, worst_um: 1.0}]'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 348.69 um, 2 trips; tracking trial ka_scale=0.5:
+        worst RMS 5.09 um; tracking trial ka_scale=0.25: worst RMS 5.16 um; tracking trial ka_scale=0:
+        worst RMS 5.42 um'

@@ -78,19 +78,25 @@ controller_node:
       compensator_span: 0.00142
     design_rates:
     - 10000.0
+    tracking:
+      velocity_gain: 56.26
+      acceleration_gain: -2.098
+      ka_scale: 0.25
     provenance:
-      date: '2026-12-15T02:02:37+00:00'
+      date: '2026-12-15T02:19:33+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 10000.0
-      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
-        \  0.005, 0.01, 0.02, 0.03, 0.05], sine_duration: 2.0, sine_frequencies: [5.0, 10.0],\n  sine_offsets:\
-        \ [-0.5, 0.0, 0.5], step: 0.1, voltage_limit: 2.0}"
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
+        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
+        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
+        \ 2.0}"
       fits: "{compensator: {dead_zone_pa: 1407.2061723421982, dead_zone_stderr: 110.16951081762433,\n\
         \    points: 28, residual_rms_pa: 392.02770793606663, slope_pa_per_m: 401630000.66518867,\n  \
         \  slope_stderr: 7060936.573423637}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149198902308712e-06,\n\
         \    points: 21, residual_rms_pa: 39632.10555694363, stderr: 7.179802190709976e-08},\n  feedforward:\
         \ {hysteresis_m: 3.551334000000001e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0978315911527226,\n\
+        \    points: 139100, r2: 0.9385403736002753, velocity_gain_v_per_m_s: 56.25684588334566}}"
       warnings: none
       tuning: lowest mean max |e| (0.447 um over 15 runs at 10000 Hz) among 11 stable-checked gain sets;
         margin met (+1 sample, x1.5)
@@ -171,3 +177,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 23, probe: gain_scale=1.5, proposed.ka: 250000.0, proposed.kd:
         0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 202.0, score_um: 16.84, stable:
         false, stage: margin, steady_um: 0.8744, trips: 0, vibration_um: 15.71, worst_um: 34.0}]'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 3.50 um; tracking trial ka_scale=0.5: worst
+        RMS 3.41 um; tracking trial ka_scale=0.25: worst RMS 3.22 um; tracking trial ka_scale=0: worst
+        RMS 3.69 um'

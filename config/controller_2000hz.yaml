@@ -78,19 +78,25 @@ controller_node:
       compensator_span: 0.00142
     design_rates:
     - 2000.0
+    tracking:
+      velocity_gain: 56.39
+      acceleration_gain: -2.092
+      ka_scale: 0.5
     provenance:
-      date: '2026-12-15T02:03:06+00:00'
+      date: '2026-12-15T02:20:04+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 2000.0
-      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
-        \  0.005, 0.01, 0.02, 0.03, 0.05], sine_duration: 2.0, sine_frequencies: [5.0, 10.0],\n  sine_offsets:\
-        \ [-0.5, 0.0, 0.5], step: 0.1, voltage_limit: 2.0}"
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
+        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
+        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
+        \ 2.0}"
       fits: "{compensator: {dead_zone_pa: 1403.450036021588, dead_zone_stderr: 109.68359896019015,\n \
         \   points: 28, residual_rms_pa: 390.33368119951194, slope_pa_per_m: 401514343.27913547,\n   \
         \ slope_stderr: 7030475.089867126}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149409538163987e-06,\n\
         \    points: 21, residual_rms_pa: 39635.44663848072, stderr: 7.180544035289193e-08},\n  feedforward:\
         \ {hysteresis_m: 3.552360000000005e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0924936381539525,\n\
+        \    points: 27820, r2: 0.9393703402896965, velocity_gain_v_per_m_s: 56.39152700254333}}"
       warnings: none
       tuning: lowest mean max |e| (0.527 um over 15 runs at 2000 Hz) among 12 stable-checked gain sets;
         margin met (+1 sample, x1.5)
@@ -174,3 +180,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 24, probe: nominal, proposed.ka: 88388.0, proposed.kd:
         0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.62, stable:
         true, stage: ka, steady_um: 0.0095, trips: 0, vibration_um: 0.49, worst_um: 0.9}]'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 24.10 um, 1 trips; tracking trial ka_scale=0.5:
+        worst RMS 4.16 um; tracking trial ka_scale=0.25: worst RMS 4.22 um; tracking trial ka_scale=0:
+        worst RMS 4.50 um'

@@ -78,19 +78,25 @@ controller_node:
       compensator_span: 0.00142
     design_rates:
     - 500.0
+    tracking:
+      velocity_gain: 56.9
+      acceleration_gain: -2.15
+      ka_scale: 0.5
     provenance:
-      date: '2026-12-15T02:02:50+00:00'
+      date: '2026-12-15T02:19:47+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 500.0
-      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, position_limit: 0.002, sine_amplitudes: [\n  \
-        \  0.005, 0.01, 0.02, 0.03, 0.05], sine_duration: 2.0, sine_frequencies: [5.0, 10.0],\n  sine_offsets:\
-        \ [-0.5, 0.0, 0.5], step: 0.1, voltage_limit: 2.0}"
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
+        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
+        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
+        \ 2.0}"
       fits: "{compensator: {dead_zone_pa: 1397.24753147694, dead_zone_stderr: 106.62903138041308,\n  \
         \  points: 28, residual_rms_pa: 379.4269541943346, slope_pa_per_m: 402218995.5424972,\n    slope_stderr:\
         \ 6838067.657302921}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149807119479603e-06,\n\
         \    points: 21, residual_rms_pa: 39627.73329371383, stderr: 7.179404382750878e-08},\n  feedforward:\
         \ {hysteresis_m: 3.5563600000000027e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.1504479253609348,\n\
+        \    points: 6952, r2: 0.9439999268806221, velocity_gain_v_per_m_s: 56.90342459609069}}"
       warnings: none
       tuning: lowest mean max |e| (0.860 um over 15 runs at 500 Hz) among 16 stable-checked gain sets;
         margin met (+1 sample, x1.5); Table 1's gains lacked the margin here and were scaled by 0.8^3
@@ -188,3 +194,6 @@ controller_node:
         proposed.ka: 44194.0, proposed.kd: 0.0768, proposed.ki: 14482000000.0, proposed.kp: 1.4482, residual_hz:
         3.5, score_um: 1.1867, stable: true, stage: ka, steady_um: 0.0234, trips: 0, vibration_um: 0.9667,
         worst_um: 1.6}]'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 350.07 um, 2 trips; tracking trial ka_scale=0.5:
+        worst RMS 7.09 um; tracking trial ka_scale=0.25: worst RMS 7.10 um; tracking trial ka_scale=0:
+        worst RMS 7.14 um'

@@ -12,7 +12,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/PositionTarget.msg"
   "msg/ControllerState.msg"
   "msg/SampleBlock.msg"
+  "msg/Trajectory.msg"
   "action/MoveTo.action"
+  "action/FollowTrajectory.action"
   "srv/ResetPlant.srv"
   DEPENDENCIES builtin_interfaces std_msgs
 )

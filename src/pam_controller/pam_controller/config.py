@@ -70,6 +70,17 @@ class Gains:
 
 
 @dataclass(frozen=True)
+class TrackingSettings:
+    velocity_gain: float = 0.0  # [V/(m/s)]
+    acceleration_gain: float = 0.0  # [V/(m/s^2)]
+    max_velocity: float = 0.01  # [m/s]
+    max_acceleration: float = 0.2  # [m/s^2]
+    max_jerk: float = 10.0  # [m/s^3]
+    max_duration: float = 600.0  # [s]
+    ka_scale: float = 0.5  # factor on proposed.ka while tracking
+
+
+@dataclass(frozen=True)
 class ControllerConfig:
     variant: str
     gains: Gains
@@ -90,6 +101,7 @@ class ControllerConfig:
     oscillation_window: float = CONTROLLER_SCHEMA['oscillation_window'].default
     oscillation_windows: int = CONTROLLER_SCHEMA['oscillation_windows'].default
     oscillation_floor: float = CONTROLLER_SCHEMA['oscillation_floor'].default
+    tracking: TrackingSettings = None  # type: ignore[assignment]  (set by load_config_dict)
     design_rates: tuple = ()  # [Hz] the rates it was designed for; () not recorded
     provenance: dict = field(default_factory=dict)
     # the validated ros__parameters mapping it came from (for variants and edits)
@@ -121,6 +133,10 @@ class ControllerConfig:
         )
         c[core.C_TRIP_WINDOWS] = self.oscillation_windows
         c[core.C_TRIP_FLOOR] = self.oscillation_floor
+        tracking = self.tracking or TrackingSettings()
+        c[core.C_KV_FF] = tracking.velocity_gain
+        c[core.C_KACC_FF] = tracking.acceleration_gain
+        c[core.C_KA_TRACK] = tracking.ka_scale
         return c
 
     def tables(self):
@@ -293,6 +309,13 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
         oscillation_window=v['oscillation_window'],
         oscillation_windows=v['oscillation_windows'],
         oscillation_floor=v['oscillation_floor'],
+        tracking=TrackingSettings(
+            **{
+                k[len('tracking.') :]: float(val)
+                for k, val in v.items()
+                if k.startswith('tracking.')
+            }
+        ),
         design_rates=tuple(float(r) for r in (v['design_rates'] or ())),
         provenance=provenance,
         source=unflatten(flat),

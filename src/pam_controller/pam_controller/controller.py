@@ -36,6 +36,8 @@ class Controller:
         scratch = np.zeros(core.N_STATE)
         core.set_target(self._cfg, scratch, 0.0, self._tables[0], self._tables[1])
         core.step(self._cfg, scratch, 0.0, *self._tables)
+        core.track(self._cfg, scratch, 0.0, 0.0, 0.0, self._tables[0], self._tables[1])
+        core.end_tracking(self._cfg, scratch, self._tables[0], self._tables[1])
 
     def configure(self, config: ControllerConfig) -> None:
         """Take a new configuration. Tables may change only when not moving."""
@@ -73,6 +75,13 @@ class Controller:
         if self.phase == core.PHASE_FAULT:
             raise TargetError('controller is in FAULT; clear the fault first')
         core.set_target(self._cfg, self.state, float(target), self._tables[0], self._tables[1])
+
+    def track(self, x_ref: float, v_ref: float, a_ref: float) -> None:
+        """This sample's reference (tracking, core.track); call before step."""
+        core.track(self._cfg, self.state, x_ref, v_ref, a_ref, self._tables[0], self._tables[1])
+
+    def end_tracking(self) -> None:
+        core.end_tracking(self._cfg, self.state, self._tables[0], self._tables[1])
 
     def step(self, position: float) -> float:
         """One encoder sample [m] in, the valve command [V] out."""

@@ -52,7 +52,10 @@ C_TRIP_ERROR = 14  # following error beyond which the loop trips [m]; <= 0 disab
 C_TRIP_WINDOW = 15  # samples per window of the growing-oscillation check; 0 disables
 C_TRIP_WINDOWS = 16  # consecutive growing windows that trip
 C_TRIP_FLOOR = 17  # [m] window peaks below this never count as growing
-N_CONFIG = 18
+C_KV_FF = 18  # tracking feed-forward: voltage per reference velocity [V/(m/s)] (measured)
+C_KACC_FF = 19  # tracking feed-forward: voltage per reference acceleration [V/(m/s^2)]
+C_KA_TRACK = 20  # factor on Ka while tracking: the sliding mover tolerates less than the stuck
+N_CONFIG = 21
 
 TRIP_NONE = 0
 TRIP_ERROR = 1  # |e| beyond C_TRIP_ERROR in the following phase
@@ -84,7 +87,10 @@ K_TRIP_COUNT = 20  # samples in the current window
 K_TRIP_GROWING = 21  # consecutive growing windows
 K_TRIP_ARMED = 22  # 1 once |e| was within the limit since the target changed
 K_TRIP_LOW = 23  # min e in the current window [m]
-N_STATE = 24
+K_TRACKING = 24  # 1 while x_r follows a trajectory (track), 0 when it holds a target
+K_V_REF = 25  # the reference's velocity while tracking [m/s] (0 when holding)
+K_A_REF = 26  # the reference's acceleration while tracking [m/s^2] (0 when holding)
+N_STATE = 27
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -125,6 +131,9 @@ def reset(cs):
 def set_target(cfg, cs, target, s_x, s_u):
     """A new x_r: reaching phase (or straight to following for the PID baseline)."""
     cs[K_TARGET] = target
+    cs[K_TRACKING] = 0.0
+    cs[K_V_REF] = 0.0
+    cs[K_A_REF] = 0.0
     cs[K_SAMPLES_IN_PHASE] = 0.0
     cs[K_BAND_COUNT] = 0.0
     cs[K_TRIP_ARMED] = 0.0
@@ -141,12 +150,56 @@ def set_target(cfg, cs, target, s_x, s_u):
 
 
 @numba.njit(cache=True)
+def track(cfg, cs, x_ref, v_ref, a_ref, s_x, s_u):
+    """Tracking (the paper's future work): x_r moves every sample along a
+    reference; the feed-forward is S(x_ref) plus what the valve needs for the
+    reference's velocity and acceleration (measured open loop), and the
+    following-phase law acts throughout, with no reaching phase. Call before
+    ``step`` on every sample of a trajectory; ``end_tracking`` at its end leaves
+    the loop holding the last x_ref as after a positioning move."""
+    cs[K_TARGET] = x_ref
+    cs[K_V_REF] = v_ref
+    cs[K_A_REF] = a_ref
+    if cfg[C_USE_FEEDFORWARD] > 0.5:
+        cs[K_U_FF] = pwl(s_x, s_u, x_ref) + cfg[C_KV_FF] * v_ref + cfg[C_KACC_FF] * a_ref
+    else:
+        cs[K_U_FF] = 0.0
+    phase = int(cs[K_PHASE])
+    if phase == PHASE_IDLE or phase == PHASE_REACHING:
+        cs[K_PHASE] = PHASE_FOLLOWING
+        cs[K_SAMPLES_IN_PHASE] = 0.0
+    if cs[K_TRACKING] < 0.5:
+        cs[K_TRACKING] = 1.0
+        cs[K_TRIP_ARMED] = 0.0
+
+
+@numba.njit(cache=True)
+def end_tracking(cfg, cs, s_x, s_u):
+    """The reference stopped: hold its last x_r with the positioning law's
+    feed-forward S(x_r); the oscillation trip watches again from a fresh window."""
+    cs[K_TRACKING] = 0.0
+    cs[K_V_REF] = 0.0
+    cs[K_A_REF] = 0.0
+    if cfg[C_USE_FEEDFORWARD] > 0.5:
+        cs[K_U_FF] = pwl(s_x, s_u, cs[K_TARGET])
+    cs[K_TRIP_COUNT] = 0.0
+    cs[K_TRIP_GROWING] = 0.0
+    cs[K_TRIP_LAST_PEAK] = 0.0
+
+
+@numba.njit(cache=True)
 def _pressure_node(cfg, cs, e, d_x, d_p):
     """PD (through D for the proposed controller) and acceleration parts of p."""
-    y = cfg[C_KP] * e - cfg[C_KD] * cs[K_V_FILT]
+    # the derivative acts on the measurement (no kick at a target step); while
+    # tracking, on the velocity error: on the measurement alone it would brake the
+    # motion the reference asks for (Kd v_ref / Kp of steady lag)
+    y = cfg[C_KP] * e - cfg[C_KD] * (cs[K_V_FILT] - cs[K_V_REF])
     if cfg[C_USE_COMPENSATOR] > 0.5:
         p_pd = odd_pwl(d_x, d_p, y)
-        p_a = cfg[C_KA] * cs[K_A_FILT]
+        # likewise the intended acceleration is spared; while tracking the mover slides
+        # (Coulomb, little damping) and takes less acceleration feedback than when stuck
+        ka = cfg[C_KA] * (cfg[C_KA_TRACK] if cs[K_TRACKING] > 0.5 else 1.0)
+        p_a = ka * (cs[K_A_FILT] - cs[K_A_REF])
     else:
         p_pd = y
         p_a = 0.0
@@ -171,7 +224,8 @@ def _following_error_trips(cfg, cs, e):
             cs[K_TRIP] = TRIP_ERROR
             return True
     window = cfg[C_TRIP_WINDOW]
-    if window <= 0.0:
+    if window <= 0.0 or cs[K_TRACKING] > 0.5:
+        # tracking a sine the error oscillates by design: the |e| limit alone guards it
         return False
     if cs[K_TRIP_COUNT] == 0.0 or e > cs[K_TRIP_PEAK]:
         cs[K_TRIP_PEAK] = e

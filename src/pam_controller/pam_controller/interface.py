@@ -21,14 +21,15 @@ from std_srvs.srv import Trigger
 from pam_common import topics
 from pam_common.node import PAM_QOS, TARGET_QOS, diagnostics
 from pam_common.stamps import ns_of
-from pam_msgs.action import MoveTo
-from pam_msgs.msg import ControllerState, PositionTarget
+from pam_msgs.action import FollowTrajectory, MoveTo
+from pam_msgs.msg import ControllerState, PositionTarget, Trajectory
 
 from . import core
 from .config import ConfigError, load_config_dict
 from .goals import GoalTracker
 from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
+from .trajectory import TrajectorySpec
 
 
 class ControllerInterface:
@@ -64,6 +65,18 @@ class ControllerInterface:
             handle_accepted_callback=lambda handle: handle.execute(),
         )
         self.handles = {}  # GoalTracker -> (goal handle, Future)
+        node.create_subscription(Trajectory, topics.TRAJECTORY, self.on_trajectory, TARGET_QOS)
+        self.trajectory_action = ActionServer(
+            node,
+            FollowTrajectory,
+            topics.FOLLOW_TRAJECTORY,
+            execute_callback=self.execute_trajectory,
+            goal_callback=self.on_trajectory_goal,
+            cancel_callback=lambda _: CancelResponse.ACCEPT,
+            handle_accepted_callback=lambda handle: handle.execute(),
+        )
+        self.trajectory_handles = {}  # TrajectoryRun -> (goal handle, Future)
+        self.position = 0.0  # the last measured position (the start of a new trajectory)
         self.clear_fault_check = None  # () -> reason the fault must stay, or ''
         if hosted:
             node.create_timer(0.01, self.resolve_goals)
@@ -183,6 +196,7 @@ class ControllerInterface:
 
     def resolve_goals(self):
         """Hand finished goals to their action handles; publish due feedback."""
+        self.resolve_trajectories()
         goal = self.loop.goal
         if goal is not None and goal in self.handles:
             handle = self.handles[goal][0]
@@ -206,8 +220,84 @@ class ControllerInterface:
                     if not future.done():
                         future.set_result(result.outcome)
 
+    # --- trajectories ---
+    def _make_run(self, msg):
+        """A TrajectoryRun from the mover's last position, or the reason it is refused."""
+        try:
+            return self.loop.make_run(TrajectorySpec.from_msg(msg), self.position), ''
+        except ValueError as exc:
+            reason = self.loop.refuse_trajectory(str(exc))
+            self.node.get_logger().warn(self.loop.message)
+            return None, reason
+
+    def on_trajectory(self, msg: Trajectory):
+        run, _ = self._make_run(msg)
+        if run is not None:
+            self._do(lambda: self.loop.start_trajectory(run))
+
+    def on_trajectory_goal(self, goal):
+        self._pending_run, _ = self._make_run(goal.trajectory)
+        return GoalResponse.ACCEPT if self._pending_run is not None else GoalResponse.REJECT
+
+    async def execute_trajectory(self, handle):
+        run = getattr(self, '_pending_run', None)
+        self._pending_run = None
+        if run is None:  # (accepted without the check: build it now)
+            run, reason = self._make_run(handle.request.trajectory)
+            if run is None:
+                handle.abort()
+                return FollowTrajectory.Result(success=False, message=f'refused: {reason}')
+        done = Future()
+        self.trajectory_handles[run] = (handle, done)
+        self._do(lambda: self.loop.start_trajectory(run))
+        if not self.hosted:
+            self.resolve_goals()
+        await done
+        r = run.result
+        result = FollowTrajectory.Result(
+            success=r.success,
+            rms_error=r.rms_error,
+            max_error=r.max_error,
+            final_error=r.final_error,
+            settle_time=r.settle_time,
+            duration=r.duration,
+            message=r.message,
+        )
+        if r.success:
+            handle.succeed()
+        elif r.outcome == 'canceled':
+            handle.canceled()
+        else:
+            handle.abort()
+        return result
+
+    def resolve_trajectories(self):
+        run = self.loop.trajectory
+        if run is not None and run in self.trajectory_handles:
+            handle = self.trajectory_handles[run][0]
+            if handle.is_cancel_requested:
+                self._do(lambda: self.loop.end_trajectory('canceled'))
+            elif run.feedback_due:
+                run.feedback_due = False
+                handle.publish_feedback(
+                    FollowTrajectory.Feedback(
+                        error=run.last_error,
+                        rms_error=run.rms,
+                        max_error=run.max_abs,
+                        progress=run.progress,
+                    )
+                )
+        while self.loop.finished_trajectories:
+            result = self.loop.finished_trajectories.popleft()
+            for r, (_, future) in list(self.trajectory_handles.items()):
+                if r.result is result:
+                    del self.trajectory_handles[r]
+                    if not future.done():
+                        future.set_result(result.outcome)
+
     # --- state, faults, diagnostics ---
     def publish_state(self, header, position: float):
+        self.position = position
         parts = self.loop.ctrl.parts()
         st = self.loop.stats
         s = ControllerState(

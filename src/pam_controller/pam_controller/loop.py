@@ -16,6 +16,7 @@ from .config import ControllerConfig
 from .controller import Controller, TargetError
 from .goals import GoalResult, GoalTracker
 from .targets import TargetSchedule
+from .trajectory import Limits, TrajectoryError, TrajectoryRun, build_reference
 
 
 class ControllerLoop:
@@ -24,6 +25,7 @@ class ControllerLoop:
         self.period = sample_period
         self.schedule = TargetSchedule()
         self.goal: GoalTracker | None = None
+        self.trajectory: TrajectoryRun | None = None
         self.message = ''
         self.stats = dict(
             samples_answered=0,
@@ -36,6 +38,7 @@ class ControllerLoop:
         self.last_stamp_ns = -1
         # goal results not yet taken by the host (a deque: another thread takes them)
         self.finished: collections.deque[GoalResult] = collections.deque()
+        self.finished_trajectories: collections.deque = collections.deque()
 
     # --- targets ---
     def _refuse(self, what: str, reason: str) -> str:
@@ -68,6 +71,7 @@ class ControllerLoop:
             return self._refuse('target', str(exc))
         self.message = ''
         self.end_goal('preempted', preempt)
+        self.end_trajectory('preempted', preempt)
         return None
 
     # --- goals ---
@@ -94,6 +98,34 @@ class ControllerLoop:
             self.finished.append(self.goal.finish(outcome, self.ctrl.parts()['error'], message))
             self.goal = None
 
+    # --- trajectories (tracking) ---
+    def make_run(self, spec, position: float) -> TrajectoryRun:
+        """The reference of ``spec`` from ``position`` (the mover), checked as a
+        whole; TrajectoryError (a ValueError) with the reason if refused."""
+        if self.ctrl.phase == core.PHASE_FAULT:
+            raise TrajectoryError('controller is in FAULT; clear the fault first')
+        ref = build_reference(spec, 1.0 / self.period, position, Limits.of(self.ctrl.config))
+        return TrajectoryRun(ref)
+
+    def start_trajectory(self, run: TrajectoryRun) -> None:
+        """Follow ``run`` from the next sample on; pre-empts a goal, target or trajectory."""
+        self.end_goal('preempted', 'preempted by a trajectory')
+        self.end_trajectory('preempted', 'preempted by a new trajectory')
+        self.schedule.clear()
+        self.message = ''
+        self.trajectory = run
+
+    def end_trajectory(self, outcome: str, message: str = '') -> None:
+        run = self.trajectory
+        if run is not None:
+            self.trajectory = None
+            if run.tracking and self.ctrl.phase != core.PHASE_FAULT:
+                self.ctrl.end_tracking()  # hold where the reference was
+            self.finished_trajectories.append(run.finish(outcome, message))
+
+    def refuse_trajectory(self, reason: str) -> str:
+        return self._refuse('trajectory', reason)
+
     # --- faults ---
     def fault(self, message: str) -> None:
         if self.ctrl.phase != core.PHASE_FAULT:
@@ -101,6 +133,7 @@ class ControllerLoop:
         self.ctrl.fault()
         self.message = message
         self.end_goal('fault', 'fault: ' + message)
+        self.end_trajectory('fault', 'fault: ' + message)
 
     def tripped(self, error: float, why: int) -> None:
         cfg = self.ctrl.config
@@ -133,6 +166,10 @@ class ControllerLoop:
         self.last_stamp_ns = stamp_ns
         for t in self.schedule.due(stamp_ns):
             self.apply_target(t.position, t.restart)
+        run = self.trajectory
+        ref = run.reference() if run is not None else None
+        if ref is not None:
+            self.ctrl.track(*ref)
         was = self.ctrl.phase
         u = self.ctrl.step(position)
         s = self.ctrl.state
@@ -140,6 +177,12 @@ class ControllerLoop:
             self.tripped(float(s[core.K_ERROR]), int(s[core.K_TRIP]))
         self.stats['samples_answered'] += 1
         self.stats['saturated_samples'] += int(s[core.K_SATURATED] > 0.5)
+        if run is not None and self.trajectory is run:
+            if run.add(float(s[core.K_ERROR])):
+                self.ctrl.end_tracking()  # the reference ended: the positioning law holds
+            if run.done:
+                self.finished_trajectories.append(run.result)
+                self.trajectory = None
         goal = self.goal
         if goal is not None:
             goal.feedback_due = goal.add(

@@ -228,6 +228,55 @@ CONTROLLER_SCHEMA = Schema(
             1e9,
             'proposed: acceleration feedback at the pressure node (step 3 of 3.2)',
         ),
+        # --- tracking (the paper's future work): feed-forward and limits ---
+        _gain(
+            'tracking.velocity_gain',
+            0.0,
+            'V/(m/s)',
+            1e6,
+            'tracking feed-forward: valve voltage per reference velocity, measured open loop '
+            'by calibrate (slow sinusoids); 0: none',
+        ),
+        Param(
+            'tracking.acceleration_gain',
+            float,
+            0.0,
+            'V/(m/s^2)',
+            'tracking feed-forward: valve voltage per reference acceleration (measured with '
+            'the velocity gain); 0: none',
+            -1e4,
+            1e4,
+            read_only=False,
+        ),
+        _gain(
+            'tracking.max_velocity', 0.01, 'm/s', 1.0, 'a trajectory faster than this is refused'
+        ),
+        _gain(
+            'tracking.max_acceleration',
+            0.2,
+            'm/s^2',
+            100.0,
+            'a trajectory accelerating more than this is refused',
+        ),
+        _gain(
+            'tracking.max_jerk',
+            10.0,
+            'm/s^3',
+            1e5,
+            'point-to-point and ramp corners are limited to this jerk',
+        ),
+        _gain('tracking.max_duration', 600.0, 's', 86400.0, 'a longer trajectory is refused'),
+        Param(
+            'tracking.ka_scale',
+            float,
+            0.5,
+            '',
+            'factor on proposed.ka while tracking (chosen by calibrate\'s tracking trials: '
+            'the sliding mover takes less acceleration feedback than the stuck one)',
+            0.0,
+            1.0,
+            read_only=False,
+        ),
         # --- the measured relations (section 3.2) ---
         Param(
             'tables.feedforward_position',
@@ -338,4 +387,4 @@ CONTROLLER_SCHEMA = Schema(
     free_prefixes=('provenance.',),
 )
 
-DYNAMIC_PREFIXES = ('pid.', 'proposed.', 'tables.')
+DYNAMIC_PREFIXES = ('pid.', 'proposed.', 'tables.', 'tracking.')

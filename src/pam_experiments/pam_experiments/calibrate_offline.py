@@ -78,6 +78,25 @@ class OfflineTrials:
         return TrialMetrics(r.max_abs_error, r.half_range, e.mean(axis=1), r.faulted, freq)
 
 
+class OfflineTrackingTrials:
+    """Tracking trials on the library simulator: a move, a ramp and a sine of
+    the tracking protocol, with the tracking controller."""
+
+    CASES = ('p2p_0.5mm', 'ramp_1mm/s', 'sine_500um_0.5Hz')
+
+    def __init__(self, plant, seed=0):
+        self.plant, self.seed = plant, seed
+
+    def __call__(self, config, rate):
+        from .tracking import CASES, run_case
+
+        out = []
+        for case in self.CASES:
+            r = run_case(self.plant, config, case, CASES[case], rate, 'track', self.seed)
+            out.append((case, r.rms_um * 1e-6, r.faulted))
+        return out
+
+
 def parse_rates(text: str) -> list[float]:
     try:
         rates = [float(r) for r in str(text).split(',') if r.strip()]
@@ -106,7 +125,13 @@ def calibrate(
     settings = settings or TuningSettings()
     # the open-loop relations do not depend on the rate: measured once, at the first
     recs = run_offline(plant, plan, rates[0], seed)
-    hook = make_tuning_hook(OfflineTrials(plant, settings, seed), rates, settings, progress)
+    hook = make_tuning_hook(
+        OfflineTrials(plant, settings, seed),
+        rates,
+        settings,
+        progress,
+        tracking_runner=OfflineTrackingTrials(plant, seed),
+    )
     return write_controller_file(
         recs,
         plan,

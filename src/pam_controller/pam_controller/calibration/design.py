@@ -23,7 +23,13 @@ import yaml
 from pam_common.schema import flatten, unflatten
 
 from ..config import default_config_file, load_config
-from .fitting import FitError, fit_compensator, fit_cpv, fit_feedforward
+from .fitting import (
+    FitError,
+    fit_compensator,
+    fit_cpv,
+    fit_feedforward,
+    fit_motion_feedforward,
+)
 from .plan import CalibrationPlan, Experiment
 from .signals import Recording, fundamental_amplitude, static_map
 
@@ -39,6 +45,8 @@ class CalibrationResult:
     warnings: list = field(default_factory=list)
     amplitude_points: list = field(default_factory=list)  # (f, offset, a, x_amp, dp_amp)
     static: dict = field(default_factory=dict)  # u, x_up, x_down, dp_up, dp_down
+    velocity_gain: float | None = None  # [V/(m/s)] tracking feed-forward; None: not measured
+    acceleration_gain: float | None = None  # [V/(m/s^2)]
 
 
 def analyse(
@@ -83,6 +91,10 @@ def analyse(
         raise FitError('no sinusoid was recorded: Compensator D cannot be fitted')
     pts = np.array(points)
     d = fit_compensator(pts[:, 3], pts[:, 4], resolution)
+    motion = [(r.rate, r.u, r.x, e.frequency) for e, r in recordings if e.kind == 'motion']
+    mf = None
+    if motion:
+        mf = fit_motion_feedforward(motion, lambda x: np.interp(x, ff.position, ff.voltage))
     fits = dict(
         feedforward=dict(
             points=int(ff.position.size),
@@ -107,6 +119,13 @@ def analyse(
             points=d.points,
         ),
     )
+    if mf is not None:
+        fits['motion'] = dict(
+            velocity_gain_v_per_m_s=mf.velocity_gain,
+            acceleration_gain_v_per_m_s2=mf.acceleration_gain,
+            r2=mf.r2,
+            points=mf.points,
+        )
     return CalibrationResult(
         ff.position.tolist(),
         ff.voltage.tolist(),
@@ -114,7 +133,7 @@ def analyse(
         float(d.slope),
         float(d.dead_zone),
         _plain(fits),
-        ff.warnings + cpv.warnings + d.warnings,
+        ff.warnings + cpv.warnings + d.warnings + (mf.warnings if mf else []),
         [list(map(float, p)) for p in points],
         dict(
             u=u_up.tolist(),
@@ -123,6 +142,8 @@ def analyse(
             dp_up=dp_up.tolist(),
             dp_down=dp_dn.tolist(),
         ),
+        mf.velocity_gain if mf else None,
+        mf.acceleration_gain if mf else None,
     )
 
 
@@ -175,6 +196,12 @@ def controller_parameters(
         compensator_span=float(f'{max(span, 1e-4):.3e}'),
     )
     params['tables'] = tables
+    if result.velocity_gain is not None:
+        params['tracking'] = dict(
+            params.get('tracking', {}),
+            velocity_gain=float(f'{result.velocity_gain:.4g}'),
+            acceleration_gain=float(f'{result.acceleration_gain:.4g}'),
+        )
     # the working range must lie inside the measured S
     lo, hi = result.feedforward_position[0], result.feedforward_position[-1]
     params['position_min'] = max(
@@ -402,6 +429,11 @@ def write_controller_file(
         f"{result.feedforward_position[-1] * 1e3:+.3f}] mm, "
         f"hysteresis {f['feedforward']['hysteresis_m'] * 1e6:.1f} um"
     )
+    if result.velocity_gain is not None:
+        print(
+            f'  motion feed-fwd   {result.velocity_gain:.1f} V/(m/s) + '
+            f"{result.acceleration_gain:.3g} V/(m/s^2)  (r2 {f['motion']['r2']:.2f}; tracking)"
+        )
     for w in result.warnings:
         print(f'  warning: {w}')
     print(f'wrote {output}' + (f' and {len(files)} report files in {report}' if files else ''))

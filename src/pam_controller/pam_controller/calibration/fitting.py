@@ -166,3 +166,45 @@ def fit_compensator(x_amp, dp_amp, resolution: float, min_points: int = 4) -> Co
         fit.points,
         warnings,
     )
+
+
+@dataclass
+class MotionFit:
+    velocity_gain: float  # [V/(m/s)]
+    acceleration_gain: float  # [V/(m/s^2)]
+    r2: float  # of u - S(x) explained
+    points: int
+    warnings: list
+
+
+def fit_motion_feedforward(recordings, feedforward, rate_of=None) -> MotionFit:
+    """What the valve needs beyond S while the mover moves (the tracking
+    feed-forward): least squares of u - S(x) on the velocity and acceleration
+    of x, over the later periods of each large slow sinusoid ([(rate, u, x,
+    frequency)]); ``feedforward`` is S, position -> voltage."""
+    cols_v, cols_a, ys = [], [], []
+    for rate, u, x, f in recordings:
+        k = max(3, int(round(0.015 * rate)))  # 15 ms smoothing of the encoder's steps
+        box = np.ones(k) / k
+        xs = np.convolve(x, box, mode='same')
+        v = np.gradient(xs, 1.0 / rate)
+        a = np.gradient(np.convolve(v, box, mode='same'), 1.0 / rate)
+        sl = slice(int(round(rate / f)), x.size - 2 * k)  # the first period is transient
+        cols_v.append(v[sl])
+        cols_a.append(a[sl])
+        ys.append(u[sl] - feedforward(x[sl]))
+    if not ys or sum(y.size for y in ys) < 100:
+        raise FitError('no motion sinusoid was recorded: the tracking feed-forward needs one')
+    m = np.column_stack([np.concatenate(cols_v), np.concatenate(cols_a)])
+    y = np.concatenate(ys)
+    sol, *_ = np.linalg.lstsq(m, y, rcond=None)
+    r2 = 1.0 - float(np.var(y - m @ sol) / np.var(y)) if np.var(y) > 0 else 0.0
+    warnings = []
+    if r2 < 0.5:
+        warnings.append(
+            f'the motion feed-forward explains {100 * r2:.0f} % of u - S(x) only (r2 < 0.5)'
+        )
+    if sol[0] < 0:
+        warnings.append(f'the velocity gain came out negative ({sol[0]:.3g} V/(m/s)); set to 0')
+        sol[0] = 0.0
+    return MotionFit(float(sol[0]), float(sol[1]), r2, int(y.size), warnings)

@@ -27,6 +27,7 @@ QUICK = dict(
     sine_frequencies=(5.0,),
     sine_amplitudes=(0.01, 0.02, 0.03, 0.05),
     sine_duration=1.0,
+    motion_sines=((0.5, 0.4),),
 )
 
 
@@ -58,6 +59,9 @@ class CalibrationPlan:
     position_limit: float = (
         2.0e-3  # [m] a measured |x| beyond stops the procedure (stroke ~1.5 mm, stops 3 mm)
     )
+    # large slow sinusoids (frequency [Hz], amplitude [V]), three periods each: what the
+    # valve needs beyond S while the mover moves, for the tracking feed-forward
+    motion_sines: tuple = ((0.25, 0.4), (0.5, 0.4), (1.0, 0.4))
 
     def __post_init__(self):
         if not 0.0 < self.step <= self.max_voltage:
@@ -73,6 +77,9 @@ class CalibrationPlan:
             )
         if self.lead_in < 0:
             raise ValueError(f'lead_in {self.lead_in} must be a number of stairs >= 0')
+        for f, a in self.motion_sines:
+            if not (f > 0 and 0 < a <= self.voltage_limit):
+                raise ValueError(f'motion sine ({f!r} Hz, {a!r} V): need f > 0, 0 < a <= limit')
         if self.dwell <= 0 or self.sine_duration <= 0:
             raise ValueError('dwell and sine_duration must be positive')
 
@@ -105,12 +112,27 @@ class CalibrationPlan:
                             frequency=f,
                         )
                     )
+        for f, a in self.motion_sines:
+            out.append(
+                Experiment(
+                    f'motion {a:g} V {f:g} Hz',
+                    'motion',
+                    sinusoid(0.0, a, f, 3.0 / f, rate),
+                    amplitude=a,
+                    frequency=f,
+                )
+            )
         return out
 
     def duration(self) -> float:
-        return (len(self.levels()) * 2 - 1 + self.lead_in) * self.dwell + len(
-            self.sine_frequencies
-        ) * len(self.sine_offsets) * len(self.sine_amplitudes) * self.sine_duration
+        return (
+            (len(self.levels()) * 2 - 1 + self.lead_in) * self.dwell
+            + len(self.sine_frequencies)
+            * len(self.sine_offsets)
+            * len(self.sine_amplitudes)
+            * self.sine_duration
+            + sum(3.0 / f for f, _ in self.motion_sines)
+        )
 
 
 class PlanPlayer:

@@ -409,7 +409,35 @@ def tuned_parameters(result: TuningResult) -> dict:
     return out
 
 
-def make_tuning_hook(runner, rates, settings, progress=print):
+TRACKING_KA_SCALES = (1.0, 0.5, 0.25, 0.0)
+
+
+def tune_tracking(config, tracking_runner, rates, progress=print):
+    """The tracking controller's one tuned gain (issue 14): the factor on Ka while
+    the mover slides. ``tracking_runner(config, rate)`` -> [(case, rms [m], tripped)]
+    of a few tracking trials; the scale with the lowest worst RMS over the cases and
+    rates, among those that never trip, wins. (values, [lines])."""
+    best, lines = None, []
+    for scale in TRACKING_KA_SCALES:
+        cfg = with_values(config, {'tracking.ka_scale': scale})
+        worst, trips = 0.0, 0
+        for rate in rates:
+            for _case, rms, tripped in tracking_runner(cfg, rate):
+                worst = max(worst, rms)
+                trips += int(tripped)
+        line = f'tracking trial ka_scale={scale:g}: worst RMS {worst * 1e6:.2f} um' + (
+            f', {trips} trips' if trips else ''
+        )
+        progress(line)
+        lines.append(line)
+        if trips == 0 and (best is None or worst < best[1] * 0.98):
+            best = (scale, worst)
+    if best is None:
+        return {'tracking.ka_scale': 0.0}, lines + ['every tracking trial tripped: Ka off']
+    return {'tracking.ka_scale': best[0]}, lines
+
+
+def make_tuning_hook(runner, rates, settings, progress=print, tracking_runner=None):
     """The ``tune`` hook of write_controller_file: tune on the measured tables."""
 
     def tune(params: dict):
@@ -421,6 +449,12 @@ def make_tuning_hook(runner, rates, settings, progress=print):
         )
         result = Tuner(base, runner, rates, settings, progress).run()
         values = tuned_parameters(result)
+        tracking_lines = []
+        if tracking_runner is not None:
+            extra, tracking_lines = tune_tracking(
+                with_values(base, values), tracking_runner, rates, progress
+            )
+            values.update(extra)
         progress('tuning: ' + result.reason)
         trials = [t.record() for t in result.trials]
         provenance = dict(
@@ -431,6 +465,7 @@ def make_tuning_hook(runner, rates, settings, progress=print):
                 default_flow_style=True,
             ).strip(),
             tuning_trials=yaml.safe_dump(trials, default_flow_style=True, width=10**6).strip(),
+            tuning_tracking='; '.join(tracking_lines) or 'not tuned (the schema default)',
         )
         lines = [
             '',
@@ -450,7 +485,7 @@ def make_tuning_hook(runner, rates, settings, progress=print):
                 f'{v["derivative_cutoff"]:.0f} | {t.score_um:.3f} | {t.worst_um:.3f} | '
                 f'{"yes" if t.stable else "NO"} |'
             )
-        lines.append('')
+        lines += ['', *(f'- {line}' for line in tracking_lines), '']
         return values, provenance, rates, lines, result.margin_met
 
     return tune

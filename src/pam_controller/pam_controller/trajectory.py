@@ -1,0 +1,369 @@
+"""Trajectories for the tracking controller (the paper's future work), no rclpy.
+
+A ``TrajectorySpec`` (the fields of pam_msgs/Trajectory) becomes a
+``Reference``: the reference position, velocity and acceleration at every
+sample of the loop, built once and checked as a whole before anything
+moves. Forms:
+
+- ``samples``: given (time, position) pairs, linear between them;
+- ``point_to_point``: a trapezoidal velocity profile (velocity and
+  acceleration limited) smoothed by a moving average of a_max / j_max, which
+  limits the jerk and keeps both limits and both end points;
+- ``ramp``: the same at a constant commanded speed;
+- ``sine``: offset + amplitude sin(2 pi f t) for ``cycles`` periods.
+
+Every reference starts where the mover is: when its first position is
+elsewhere, a point-to-point lead-in (within the limits) is put in front.
+After its end the last position is held for ``hold_time`` (the positioning
+law's sub-micrometre hold), and the run is judged (``TrajectoryRun``): RMS
+and max tracking error over the trajectory, the final error, and the time
+from the end until |error| stays below 1 um.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+KINDS = ('samples', 'point_to_point', 'ramp', 'sine')
+LEAD_IN_TOLERANCE = 1.0e-6  # [m] a start closer than this to the mover needs no lead-in
+LEAD_IN_SHARE = 0.25  # of the velocity and acceleration limits, for the lead-in
+SETTLED = 1.0e-6  # [m] settle_time: |error| below this to the end of the hold
+MAX_SAMPLES = 100_000  # given samples
+
+
+class TrajectoryError(ValueError):
+    """A trajectory that is refused, with what is wrong and what is accepted."""
+
+
+@dataclass(frozen=True)
+class TrajectorySpec:
+    kind: str
+    times: tuple = ()
+    positions: tuple = ()
+    end_position: float = 0.0
+    max_velocity: float = 0.0
+    max_acceleration: float = 0.0
+    max_jerk: float = 0.0
+    offset: float = 0.0
+    amplitude: float = 0.0
+    frequency: float = 0.0
+    cycles: float = 0.0
+    hold_time: float = 0.0
+
+    @classmethod
+    def from_msg(cls, msg) -> TrajectorySpec:
+        return cls(
+            kind=msg.kind,
+            times=tuple(msg.times),
+            positions=tuple(msg.positions),
+            end_position=msg.end_position,
+            max_velocity=msg.max_velocity,
+            max_acceleration=msg.max_acceleration,
+            max_jerk=msg.max_jerk,
+            offset=msg.offset,
+            amplitude=msg.amplitude,
+            frequency=msg.frequency,
+            cycles=msg.cycles,
+            hold_time=msg.hold_time,
+        )
+
+
+@dataclass(frozen=True)
+class Limits:
+    position_min: float
+    position_max: float
+    max_velocity: float
+    max_acceleration: float
+    max_jerk: float
+    max_duration: float
+
+    @classmethod
+    def of(cls, config) -> Limits:
+        t = config.tracking
+        return cls(
+            config.position_min,
+            config.position_max,
+            t.max_velocity,
+            t.max_acceleration,
+            t.max_jerk,
+            t.max_duration,
+        )
+
+
+@dataclass
+class Reference:
+    rate: float
+    x: np.ndarray  # [m] per sample, lead-in and trajectory (the hold is not in it)
+    v: np.ndarray  # [m/s]
+    a: np.ndarray  # [m/s^2]
+    lead_in: int  # samples of lead-in at the start of x
+    hold: int  # samples the last position is held and judged after x
+    kind: str = ''
+
+    @property
+    def duration(self) -> float:
+        return self.x.size / self.rate
+
+
+def point_to_point(x0, x1, v_max, a_max, j_max, rate) -> np.ndarray:
+    """Positions at ``rate`` from x0 to x1 (both included), limits respected."""
+    d = abs(x1 - x0)
+    if d == 0.0:
+        return np.array([x0])
+    sign = 1.0 if x1 > x0 else -1.0
+    t_acc = v_max / a_max
+    if a_max * t_acc**2 > d:  # a triangle: v_max never reached
+        t_acc = math.sqrt(d / a_max)
+        v_peak = a_max * t_acc
+        t_cruise = 0.0
+    else:
+        v_peak = v_max
+        t_cruise = (d - a_max * t_acc**2) / v_max
+    total = 2 * t_acc + t_cruise
+    t = np.arange(int(math.ceil(total * rate)) + 1) / rate
+    s = np.where(
+        t < t_acc,
+        0.5 * a_max * t**2,
+        np.where(
+            t < t_acc + t_cruise,
+            0.5 * a_max * t_acc**2 + v_peak * (t - t_acc),
+            d - 0.5 * a_max * np.clip(total - t, 0.0, None) ** 2,
+        ),
+    )
+    s = np.clip(s, 0.0, d)
+    s[-1] = d
+    # the moving average of a_max / j_max limits the jerk to j_max
+    n = max(1, int(round(a_max / j_max * rate)))
+    if n > 1:
+        padded = np.concatenate([np.zeros(n - 1), s, np.full(n - 1, d)])
+        s = np.convolve(padded, np.ones(n) / n, mode='valid')
+    return x0 + sign * s
+
+
+def build_reference(spec: TrajectorySpec, rate: float, start: float, limits: Limits) -> Reference:
+    """The reference at every sample, or TrajectoryError with the reason."""
+    if spec.kind not in KINDS:
+        raise TrajectoryError(f'trajectory kind {spec.kind!r} is not one of {list(KINDS)}')
+    numbers = [
+        spec.end_position,
+        spec.max_velocity,
+        spec.max_acceleration,
+        spec.max_jerk,
+        spec.offset,
+        spec.amplitude,
+        spec.frequency,
+        spec.cycles,
+        spec.hold_time,
+    ]
+    if not all(math.isfinite(v) for v in numbers):
+        raise TrajectoryError('every number of a trajectory must be finite')
+    for name in ('max_velocity', 'max_acceleration', 'max_jerk', 'hold_time'):
+        if getattr(spec, name) < 0.0:
+            raise TrajectoryError(f'{name} {getattr(spec, name)!r} must be >= 0 (0: the default)')
+    v_max = _limit(spec.max_velocity, limits.max_velocity, 'max_velocity', 'm/s')
+    a_max = _limit(spec.max_acceleration, limits.max_acceleration, 'max_acceleration', 'm/s^2')
+    j_max = _limit(spec.max_jerk, limits.max_jerk, 'max_jerk', 'm/s^3')
+    hold = spec.hold_time if spec.hold_time > 0.0 else 1.0
+
+    if spec.kind == 'samples':
+        body = _from_samples(spec, rate, limits)
+    elif spec.kind in ('point_to_point', 'ramp'):
+        if spec.kind == 'ramp' and spec.max_velocity <= 0.0:
+            raise TrajectoryError('a ramp needs its speed: max_velocity > 0 [m/s]')
+        _inside(spec.end_position, limits, 'end_position')
+        body = point_to_point(start, spec.end_position, v_max, a_max, j_max, rate)
+    else:
+        if not (spec.frequency > 0.0 and spec.cycles > 0.0 and spec.amplitude >= 0.0):
+            raise TrajectoryError(
+                'a sine needs frequency > 0 [Hz], cycles > 0, amplitude >= 0 [m]'
+            )
+        for edge in (spec.offset - spec.amplitude, spec.offset + spec.amplitude):
+            _inside(edge, limits, 'offset +/- amplitude')
+        w = 2.0 * math.pi * spec.frequency
+        for what, value, limit in (
+            ('velocity', w * spec.amplitude, limits.max_velocity),
+            ('acceleration', w * w * spec.amplitude, limits.max_acceleration),
+        ):
+            if value > limit * 1.0001:
+                raise TrajectoryError(
+                    f'the sine\'s peak {what} {value:.4g} exceeds the limit {limit:g} '
+                    f'(amplitude x (2 pi f){"^2" if what == "acceleration" else ""})'
+                )
+        t = np.arange(int(round(spec.cycles / spec.frequency * rate)) + 1) / rate
+        body = spec.offset + spec.amplitude * np.sin(w * t)
+    _inside(start, limits, 'the start (the mover)')
+    lead = np.zeros(0)
+    if abs(body[0] - start) > LEAD_IN_TOLERANCE:
+        # gently, at a quarter of the limits: the lead-in is not what the user asked for
+        lead = point_to_point(
+            start, body[0], LEAD_IN_SHARE * v_max, LEAD_IN_SHARE * a_max, j_max, rate
+        )[:-1]
+    x = np.concatenate([lead, body])
+    if x.size / rate > limits.max_duration:
+        raise TrajectoryError(
+            f'the trajectory lasts {x.size / rate:.1f} s (lead-in included), more than '
+            f'tracking.max_duration {limits.max_duration:g} s'
+        )
+    # the sine's own derivatives are exact; the other forms' follow from x
+    v = np.gradient(x, 1.0 / rate) if x.size > 1 else np.zeros(1)
+    a = np.gradient(v, 1.0 / rate) if x.size > 1 else np.zeros(1)
+    if spec.kind == 'sine':
+        tb = np.arange(body.size) / rate
+        v[lead.size :] = spec.amplitude * w * np.cos(w * tb)
+        a[lead.size :] = -spec.amplitude * w * w * np.sin(w * tb)
+    return Reference(rate, x, v, a, lead.size, max(1, int(round(hold * rate))), spec.kind)
+
+
+def _limit(asked, limit, name, unit):
+    if asked == 0.0:
+        return limit
+    if asked > limit * 1.0001:
+        raise TrajectoryError(
+            f'{name} {asked:g} {unit} exceeds the controller\'s limit {limit:g} {unit} '
+            f'(tracking.{name})'
+        )
+    return asked
+
+
+def _inside(x, limits: Limits, what: str):
+    if not limits.position_min <= x <= limits.position_max:
+        raise TrajectoryError(
+            f'{what} {x:g} m is outside the working range '
+            f'[{limits.position_min:g}, {limits.position_max:g}] m'
+        )
+
+
+def _from_samples(spec, rate, limits) -> np.ndarray:
+    t = np.asarray(spec.times, dtype=float)
+    x = np.asarray(spec.positions, dtype=float)
+    if t.size == 0 or x.size == 0:
+        raise TrajectoryError('an empty trajectory: give times[] and positions[]')
+    if t.size != x.size:
+        raise TrajectoryError(f'times has {t.size} entries but positions has {x.size}')
+    if t.size > MAX_SAMPLES:
+        raise TrajectoryError(f'{t.size} samples: at most {MAX_SAMPLES} are accepted')
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x))):
+        raise TrajectoryError('every time and position must be finite')
+    if t[0] < 0.0:
+        raise TrajectoryError(f'times start at {t[0]:g} s: they count from 0 s')
+    bad = np.nonzero(np.diff(t) <= 0.0)[0]
+    if bad.size:
+        i = int(bad[0]) + 1
+        raise TrajectoryError(
+            f'times must increase strictly: times[{i}] = {t[i]:g} s does not exceed '
+            f'times[{i - 1}] = {t[i - 1]:g} s'
+        )
+    for i in (int(np.argmin(x)), int(np.argmax(x))):
+        _inside(x[i], limits, f'positions[{i}]')
+    if t[-1] > limits.max_duration:
+        raise TrajectoryError(
+            f'the trajectory lasts {t[-1]:g} s, more than tracking.max_duration '
+            f'{limits.max_duration:g} s'
+        )
+    if t.size > 1:
+        v = np.diff(x) / np.diff(t)
+        i = int(np.argmax(np.abs(v)))
+        if abs(v[i]) > limits.max_velocity * 1.0001:
+            raise TrajectoryError(
+                f'between samples {i} and {i + 1} the velocity is {v[i]:.4g} m/s, beyond '
+                f'tracking.max_velocity {limits.max_velocity:g} m/s'
+            )
+        if t.size > 2:
+            acc = np.diff(v) / (0.5 * (t[2:] - t[:-2]))
+            i = int(np.argmax(np.abs(acc)))
+            if abs(acc[i]) > limits.max_acceleration * 1.0001:
+                raise TrajectoryError(
+                    f'at sample {i + 1} the acceleration is {acc[i]:.4g} m/s^2, beyond '
+                    f'tracking.max_acceleration {limits.max_acceleration:g} m/s^2'
+                )
+    grid = t[0] + np.arange(int(math.floor((t[-1] - t[0]) * rate)) + 1) / rate
+    return np.interp(grid, t, x)
+
+
+@dataclass
+class TrajectoryResult:
+    outcome: str  # 'done', 'preempted', 'canceled', 'fault', 'rejected'
+    rms_error: float  # [m]
+    max_error: float  # [m]
+    final_error: float  # [m]
+    settle_time: float  # [s]; -1: never below SETTLED to the end of the hold
+    duration: float  # [s]
+    message: str
+
+    @property
+    def success(self) -> bool:
+        return self.outcome == 'done'
+
+
+@dataclass(eq=False)  # identity: a run is a key of the action's handles
+class TrajectoryRun:
+    """One reference being followed, sample by sample, and how well."""
+
+    ref: Reference
+    k: int = 0  # samples so far (reference, then hold)
+    sum_sq: float = 0.0
+    max_abs: float = 0.0
+    last_above: int = -1  # last hold sample with |e| >= SETTLED
+    last_error: float = 0.0
+    result: TrajectoryResult | None = None
+    feedback_due: bool = False
+    feedback_every: int = field(default=100)
+
+    @property
+    def tracking(self) -> bool:
+        return self.k < self.ref.x.size
+
+    @property
+    def done(self) -> bool:
+        return self.result is not None
+
+    def reference(self):
+        """(x_ref, v_ref, a_ref) for this sample; None once the reference ended."""
+        if self.k < self.ref.x.size:
+            return self.ref.x[self.k], self.ref.v[self.k], self.ref.a[self.k]
+        return None
+
+    def add(self, error: float) -> bool:
+        """This sample's x_ref - x; True when the reference has just ended."""
+        n = self.ref.x.size
+        self.last_error = error
+        if self.k < n:
+            self.sum_sq += error * error
+            self.max_abs = max(self.max_abs, abs(error))
+        elif abs(error) >= SETTLED:
+            self.last_above = self.k - n
+        self.k += 1
+        self.feedback_due = self.k % self.feedback_every == 0
+        if self.k >= n + self.ref.hold:
+            self.finish('done')
+        return self.k == n
+
+    @property
+    def progress(self) -> float:
+        return min(1.0, self.k / max(1, self.ref.x.size))
+
+    @property
+    def rms(self) -> float:
+        return math.sqrt(self.sum_sq / max(1, min(self.k, self.ref.x.size)))
+
+    def finish(self, outcome: str, message: str = '') -> TrajectoryResult:
+        if self.result is None:
+            rate = self.ref.rate
+            settle = -1.0
+            if self.k >= self.ref.x.size + self.ref.hold:
+                settle = (self.last_above + 1) / rate
+                if self.last_above + 1 >= self.ref.hold:
+                    settle = -1.0
+            self.result = TrajectoryResult(
+                outcome,
+                self.rms,
+                self.max_abs,
+                self.last_error,
+                settle,
+                self.ref.duration,
+                message or outcome,
+            )
+        return self.result

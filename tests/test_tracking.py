@@ -1,0 +1,157 @@
+"""Tracking (issue 14): trajectories, the tracking controller offline, the
+follow_trajectory action on the sim graph, pre-emption."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import controller_probe, ros2run, spin_until
+from rclpy.action import ActionClient
+
+from pam_controller.config import default_config_file, load_config
+from pam_controller.loop import ControllerLoop
+from pam_controller.trajectory import (
+    Limits,
+    TrajectoryError,
+    TrajectorySpec,
+    build_reference,
+    point_to_point,
+)
+from pam_experiments import tracking
+from pam_msgs.action import FollowTrajectory
+from pam_msgs.msg import PositionTarget, Trajectory
+from pam_sim.params import PlantParams
+
+LIMITS = Limits(-1e-3, 1e-3, 0.01, 0.2, 10.0, 600.0)
+
+
+def test_a_point_to_point_move_keeps_its_limits_and_ends():
+    x = point_to_point(0.0, 0.8e-3, 2e-3, 0.02, 1.0, 1000.0)
+    v = np.diff(x) * 1000.0
+    a = np.diff(v) * 1000.0
+    assert x[0] == 0.0 and x[-1] == pytest.approx(0.8e-3, abs=1e-12)
+    assert np.abs(v).max() <= 2e-3 * 1.001
+    assert np.abs(a).max() <= 0.02 * 1.01
+    assert np.abs(np.diff(a) * 1000.0).max() <= 1.0 * 1.05  # jerk-limited by the average
+
+
+def test_a_sine_away_from_the_mover_gets_a_lead_in():
+    spec = TrajectorySpec('sine', offset=0.3e-3, amplitude=50e-6, frequency=1.0, cycles=2)
+    ref = build_reference(spec, 1000.0, 0.0, LIMITS)
+    assert ref.lead_in > 0 and ref.x[0] == 0.0
+    assert ref.x[ref.lead_in] == pytest.approx(0.3e-3)
+    assert ref.duration == pytest.approx(2.0 + ref.lead_in / 1000.0, abs=2e-3)
+    # from the offset itself: none
+    assert build_reference(spec, 1000.0, 0.3e-3, LIMITS).lead_in == 0
+
+
+@pytest.mark.parametrize(
+    'spec, start, message',
+    [
+        (TrajectorySpec('samples', times=(0.0, 1.0, 1.0), positions=(0, 1e-4, 2e-4)), 0.0,
+         'times must increase strictly: times[2]'),
+        (TrajectorySpec('samples', times=(0.0, 1.0), positions=(0.0, 2e-3)), 0.0,
+         'positions[1] 0.002 m is outside the working range'),
+        (TrajectorySpec('samples', times=(0.0, 0.01), positions=(0.0, 5e-4)), 0.0,
+         'velocity is 0.05 m/s, beyond tracking.max_velocity'),
+        (TrajectorySpec('samples', times=(0.0, 1.0), positions=(0.0, math.nan)), 0.0,
+         'must be finite'),
+        (TrajectorySpec('samples'), 0.0, 'an empty trajectory'),
+        (TrajectorySpec('samples', times=(0.0, 700.0), positions=(0.0, 1e-4)), 0.0,
+         'more than tracking.max_duration 600 s'),
+        (TrajectorySpec('sine', amplitude=500e-6, frequency=5.0, cycles=1), 0.0,
+         "the sine's peak velocity"),
+        (TrajectorySpec('ramp', end_position=5e-4), 0.0, 'a ramp needs its speed'),
+        (TrajectorySpec('point_to_point', end_position=5e-4, max_velocity=1.0), 0.0,
+         "max_velocity 1 m/s exceeds the controller's limit"),
+        (TrajectorySpec('spiral'), 0.0, "kind 'spiral' is not one of"),
+    ],
+)  # fmt: skip
+def test_bad_trajectories_are_refused_with_the_reason(spec, start, message):
+    with pytest.raises(TrajectoryError) as info:
+        build_reference(spec, 1000.0, start, LIMITS)
+    assert message in str(info.value)
+
+
+def test_a_trajectory_preempts_a_target_and_a_target_preempts_a_trajectory():
+    cfg = load_config(default_config_file())
+    loop = ControllerLoop(cfg, 1e-3)
+    loop.apply_target(0.2e-3)
+    run = loop.make_run(TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=1e-3), 0.2e-3)
+    loop.start_trajectory(run)
+    for k in range(100):
+        loop.on_sample((k + 1) * 1_000_000, 0.2e-3)
+    assert loop.ctrl.target > 0.2e-3  # it moves with the reference
+    loop.apply_target(-0.3e-3)
+    assert loop.trajectory is None and run.result.outcome == 'preempted'
+    assert loop.ctrl.target == -0.3e-3
+    second = loop.make_run(TrajectorySpec('ramp', end_position=0.0, max_velocity=1e-3), 0.0)
+    third = loop.make_run(TrajectorySpec('ramp', end_position=0.1e-3, max_velocity=1e-3), 0.0)
+    loop.start_trajectory(second)
+    loop.start_trajectory(third)
+    assert second.result.outcome == 'preempted' and loop.trajectory is third
+
+
+@pytest.fixture(scope='module')
+def protocol():
+    return tracking.run_protocol(
+        PlantParams.default(), 10000.0, cases=['ramp_1mm/s', 'sine_500um_0.5Hz', 'p2p_0.5mm']
+    )
+
+
+def test_offline_tracking_beats_pid_on_a_ramp_and_a_sine_and_ends_below_1um(protocol):
+    by = {(r.case, r.variant): r for r in protocol}
+    for case in ('ramp_1mm/s', 'sine_500um_0.5Hz'):
+        track, pid = by[case, 'tracking'], by[case, 'pid']
+        assert track.rms_um * 2.0 < pid.rms_um, (case, track.rms_um, pid.rms_um)
+        assert not track.faulted
+        # the positioning controller fed targets cannot follow at all
+        assert by[case, 'positioning'].rms_um > 5.0 * track.rms_um
+    for case in ('ramp_1mm/s', 'sine_500um_0.5Hz', 'p2p_0.5mm'):
+        assert by[case, 'tracking'].final_um < 1.0, case
+    assert set(protocol[0].record()) >= {'case', 'variant', 'rms_um', 'max_um', 'final_um'}
+
+
+def test_the_action_follows_a_sine_on_the_sim_graph_and_reports_its_errors(processes, ros_node):
+    processes.start('sim', ros2run('pam_sim', 'sim_node'))
+    processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
+    )
+    states, _ = controller_probe(ros_node, 'the graph to run')
+    client = ActionClient(ros_node, FollowTrajectory, 'follow_trajectory')
+    spin_until(ros_node, client.server_is_ready, 60, 'the follow_trajectory server')
+    bad = Trajectory(kind='sine', amplitude=500e-6, frequency=5.0, cycles=1.0)
+    send = client.send_goal_async(FollowTrajectory.Goal(trajectory=bad))
+    spin_until(ros_node, send.done, 20, 'the refusal')
+    assert not send.result().accepted
+    spin_until(ros_node, lambda: "sine's peak velocity" in states[-1].message, 10, 'the reason')
+
+    sine = Trajectory(kind='sine', amplitude=100e-6, frequency=1.0, cycles=2.0, hold_time=2.0)
+    feedback = []
+    send = client.send_goal_async(
+        FollowTrajectory.Goal(trajectory=sine), feedback_callback=lambda f: feedback.append(f)
+    )
+    spin_until(ros_node, send.done, 20, 'goal acceptance')
+    assert send.result().accepted
+    result = send.result().get_result_async()
+    spin_until(ros_node, result.done, 180, 'the result')
+    r = result.result().result
+    assert r.success, r.message
+    # 1 kHz through the graph, lockstep: offline the same sine at 1 kHz tracks to a few um
+    assert 0.0 < r.rms_error < 20e-6 and r.max_error < 60e-6
+    assert abs(r.final_error) < 2e-6
+    assert r.duration == pytest.approx(2.0, abs=0.1)
+    assert feedback and feedback[-1].feedback.progress > 0.5
+
+    # pre-emption: a target during a trajectory ends it, with the reason
+    ramp = Trajectory(kind='ramp', end_position=0.5e-3, max_velocity=0.5e-3)
+    send = client.send_goal_async(FollowTrajectory.Goal(trajectory=ramp))
+    spin_until(ros_node, send.done, 20, 'the ramp')
+    result = send.result().get_result_async()
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(ros_node, lambda: states[-1].target > 0.05e-3, 30, 'the ramp to move')
+    pub.publish(PositionTarget(position=-0.2e-3))
+    spin_until(ros_node, result.done, 30, 'the pre-empted result')
+    r = result.result().result
+    assert not r.success and 'preempted by /pam/target' in r.message
