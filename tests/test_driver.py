@@ -179,6 +179,11 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
             'sample_rate:=250.0',
             '-p',
             'encoder_timeout_periods:=100',
+            # the filters below the 125 Hz Nyquist frequency (300 Hz is refused at 250 Hz)
+            '-p',
+            'derivative_cutoff:=60.0',
+            '-p',
+            'acceleration_cutoff:=60.0',
         ),
     )
     states = []
