@@ -155,3 +155,37 @@ def test_the_action_follows_a_sine_on_the_sim_graph_and_reports_its_errors(proce
     spin_until(ros_node, result.done, 30, 'the pre-empted result')
     r = result.result().result
     assert not r.success and 'preempted by /pam/target' in r.message
+
+
+def test_the_hosted_controller_follows_a_ramp_through_the_same_action(processes, ros_node):
+    """controller:=hosted on sim_node (lockstep): the same action, served beside the
+    plant's loop."""
+    processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'controller:=hosted')
+    )
+    controller_probe(ros_node, 'the hosted loop')
+    client = ActionClient(ros_node, FollowTrajectory, 'follow_trajectory')
+    spin_until(ros_node, client.server_is_ready, 60, 'the follow_trajectory server')
+    ramp = Trajectory(kind='ramp', end_position=0.4e-3, max_velocity=1e-3, hold_time=2.0)
+    send = client.send_goal_async(FollowTrajectory.Goal(trajectory=ramp))
+    spin_until(ros_node, send.done, 20, 'goal acceptance')
+    assert send.result().accepted
+    result = send.result().get_result_async()
+    spin_until(ros_node, result.done, 120, 'the result')
+    r = result.result().result
+    assert r.success, r.message
+    assert r.rms_error < 10e-6 and abs(r.final_error) < 1e-6
+
+
+def test_the_tracking_trials_pick_the_ka_scale_that_does_not_trip():
+    from pam_controller.calibration.tuning import tune_tracking
+
+    base = load_config(default_config_file())
+
+    def runner(config, rate):  # full Ka trips; less of it tracks, 0.25 best
+        scale = config.tracking.ka_scale
+        return [('ramp', 1e-6 * (3.0 + abs(scale - 0.25) * 4), scale > 0.75)]
+
+    values, lines = tune_tracking(base, runner, [1000.0], progress=lambda _: None)
+    assert values == {'tracking.ka_scale': 0.25}
+    assert 'trips' in lines[0] and len(lines) == 4
