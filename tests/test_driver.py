@@ -204,6 +204,7 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
     assert np.median(errors) < 3e-6, (np.median(errors), errors.max())
 
 
+@pytest.mark.parametrize('rate', [1000.0, 10000.0])
 @pytest.mark.parametrize(
     'fault, counter',
     [
@@ -214,15 +215,19 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
     ],
 )
 def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(
-    processes, ros_node, tmp_path, fault, counter
+    processes, ros_node, tmp_path, fault, counter, rate
 ):
     from pam_common.node import PAM_QOS
     from pam_msgs.msg import ValveCommand
 
-    board = Board(processes, tmp_path)
+    board = Board(processes, tmp_path, '--rate', str(rate))
     processes.start(
-        'driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}')
-    )
+        'driver',
+        ros2run(
+            'pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}',
+            '-p', f'rate:={rate}', '-p', 'baud:=3000000',
+        ),
+    )  # fmt: skip
     diag = driver_diagnostics(ros_node)
     pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
     ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.1)))  # a live host
@@ -245,20 +250,25 @@ def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(
         board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'recovery'
     )
     print(
-        f'fault table: {fault}: safe after {detected_after * 1e3:.0f} ms, {counter} counted, '
-        'recovered'
+        f'fault table at {rate:g} Hz: {fault}: safe after {detected_after * 1e3:.0f} ms, '
+        f'{counter} counted, recovered'
     )
     assert detected_after < 1.0
 
 
-def test_a_killed_driver_leaves_the_emulated_valve_safe(processes, ros_node, tmp_path):
+@pytest.mark.parametrize('rate', [1000.0, 10000.0])
+def test_a_killed_driver_leaves_the_emulated_valve_safe(processes, ros_node, tmp_path, rate):
     from pam_common.node import PAM_QOS
     from pam_msgs.msg import ValveCommand
 
-    board = Board(processes, tmp_path)
+    board = Board(processes, tmp_path, '--rate', str(rate))
     driver = processes.start(
-        'driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}')
-    )
+        'driver',
+        ros2run(
+            'pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}',
+            '-p', f'rate:={rate}', '-p', 'baud:=3000000',
+        ),
+    )  # fmt: skip
     pub = ros_node.create_publisher(ValveCommand, '/pam/valve_command', PAM_QOS)
     ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.3)))
     deadline = time.monotonic() + 60

@@ -63,6 +63,7 @@ class DriverNode(LifecycleNode):
             Limits(p['position_min'], p['position_max'], p['pressure_max'], p['command_timeout'])
         )
         self.rate, self.board_watchdog = p['rate'], p['board_watchdog']
+        self.board_silence = max(p['board_silence'], 5.0 / self.rate)
         self.frame_id = p['frame_id']
         self.params = p
         self.board = SerialBoard(p['port'], p['baud'])
@@ -210,13 +211,14 @@ class DriverNode(LifecycleNode):
             if not samples:
                 if silent_since is None:
                     silent_since = now
-                elif now - silent_since > 5.0 / self.rate and not self.supervisor.board_silent:
-                    # five periods without a valid sample: hold the valve safe
+                elif now - silent_since > self.board_silence and not self.supervisor.board_silent:
+                    # board_silence without a valid sample: hold the valve safe
                     self.stats['timeouts'] += 1
                     with self.lock:
                         self.supervisor.board_silent = True
                     self.get_logger().warn(
-                        'no valid sample from the board for 5 periods: valve safe'
+                        f'no valid sample from the board for {self.board_silence * 1e3:g} ms: '
+                        'valve safe'
                     )
                     try:
                         with self.write_lock:

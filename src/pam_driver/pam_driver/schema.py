@@ -30,6 +30,17 @@ DRIVER_SCHEMA = Schema(
             10.0,
         ),
         Param(
+            'board_silence',
+            float,
+            0.01,
+            's',
+            'no valid sample from the board for this long (and at least 5 periods): the '
+            'driver sends the safe command (the board watchdog acts on its own after '
+            'board_watchdog); 10 ms rides out this sandbox\'s stalls at 10 kHz',
+            0.0001,
+            10.0,
+        ),
+        Param(
             'command_timeout',
             float,
             0.05,
