@@ -226,6 +226,9 @@ def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(
         ros2run(
             'pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}',
             '-p', f'rate:={rate}', '-p', 'baud:=3000000',
+            # the faults here are the board's; a 200 Hz test publisher starved by a stall
+            # of this machine must not be what trips the driver's own command watchdog
+            '-p', 'command_timeout:=0.3',
         ),
     )  # fmt: skip
     diag = driver_diagnostics(ros_node)
