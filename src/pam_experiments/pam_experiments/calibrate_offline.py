@@ -33,6 +33,7 @@ from pam_sim.params import PlantParams
 
 from .offline import run_positioning
 from .table2 import parse_overrides
+from .tracking import CASES, run_case
 
 
 def run_offline(plant, plan: CalibrationPlan, rate: float = 1000.0, seed: int = 0):
@@ -88,8 +89,6 @@ class OfflineTrackingTrials:
         self.plant, self.seed = plant, seed
 
     def __call__(self, config, rate):
-        from .tracking import CASES, run_case
-
         out = []
         for case in self.CASES:
             r = run_case(self.plant, config, case, CASES[case], rate, 'track', self.seed)
