@@ -372,3 +372,26 @@ def test_the_trial_player_plays_the_trials_a_rig_would_run():
     assert np.all(u[-500:] == base.safe_voltage)
     with pytest.raises(ValueError, match='working range'):
         TrialPlayer(base, 1000.0, [5e-3], s)
+
+
+def test_a_staircase_that_passes_the_position_limit_is_run_again_shorter():
+    """A rig with a longer stroke (here: a plant of the campaign whose staircase
+    reached 2 mm at 1.5 V) is measured short of that stair, not stopped: on the
+    graph (PlanPlayer) and offline alike, and the fits then succeed."""
+    from pam_controller.calibration.design import analyse
+    from pam_controller.calibration.plan import CalibrationPlan, PlanPlayer
+
+    plan = CalibrationPlan()
+    player = PlanPlayer(plan, 1000.0)
+    u = [player.command(0.0) for _ in range(5000)]  # up the staircase's lead-in and first stairs
+    assert max(abs(v) for v in u) > 0.0
+    player.command(2.5e-3)  # the mover passes the 2 mm limit
+    assert not player.stopped and player.narrowed
+    assert player.plan.max_voltage < plan.max_voltage and player.k == 0
+    assert player.command(0.0) == player.experiments[0].u[0]  # the shorter staircase starts
+
+    plant, _ = campaign.draw_plant(1, 53)
+    recs = calibrate_offline.run_offline(plant, plan, 1000.0, seed=1)
+    assert recs[0][0].levels[-1] < plan.max_voltage
+    result = analyse(plan, recs, plant.encoder_resolution)
+    assert result.feedforward_position[-1] > 1.0e-3

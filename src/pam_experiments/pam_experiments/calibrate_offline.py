@@ -21,7 +21,7 @@ import sys
 import numpy as np
 
 from pam_controller.calibration.design import write_controller_file
-from pam_controller.calibration.plan import QUICK, CalibrationPlan
+from pam_controller.calibration.plan import QUICK, CalibrationPlan, narrowed
 from pam_controller.calibration.tuning import (
     TrialMetrics,
     TuningSettings,
@@ -37,14 +37,35 @@ from .tracking import CASES, run_case
 
 
 def run_offline(plant, plan: CalibrationPlan, rate: float = 1000.0, seed: int = 0):
-    """The plan on the library simulator: [(experiment, recording)]."""
+    """The plan on the library simulator: [(experiment, recording)]. As on the
+    rig (PlanPlayer): a staircase that passes the position limit is run again
+    short of that stair (plan.narrowed); any other limit stops the procedure,
+    and what came before is kept."""
     out = []
-    for k, e in enumerate(plan.experiments(rate)):
+    experiments = plan.experiments(rate)
+    k = 0
+    while k < len(experiments):
+        e = experiments[k]
         rec = run_open_loop(plant, e.u, rate, seed=seed + k, start_position=0.0)
-        if np.any(np.abs(rec.x) > plan.position_limit):
-            break  # as on the rig: a limit stops the procedure; what came before is kept
+        beyond = np.nonzero(np.abs(rec.x) > plan.position_limit)[0]
+        if beyond.size:
+            smaller = narrowed(plan, e.u[beyond[0]]) if e.kind == 'staircase' else None
+            if smaller is None:
+                break
+            plan, experiments = smaller, smaller.experiments(rate)
+            continue
         out.append((e, rec))
+        k += 1
     return out
+
+
+def effective_plan(plan: CalibrationPlan, recs) -> CalibrationPlan:
+    """The plan as it ran: narrowed when the staircase had to stop short (provenance)."""
+    if recs and recs[0][0].kind == 'staircase':
+        top = recs[0][0].levels[-1]
+        if top < plan.max_voltage - 1e-9:
+            return narrowed(plan, top + plan.step) or plan
+    return plan
 
 
 class OfflineTrials:
@@ -124,6 +145,7 @@ def calibrate(
     settings = settings or TuningSettings()
     # the open-loop relations do not depend on the rate: measured once, at the first
     recs = run_offline(plant, plan, rates[0], seed)
+    plan = effective_plan(plan, recs)
     hook = make_tuning_hook(
         OfflineTrials(plant, settings, seed),
         rates,

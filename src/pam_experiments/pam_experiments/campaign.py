@@ -113,7 +113,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     from pam_controller.calibration.tuning import TuningSettings, make_tuning_hook
     from pam_controller.config import load_config_dict
 
-    from .calibrate_offline import OfflineTrials, run_offline
+    from .calibrate_offline import OfflineTrials, effective_plan, run_offline
     from .offline import run_positioning
 
     t0 = time.perf_counter()
@@ -126,6 +126,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     # once per plant, at the first rate; the closed-loop design is per rate
     try:
         recs = run_offline(plant, plan, settings.rates[0], plant_seed)
+        plan = effective_plan(plan, recs)
         result = analyse(plan, recs, plant.encoder_resolution)
     except FitError as exc:
         result = None
@@ -254,9 +255,12 @@ def summarize(records: list[dict], rates) -> dict:
     for rate in rates:
         key = f'{rate:g}'
         rs = [r['rates'].get(key, {}) for r in records]
-        worst = np.array([x.get('worst_mean_um', math.inf) for x in rs])
+        worst = np.array([x['worst_mean_um'] for x in rs if 'worst_mean_um' in x])
+        if worst.size == 0:
+            worst = np.array([math.nan])
         out[key] = dict(
             plants=len(rs),
+            not_fitted=sum('worst_mean_um' not in x for x in rs),
             below_goal=float(np.mean([x.get('below_goal', False) for x in rs])),
             stable=float(np.mean([x.get('stable', False) for x in rs])),
             margin_met=float(np.mean([x.get('margin_met', False) for x in rs])),
@@ -267,10 +271,10 @@ def summarize(records: list[dict], rates) -> dict:
 
 
 def worst_plants(records, rate, n=5):
+    """The n plants with the worst Table 2 mean at ``rate`` (those the procedure fitted)."""
     key = f'{rate:g}'
-    return sorted(records, key=lambda r: -r['rates'].get(key, {}).get('worst_mean_um', math.inf))[
-        :n
-    ]
+    fitted = [r for r in records if 'worst_mean_um' in r['rates'].get(key, {})]
+    return sorted(fitted, key=lambda r: -r['rates'][key]['worst_mean_um'])[:n]
 
 
 def report(records, settings: CampaignSettings, out: Path, wall: float | None = None) -> str:
@@ -283,14 +287,14 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
         'at that rate; offline (compiled sim).',
         '',
         '| rate [Hz] | below 1 um (all 7 means) | stable (no run > 5 um, no trip) | '
-        'margin met | median worst mean [um] | 95th pct [um] |',
-        '|---|---|---|---|---|---|',
+        'margin met | not fitted | median worst mean [um] | 95th pct [um] |',
+        '|---|---|---|---|---|---|---|',
     ]
     for key, s in summary.items():
         lines.append(
             f'| {key} | {100 * s["below_goal"]:.1f} % | {100 * s["stable"]:.1f} % | '
-            f'{100 * s["margin_met"]:.1f} % | {s["median_worst_mean_um"]:.3f} | '
-            f'{s["p95_worst_mean_um"]:.3f} |'
+            f'{100 * s["margin_met"]:.1f} % | {s["not_fitted"]} | '
+            f'{s["median_worst_mean_um"]:.3f} | {s["p95_worst_mean_um"]:.3f} |'
         )
     seconds = [r.get('seconds', 0.0) for r in records]
     lines += [
@@ -310,6 +314,10 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
                 f'{x.get("trips", "-")}, gains {x.get("gains", x.get("error", ""))}; '
                 + ', '.join(f'{k}={v:g}' for k, v in _relative(r['plant']).items())
             )
+    failed = [r for r in records if r.get('error')]
+    if failed:
+        lines += ['', f'The procedure could not fit {len(failed)} plants:']
+        lines += [f'- plant {r["index"]}: {r["error"]}' for r in failed]
     text = '\n'.join(lines) + '\n'
     (out / 'report.md').write_text(text)
     _figure(records, settings.rates, out / 'campaign.png')

@@ -12,7 +12,7 @@ samples, and keeps what it measured.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -135,6 +135,22 @@ class CalibrationPlan:
         )
 
 
+def narrowed(plan: CalibrationPlan, level: float) -> CalibrationPlan | None:
+    """The plan with its staircase short of ``level`` [V], the stair at which the
+    position limit was passed: a rig with a longer stroke (a higher supply, a
+    softer muscle) still gets its S, over the range it can measure safely. None
+    when too few stairs would be left for the fits."""
+    top = round((abs(level) - plan.step) / plan.step) * plan.step
+    if top < 3 * plan.step:
+        return None
+    return replace(
+        plan,
+        max_voltage=top,
+        sine_offsets=tuple(o for o in plan.sine_offsets if abs(o) < top) or (0.0,),
+        motion_sines=tuple((f, min(a, top)) for f, a in plan.motion_sines),
+    )
+
+
 class PlanPlayer:
     """Plays the plan one sample at a time and records what the rig answers.
 
@@ -156,6 +172,7 @@ class PlanPlayer:
         self.stopped = ''
         self._x, self._p1 = [], []
         self._complete = []
+        self.narrowed = []  # why the staircase was shortened, if it was
 
     @property
     def finished(self) -> bool:
@@ -172,6 +189,21 @@ class PlanPlayer:
         if self.finished:
             return 0.0
         if abs(x) > self.plan.position_limit:
+            e = self.experiments[self.k]
+            smaller = (
+                narrowed(self.plan, e.u[max(0, self.i - 1)]) if e.kind == 'staircase' else None
+            )
+            if smaller is not None:
+                # the staircase again, short of the stair that passed the limit
+                self.narrowed.append(
+                    f'|x| {abs(x) * 1e3:.3f} mm beyond the limit at u = {e.u[self.i - 1]:+g} V: '
+                    f'staircase to +/-{smaller.max_voltage:g} V'
+                )
+                self.plan = smaller
+                self.experiments = smaller.experiments(self.rate)
+                self.total = self.done + sum(e.u.size for e in self.experiments)
+                self.k, self.i, self._x, self._p1 = 0, 0, [], []
+                return 0.0
             self.stop(
                 f'position {x * 1e3:+.3f} mm beyond the limit '
                 f'+/-{self.plan.position_limit * 1e3:g} mm in "{self.experiments[self.k].name}"'
