@@ -78,6 +78,16 @@ CALIBRATE_SCHEMA = Schema(
         ),
         Param('trial_runs', int, 1, '', 'runs per target in each trial', 1, 20),
         Param(
+            'trial_targets',
+            list,
+            [-1.0e-3, -0.5e-3, 0.3e-3, 0.7e-3, 1.0e-3],
+            'm',
+            'the targets of each closed-loop trial (inside the working range)',
+            -0.01,
+            0.01,
+            min_len=1,
+        ),
+        Param(
             'margin_delay',
             int,
             1,
@@ -259,6 +269,7 @@ def run(argv):
         settings = TuningSettings(
             max_trials=v['max_trials'],
             runs_per_target=v['trial_runs'],
+            targets=tuple(float(t) for t in v['trial_targets']),
             margin_delay=v['margin_delay'],
             margin_gain=v['margin_gain'],
         )
