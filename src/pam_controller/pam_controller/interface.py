@@ -212,13 +212,7 @@ class ControllerInterface:
                         elapsed=goal.window.count / self.rate,
                     )
                 )
-        while self.loop.finished:
-            result = self.loop.finished.popleft()
-            for tracker, (_, future) in list(self.handles.items()):
-                if tracker.result is result:
-                    del self.handles[tracker]
-                    if not future.done():
-                        future.set_result(result.outcome)
+        _hand_over(self.loop.finished, self.handles)
 
     # --- trajectories ---
     def _make_run(self, msg):
@@ -287,13 +281,7 @@ class ControllerInterface:
                         progress=run.progress,
                     )
                 )
-        while self.loop.finished_trajectories:
-            result = self.loop.finished_trajectories.popleft()
-            for r, (_, future) in list(self.trajectory_handles.items()):
-                if r.result is result:
-                    del self.trajectory_handles[r]
-                    if not future.done():
-                        future.set_result(result.outcome)
+        _hand_over(self.loop.finished_trajectories, self.trajectory_handles)
 
     # --- state, faults, diagnostics ---
     def publish_state(self, header, position: float):
@@ -350,6 +338,19 @@ class ControllerInterface:
         return diagnostics(
             self.node, 'pam_controller: loop', level, self.loop.message or ctrl.phase_name, values
         )
+
+
+def _hand_over(finished, handles) -> None:
+    """Finished results (a deque the loop fills) to the futures their action
+    handles await; ``handles`` maps a goal or run (whose .result it is) to
+    (goal handle, Future)."""
+    while finished:
+        result = finished.popleft()
+        for owner, (_, future) in list(handles.items()):
+            if owner.result is result:
+                del handles[owner]
+                if not future.done():
+                    future.set_result(result.outcome)
 
 
 def controller_values(file_values: dict, where: str) -> dict:
