@@ -172,27 +172,32 @@ class ControllerInterface:
             max(1, round(settle * self.rate)),
             max(1, round(timeout * self.rate)),
         )
-        done = Future()
-        self.handles[tracker] = (handle, done)
-        self._do(lambda: self.loop.start_goal(tracker))
-        if not self.hosted:
-            self.resolve_goals()
-        await done
-        r = tracker.result
-        result = MoveTo.Result(
+        r = await self._run(handle, tracker, self.handles, self.loop.start_goal, 'settled')
+        return MoveTo.Result(
             max_abs_error=r.max_abs_error,
             final_error=r.final_error,
             settled=r.settled,
             elapsed=r.samples / self.rate,
             message=r.message,
         )
-        if r.outcome == 'settled':
+
+    async def _run(self, handle, owner, handles, start, success: str):
+        """Start ``owner`` (a goal or a trajectory run) in the loop, wait for its
+        result, and end the action handle by its outcome; the result."""
+        done = Future()
+        handles[owner] = (handle, done)
+        self._do(lambda: start(owner))
+        if not self.hosted:
+            self.resolve_goals()
+        await done
+        r = owner.result
+        if r.outcome == success:
             handle.succeed()
         elif r.outcome == 'canceled':
             handle.canceled()
         else:
             handle.abort()
-        return result
+        return r
 
     def resolve_goals(self):
         """Hand finished goals to their action handles; publish due feedback."""
@@ -241,14 +246,10 @@ class ControllerInterface:
             if run is None:
                 handle.abort()
                 return FollowTrajectory.Result(success=False, message=f'refused: {reason}')
-        done = Future()
-        self.trajectory_handles[run] = (handle, done)
-        self._do(lambda: self.loop.start_trajectory(run))
-        if not self.hosted:
-            self.resolve_goals()
-        await done
-        r = run.result
-        result = FollowTrajectory.Result(
+        r = await self._run(
+            handle, run, self.trajectory_handles, self.loop.start_trajectory, 'done'
+        )
+        return FollowTrajectory.Result(
             success=r.success,
             rms_error=r.rms_error,
             max_error=r.max_error,
@@ -257,13 +258,6 @@ class ControllerInterface:
             duration=r.duration,
             message=r.message,
         )
-        if r.success:
-            handle.succeed()
-        elif r.outcome == 'canceled':
-            handle.canceled()
-        else:
-            handle.abort()
-        return result
 
     def resolve_trajectories(self):
         run = self.loop.trajectory
