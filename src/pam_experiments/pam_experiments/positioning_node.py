@@ -75,6 +75,12 @@ class PositioningRunner(Node):
             ControllerState, '/pam/controller_state', self.on_state, FRESH_QOS
         )
         self.controller_target = None
+        # each recorder's count of the events it holds (recorder_node)
+        self.recorded_events: dict[str, int] = {}
+        self.published_events = 0
+        self.create_subscription(
+            String, '/pam/recorder/events_received', self.on_recorded, LATCHED_QOS
+        )
         self.awaiting = None  # (target, wall time to publish it again)
         self.step_check = None  # (sample time by which the step must show, run)
         self.reset = self.create_client(ResetPlant, self.reset_name) if self.reset_name else None
@@ -127,6 +133,23 @@ class PositioningRunner(Node):
         if run is not None:
             data.update(run=run.index, target=run.target, seed=run.seed)
         self.pub_events.publish(String(data=json.dumps(data)))
+        self.published_events += 1
+
+    def on_recorded(self, msg: String):
+        record = json.loads(msg.data)
+        self.recorded_events[record['recorder']] = int(record['events'])
+
+    def wait_for_recorders(self, timeout: float) -> bool:
+        """Spin until min_recorders recorders hold every event published so far."""
+        wanted = int(self.values['min_recorders'])
+        deadline = time.monotonic() + timeout
+        while (
+            sum(n >= self.published_events for n in self.recorded_events.values()) < wanted
+        ):
+            if time.monotonic() > deadline:
+                return False
+            rclpy.spin_once(self, timeout_sec=0.05)
+        return True
 
     # --- the schedule, clocked by the samples ---
     def on_state(self, msg: ControllerState):
@@ -260,6 +283,15 @@ class PositioningRunner(Node):
                 )
             rclpy.spin_once(self, timeout_sec=0.05)
         self.describe()
+        if wanted:
+            # the first event is the handshake: the runs start once the
+            # recorders have it
+            self.event('ready', 0.0)
+            if not self.wait_for_recorders(30.0):
+                raise RuntimeError(
+                    f'within 30 s, fewer than {wanted} recorder(s) reported the first '
+                    'event on /pam/recorder/events_received'
+                )
 
 
 def main(args=None):
@@ -279,8 +311,15 @@ def main(args=None):
     try:
         rclpy.spin_until_future_complete(node, node.done)
         ok = bool(node.done.result())
-        # the last events must reach the recorder before this process goes
+        # the last events must reach the recorders before this process goes
         node.pub_events.wait_for_all_acked(Duration(seconds=5.0))
+        if node.values['min_recorders'] and not node.wait_for_recorders(10.0):
+            print(
+                f'positioning: the recorders hold {node.recorded_events} of '
+                f'{node.published_events} events after 10 s: the bag misses some',
+                file=sys.stderr,
+            )
+            ok = False
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:

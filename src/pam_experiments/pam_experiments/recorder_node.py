@@ -28,7 +28,7 @@ from pathlib import Path
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from std_msgs.msg import UInt64
+from std_msgs.msg import String, UInt64
 
 from pam_common.node import declare, diagnostics, run_node
 
@@ -77,6 +77,13 @@ class Recorder(Node):
             )
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.pub_progress = self.create_publisher(UInt64, '/pam/recorder/progress', 10)
+        # how many experiment events this recorder holds: the runner waits on
+        # it before its first run and before it exits, so that no event is lost
+        # to discovery (a subscription seen by the runner is not yet a match
+        # on the recorder's side)
+        self.pub_events_received = self.create_publisher(
+            String, '/pam/recorder/events_received', LATCHED
+        )
         self.last_encoder = 0
         self.create_timer(0.5, self.publish_diagnostics)
         self.create_timer(0.1, self.publish_progress)
@@ -96,6 +103,14 @@ class Recorder(Node):
 
     def on_message(self, topic: str, data: bytes):
         self.received[topic] += 1
+        if topic == '/pam/experiment/events':
+            self.pub_events_received.publish(
+                String(
+                    data=json.dumps(
+                        {'recorder': self.get_fully_qualified_name(), 'events': self.received[topic]}
+                    )
+                )
+            )
         self.writer.write(
             topic, self.get_clock().now().nanoseconds, data, lambda: self.offered_qos(topic)
         )
