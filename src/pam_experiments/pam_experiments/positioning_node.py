@@ -143,9 +143,7 @@ class PositioningRunner(Node):
         """Spin until min_recorders recorders hold every event published so far."""
         wanted = int(self.values['min_recorders'])
         deadline = time.monotonic() + timeout
-        while (
-            sum(n >= self.published_events for n in self.recorded_events.values()) < wanted
-        ):
+        while sum(n >= self.published_events for n in self.recorded_events.values()) < wanted:
             if time.monotonic() > deadline:
                 return False
             rclpy.spin_once(self, timeout_sec=0.05)

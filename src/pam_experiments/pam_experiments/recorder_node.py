@@ -104,13 +104,8 @@ class Recorder(Node):
     def on_message(self, topic: str, data: bytes):
         self.received[topic] += 1
         if topic == '/pam/experiment/events':
-            self.pub_events_received.publish(
-                String(
-                    data=json.dumps(
-                        {'recorder': self.get_fully_qualified_name(), 'events': self.received[topic]}
-                    )
-                )
-            )
+            held = {'recorder': self.get_fully_qualified_name(), 'events': self.received[topic]}
+            self.pub_events_received.publish(String(data=json.dumps(held)))
         self.writer.write(
             topic, self.get_clock().now().nanoseconds, data, lambda: self.offered_qos(topic)
         )
