@@ -189,3 +189,47 @@ def test_the_tracking_trials_pick_the_ka_scale_that_does_not_trip():
     values, lines = tune_tracking(base, runner, [1000.0], progress=lambda _: None)
     assert values == {'tracking.ka_scale': 0.25}
     assert 'trips' in lines[0] and len(lines) == 4
+
+
+def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(tmp_path):
+    """`make tracking ARGS="--graph --hosted"` (lockstep, 1 kHz, two cases): every
+    sample in the bags, the runs judged from them as the action judged them, and
+    the tracking controller ahead of the PID following the same reference."""
+    import json
+    import subprocess
+    import sys
+
+    out = tmp_path / 'graph'
+    proc = subprocess.run(
+        [
+            sys.executable, '-m', 'pam_experiments.tracking', '--graph', '--hosted',
+            '--rate', '1000', '--cases', 'sine_100um_1Hz,ramp_0.5mm/s',
+            '--variants', 'tracking,pid', '--out', str(out), '--json', str(tmp_path / 'r.json'),
+        ],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert proc.stdout.count('lost (sequence gaps): /pam/samples 0 of') == 2, proc.stdout
+    records = json.loads((tmp_path / 'r.json').read_text())
+    by = {(r['case'], r['variant']): r for r in records}
+    assert set(by) == {
+        (c, v) for c in ('sine_100um_1Hz', 'ramp_0.5mm/s') for v in ('tracking', 'pid')
+    }
+    for r in records:
+        # the bag's judgement is the controller's own, sample for sample
+        assert r['action_rms_um'] == pytest.approx(r['rms_um'], rel=0.02, abs=0.02), r
+    for case in ('sine_100um_1Hz', 'ramp_0.5mm/s'):
+        assert 3.0 * by[case, 'tracking']['rms_um'] <= by[case, 'pid']['rms_um'], case
+        assert by[case, 'tracking']['final_um'] < 1.0, case
+    assert by['sine_100um_1Hz', 'tracking']['phase_lag_deg'] is not None
+    assert len(list((out / 'figures').glob('*.png'))) == 2
+
+
+def test_the_tracking_runner_refuses_an_unknown_case_at_start_up(processes):
+    proc = processes.start(
+        'runner',
+        ros2run('pam_experiments', 'tracking_runner', '--ros-args', '-p', "cases:=['sine_1m']"),
+    )
+    assert proc.wait(timeout=60) == 2
+    out = processes.output('runner')
+    assert 'refusing to start' in out and "'sine_1m'" in out and 'sine_100um_1Hz' in out

@@ -22,6 +22,7 @@ setup(
     entry_points={
         'console_scripts': [
             'positioning = pam_experiments.positioning_node:main',
+            'tracking_runner = pam_experiments.tracking_node:main',
             'recorder = pam_experiments.recorder_node:main',
             'analyze = pam_experiments.analyze_bags:main',
             'calibrate_sim = pam_experiments.openloop_report:main',

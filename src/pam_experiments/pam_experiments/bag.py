@@ -184,6 +184,10 @@ class BagData:
     pressure_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
     pressure_1: np.ndarray = field(default_factory=lambda: np.zeros(0))
     pressure_2: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    # the loop's x_r per sample (read with targets=True): the target, or the
+    # reference while tracking
+    target_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    target_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
     events: list = field(default_factory=list)
     parameters: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
@@ -194,14 +198,16 @@ def _stamp(header) -> float:
     return header.stamp.sec + header.stamp.nanosec * 1e-9
 
 
-def read_bag(path: str | os.PathLike, store=None) -> BagData:
-    """Read one experiment bag into arrays (stamps are the messages' own)."""
+def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagData:
+    """Read one experiment bag into arrays (stamps are the messages' own).
+    targets: also x_r per sample (hosted: from the blocks; external: from
+    every /pam/controller_state, which costs the reading of all of them)."""
     from rosbags.highlevel import AnyReader
 
     path = Path(path)
     store = store or typestore()
     data = BagData(path)
-    enc, cmd, p1, p2 = [], [], {}, {}
+    enc, cmd, p1, p2, states = [], [], {}, {}, []
     with AnyReader([path], default_typestore=store) as reader:
         data.counts = {c.topic: c.msgcount for c in reader.connections}
         blocked = any(c.topic == '/pam/samples' for c in reader.connections)
@@ -225,7 +231,11 @@ def read_bag(path: str | os.PathLike, store=None) -> BagData:
         for conn, _, raw in reader.messages(connections=wanted):
             topic = conn.topic
             if topic == '/pam/controller_state':
-                if not seen_variant:
+                if targets and not blocked:
+                    msg = reader.deserialize(raw, conn.msgtype)
+                    states.append((_stamp(msg.header), msg.target))
+                    data.variant = msg.variant
+                elif not seen_variant:
                     data.variant = reader.deserialize(raw, conn.msgtype).variant
                     seen_variant = True
                 continue
@@ -258,7 +268,14 @@ def read_bag(path: str | os.PathLike, store=None) -> BagData:
         data.command_u = np.concatenate([np.asarray(b.voltage) for b in blocks])
         data.pressure_1 = np.concatenate([np.asarray(b.pressure_1) for b in blocks])
         data.pressure_2 = np.concatenate([np.asarray(b.pressure_2) for b in blocks])
+        if targets:
+            data.target_t = t
+            data.target_x = np.concatenate([np.asarray(b.target) for b in blocks])
         return data
+    if states:
+        a = np.array(states)
+        order = np.argsort(a[:, 0], kind='stable')
+        data.target_t, data.target_x = a[order, 0], a[order, 1]
     if enc:
         a = np.array(enc)
         order = np.argsort(a[:, 0], kind='stable')

@@ -32,9 +32,35 @@ SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
 
 
 def run_variant(variant, args, out: Path, domain: int) -> Path:
-    bag = out / 'bags' / variant
-    graph = Graph(isolated_env(domain), out / 'logs' / variant)
     targets = '[' + ','.join(repr(float(t)) for t in args.targets) + ']'
+    sim_time = 'true' if args.clock == 'lockstep' else 'false'
+    describe = "['sim_node']" if args.hosted else "['sim_node', 'controller_node']"
+    runner = [
+        executable('pam_experiments', 'positioning'),
+        '--ros-args',
+        '-p',
+        f'use_sim_time:={sim_time}',
+        '-p',
+        f'targets:={targets}',
+        '-p',
+        f'runs_per_target:={args.runs}',
+        '-p',
+        f'seed_base:={args.seed}',
+        '-p',
+        'min_recorders:=1',
+        '-p',
+        f'describe_nodes:={describe}',
+    ]
+    n_runs = len(args.targets) * args.runs
+    return run_graph(variant, variant, runner, ' done (target', n_runs, args, out, domain)
+
+
+def run_graph(name, variant, runner_cmd, done_text, n_runs, args, out: Path, domain: int) -> Path:
+    """One graph (sim, controller or hosted, recorder, a runner) in its own
+    domain until the runner ends; the bag out/bags/<name>. The runner's log
+    lines containing done_text count its runs."""
+    bag = out / 'bags' / name
+    graph = Graph(isolated_env(domain), out / 'logs' / name)
     sim_time = 'true' if args.clock == 'lockstep' else 'false'
     sim = [
         executable('pam_sim', 'sim_node'),
@@ -79,42 +105,22 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
         )
         watched.append(recorder)
         wait_for_log(graph, 'recorder', 'recording', recorder, 60)
-        describe = "['sim_node']" if args.hosted else "['sim_node', 'controller_node']"
-        runner = graph.start(
-            'runner',
-            [
-                executable('pam_experiments', 'positioning'),
-                '--ros-args',
-                '-p',
-                f'use_sim_time:={sim_time}',
-                '-p',
-                f'targets:={targets}',
-                '-p',
-                f'runs_per_target:={args.runs}',
-                '-p',
-                f'seed_base:={args.seed}',
-                '-p',
-                'min_recorders:=1',
-                '-p',
-                f'describe_nodes:={describe}',
-            ],
-        )
-        n_runs = len(args.targets) * args.runs
+        runner = graph.start('runner', runner_cmd)
         t0 = time.monotonic()
         shown = 0
         while runner.poll() is None:
             time.sleep(0.5)
-            for name, proc in zip(graph.names(), graph_procs(graph), strict=True):
+            for node, proc in zip(graph.names(), graph_procs(graph), strict=True):
                 if proc in watched and proc.poll() is not None:
                     raise RuntimeError(
-                        f'{name} ended ({proc.returncode}) during the runs:\n'
-                        f'{graph.output(name)[-3000:]}'
+                        f'{node} ended ({proc.returncode}) during the runs:\n'
+                        f'{graph.output(node)[-3000:]}'
                     )
-            done = graph.output('runner').count(' done (target')
+            done = graph.output('runner').count(done_text)
             if done != shown:
                 shown = done
                 left = (time.monotonic() - t0) / done * (n_runs - done)
-                print(f'  {variant}: {done}/{n_runs} runs, about {left:.0f} s left', flush=True)
+                print(f'  {name}: {done}/{n_runs} runs, about {left:.0f} s left', flush=True)
         if runner.returncode != 0:
             raise RuntimeError(
                 f'the runner failed ({runner.returncode}):\n{graph.output("runner")[-3000:]}'

@@ -14,21 +14,18 @@ analysis. The schedule is pam_experiments.protocol; this node only wires it.
 
 from __future__ import annotations
 
-import json
 import sys
 import time
 
 import rclpy
-from rcl_interfaces.srv import GetParameters, ListParameters
-from rclpy.duration import Duration
 from rclpy.node import Node
-from std_msgs.msg import String
 
-from pam_common.node import EVENTS_QOS, LATCHED_QOS, TARGET_QOS, declare
+from pam_common.node import TARGET_QOS, declare
 from pam_common.schema import SchemaError
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
 
+from .experiment_io import ExperimentRecord
 from .positioning_protocol import Protocol, RunSequencer
 from .schema import RUNNER_SCHEMA
 
@@ -63,8 +60,7 @@ class PositioningRunner(Node):
         self.reset_future = None
 
         self.pub_target = self.create_publisher(PositionTarget, '/pam/target', 10)
-        self.pub_events = self.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
-        self.pub_params = self.create_publisher(String, '/pam/experiment/parameters', LATCHED_QOS)
+        self.record = ExperimentRecord(self, g('min_recorders'))
         # shallow on purpose: the schedule needs the newest sample time, not every
         # sample; a deep queue made the runner lag seconds behind a free-running
         # lockstep graph while it started, and arm its runs in the past
@@ -75,12 +71,6 @@ class PositioningRunner(Node):
             ControllerState, '/pam/controller_state', self.on_state, FRESH_QOS
         )
         self.controller_target = None
-        # each recorder's count of the events it holds (recorder_node)
-        self.recorded_events: dict[str, int] = {}
-        self.published_events = 0
-        self.create_subscription(
-            String, '/pam/recorder/events_received', self.on_recorded, LATCHED_QOS
-        )
         self.awaiting = None  # (target, wall time to publish it again)
         self.step_check = None  # (sample time by which the step must show, run)
         self.reset = self.create_client(ResetPlant, self.reset_name) if self.reset_name else None
@@ -91,63 +81,23 @@ class PositioningRunner(Node):
 
     # --- parameters of the experiment and the nodes, recorded once ---
     def describe(self):
-        record = {
-            'protocol': {
-                k: getattr(self.protocol, k)
-                for k in (
-                    'targets',
-                    'runs_per_target',
-                    'run_length',
-                    'step_time',
-                    'window',
-                    'start_position',
-                    'seed_base',
-                )
-            }
-        }
-        for name in self.values['describe_nodes']:
-            record[name] = self.node_parameters(name)
-        self.pub_params.publish(String(data=json.dumps(record)))
+        fields = (
+            'targets',
+            'runs_per_target',
+            'run_length',
+            'step_time',
+            'window',
+            'start_position',
+            'seed_base',
+        )
+        protocol = {k: getattr(self.protocol, k) for k in fields}
+        self.record.describe({'protocol': protocol}, self.values['describe_nodes'])
         self.described = True
 
-    def node_parameters(self, name: str) -> dict:
-        lister = self.create_client(ListParameters, f'/{name}/list_parameters')
-        getter = self.create_client(GetParameters, f'/{name}/get_parameters')
-        if not (
-            lister.wait_for_service(timeout_sec=5.0) and getter.wait_for_service(timeout_sec=5.0)
-        ):
-            return {'error': f'node {name} did not answer'}
-        names = self._call(lister, ListParameters.Request()).result.names
-        values = self._call(getter, GetParameters.Request(names=names)).values
-        from rclpy.parameter import parameter_value_to_python
-
-        return {n: parameter_value_to_python(v) for n, v in zip(names, values, strict=False)}
-
-    def _call(self, client, request):
-        future = client.call_async(request)
-        rclpy.spin_until_future_complete(self, future, timeout_sec=5.0)
-        return future.result()
-
     def event(self, kind: str, t: float, run=None, **extra):
-        data = dict(event=kind, t=t, **extra)
         if run is not None:
-            data.update(run=run.index, target=run.target, seed=run.seed)
-        self.pub_events.publish(String(data=json.dumps(data)))
-        self.published_events += 1
-
-    def on_recorded(self, msg: String):
-        record = json.loads(msg.data)
-        self.recorded_events[record['recorder']] = int(record['events'])
-
-    def wait_for_recorders(self, timeout: float) -> bool:
-        """Spin until min_recorders recorders hold every event published so far."""
-        wanted = int(self.values['min_recorders'])
-        deadline = time.monotonic() + timeout
-        while sum(n >= self.published_events for n in self.recorded_events.values()) < wanted:
-            if time.monotonic() > deadline:
-                return False
-            rclpy.spin_once(self, timeout_sec=0.05)
-        return True
+            extra.update(run=run.index, target=run.target, seed=run.seed)
+        self.record.event(kind, t, **extra)
 
     # --- the schedule, clocked by the samples ---
     def on_state(self, msg: ControllerState):
@@ -268,28 +218,13 @@ class PositioningRunner(Node):
             raise RuntimeError(f'reset service {self.reset_name} is not available')
         # a target lost to discovery would spoil a run: start once the
         # controller listens to the targets (and the recorders to the events)
-        wanted = int(self.values['min_recorders'])
-        deadline = time.monotonic() + 30.0
-        while (
-            self.pub_events.get_subscription_count() < wanted
-            or self.pub_target.get_subscription_count() < 1
-        ):
-            if time.monotonic() > deadline:
-                raise RuntimeError(
-                    'within 30 s, no controller subscribed to /pam/target or fewer '
-                    f'than {wanted} recorder(s) to /pam/experiment/events'
-                )
-            rclpy.spin_once(self, timeout_sec=0.05)
+        if not self.record.wait_for_subscribers(30.0, self.pub_target):
+            raise RuntimeError(
+                'within 30 s, no controller subscribed to /pam/target or fewer '
+                f'than {self.record.min_recorders} recorder(s) to /pam/experiment/events'
+            )
         self.describe()
-        if wanted:
-            # the first event is the handshake: the runs start once the
-            # recorders have it
-            self.event('ready', 0.0)
-            if not self.wait_for_recorders(30.0):
-                raise RuntimeError(
-                    f'within 30 s, fewer than {wanted} recorder(s) reported the first '
-                    'event on /pam/recorder/events_received'
-                )
+        self.record.handshake()
 
 
 def main(args=None):
@@ -310,14 +245,7 @@ def main(args=None):
         rclpy.spin_until_future_complete(node, node.done)
         ok = bool(node.done.result())
         # the last events must reach the recorders before this process goes
-        node.pub_events.wait_for_all_acked(Duration(seconds=5.0))
-        if node.values['min_recorders'] and not node.wait_for_recorders(10.0):
-            print(
-                f'positioning: the recorders hold {node.recorded_events} of '
-                f'{node.published_events} events after 10 s: the bag misses some',
-                file=sys.stderr,
-            )
-            ok = False
+        ok = node.record.finish() and ok
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:

@@ -5,6 +5,10 @@ from __future__ import annotations
 from pam_common import paper
 from pam_common.schema import Param, Schema
 
+from .tracking_protocol import CASES as TRACKING_CASES
+from .tracking_protocol import PRE_HOLD as TRACKING_PRE_HOLD
+from .tracking_protocol import STREAM_RATE as TRACKING_STREAM_RATE
+
 RECORDER_SCHEMA = Schema(
     'recorder',
     (
@@ -91,6 +95,107 @@ RUNNER_SCHEMA = Schema(
             'describe_nodes',
             list,
             ['sim_node', 'controller_node'],
+            '',
+            'nodes whose parameters are recorded with the experiment',
+            item=str,
+        ),
+    ),
+)
+
+TRACKING_RUNNER_SCHEMA = Schema(
+    'tracking_runner',
+    (
+        Param(
+            'cases',
+            list,
+            list(TRACKING_CASES),
+            '',
+            'the tracking protocol\'s cases, in order (pam_experiments.tracking_protocol)',
+            min_len=1,
+            item=str,
+        ),
+        Param('runs_per_case', int, 1, '', 'runs of each case', 1, 10000),
+        Param(
+            'mode',
+            str,
+            'trajectory',
+            '',
+            'trajectory: each case a follow_trajectory goal (the tracking controller, or '
+            'the PID following the same reference); stream: the reference as a stream of '
+            'targets on /pam/target (the positioning controller)',
+            choices=('trajectory', 'stream'),
+        ),
+        Param(
+            'variant_label',
+            str,
+            'tracking',
+            '',
+            'the name of this variant in the events and the table',
+        ),
+        Param(
+            'stream_rate',
+            float,
+            TRACKING_STREAM_RATE,
+            'Hz',
+            'stream mode: targets per second',
+            0.1,
+            1000.0,
+        ),
+        Param(
+            'pre_hold',
+            float,
+            TRACKING_PRE_HOLD,
+            's',
+            'held at the start before each case',
+            0.0,
+            60.0,
+        ),  # fmt: skip
+        Param(
+            'controller_config',
+            str,
+            '',
+            '',
+            'the controller file whose tracking limits the references are built with '
+            '("" : the installed 1 kHz design; the limits are the same in every shipped file)',
+        ),
+        Param(
+            'reset_service',
+            str,
+            '/sim_node/reset',
+            '',
+            'plant reset service; "" on a rig (then settle_time is waited at the start)',
+        ),
+        Param(
+            'settle_time',
+            float,
+            3.0,
+            's',
+            'on a rig: time at the start position before each case',
+            0.0,
+            3600.0,
+        ),
+        Param(
+            'clear_fault_service',
+            str,
+            '',
+            '',
+            'the controller\'s ~/clear_fault: a case that trips is cleared before the next '
+            '("" : a trip ends the protocol)',
+        ),
+        Param('seed_base', int, 0, '', 'seed of the first run (sim)', 0, 2**62),
+        Param(
+            'min_recorders',
+            int,
+            0,
+            '',
+            'wait until this many recorders hold the events before starting and exiting',
+            0,
+            100,
+        ),
+        Param(
+            'describe_nodes',
+            list,
+            ['sim_node'],
             '',
             'nodes whose parameters are recorded with the experiment',
             item=str,

@@ -1,7 +1,13 @@
-"""The tracking protocol offline (issue 14): point-to-point moves, ramps and sinusoids.
+"""The tracking protocol (issue 14): point-to-point moves, ramps and sinusoids.
 
     python -m pam_experiments.tracking [--rate 10000] [--json F] [--out DIR] [--cases a,b]
+    python -m pam_experiments.tracking --graph [--hosted] [--clock realtime] [--rate 10000]
     (make tracking ARGS="--json F")
+
+Offline (the default) on the compiled sim and controller; with --graph
+through the simulator graph (sim_node, controller_node or the hosted
+controller, the recorder and tracking_runner, one graph per variant, in a
+domain of their own), recorded as bags and judged from them.
 
 Every case starts with the mover held at the reference's start (1 s of the
 positioning law, so that the loop is in its following phase), then follows
@@ -25,9 +31,8 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
-from dataclasses import dataclass
+import time
 from pathlib import Path
 
 import numba
@@ -39,43 +44,23 @@ from pam_controller.trajectory import Limits, TrajectorySpec, build_reference
 from pam_sim import model as plant_model
 from pam_sim.params import PlantParams, steps_per_period
 
+from .main_job import run_graph
 from .table2 import parse_overrides
+from .tracking_protocol import (
+    CASES,
+    PRE_HOLD,
+    STREAM_RATE,
+    VARIANTS,
+    TrackingResult,
+    check_cases,
+    hold_of,
+    judge,
+    runs_from_bag,
+    start_of,
+    table,
+)
 
-PRE_HOLD = 1.0  # [s] held at the start before the reference begins
-STREAM_RATE = 20.0  # [Hz] targets per second for the positioning variant
-VARIANTS = ('tracking', 'pid', 'positioning')
-
-# the issue's cases: moves of 0.1-1 mm, ramps at 0.5-2 mm/s, sines of 10-500 um at 0.1-2 Hz
-CASES = {
-    'p2p_0.1mm': TrajectorySpec(
-        'point_to_point', end_position=0.1e-3, max_velocity=1e-3, max_acceleration=0.02
-    ),
-    'p2p_0.5mm': TrajectorySpec(
-        'point_to_point', end_position=0.5e-3, max_velocity=2e-3, max_acceleration=0.02
-    ),
-    'p2p_1mm': TrajectorySpec(
-        'point_to_point', end_position=-0.5e-3, max_velocity=2e-3, max_acceleration=0.02
-    ),
-    'ramp_0.5mm/s': TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=0.5e-3),
-    'ramp_1mm/s': TrajectorySpec('ramp', end_position=0.8e-3, max_velocity=1e-3),
-    'ramp_2mm/s': TrajectorySpec('ramp', end_position=-0.8e-3, max_velocity=2e-3),
-    # a sine of whole periods ends at its full speed: 2 s of hold to settle after it
-    'sine_10um_2Hz': TrajectorySpec('sine', amplitude=10e-6, frequency=2.0, cycles=4, hold_time=2),
-    'sine_100um_1Hz': TrajectorySpec(
-        'sine', amplitude=100e-6, frequency=1.0, cycles=3, hold_time=2
-    ),
-    'sine_200um_2Hz': TrajectorySpec(
-        'sine', amplitude=200e-6, frequency=2.0, cycles=4, hold_time=2
-    ),
-    'sine_500um_0.1Hz': TrajectorySpec(
-        'sine', amplitude=500e-6, frequency=0.1, cycles=1, hold_time=2
-    ),
-    'sine_500um_0.5Hz': TrajectorySpec(
-        'sine', amplitude=500e-6, frequency=0.5, cycles=2, hold_time=2
-    ),
-}
-# where each case starts (the mover's position; p2p_1mm goes from +0.5 to -0.5 mm)
-STARTS = {'p2p_1mm': 0.5e-3, 'ramp_2mm/s': 0.8e-3}
+TABLE_UNITS = ' (x_ref - x; RMS and max over the reference, final after the hold) [um]'
 
 
 @numba.njit(cache=True)
@@ -110,37 +95,10 @@ def _run(
     return cs[core.K_PHASE]
 
 
-@dataclass
-class TrackingResult:
-    case: str
-    variant: str
-    rms_um: float
-    max_um: float
-    final_um: float
-    settle_s: float  # -1: not below 1 um to the end of the hold
-    phase_lag_deg: float | None
-    faulted: bool
-    t: np.ndarray
-    x_ref: np.ndarray
-    x: np.ndarray
-
-    def record(self) -> dict:
-        return dict(
-            case=self.case,
-            variant=self.variant,
-            rms_um=round(self.rms_um, 4),
-            max_um=round(self.max_um, 4),
-            final_um=round(self.final_um, 4),
-            settle_s=round(self.settle_s, 4),
-            phase_lag_deg=None if self.phase_lag_deg is None else round(self.phase_lag_deg, 2),
-            faulted=self.faulted,
-        )
-
-
 def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: str, seed=0):
     """One case with one controller: mode 'track' or 'stream'."""
     period = 1.0 / rate
-    start = STARTS.get(case, spec.offset if spec.kind == 'sine' else 0.0)
+    start = start_of(case)
     ref = build_reference(spec, rate, start, Limits.of(config))
     n_pre = int(round(PRE_HOLD * rate))
     n = n_pre + ref.x.size + ref.hold
@@ -151,38 +109,11 @@ def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: 
         0 if mode == 'track' else 1, max(1, int(round(rate / STREAM_RATE))), int(seed),
         x_meas, u,
     )  # fmt: skip
-    body = slice(n_pre, n_pre + ref.x.size)
-    e = ref.x - x_meas[body]
-    hold_e = ref.x[-1] - x_meas[n_pre + ref.x.size :]
-    above = np.nonzero(np.abs(hold_e) >= 1e-6)[0]
-    settle = 0.0 if above.size == 0 else (above[-1] + 1) / rate
-    if above.size and above[-1] + 1 >= hold_e.size:
-        settle = -1.0
-    lag = None
-    if spec.kind == 'sine' and spec.amplitude > 0.0:
-        lag = _phase_lag(ref.x[ref.lead_in :], x_meas[body][ref.lead_in :], spec.frequency, rate)
-    x_ref_full = np.concatenate([np.full(n_pre, start), ref.x, np.full(ref.hold, ref.x[-1])])
-    return TrackingResult(
-        case,
-        '',
-        float(np.sqrt(np.mean(e**2)) * 1e6),
-        float(np.max(np.abs(e)) * 1e6),
-        float(abs(hold_e[-1]) * 1e6),
-        settle,
-        lag,
+    x_ref = np.concatenate([np.full(n_pre, start), ref.x, np.full(ref.hold, ref.x[-1])])
+    return judge(
+        case, spec, rate, x_ref, x_meas, n_pre, ref.x.size, ref.lead_in,
         bool(phase == core.PHASE_FAULT),
-        np.arange(n) / rate,
-        x_ref_full,
-        x_meas,
-    )
-
-
-def _phase_lag(ref, x, f, rate) -> float:
-    """[deg] the lag of x behind ref at frequency f (the fundamentals' phases)."""
-    t = np.arange(ref.size) / rate
-    z = np.exp(-2j * np.pi * f * t)
-    lag = np.angle(np.sum((ref - ref.mean()) * z)) - np.angle(np.sum((x - x.mean()) * z))
-    return float(math.degrees((lag + math.pi) % (2 * math.pi) - math.pi))
+    )  # fmt: skip
 
 
 def run_protocol(plant, rate, config_file=None, cases=None, seed=0) -> list[TrackingResult]:
@@ -200,33 +131,6 @@ def run_protocol(plant, rate, config_file=None, cases=None, seed=0) -> list[Trac
             r.variant = variant
             out.append(r)
     return out
-
-
-def table(results, rate) -> str:
-    lines = [
-        f'Tracking protocol offline at {rate:g} Hz (x_ref - x; RMS and max over the reference, '
-        'final after the hold) [um]',
-        f'{"case":<18}{"variant":<13}{"RMS":>9}{"max":>9}{"final":>8}{"settle s":>10}'
-        f'{"lag deg":>9}  RMS vs PID',
-    ]
-    pid = {r.case: r.rms_um for r in results if r.variant == 'pid'}
-    for r in results:
-        lag = '' if r.phase_lag_deg is None else f'{r.phase_lag_deg:.1f}'
-        settle = 'never' if r.settle_s < 0 else f'{r.settle_s:.2f}'
-        ratio = pid[r.case] / r.rms_um if r.rms_um > 0 else math.inf
-        lines.append(
-            f'{r.case:<18}{r.variant:<13}{r.rms_um:9.2f}{r.max_um:9.2f}{r.final_um:8.2f}'
-            f'{settle:>10}{lag:>9}  {"" if r.variant == "pid" else f"{ratio:.1f}x"}'
-            + ('  FAULT' if r.faulted else '')
-        )
-    tr = [r for r in results if r.variant == 'tracking']
-    better = sum(pid[r.case] >= 3.0 * r.rms_um for r in tr)
-    final = sum(r.final_um < 1.0 for r in tr)
-    lines.append(
-        f'goals: tracking RMS >= 3x below PID in {better}/{len(tr)} cases; final error '
-        f'< 1 um in {final}/{len(tr)} (printed, not asserted)'
-    )
-    return '\n'.join(lines)
 
 
 def figures(results, out: Path) -> list[Path]:
@@ -256,6 +160,119 @@ def figures(results, out: Path) -> list[Path]:
     return files
 
 
+# variant -> (the controller's variant, the runner's mode)
+GRAPH_VARIANTS = {
+    'tracking': ('proposed', 'trajectory'),
+    'pid': ('pid', 'trajectory'),
+    'positioning': ('proposed', 'stream'),
+}
+
+
+def run_graph_protocol(args) -> int:
+    import os
+    from datetime import datetime
+
+    from pam_common.graph import executable
+
+    from .bag import read_bag
+
+    try:
+        if args.set:
+            raise ValueError('--set is offline only (the graph runs the default plant)')
+        if args.runs < 1:
+            raise ValueError('--runs must be at least 1')
+        cases = check_cases(args.cases.split(',') if args.cases else CASES)
+        variants = [v.strip() for v in args.variants.split(',') if v.strip()]
+        unknown = [v for v in variants if v not in GRAPH_VARIANTS]
+        if unknown or not variants:
+            raise ValueError(f'unknown variants {unknown}; accepted: {list(GRAPH_VARIANTS)}')
+    except ValueError as exc:
+        print(f'tracking: {exc}', file=sys.stderr)
+        return 2
+    stamp = datetime.now().strftime('graph-%Y%m%d-%H%M%S')
+    out = Path(args.out or Path('results/tracking') / stamp)
+    out.mkdir(parents=True, exist_ok=True)
+    mode = f'{args.clock}, controller {"hosted" if args.hosted else "external"}'
+    seconds = sum(
+        PRE_HOLD + build_reference(CASES[c], 1000.0, start_of(c), _limits()).duration
+        + hold_of(CASES[c])
+        for c in cases
+    ) * args.runs  # fmt: skip
+    print(
+        f'tracking protocol through the simulator graph: {len(variants)} variant(s) x '
+        f'{len(cases) * args.runs} runs ({seconds:.0f} s of sample time each) at '
+        f'{args.rate:g} Hz ({mode}) -> {out}',
+        flush=True,
+    )
+    sim_time = 'true' if args.clock == 'lockstep' else 'false'
+    host = 'sim_node' if args.hosted else 'controller_node'
+    describe = "['sim_node']" if args.hosted else "['sim_node', 'controller_node']"
+    domain = int(os.environ.get('PAM_EXPERIMENT_DOMAIN', (os.getpid() % 90) + 101))
+    bags = []
+    for k, name in enumerate(variants):
+        variant, runner_mode = GRAPH_VARIANTS[name]
+        runner = [
+            executable('pam_experiments', 'tracking_runner'),
+            '--ros-args',
+            '-p', f'use_sim_time:={sim_time}',
+            '-p', f'cases:=[{",".join(repr(c) for c in cases)}]',
+            '-p', f'runs_per_case:={args.runs}',
+            '-p', f'mode:={runner_mode}',
+            '-p', f'variant_label:={name}',
+            '-p', f'seed_base:={args.seed}',
+            '-p', f'clear_fault_service:=/{host}/clear_fault',
+            '-p', 'min_recorders:=1',
+            '-p', f'describe_nodes:={describe}',
+        ]  # fmt: skip
+        if args.config:
+            runner += ['-p', f'controller_config:={args.config}']
+        t = time.monotonic()
+        try:
+            bags.append(
+                run_graph(
+                    name,
+                    variant,
+                    runner,
+                    ' done (',
+                    len(cases) * args.runs,
+                    args,
+                    out,
+                    domain + k,
+                )  # fmt: skip
+            )
+        except RuntimeError as exc:
+            print(f'tracking: {exc}', file=sys.stderr)
+            return 1
+        print(f'  {name}: {time.monotonic() - t:.0f} s', flush=True)
+    results = []
+    for bag in bags:
+        results += runs_from_bag(read_bag(bag, targets=True))
+    order = {c: i for i, c in enumerate(cases)}
+    results.sort(key=lambda r: (order[r.case], r.run, VARIANTS.index(r.variant)))
+    print(table(results, f'Tracking protocol through the graph at {args.rate:g} Hz ({mode})'
+                + TABLE_UNITS))  # fmt: skip
+    agree = [r for r in results if r.action_rms_um is not None]
+    if agree:
+        worst = max(abs(r.rms_um - r.action_rms_um) for r in agree)
+        print(
+            f'the bag and the follow_trajectory results agree on the RMS within {worst:.3f} um '
+            f'({len(agree)} runs)'
+        )
+    records = [r.record() for r in results]
+    (out / 'summary.json').write_text(json.dumps(records, indent=1))
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(records, indent=1))
+        print(f'wrote {args.json}')
+    files = figures(results, out / 'figures')
+    print(f'wrote {len(files)} figures in {out / "figures"}; bags in {out / "bags"}')
+    return 0
+
+
+def _limits():
+    return Limits.of(load_config(default_config_file(), 'proposed'))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--rate', type=float, default=10000.0, help='loop rate [Hz] (default 10 kHz)')
@@ -264,19 +281,33 @@ def main(argv=None) -> int:
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--json', help='write one record per case and variant')
-    ap.add_argument('--out', default='results/tracking', help='figures folder ("" for none)')
+    ap.add_argument(
+        '--out',
+        default=None,
+        help='figures folder ("" for none; default results/tracking, with --graph '
+        'results/tracking/graph-<time>, bags included)',
+    )
+    graph = ap.add_argument_group('through the graph')
+    graph.add_argument('--graph', action='store_true', help='run it through the sim graph')
+    graph.add_argument('--hosted', action='store_true', help='the controller inside sim_node')
+    graph.add_argument('--clock', default='lockstep', choices=('lockstep', 'realtime'))
+    graph.add_argument(
+        '--variants', default=','.join(VARIANTS), help=f'comma separated, of {VARIANTS}'
+    )
+    graph.add_argument('--runs', type=int, default=1, help='runs per case')
+    graph.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
     args = ap.parse_args(argv)
+    if args.graph:
+        return run_graph_protocol(args)
+    args.out = 'results/tracking' if args.out is None else args.out
     try:
         plant = PlantParams.default().replace(**parse_overrides(args.set))
-        cases = args.cases.split(',') if args.cases else list(CASES)
-        unknown = [c for c in cases if c not in CASES]
-        if unknown:
-            raise ValueError(f'unknown cases {unknown}; accepted: {list(CASES)}')
+        cases = check_cases(args.cases.split(',') if args.cases else CASES)
         results = run_protocol(plant, args.rate, args.config, cases, args.seed)
     except (ValueError, OSError) as exc:
         print(f'tracking: {exc}', file=sys.stderr)
         return 2
-    print(table(results, args.rate))
+    print(table(results, f'Tracking protocol offline at {args.rate:g} Hz' + TABLE_UNITS))
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps([r.record() for r in results], indent=1))

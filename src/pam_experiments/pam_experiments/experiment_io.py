@@ -1,0 +1,111 @@
+"""What every experiment runner tells the recorder: events, parameters, a handshake.
+
+A runner publishes its events (JSON on /pam/experiment/events) and, once,
+the parameters of the experiment and of the graph's nodes (JSON on
+/pam/experiment/parameters), both kept for late joiners. A recorder reports
+on /pam/recorder/events_received how many events it holds; the runner waits
+on that before its first run and before it exits, because a subscription the
+runner sees is not yet a match on the recorder's side, and a bag without its
+run events cannot be analysed.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+
+import rclpy
+from rcl_interfaces.srv import GetParameters, ListParameters
+from rclpy.duration import Duration
+from rclpy.parameter import parameter_value_to_python
+from std_msgs.msg import String
+
+from pam_common.node import EVENTS_QOS, LATCHED_QOS
+
+
+class ExperimentRecord:
+    def __init__(self, node, min_recorders: int):
+        self.node = node
+        self.min_recorders = int(min_recorders)
+        self.pub_events = node.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
+        self.pub_params = node.create_publisher(String, '/pam/experiment/parameters', LATCHED_QOS)
+        self.recorded: dict[str, int] = {}  # each recorder's count of the events it holds
+        self.published = 0
+        node.create_subscription(
+            String, '/pam/recorder/events_received', self._on_recorded, LATCHED_QOS
+        )
+
+    def _on_recorded(self, msg: String):
+        record = json.loads(msg.data)
+        self.recorded[record['recorder']] = int(record['events'])
+
+    def event(self, kind: str, t: float, **fields):
+        self.pub_events.publish(String(data=json.dumps(dict(event=kind, t=t, **fields))))
+        self.published += 1
+
+    def wait_for_subscribers(self, timeout: float, *others) -> bool:
+        """Spin until min_recorders listen to the events and every publisher in
+        ``others`` has a subscriber."""
+        deadline = time.monotonic() + timeout
+        while self.pub_events.get_subscription_count() < self.min_recorders or any(
+            p.get_subscription_count() < 1 for p in others
+        ):
+            if time.monotonic() > deadline:
+                return False
+            rclpy.spin_once(self.node, timeout_sec=0.05)
+        return True
+
+    def wait_for_recorders(self, timeout: float) -> bool:
+        """Spin until min_recorders recorders hold every event published so far."""
+        deadline = time.monotonic() + timeout
+        while sum(n >= self.published for n in self.recorded.values()) < self.min_recorders:
+            if time.monotonic() > deadline:
+                return False
+            rclpy.spin_once(self.node, timeout_sec=0.05)
+        return True
+
+    def handshake(self):
+        """The first event: the runs start once the recorders hold it."""
+        if not self.min_recorders:
+            return
+        self.event('ready', 0.0)
+        if not self.wait_for_recorders(30.0):
+            raise RuntimeError(
+                f'within 30 s, fewer than {self.min_recorders} recorder(s) reported the '
+                'first event on /pam/recorder/events_received'
+            )
+
+    def finish(self) -> bool:
+        """Before the runner exits: False when a recorder misses events."""
+        self.pub_events.wait_for_all_acked(Duration(seconds=5.0))
+        if self.min_recorders and not self.wait_for_recorders(10.0):
+            self.node.get_logger().error(
+                f'the recorders hold {self.recorded} of {self.published} events '
+                'after 10 s: the bag misses some'
+            )
+            return False
+        return True
+
+    def describe(self, record: dict, nodes):
+        """The experiment's own parameters and those of the named nodes, once."""
+        record = dict(record)
+        for name in nodes:
+            record[name] = self.node_parameters(name)
+        self.pub_params.publish(String(data=json.dumps(record)))
+
+    def node_parameters(self, name: str) -> dict:
+        node = self.node
+        lister = node.create_client(ListParameters, f'/{name}/list_parameters')
+        getter = node.create_client(GetParameters, f'/{name}/get_parameters')
+        if not (
+            lister.wait_for_service(timeout_sec=5.0) and getter.wait_for_service(timeout_sec=5.0)
+        ):
+            return {'error': f'node {name} did not answer'}
+        names = self._call(lister, ListParameters.Request()).result.names
+        values = self._call(getter, GetParameters.Request(names=names)).values
+        return {n: parameter_value_to_python(v) for n, v in zip(names, values, strict=False)}
+
+    def _call(self, client, request):
+        future = client.call_async(request)
+        rclpy.spin_until_future_complete(self.node, future, timeout_sec=5.0)
+        return future.result()

@@ -1,0 +1,260 @@
+"""tracking_runner: the tracking protocol (issue 14) through the graph.
+
+    ros2 run pam_experiments tracking_runner --ros-args -p use_sim_time:=true \
+        [-p cases:="['sine_100um_1Hz']"] [-p mode:=stream -p variant_label:=positioning]
+
+For every case (pam_experiments.tracking_protocol) and run: the plant reset
+to the case's start with the run's seed (on a rig, with reset_service "",
+the mover is sent there and settle_time waited), the controller restarted
+there and held for pre_hold, then the reference: a follow_trajectory goal
+(mode trajectory: the tracking controller, or the PID of a pid graph,
+following it), or the same reference as a stream of targets on /pam/target
+(mode stream: the positioning controller). A case that trips is cleared
+through clear_fault_service before the next. Events (case_start,
+trajectory_start with the spec and limits, case_end with the action's
+result) and the parameters go to the recorder, which the bag analysis
+(tracking_protocol.runs_from_bag) reads; the schedule is clocked by the
+sample stamps, so it runs alike in lockstep and in real time.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import rclpy
+from rclpy.action import ActionClient
+from rclpy.node import Node
+from std_srvs.srv import Trigger
+
+from pam_common.node import TARGET_QOS, declare
+from pam_common.schema import SchemaError
+from pam_common.topics import FOLLOW_TRAJECTORY
+from pam_controller.config import default_config_file, load_config
+from pam_controller.trajectory import Limits, build_reference
+from pam_msgs.action import FollowTrajectory
+from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, Trajectory
+from pam_msgs.srv import ResetPlant
+
+from .experiment_io import ExperimentRecord
+from .schema import TRACKING_RUNNER_SCHEMA
+from .tracking_protocol import CASES, check_cases, hold_of, spec_record, start_of
+
+REFERENCE_RATE = 1000.0  # [Hz] the stream mode's reference (targets are picked from it)
+
+
+def _stamp(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def trajectory_msg(spec) -> Trajectory:
+    msg = Trajectory()
+    for key, value in spec_record(spec).items():
+        if isinstance(value, tuple | list):
+            value = [float(v) for v in value]
+        elif not isinstance(value, str):
+            value = float(value)  # the specs write 4 for 4.0 cycles
+        setattr(msg, key, value)
+    return msg
+
+
+class TrackingRunner(Node):
+    def __init__(self):
+        super().__init__('tracking_runner')
+        self.values = declare(self, TRACKING_RUNNER_SCHEMA)
+        v = self.values
+        self.cases = check_cases(v['cases'])
+        config = load_config(v['controller_config'] or default_config_file(), 'proposed')
+        self.limits = Limits.of(config)
+        self.record = ExperimentRecord(self, v['min_recorders'])
+        self.pub_target = self.create_publisher(PositionTarget, '/pam/target', TARGET_QOS)
+        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, TARGET_QOS)
+        self.create_subscription(
+            ControllerState, '/pam/controller_state', self.on_state, TARGET_QOS
+        )
+        self.action = ActionClient(self, FollowTrajectory, FOLLOW_TRAJECTORY)
+        name = v['reset_service']
+        self.reset = self.create_client(ResetPlant, name) if name else None
+        name = v['clear_fault_service']
+        self.clear = self.create_client(Trigger, name) if name else None
+        self.t = None  # the newest sample time
+        self.state = None
+
+    def on_sample(self, msg):
+        self.t = _stamp(msg)
+
+    def on_state(self, msg):
+        self.state = msg
+
+    # --- waiting, by the wall clock for the graph and by the samples for the plan ---
+    def spin_until(self, condition, timeout: float, what: str):
+        deadline = time.monotonic() + timeout
+        while not condition():
+            if time.monotonic() > deadline:
+                raise RuntimeError(f'no {what} within {timeout:g} s')
+            rclpy.spin_once(self, timeout_sec=0.01)
+
+    def wait_sample_time(self, seconds: float, timeout: float):
+        until = self.t + seconds
+        self.spin_until(lambda: self.t >= until, timeout, f'{seconds:g} s of samples')
+
+    def call(self, client, request, what):
+        future = client.call_async(request)
+        self.spin_until(future.done, 30.0, what)
+        return future.result()
+
+    def start(self):
+        v = self.values
+        if self.reset is not None and not self.reset.wait_for_service(timeout_sec=30.0):
+            raise RuntimeError(f'reset service {v["reset_service"]} is not available')
+        if v['mode'] == 'trajectory' and not self.action.wait_for_server(timeout_sec=30.0):
+            raise RuntimeError(f'no {FOLLOW_TRAJECTORY} action server within 30 s')
+        if not self.record.wait_for_subscribers(30.0, self.pub_target):
+            raise RuntimeError(
+                'within 30 s, no controller subscribed to /pam/target or fewer than '
+                f'{self.record.min_recorders} recorder(s) to /pam/experiment/events'
+            )
+        self.spin_until(lambda: self.t is not None and self.state is not None, 30.0, 'samples')
+        protocol = {
+            k: v[k]
+            for k in ('cases', 'runs_per_case', 'mode', 'variant_label', 'stream_rate', 'pre_hold')
+        }
+        protocol['limits'] = self.limits.__dict__
+        self.record.describe({'tracking_protocol': protocol}, v['describe_nodes'])
+        self.record.handshake()
+
+    # --- the protocol ---
+    def run(self) -> bool:
+        v = self.values
+        n = len(self.cases) * v['runs_per_case']
+        index = 0
+        wall = time.monotonic()
+        for case in self.cases:
+            for run in range(v['runs_per_case']):
+                seed = v['seed_base'] + index
+                result = self.run_case(case, run, seed)
+                index += 1
+                rms = result['rms_error']
+                rms = '' if rms is None else f', RMS {rms * 1e6:.2f} um'
+                self.get_logger().info(
+                    f'case {index}/{n} done ({case}, run {run}): {result["message"]}{rms}; '
+                    f'{time.monotonic() - wall:.0f} s so far'
+                )
+                if 'fault' in result['message']:
+                    if self.clear is None:
+                        self.get_logger().error('the case tripped and no clear_fault_service')
+                        return False
+                    self.call(self.clear, Trigger.Request(), 'clear_fault answer')
+        self.record.event('done', self.t)
+        return True
+
+    def run_case(self, case: str, run: int, seed: int) -> dict:
+        v = self.values
+        spec, start = CASES[case], start_of(case)
+        label = dict(case=case, run=run, variant=v['variant_label'])
+        self.record.event('case_start', self.t, seed=seed, **label)
+        if self.reset is not None:
+            reply = self.call(self.reset, ResetPlant.Request(position=start, seed=seed), 'reset')
+            if not reply.success:
+                raise RuntimeError(f'reset refused: {reply.message}')
+        self.pub_target.publish(PositionTarget(position=start, restart=True))
+        following = ControllerState.PHASE_FOLLOWING
+        self.spin_until(
+            lambda: self.state.target == start and self.state.phase == following,
+            30.0,
+            f'controller at the start {start * 1e3:.2f} mm',
+        )
+        hold = v['pre_hold'] + (v['settle_time'] if self.reset is None else 0.0)
+        self.wait_sample_time(hold, 60.0 + 10.0 * hold)
+        self.record.event(
+            'trajectory_start',
+            self.t,
+            spec=spec_record(spec),
+            start=start,
+            limits=self.limits.__dict__,
+            mode=v['mode'],
+            **label,
+        )
+        if v['mode'] == 'trajectory':
+            result = self.follow(spec)
+        else:
+            result = self.stream(spec, start)
+        self.record.event('case_end', self.t, **label, **result)
+        return result
+
+    def follow(self, spec) -> dict:
+        sent = self.action.send_goal_async(FollowTrajectory.Goal(trajectory=trajectory_msg(spec)))
+        self.spin_until(sent.done, 30.0, 'goal acceptance')
+        handle = sent.result()
+        if not handle.accepted:
+            raise RuntimeError('the follow_trajectory goal was not accepted')
+        done = handle.get_result_async()
+        ref = build_reference(spec, REFERENCE_RATE, 0.0, self.limits)
+        # sample time may run slower than the wall clock (lockstep, stalls)
+        self.spin_until(done.done, 120.0 + 20.0 * (ref.duration + hold_of(spec)), 'result')
+        r = done.result().result
+        return dict(
+            success=bool(r.success),
+            message=r.message,
+            rms_error=r.rms_error,
+            max_error=r.max_error,
+            final_error=r.final_error,
+            settle_time=r.settle_time,
+            duration=r.duration,
+        )
+
+    def stream(self, spec, start) -> dict:
+        """The reference as targets, each sent when the samples pass its time."""
+        ref = build_reference(spec, REFERENCE_RATE, start, self.limits)
+        every = 1.0 / self.values['stream_rate']
+        t0, k = self.t, 0
+        timeout = 120.0 + 20.0 * (ref.duration + hold_of(spec))
+        deadline = time.monotonic() + timeout
+        while self.t < t0 + ref.duration:
+            if self.t >= t0 + k * every:
+                i = min(int(round(k * every * REFERENCE_RATE)), ref.x.size - 1)
+                self.pub_target.publish(PositionTarget(position=float(ref.x[i])))
+                k += 1
+            if time.monotonic() > deadline:
+                raise RuntimeError(f'the stream did not end within {timeout:g} s')
+            rclpy.spin_once(self, timeout_sec=0.002)
+        self.pub_target.publish(PositionTarget(position=float(ref.x[-1])))
+        self.wait_sample_time(hold_of(spec), timeout)
+        fault = self.state.phase == ControllerState.PHASE_FAULT
+        return dict(
+            success=not fault,
+            message=f'fault: {self.state.message}' if fault else 'done',
+            rms_error=None,  # judged from the bag (the runner sees 100 Hz at most)
+            duration=ref.duration,
+        )
+
+
+def main(args=None):
+    argv = sys.argv[1:] if args is None else args
+    if any(a.startswith('--describe-parameters') for a in argv):
+        print(TRACKING_RUNNER_SCHEMA.listing())
+        return 0
+    rclpy.init(args=args)
+    try:
+        node = TrackingRunner()
+        node.start()
+    except (ValueError, RuntimeError, SchemaError) as exc:
+        print(f'tracking_runner: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    ok = False
+    try:
+        ok = node.run()
+        ok = node.record.finish() and ok
+    except RuntimeError as exc:
+        print(f'tracking_runner: {exc}', file=sys.stderr)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0 if ok else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,252 @@
+"""The tracking protocol (issue 14): its cases, how a run is judged, the table.
+
+Pure numpy: the offline kernel (``tracking``), the graph runner
+(``tracking_node``) and the bag analysis (``runs_from_bag`` below) share it,
+so that a case is the same case and a figure the same figure in every mode.
+
+A run: the mover held at the case's start for ``PRE_HOLD`` (the loop in its
+following phase), the reference (lead-in included), then its end held for
+the case's hold time. Judged on x_ref - x: RMS and max over the reference,
+the final error at the end of the hold, the settle time (from the end until
+|error| stays below 1 um; -1 never), and for sines the phase lag of x behind
+x_ref at the sine's frequency.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pam_controller.trajectory import SETTLED, Limits, TrajectorySpec, build_reference
+
+PRE_HOLD = 1.0  # [s] held at the start before the reference begins
+STREAM_RATE = 20.0  # [Hz] targets per second for the positioning variant
+VARIANTS = ('tracking', 'pid', 'positioning')
+DEFAULT_HOLD = 1.0  # [s] the hold when a spec leaves hold_time 0 (as the controller does)
+
+# the issue's cases: moves of 0.1-1 mm, ramps at 0.5-2 mm/s, sines of 10-500 um at 0.1-2 Hz
+CASES = {
+    'p2p_0.1mm': TrajectorySpec(
+        'point_to_point', end_position=0.1e-3, max_velocity=1e-3, max_acceleration=0.02
+    ),
+    'p2p_0.5mm': TrajectorySpec(
+        'point_to_point', end_position=0.5e-3, max_velocity=2e-3, max_acceleration=0.02
+    ),
+    'p2p_1mm': TrajectorySpec(
+        'point_to_point', end_position=-0.5e-3, max_velocity=2e-3, max_acceleration=0.02
+    ),
+    'ramp_0.5mm/s': TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=0.5e-3),
+    'ramp_1mm/s': TrajectorySpec('ramp', end_position=0.8e-3, max_velocity=1e-3),
+    'ramp_2mm/s': TrajectorySpec('ramp', end_position=-0.8e-3, max_velocity=2e-3),
+    # a sine of whole periods ends at its full speed: 2 s of hold to settle after it
+    'sine_10um_2Hz': TrajectorySpec('sine', amplitude=10e-6, frequency=2.0, cycles=4, hold_time=2),
+    'sine_100um_1Hz': TrajectorySpec(
+        'sine', amplitude=100e-6, frequency=1.0, cycles=3, hold_time=2
+    ),
+    'sine_200um_2Hz': TrajectorySpec(
+        'sine', amplitude=200e-6, frequency=2.0, cycles=4, hold_time=2
+    ),
+    'sine_500um_0.1Hz': TrajectorySpec(
+        'sine', amplitude=500e-6, frequency=0.1, cycles=1, hold_time=2
+    ),
+    'sine_500um_0.5Hz': TrajectorySpec(
+        'sine', amplitude=500e-6, frequency=0.5, cycles=2, hold_time=2
+    ),
+}
+# where each case starts (the mover's position; p2p_1mm goes from +0.5 to -0.5 mm)
+STARTS = {'p2p_1mm': 0.5e-3, 'ramp_2mm/s': 0.8e-3}
+
+
+def start_of(case: str) -> float:
+    spec = CASES[case]
+    return STARTS.get(case, spec.offset if spec.kind == 'sine' else 0.0)
+
+
+def hold_of(spec: TrajectorySpec) -> float:
+    return spec.hold_time if spec.hold_time > 0.0 else DEFAULT_HOLD
+
+
+def check_cases(cases) -> list[str]:
+    cases = list(cases)
+    unknown = [c for c in cases if c not in CASES]
+    if unknown or not cases:
+        raise ValueError(f'unknown cases {unknown or cases}; accepted: {list(CASES)}')
+    return cases
+
+
+def spec_record(spec: TrajectorySpec) -> dict:
+    """The spec as JSON (for the experiment's events), no empty sample lists."""
+    out = {k: v for k, v in spec.__dict__.items() if k not in ('times', 'positions')}
+    if spec.kind == 'samples':
+        out.update(times=list(spec.times), positions=list(spec.positions))
+    return out
+
+
+@dataclass
+class TrackingResult:
+    case: str
+    variant: str
+    rms_um: float
+    max_um: float
+    final_um: float
+    settle_s: float  # -1: not below 1 um to the end of the hold
+    phase_lag_deg: float | None
+    faulted: bool
+    t: np.ndarray = field(repr=False)
+    x_ref: np.ndarray = field(repr=False)
+    x: np.ndarray = field(repr=False)
+    run: int = 0
+    action_rms_um: float | None = None  # the follow_trajectory result's own RMS (graph)
+
+    def record(self) -> dict:
+        extra = {}
+        if self.action_rms_um is not None:
+            extra['action_rms_um'] = round(self.action_rms_um, 4)
+        return dict(
+            case=self.case,
+            variant=self.variant,
+            run=self.run,
+            rms_um=round(self.rms_um, 4),
+            max_um=round(self.max_um, 4),
+            final_um=round(self.final_um, 4),
+            settle_s=round(self.settle_s, 4),
+            phase_lag_deg=None if self.phase_lag_deg is None else round(self.phase_lag_deg, 2),
+            faulted=self.faulted,
+            **extra,
+        )
+
+
+def judge(
+    case: str,
+    spec: TrajectorySpec,
+    rate: float,
+    x_ref: np.ndarray,
+    x: np.ndarray,
+    n_pre: int,
+    n_body: int,
+    lead_in: int,
+    faulted: bool,
+    t0: float = 0.0,
+) -> TrackingResult:
+    """One run: x_ref and x over the pre-hold (n_pre samples), the reference
+    (n_body, of which lead_in of lead-in) and the hold (the rest)."""
+    body = slice(n_pre, n_pre + n_body)
+    e = x_ref[body] - x[body]
+    hold_e = x_ref[-1] - x[n_pre + n_body :]
+    above = np.nonzero(np.abs(hold_e) >= SETTLED)[0]
+    settle = 0.0 if above.size == 0 else (above[-1] + 1) / rate
+    if above.size and above[-1] + 1 >= hold_e.size:
+        settle = -1.0
+    lag = None
+    if spec.kind == 'sine' and spec.amplitude > 0.0:
+        lag = phase_lag(x_ref[body][lead_in:], x[body][lead_in:], spec.frequency, rate)
+    return TrackingResult(
+        case,
+        '',
+        float(np.sqrt(np.mean(e**2)) * 1e6),
+        float(np.max(np.abs(e)) * 1e6),
+        float(abs(hold_e[-1]) * 1e6) if hold_e.size else math.nan,
+        settle,
+        lag,
+        faulted,
+        t0 + np.arange(x.size) / rate,
+        x_ref,
+        x,
+    )
+
+
+def phase_lag(ref, x, f, rate) -> float:
+    """[deg] the lag of x behind ref at frequency f (the fundamentals' phases)."""
+    t = np.arange(ref.size) / rate
+    z = np.exp(-2j * np.pi * f * t)
+    lag = np.angle(np.sum((ref - ref.mean()) * z)) - np.angle(np.sum((x - x.mean()) * z))
+    return float(math.degrees((lag + math.pi) % (2 * math.pi) - math.pi))
+
+
+def table(results, title: str) -> str:
+    lines = [
+        title,
+        f'{"case":<18}{"variant":<13}{"RMS":>9}{"max":>9}{"final":>8}{"settle s":>10}'
+        f'{"lag deg":>9}  RMS vs PID',
+    ]
+    pid = {r.case: r.rms_um for r in results if r.variant == 'pid'}
+    for r in results:
+        lag = '' if r.phase_lag_deg is None else f'{r.phase_lag_deg:.1f}'
+        settle = 'never' if r.settle_s < 0 else f'{r.settle_s:.2f}'
+        vs = ''
+        if r.variant != 'pid' and r.case in pid:
+            vs = f'{pid[r.case] / r.rms_um:.1f}x' if r.rms_um > 0 else 'inf'
+        lines.append(
+            f'{r.case:<18}{r.variant:<13}{r.rms_um:9.2f}{r.max_um:9.2f}{r.final_um:8.2f}'
+            f'{settle:>10}{lag:>9}  {vs}' + ('  FAULT' if r.faulted else '')
+        )
+    tr = [r for r in results if r.variant == 'tracking']
+    if tr:
+        judged = [r for r in tr if r.case in pid]
+        better = sum(pid[r.case] >= 3.0 * r.rms_um for r in judged)
+        final = sum(r.final_um < 1.0 for r in tr)
+        lines.append(
+            f'goals: tracking RMS >= 3x below PID in {better}/{len(judged)} runs; final error '
+            f'< 1 um in {final}/{len(tr)} (printed, not asserted)'
+        )
+    return '\n'.join(lines)
+
+
+def runs_from_bag(data) -> list[TrackingResult]:
+    """The runs of a tracking bag (``tracking_node``), judged from the loop's
+    per-sample record. The reference is rebuilt from the spec and the limits
+    the runner recorded (``build_reference``, as the controller builds it).
+    Followed as a trajectory, the loop's own x_r is the reference sample by
+    sample; it starts at the first sample after the runner sent it at which
+    x_r leaves the start (at most one sample late). Fed as a stream of
+    targets, x_r is the staircase of targets: the rebuilt reference is the
+    judge, from the sample at which the runner sent the first target."""
+    t, x_loop = data.target_t, data.target_x
+    if t.size < 2 or data.encoder_t.size < 2:
+        return []
+    # the encoder samples at the loop's stamps (hosted blocks: the same arrays)
+    x = np.interp(t, data.encoder_t, data.encoder_x)
+    rate = 1.0 / float(np.median(np.diff(t)))
+    ends = {(e['case'], e['run']): e for e in data.events if e['event'] == 'case_end'}
+    out = []
+    for begin in (e for e in data.events if e['event'] == 'trajectory_start'):
+        end = ends.get((begin['case'], begin['run']))
+        if end is None:
+            continue
+        spec = TrajectorySpec(**begin['spec'])
+        start = float(begin['start'])
+        ref = build_reference(spec, rate, start, Limits(**begin['limits']))
+        k0 = int(np.searchsorted(t, begin['t'] - 0.5 / rate))
+        if begin['mode'] == 'trajectory':
+            moved = np.nonzero(np.abs(x_loop[k0:] - start) > 1e-12)[0]
+            if moved.size == 0:
+                continue
+            k0 += max(int(moved[0]) - 1, 0)
+        n_body, n_hold = ref.x.size, int(round(hold_of(spec) * rate))
+        n_pre = min(int(round(PRE_HOLD * rate)), k0)
+        lo, hi = k0 - n_pre, k0 + n_body + n_hold
+        if hi > t.size:
+            continue  # the bag ends inside the run
+        if begin['mode'] == 'trajectory':
+            x_ref = x_loop[lo:hi].copy()
+        else:
+            x_ref = np.concatenate([np.full(n_pre, start), ref.x, np.full(n_hold, ref.x[-1])])
+        r = judge(
+            begin['case'],
+            spec,
+            rate,
+            x_ref,
+            x[lo:hi],
+            n_pre,
+            n_body,
+            ref.lead_in,
+            'fault' in end.get('message', ''),
+        )
+        r.variant = begin['variant']
+        r.run = int(begin['run'])
+        if end.get('rms_error') is not None:
+            r.action_rms_um = float(end['rms_error']) * 1e6
+        out.append(r)
+    return out
