@@ -81,9 +81,9 @@ controller_node:
     tracking:
       velocity_gain: 56.49
       acceleration_gain: -2.092
-      ka_scale: 0.5
+      ka_scale: 0.25
     provenance:
-      date: '2026-12-15T02:19:12+00:00'
+      date: '2026-12-15T04:55:09+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 1000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -196,6 +196,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 29, probe: nominal, proposed.ka: 88388.0, proposed.kd:
         0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 3.5, score_um: 0.7267, stable:
         true, stage: ka, steady_um: 0.0152, trips: 0, vibration_um: 0.5433, worst_um: 1.0}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 348.69 um, 2 trips; tracking trial ka_scale=0.5:
-        worst RMS 5.09 um; tracking trial ka_scale=0.25: worst RMS 5.16 um; tracking trial ka_scale=0:
-        worst RMS 5.42 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 348.69 um, 3 trips; tracking trial ka_scale=0.5:
+        worst RMS 28.89 um; tracking trial ka_scale=0.25: worst RMS 5.49 um; tracking trial ka_scale=0:
+        worst RMS 5.94 um'

@@ -83,7 +83,7 @@ controller_node:
       acceleration_gain: -2.098
       ka_scale: 0.25
     provenance:
-      date: '2026-12-15T02:19:33+00:00'
+      date: '2026-12-15T04:55:43+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 10000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -177,6 +177,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 23, probe: gain_scale=1.5, proposed.ka: 250000.0, proposed.kd:
         0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 202.0, score_um: 16.84, stable:
         false, stage: margin, steady_um: 0.8744, trips: 0, vibration_um: 15.71, worst_um: 34.0}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 3.50 um; tracking trial ka_scale=0.5: worst
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 7.90 um; tracking trial ka_scale=0.5: worst
         RMS 3.41 um; tracking trial ka_scale=0.25: worst RMS 3.22 um; tracking trial ka_scale=0: worst
         RMS 3.69 um'

@@ -81,9 +81,9 @@ controller_node:
     tracking:
       velocity_gain: 56.39
       acceleration_gain: -2.092
-      ka_scale: 0.5
+      ka_scale: 0.25
     provenance:
-      date: '2026-12-15T02:20:04+00:00'
+      date: '2026-12-15T04:56:10+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 2000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -180,6 +180,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 24, probe: nominal, proposed.ka: 88388.0, proposed.kd:
         0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.62, stable:
         true, stage: ka, steady_um: 0.0095, trips: 0, vibration_um: 0.49, worst_um: 0.9}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 24.10 um, 1 trips; tracking trial ka_scale=0.5:
-        worst RMS 4.16 um; tracking trial ka_scale=0.25: worst RMS 4.22 um; tracking trial ka_scale=0:
-        worst RMS 4.50 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 26.63 um; tracking trial ka_scale=0.5: worst
+        RMS 4.64 um; tracking trial ka_scale=0.25: worst RMS 4.50 um; tracking trial ka_scale=0: worst
+        RMS 19.55 um'

@@ -81,9 +81,9 @@ controller_node:
     tracking:
       velocity_gain: 56.9
       acceleration_gain: -2.15
-      ka_scale: 0.5
+      ka_scale: 0.0
     provenance:
-      date: '2026-12-15T02:19:47+00:00'
+      date: '2026-12-15T04:56:29+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 500.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -194,6 +194,6 @@ controller_node:
         proposed.ka: 44194.0, proposed.kd: 0.0768, proposed.ki: 14482000000.0, proposed.kp: 1.4482, residual_hz:
         3.5, score_um: 1.1867, stable: true, stage: ka, steady_um: 0.0234, trips: 0, vibration_um: 0.9667,
         worst_um: 1.6}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 350.07 um, 2 trips; tracking trial ka_scale=0.5:
-        worst RMS 7.09 um; tracking trial ka_scale=0.25: worst RMS 7.10 um; tracking trial ka_scale=0:
-        worst RMS 7.14 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 350.07 um, 3 trips; tracking trial ka_scale=0.5:
+        worst RMS 7.64 um; tracking trial ka_scale=0.25: worst RMS 7.61 um; tracking trial ka_scale=0:
+        worst RMS 7.45 um'

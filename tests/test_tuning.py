@@ -395,3 +395,32 @@ def test_a_staircase_that_passes_the_position_limit_is_run_again_shorter():
     assert recs[0][0].levels[-1] < plan.max_voltage
     result = analyse(plan, recs, plant.encoder_resolution)
     assert result.feedforward_position[-1] > 1.0e-3
+
+
+def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
+    """calibrate's tracking trials through the topics (here fed by the library
+    plant, 1 kHz): two moves (one approached from +0.5 mm), a ramp and a sine,
+    each tracked a few um RMS as the offline trials track them; full Ka while sliding trips, which
+    the player counts and answers with the safe command."""
+    from pam_controller.calibration.trials import TrackingTrialPlayer
+    from pam_controller.calibration.tuning import TRACKING_TRIALS
+    from pam_experiments.tracking import run_case
+    from pam_sim.plant import Plant
+
+    base = with_values(load_config(default_config_file()), {'tracking.ka_scale': 0.25})
+    player = TrackingTrialPlayer(base, 1000.0, TRACKING_TRIALS)
+    _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
+    results = player.results()
+    assert [name for name, *_ in results] == list(TRACKING_TRIALS)
+    for name, rms, tripped in results:
+        offline = run_case(
+            PlantParams.default(), base, name, TRACKING_TRIALS[name][0], 1000.0, 'track', 1
+        )
+        assert not tripped and rms < 10e-6, (name, rms)
+        assert rms == pytest.approx(offline.rms_um * 1e-6, rel=0.5), name
+
+    full_ka = with_values(base, {'tracking.ka_scale': 1.0})
+    player = TrackingTrialPlayer(full_ka, 1000.0, TRACKING_TRIALS)
+    u = _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
+    assert any(tripped for *_, tripped in player.results())
+    assert u[-1] == base.safe_voltage

@@ -90,7 +90,8 @@ K_TRIP_LOW = 23  # min e in the current window [m]
 K_TRACKING = 24  # 1 while x_r follows a trajectory (track), 0 when it holds a target
 K_V_REF = 25  # the reference's velocity while tracking [m/s] (0 when holding)
 K_A_REF = 26  # the reference's acceleration while tracking [m/s^2] (0 when holding)
-N_STATE = 27
+K_HOLD_SETTLE = 27  # >0 while the mover stops after a trajectory (1 + samples since its end)
+N_STATE = 28
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -141,6 +142,7 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_TRIP_LAST_PEAK] = 0.0
     cs[K_TRIP_COUNT] = 0.0
     cs[K_TRIP_GROWING] = 0.0
+    cs[K_HOLD_SETTLE] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -171,13 +173,20 @@ def track(cfg, cs, x_ref, v_ref, a_ref, s_x, s_u):
     if cs[K_TRACKING] < 0.5:
         cs[K_TRACKING] = 1.0
         cs[K_TRIP_ARMED] = 0.0
+        cs[K_HOLD_SETTLE] = 0.0
 
 
 @numba.njit(cache=True)
 def end_tracking(cfg, cs, s_x, s_u):
     """The reference stopped: hold its last x_r with the positioning law's
-    feed-forward S(x_r); the oscillation trip watches again from a fresh window."""
+    feed-forward S(x_r). A sine ends at its full speed: until the mover has
+    stopped (reach_time, and |e| within switch_band for switch_count samples)
+    the sliding mover's Ka share stays (full Ka on a sliding mover sustains a
+    limit cycle of tens of um at 1 kHz) and the oscillation trip waits (the
+    |e| limit guards meanwhile); then both are the positioning hold's."""
     cs[K_TRACKING] = 0.0
+    cs[K_HOLD_SETTLE] = 1.0  # counts the samples since the end
+    cs[K_BAND_COUNT] = 0.0
     cs[K_V_REF] = 0.0
     cs[K_A_REF] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
@@ -198,7 +207,9 @@ def _pressure_node(cfg, cs, e, d_x, d_p):
         p_pd = odd_pwl(d_x, d_p, y)
         # likewise the intended acceleration is spared; while tracking the mover slides
         # (Coulomb, little damping) and takes less acceleration feedback than when stuck
-        ka = cfg[C_KA] * (cfg[C_KA_TRACK] if cs[K_TRACKING] > 0.5 else 1.0)
+        # (and while it stops after the trajectory's end)
+        sliding = cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0
+        ka = cfg[C_KA] * (cfg[C_KA_TRACK] if sliding else 1.0)
         p_a = ka * (cs[K_A_FILT] - cs[K_A_REF])
     else:
         p_pd = y
@@ -223,6 +234,20 @@ def _following_error_trips(cfg, cs, e):
         elif cs[K_TRIP_ARMED] > 0.5:
             cs[K_TRIP] = TRIP_ERROR
             return True
+    if cs[K_HOLD_SETTLE] > 0.0:
+        # stopping after a trajectory: over once reach_time passed and |e| stayed
+        # within switch_band for switch_count samples (the reaching phase's test)
+        cs[K_HOLD_SETTLE] += 1.0
+        band = cfg[C_SWITCH_BAND]
+        if band > 0.0 and a <= band:
+            cs[K_BAND_COUNT] += 1.0
+        else:
+            cs[K_BAND_COUNT] = 0.0
+        if cs[K_HOLD_SETTLE] > cfg[C_REACH_SAMPLES] and (
+            band <= 0.0 or cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT]
+        ):
+            cs[K_HOLD_SETTLE] = 0.0
+        return False
     window = cfg[C_TRIP_WINDOW]
     if window <= 0.0 or cs[K_TRACKING] > 0.5:
         # tracking a sine the error oscillates by design: the |e| limit alone guards it

@@ -108,6 +108,26 @@ class Reference:
         return self.x.size / self.rate
 
 
+APPROACH_VELOCITY = 0.5e-3  # [m/s] an experiment's approach to its start
+APPROACH_ACCELERATION = 5.0e-3  # [m/s^2]
+
+
+def approach(start: float, limits: Limits, hold: float) -> TrajectorySpec:
+    """A slow point-to-point move to ``start`` (from wherever the mover is: a
+    reference starts there), then held ``hold`` seconds: how a trajectory
+    experiment brings the mover to its start under control. Slow on purpose
+    (0.5 mm/s, the slowest ramp of the protocol): at 1 kHz a quicker approach
+    left the 1 kHz loop tens of um off when the case began."""
+    return TrajectorySpec(
+        'point_to_point',
+        end_position=start,
+        max_velocity=min(APPROACH_VELOCITY, limits.max_velocity),
+        max_acceleration=min(APPROACH_ACCELERATION, limits.max_acceleration),
+        max_jerk=LEAD_IN_SHARE * limits.max_jerk,
+        hold_time=hold,
+    )
+
+
 def point_to_point(x0, x1, v_max, a_max, j_max, rate) -> np.ndarray:
     """Positions at ``rate`` from x0 to x1 (both included), limits respected."""
     d = abs(x1 - x0)

@@ -23,6 +23,7 @@ import numpy as np
 from pam_controller.calibration.design import write_controller_file
 from pam_controller.calibration.plan import QUICK, CalibrationPlan, narrowed
 from pam_controller.calibration.tuning import (
+    TRACKING_TRIALS,
     TrialMetrics,
     TuningSettings,
     dominant_frequency,
@@ -33,7 +34,7 @@ from pam_sim.params import PlantParams
 
 from .offline import run_positioning
 from .table2 import parse_overrides
-from .tracking import CASES, run_case
+from .tracking import run_case
 
 
 def run_offline(plant, plan: CalibrationPlan, rate: float = 1000.0, seed: int = 0):
@@ -102,17 +103,15 @@ class OfflineTrials:
 
 class OfflineTrackingTrials:
     """Tracking trials on the library simulator: a move, a ramp and a sine of
-    the tracking protocol, with the tracking controller."""
-
-    CASES = ('p2p_0.5mm', 'ramp_1mm/s', 'sine_500um_0.5Hz')
+    the tracking protocol (TRACKING_TRIALS), with the tracking controller."""
 
     def __init__(self, plant, seed=0):
         self.plant, self.seed = plant, seed
 
     def __call__(self, config, rate):
         out = []
-        for case in self.CASES:
-            r = run_case(self.plant, config, case, CASES[case], rate, 'track', self.seed)
+        for case, (spec, _start) in TRACKING_TRIALS.items():  # run_case knows the start
+            r = run_case(self.plant, config, case, spec, rate, 'track', self.seed)
             out.append((case, r.rms_um * 1e-6, r.faulted))
         return out
 

@@ -163,16 +163,8 @@ TRACKING_RUNNER_SCHEMA = Schema(
             str,
             '/sim_node/reset',
             '',
-            'plant reset service; "" on a rig (then settle_time is waited at the start)',
-        ),
-        Param(
-            'settle_time',
-            float,
-            3.0,
-            's',
-            'on a rig: time at the start position before each case',
-            0.0,
-            3600.0,
+            'plant reset service (at rest at home with the run\'s seed before each case); '
+            '"" on a rig',
         ),
         Param(
             'clear_fault_service',

@@ -48,10 +48,12 @@ from .main_job import run_graph
 from .table2 import parse_overrides
 from .tracking_protocol import (
     CASES,
+    HOME,
     PRE_HOLD,
     STREAM_RATE,
     VARIANTS,
     TrackingResult,
+    approach_spec,
     check_cases,
     hold_of,
     judge,
@@ -65,18 +67,23 @@ TABLE_UNITS = ' (x_ref - x; RMS and max over the reference, final after the hold
 
 @numba.njit(cache=True)
 def _run(
-    p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, x0, ref_x, ref_v, ref_a, n_pre, n_hold,
-    mode, stream_every, seed, x_meas, u_out,
+    p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, home, ap_x, ap_v, ap_a, ref_x, ref_v,
+    ref_a, n_pre, n_hold, mode, stream_every, seed, x_meas, u_out,
 ):  # fmt: skip
     st = np.zeros(plant_model.N_STATE)
     rng = np.zeros(2, dtype=np.uint64)
-    plant_model.reset(p, st, rng, x0, 0.0, seed)
+    plant_model.reset(p, st, rng, home, 0.0, seed)
     cs = np.zeros(core.N_STATE)
-    core.set_target(cfg, cs, x0, s_x, s_u)
+    core.set_target(cfg, cs, home, s_x, s_u)
+    n_ap = ap_x.shape[0]  # the approach from home to the start (tracked, not judged)
     n_ref = ref_x.shape[0]
     res = p[plant_model.ENC_RES]
     for k in range(n_pre + n_ref + n_hold):
         j = k - n_pre
+        if k < n_ap:
+            core.track(cfg, cs, ap_x[k], ap_v[k], ap_a[k], s_x, s_u)
+        elif k == n_ap and n_ap > 0:
+            core.end_tracking(cfg, cs, s_x, s_u)
         if 0 <= j < n_ref:
             if mode == 0:
                 core.track(cfg, cs, ref_x[j], ref_v[j], ref_a[j], s_x, s_u)
@@ -98,18 +105,22 @@ def _run(
 def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: str, seed=0):
     """One case with one controller: mode 'track' or 'stream'."""
     period = 1.0 / rate
-    start = start_of(case)
-    ref = build_reference(spec, rate, start, Limits.of(config))
-    n_pre = int(round(PRE_HOLD * rate))
+    start, limits = start_of(case), Limits.of(config)
+    ref = build_reference(spec, rate, start, limits)
+    approach = approach_spec(start, limits)
+    ap = build_reference(approach, rate, HOME, limits) if approach else None
+    ap_x, ap_v, ap_a = (ap.x, ap.v, ap.a) if ap else (np.zeros(0),) * 3
+    n_pre = ap_x.size + int(round(PRE_HOLD * rate))
     n = n_pre + ref.x.size + ref.hold
     x_meas, u = np.zeros(n), np.zeros(n)
     phase = _run(
         plant.vector(), steps_per_period(plant, period), config.vector(period),
-        *config.tables(), float(start), ref.x, ref.v, ref.a, n_pre, ref.hold,
+        *config.tables(), HOME, ap_x, ap_v, ap_a, ref.x, ref.v, ref.a, n_pre, ref.hold,
         0 if mode == 'track' else 1, max(1, int(round(rate / STREAM_RATE))), int(seed),
         x_meas, u,
     )  # fmt: skip
-    x_ref = np.concatenate([np.full(n_pre, start), ref.x, np.full(ref.hold, ref.x[-1])])
+    before = np.concatenate([ap_x, np.full(n_pre - ap_x.size, start)])
+    x_ref = np.concatenate([before, ref.x, np.full(ref.hold, ref.x[-1])])
     return judge(
         case, spec, rate, x_ref, x_meas, n_pre, ref.x.size, ref.lead_in,
         bool(phase == core.PHASE_FAULT),
@@ -193,11 +204,7 @@ def run_graph_protocol(args) -> int:
     out = Path(args.out or Path('results/tracking') / stamp)
     out.mkdir(parents=True, exist_ok=True)
     mode = f'{args.clock}, controller {"hosted" if args.hosted else "external"}'
-    seconds = sum(
-        PRE_HOLD + build_reference(CASES[c], 1000.0, start_of(c), _limits()).duration
-        + hold_of(CASES[c])
-        for c in cases
-    ) * args.runs  # fmt: skip
+    seconds = sum(_case_seconds(c) for c in cases) * args.runs
     print(
         f'tracking protocol through the simulator graph: {len(variants)} variant(s) x '
         f'{len(cases) * args.runs} runs ({seconds:.0f} s of sample time each) at '
@@ -269,8 +276,14 @@ def run_graph_protocol(args) -> int:
     return 0
 
 
-def _limits():
-    return Limits.of(load_config(default_config_file(), 'proposed'))
+def _case_seconds(case: str) -> float:
+    """Sample time of one run of the case: approach, pre-hold, reference, hold."""
+    limits = Limits.of(load_config(default_config_file(), 'proposed'))
+    start = start_of(case)
+    approach = approach_spec(start, limits)
+    reach = build_reference(approach, 1000.0, HOME, limits).duration if approach else 0.0
+    ref = build_reference(CASES[case], 1000.0, start, limits)
+    return reach + PRE_HOLD + ref.duration + hold_of(CASES[case])
 
 
 def main(argv=None) -> int:

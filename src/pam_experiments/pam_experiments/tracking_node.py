@@ -3,10 +3,11 @@
     ros2 run pam_experiments tracking_runner --ros-args -p use_sim_time:=true \
         [-p cases:="['sine_100um_1Hz']"] [-p mode:=stream -p variant_label:=positioning]
 
-For every case (pam_experiments.tracking_protocol) and run: the plant reset
-to the case's start with the run's seed (on a rig, with reset_service "",
-the mover is sent there and settle_time waited), the controller restarted
-there and held for pre_hold, then the reference: a follow_trajectory goal
+For every case (pam_experiments.tracking_protocol) and run, as offline: the
+plant at rest at home (0) with the run's seed and the controller restarted
+there, at one given sample (on the sim; a rig has reset_service ""), the
+approach to the case's start (a slow point-to-point goal, held pre_hold),
+then the reference: a follow_trajectory goal
 (mode trajectory: the tracking controller, or the PID of a pid graph,
 following it), or the same reference as a stream of targets on /pam/target
 (mode stream: the positioning controller). A case that trips is cleared
@@ -23,6 +24,7 @@ import sys
 import time
 
 import rclpy
+from builtin_interfaces.msg import Time
 from rclpy.action import ActionClient
 from rclpy.node import Node
 from std_srvs.srv import Trigger
@@ -38,9 +40,18 @@ from pam_msgs.srv import ResetPlant
 
 from .experiment_io import ExperimentRecord
 from .schema import TRACKING_RUNNER_SCHEMA
-from .tracking_protocol import CASES, check_cases, hold_of, spec_record, start_of
+from .tracking_protocol import (
+    CASES,
+    HOME,
+    approach_spec,
+    check_cases,
+    hold_of,
+    spec_record,
+    start_of,
+)
 
 REFERENCE_RATE = 1000.0  # [Hz] the stream mode's reference (targets are picked from it)
+ARM_DELAY = 0.5  # [s] of sample time between arming a reset and its sample (stalls included)
 
 
 def _stamp(msg) -> float:
@@ -91,7 +102,14 @@ class TrackingRunner(Node):
         deadline = time.monotonic() + timeout
         while not condition():
             if time.monotonic() > deadline:
-                raise RuntimeError(f'no {what} within {timeout:g} s')
+                s = self.state
+                seen = (
+                    ''
+                    if s is None
+                    else f' (the controller: phase {s.phase}, target {s.target * 1e3:.4f} mm, '
+                    f'{s.message!r})'
+                )
+                raise RuntimeError(f'no {what} within {timeout:g} s{seen}')
             rclpy.spin_once(self, timeout_sec=0.01)
 
     def wait_sample_time(self, seconds: float, timeout: float):
@@ -154,18 +172,24 @@ class TrackingRunner(Node):
         label = dict(case=case, run=run, variant=v['variant_label'])
         self.record.event('case_start', self.t, seed=seed, **label)
         if self.reset is not None:
-            reply = self.call(self.reset, ResetPlant.Request(position=start, seed=seed), 'reset')
-            if not reply.success:
-                raise RuntimeError(f'reset refused: {reply.message}')
-        self.pub_target.publish(PositionTarget(position=start, restart=True))
-        following = ControllerState.PHASE_FOLLOWING
-        self.spin_until(
-            lambda: self.state.target == start and self.state.phase == following,
-            30.0,
-            f'controller at the start {start * 1e3:.2f} mm',
-        )
-        hold = v['pre_hold'] + (v['settle_time'] if self.reset is None else 0.0)
-        self.wait_sample_time(hold, 60.0 + 10.0 * hold)
+            t0 = self.restart_at(HOME, seed)  # at rest at home, the run's seed
+            following = ControllerState.PHASE_FOLLOWING
+            self.spin_until(
+                lambda: (
+                    self.t >= t0 and self.state.target == HOME and self.state.phase == following
+                ),
+                30.0,
+                'the controller restarted at home',
+            )
+        hold = v['pre_hold']
+        away = self.reset is None and abs(self.state.position - start) > 1e-6
+        approach = approach_spec(start, self.limits, hold, always=away)  # a rig: from anywhere
+        if approach is not None:
+            result = self.follow(approach)  # held there pre_hold by its hold_time
+            if not result['success']:
+                raise RuntimeError(f'the approach to the start failed: {result["message"]}')
+        else:
+            self.wait_sample_time(v['pre_hold'], 60.0 + 10.0 * v['pre_hold'])
         self.record.event(
             'trajectory_start',
             self.t,
@@ -182,12 +206,38 @@ class TrackingRunner(Node):
         self.record.event('case_end', self.t, **label, **result)
         return result
 
+    def restart_at(self, start: float, seed: int) -> float:
+        """The sim: plant at rest at the start with the run's seed, and the
+        controller restarted there, at one given sample (as the positioning
+        runner arms a run): a reset under a holding controller would be a jump
+        its following-error trip catches. Returns that sample's time."""
+        delay = ARM_DELAY
+        for _ in range(5):
+            t0 = round((self.t + delay) * 1000.0) / 1000.0
+            stamp = Time(sec=int(t0), nanosec=int(round((t0 % 1.0) * 1e9)) % 1_000_000_000)
+            request = ResetPlant.Request(position=start, seed=seed, at=stamp)
+            future = self.reset.call_async(request)
+            target = PositionTarget(position=start, restart=True)
+            target.header.stamp = stamp
+            self.pub_target.publish(target)
+            self.spin_until(future.done, 30.0, 'reset answer')
+            reply = future.result()
+            if reply.success:
+                return t0
+            if not reply.late:
+                raise RuntimeError(f'reset refused: {reply.message}')
+            delay *= 2.0  # a stall: arm it again, further ahead
+        raise RuntimeError('the reset came late five times')
+
     def follow(self, spec) -> dict:
         sent = self.action.send_goal_async(FollowTrajectory.Goal(trajectory=trajectory_msg(spec)))
         self.spin_until(sent.done, 30.0, 'goal acceptance')
         handle = sent.result()
         if not handle.accepted:
-            raise RuntimeError('the follow_trajectory goal was not accepted')
+            raise RuntimeError(
+                'the follow_trajectory goal was not accepted (the controller: '
+                f'{self.state.message!r}, phase {self.state.phase})'
+            )
         done = handle.get_result_async()
         ref = build_reference(spec, REFERENCE_RATE, 0.0, self.limits)
         # sample time may run slower than the wall clock (lockstep, stalls)

@@ -4,9 +4,14 @@ Pure numpy: the offline kernel (``tracking``), the graph runner
 (``tracking_node``) and the bag analysis (``runs_from_bag`` below) share it,
 so that a case is the same case and a figure the same figure in every mode.
 
-A run: the mover held at the case's start for ``PRE_HOLD`` (the loop in its
-following phase), the reference (lead-in included), then its end held for
-the case's hold time. Judged on x_ref - x: RMS and max over the reference,
+A run: the plant at rest at ``HOME`` (0) with the run's seed, the mover
+brought to the case's start by a slow point-to-point trajectory (the
+approach: a quarter of the limits, as the controller's own lead-in) when the
+start is elsewhere, held there for ``PRE_HOLD`` (the loop in its following
+phase), the reference, then its end held for the case's hold time. The
+approach matters for the PID baseline: restarted at rest away from 0 it has
+no feed-forward to hold the mover, which sags and trips on following error
+before the reference begins. Judged on x_ref - x: RMS and max over the reference,
 the final error at the end of the hold, the settle time (from the end until
 |error| stays below 1 um; -1 never), and for sines the phase lag of x behind
 x_ref at the sine's frequency.
@@ -19,9 +24,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pam_controller.trajectory import SETTLED, Limits, TrajectorySpec, build_reference
+from pam_controller.calibration.tuning import TRACKING_TRIALS  # the same three, tuned on
+from pam_controller.trajectory import (
+    SETTLED,
+    Limits,
+    TrajectorySpec,
+    approach,
+    build_reference,
+)
 
 PRE_HOLD = 1.0  # [s] held at the start before the reference begins
+HOME = 0.0  # [m] where every run's plant is at rest first
 STREAM_RATE = 20.0  # [Hz] targets per second for the positioning variant
 VARIANTS = ('tracking', 'pid', 'positioning')
 DEFAULT_HOLD = 1.0  # [s] the hold when a spec leaves hold_time 0 (as the controller does)
@@ -31,14 +44,10 @@ CASES = {
     'p2p_0.1mm': TrajectorySpec(
         'point_to_point', end_position=0.1e-3, max_velocity=1e-3, max_acceleration=0.02
     ),
-    'p2p_0.5mm': TrajectorySpec(
-        'point_to_point', end_position=0.5e-3, max_velocity=2e-3, max_acceleration=0.02
-    ),
-    'p2p_1mm': TrajectorySpec(
-        'point_to_point', end_position=-0.5e-3, max_velocity=2e-3, max_acceleration=0.02
-    ),
+    'p2p_0.5mm': TRACKING_TRIALS['p2p_0.5mm'][0],
+    'p2p_1mm': TRACKING_TRIALS['p2p_1mm'][0],
     'ramp_0.5mm/s': TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=0.5e-3),
-    'ramp_1mm/s': TrajectorySpec('ramp', end_position=0.8e-3, max_velocity=1e-3),
+    'ramp_1mm/s': TRACKING_TRIALS['ramp_1mm/s'][0],
     'ramp_2mm/s': TrajectorySpec('ramp', end_position=-0.8e-3, max_velocity=2e-3),
     # a sine of whole periods ends at its full speed: 2 s of hold to settle after it
     'sine_10um_2Hz': TrajectorySpec('sine', amplitude=10e-6, frequency=2.0, cycles=4, hold_time=2),
@@ -51,17 +60,25 @@ CASES = {
     'sine_500um_0.1Hz': TrajectorySpec(
         'sine', amplitude=500e-6, frequency=0.1, cycles=1, hold_time=2
     ),
-    'sine_500um_0.5Hz': TrajectorySpec(
-        'sine', amplitude=500e-6, frequency=0.5, cycles=2, hold_time=2
-    ),
+    'sine_500um_0.5Hz': TRACKING_TRIALS['sine_500um_0.5Hz'][0],
 }
 # where each case starts (the mover's position; p2p_1mm goes from +0.5 to -0.5 mm)
-STARTS = {'p2p_1mm': 0.5e-3, 'ramp_2mm/s': 0.8e-3}
+STARTS = {'p2p_1mm': TRACKING_TRIALS['p2p_1mm'][1], 'ramp_2mm/s': 0.8e-3}
 
 
 def start_of(case: str) -> float:
     spec = CASES[case]
     return STARTS.get(case, spec.offset if spec.kind == 'sine' else 0.0)
+
+
+def approach_spec(
+    start: float, limits: Limits, hold: float = PRE_HOLD, always=False
+) -> TrajectorySpec | None:
+    """To the start from HOME (or from anywhere on a rig), then held there;
+    None when the start is HOME (unless always)."""
+    if start == HOME and not always:
+        return None
+    return approach(start, limits, hold)
 
 
 def hold_of(spec: TrajectorySpec) -> float:

@@ -31,8 +31,8 @@ from pam_msgs.msg import EncoderSample, ValveCommand
 
 from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
-from .trials import TrialPlayer
-from .tuning import TuningSettings, make_tuning_hook
+from .trials import TrackingTrialPlayer, TrialPlayer
+from .tuning import TRACKING_TRIALS, TuningSettings, make_tuning_hook
 
 CALIBRATE_SCHEMA = Schema(
     'calibrate',
@@ -77,6 +77,14 @@ CALIBRATE_SCHEMA = Schema(
             'max_trials', int, 40, '', 'the trial budget (the rig time is logged first)', 3, 1000
         ),
         Param('trial_runs', int, 1, '', 'runs per target in each trial', 1, 20),
+        Param(
+            'tracking_trials',
+            bool,
+            True,
+            '',
+            'after the gains: the tracking trials (a move, a ramp, a sine; 4 x ~30 s of rig '
+            'time) that choose tracking.ka_scale',
+        ),
         Param(
             'trial_targets',
             list,
@@ -130,6 +138,14 @@ class GraphTrials:
         player = TrialPlayer(
             config, rate, targets, self.s, extra_delay, gain_scale, home=self.node.home
         )
+        return self._play(player).metrics()
+
+    def tracking(self, config, rate):
+        """The tracking trials (tune_tracking's runner): a move, a ramp, a sine."""
+        player = TrackingTrialPlayer(config, rate, TRACKING_TRIALS, home=self.node.home)
+        return self._play(player).results()
+
+    def _play(self, player):
         self.node.trial = player
         while not player.finished:
             if self.node.aborted:
@@ -137,7 +153,7 @@ class GraphTrials:
                 break
             time.sleep(0.05)
         self.node.trial = None
-        return player.metrics()
+        return player
 
 
 class CalibrateNode(Node):
@@ -274,7 +290,14 @@ def run(argv):
             margin_gain=v['margin_gain'],
         )
         log = node.get_logger()
-        hook = make_tuning_hook(GraphTrials(node, settings), [player.rate], settings, log.info)
+        trials = GraphTrials(node, settings)
+        hook = make_tuning_hook(
+            trials,
+            [player.rate],
+            settings,
+            log.info,
+            tracking_runner=trials.tracking if v['tracking_trials'] else None,
+        )
     result = {}
 
     def design():

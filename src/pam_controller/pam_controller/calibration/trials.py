@@ -14,11 +14,14 @@ unstable; the next run starts with a fresh controller.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .. import core
 from ..config import ControllerConfig
 from ..controller import Controller
+from ..trajectory import Limits, approach, build_reference
 from .tuning import TrialMetrics, TuningSettings, dominant_frequency
 
 
@@ -120,3 +123,106 @@ class TrialPlayer:
                 mean[i] = e.mean()
                 freq[i] = dominant_frequency(e, self.rate)
         return TrialMetrics(worst, half, mean, np.array(self.faulted), freq)
+
+
+class TrackingTrialPlayer:
+    """Tracking trials one sample at a time (the ``tracking_runner`` of
+    ``tuning.tune_tracking``, through the topics): for each case, a fresh
+    controller returns the mover home and rests there (``return_time``), a slow
+    approach brings it to the case's start and holds it (``pre_hold``), then the
+    tracking controller follows the case's reference and holds its end. Judged
+    as the tracking protocol judges it: RMS of x_ref - x over the reference; a
+    trip on the way (approach, reference or hold) counts, and the rest of that
+    case gets the safe command."""
+
+    def __init__(
+        self,
+        config: ControllerConfig,
+        rate: float,
+        cases: dict,  # name -> (TrajectorySpec, start [m])
+        home: float = 0.0,
+        return_time: float = 2.0,
+        pre_hold: float = 1.0,
+    ):
+        self.config = config
+        self.rate = float(rate)
+        self.home = float(home)
+        limits = Limits.of(config)
+        reason = config.check_target(self.home)
+        if reason:
+            raise ValueError(f'tracking trial: {reason}')
+        self.n_return = int(round(return_time * rate))
+        self.n_pre = int(round(pre_hold * rate))
+        self.cases = []  # (name, approach Reference or None, reference, hold samples)
+        for name, (spec, start) in cases.items():
+            reason = config.check_target(start)
+            if reason:
+                raise ValueError(f'tracking trial {name}: {reason}')
+            ap = None
+            if start != self.home:
+                ap = build_reference(approach(start, limits, pre_hold), rate, self.home, limits)
+            ref = build_reference(spec, rate, start, limits)  # TrajectoryError if refused
+            self.cases.append((name, ap, ref, ref.hold))
+        self.case = 0
+        self.k = 0
+        self.errors = []
+        self.rms = [math.inf] * len(self.cases)
+        self.tripped = [False] * len(self.cases)
+        self.finished = not self.cases
+
+    @property
+    def samples(self) -> int:
+        return sum(self._bounds(i)[-1] for i in range(len(self.cases)))
+
+    def _bounds(self, i):
+        """Sample offsets within case i: approach start, reference start, hold start, end."""
+        _, ap, ref, hold = self.cases[i]
+        a = self.n_return
+        b = a + (ap.x.size + self.n_pre if ap is not None else self.n_pre)
+        c = b + ref.x.size
+        return a, b, c, c + hold
+
+    def command(self, x: float) -> float:
+        if self.finished:
+            return self.config.safe_voltage
+        _, ap, ref, _ = self.cases[self.case]
+        a, b, c, end = self._bounds(self.case)
+        k = self.k
+        if k == 0:
+            self.ctrl = Controller(self.config, 1.0 / self.rate)
+            self.ctrl.set_target(self.home)
+            self.errors = []
+        elif ap is not None and a <= k < a + ap.x.size:
+            j = k - a
+            self.ctrl.track(ap.x[j], ap.v[j], ap.a[j])
+        elif ap is not None and k == a + ap.x.size:
+            self.ctrl.end_tracking()
+        if b <= k < c:
+            j = k - b
+            self.ctrl.track(ref.x[j], ref.v[j], ref.a[j])
+            self.errors.append(ref.x[j] - float(x))
+        elif k == c:
+            self.ctrl.end_tracking()
+        u = self.ctrl.step(float(x))
+        if self.ctrl.phase == core.PHASE_FAULT:
+            self.tripped[self.case] = self.tripped[self.case] or k >= a
+            u = self.config.safe_voltage
+        self.k += 1
+        if self.k >= end:
+            if self.errors and not self.tripped[self.case]:
+                self.rms[self.case] = float(np.sqrt(np.mean(np.square(self.errors))))
+            self.case += 1
+            self.k = 0
+            self.finished = self.case >= len(self.cases)
+        return u
+
+    def stop(self) -> None:
+        for i in range(self.case, len(self.cases)):
+            self.tripped[i] = True
+        self.finished = True
+
+    def results(self) -> list:
+        """[(case, rms [m], tripped)], as tune_tracking takes them."""
+        return [
+            (name, self.rms[i], self.tripped[i]) for i, (name, *_rest) in enumerate(self.cases)
+        ]

@@ -43,6 +43,7 @@ from pam_common.schema import flatten
 
 from ..config import ControllerConfig, load_config_dict
 from ..schema import CONTROLLER_SCHEMA
+from ..trajectory import TrajectorySpec
 
 # the gains the search moves, and the filters it sets (step 2.1)
 TUNED = ('proposed.kp', 'proposed.ki', 'proposed.kd', 'proposed.ka')
@@ -410,6 +411,29 @@ def tuned_parameters(result: TuningResult) -> dict:
 
 
 TRACKING_KA_SCALES = (1.0, 0.5, 0.25, 0.0)
+# the tracking trials: moves, a ramp and a sine of the tracking protocol
+# (pam_experiments.tracking_protocol holds the same), name -> (spec, start):
+# each from home, approached slowly when its start is elsewhere. p2p_1mm
+# crosses home from +0.5 mm: the start's own hold decides what Ka a move takes
+TRACKING_TRIALS = {
+    'p2p_0.5mm': (
+        TrajectorySpec(
+            'point_to_point', end_position=0.5e-3, max_velocity=2e-3, max_acceleration=0.02
+        ),
+        0.0,
+    ),
+    'p2p_1mm': (
+        TrajectorySpec(
+            'point_to_point', end_position=-0.5e-3, max_velocity=2e-3, max_acceleration=0.02
+        ),
+        0.5e-3,
+    ),
+    'ramp_1mm/s': (TrajectorySpec('ramp', end_position=0.8e-3, max_velocity=1e-3), 0.0),
+    'sine_500um_0.5Hz': (
+        TrajectorySpec('sine', amplitude=500e-6, frequency=0.5, cycles=2, hold_time=2),
+        0.0,
+    ),
+}
 
 
 def tune_tracking(config, tracking_runner, rates, progress=print):
