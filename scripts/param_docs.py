@@ -18,7 +18,7 @@ def schemas():
     from pam_controller.calibration.node import CALIBRATE_SCHEMA
     from pam_controller.schema import CONTROLLER_SCHEMA
     from pam_driver.schema import DRIVER_SCHEMA
-    from pam_experiments.schema import RECORDER_SCHEMA, RUNNER_SCHEMA
+    from pam_experiments.schema import RECORDER_SCHEMA, RUNNER_SCHEMA, TRACKING_RUNNER_SCHEMA
     from pam_sim.schema import sim_schema
 
     return {
@@ -29,6 +29,7 @@ def schemas():
             DRIVER_SCHEMA,
             RECORDER_SCHEMA,
             RUNNER_SCHEMA,
+            TRACKING_RUNNER_SCHEMA,
             CALIBRATE_SCHEMA,
         )
     }

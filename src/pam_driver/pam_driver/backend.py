@@ -2,13 +2,16 @@
 
 A backend delivers board samples and takes valve commands; the node never
 sees bytes. ``SerialBoard`` speaks pam_driver.protocol over pyserial (a USB
-serial port, or the emulator's pty) and reopens the port after a
-disconnect. No rclpy.
+serial port, or the emulator's pty; pyserial opens and configures it, the
+bytes go through the descriptor) and reopens the port after a disconnect.
+No rclpy.
 """
 
 from __future__ import annotations
 
 import abc
+import os
+import select
 from dataclasses import dataclass
 
 import serial
@@ -66,8 +69,16 @@ class SerialBoard(Backend):
     def _send(self, frame_type, *fields):
         if self.port is None:
             raise ConnectionError(f'{self.port_name} is not open')
+        frame = memoryview(proto.encode(frame_type, self.seq, *fields))
         try:
-            self.port.write(proto.encode(frame_type, self.seq, *fields))
+            # straight to the descriptor: pyserial's write adds a select and its
+            # timeout bookkeeping per call, the largest share of the driver's
+            # time per sample at 10 kHz (py-spy); a 16-byte frame goes in one write
+            # unless the line is full, which the loop retries
+            while frame:
+                frame = frame[os.write(self.port.fd, frame) :]
+        except BlockingIOError:
+            pass  # the kernel's buffer is full: the board is not reading (its watchdog acts)
         except (serial.SerialException, OSError) as exc:
             self._lost(exc)
         self.seq = (self.seq + 1) & 0xFFFF
@@ -81,10 +92,14 @@ class SerialBoard(Backend):
         if self.port is None:
             raise ConnectionError(f'{self.port_name} is not open')
         try:
-            self.port.timeout = timeout
-            first = self.port.read(1)
-            data = first + (self.port.read(self.port.in_waiting) if self.port.in_waiting else b'')
-        except (serial.SerialException, OSError, TypeError) as exc:
+            # one select and one read: pyserial's timeout setter reconfigures the
+            # port (termios calls) each time, and its read loops select per byte
+            fd = self.port.fd
+            ready, _, _ = select.select([fd], [], [], timeout)
+            data = os.read(fd, 65536) if ready else b''
+            if ready and not data:
+                raise serial.SerialException('the port returned no data when ready (unplugged?)')
+        except (serial.SerialException, OSError, TypeError, ValueError) as exc:
             self._lost(exc)
         return [BoardSample(*f.fields) for f in self.decoder.feed(data) if f.type == proto.SAMPLE]
 

@@ -87,7 +87,7 @@ RUNNER_SCHEMA = Schema(
             int,
             0,
             '',
-            'wait until this many subscribers listen to the events before starting',
+            'wait until this many recorders hold the events before starting and exiting',
             0,
             100,
         ),

@@ -82,7 +82,7 @@ CALIBRATE_SCHEMA = Schema(
             bool,
             True,
             '',
-            'after the gains: the tracking trials (a move, a ramp, a sine; 4 x ~30 s of rig '
+            'after the gains: the tracking trials (two moves, a ramp, a sine; 4 x ~25 s of rig '
             'time) that choose tracking.ka_scale',
         ),
         Param(
