@@ -125,7 +125,8 @@ class TrackingRunner(Node):
         v = self.values
         if self.reset is not None and not self.reset.wait_for_service(timeout_sec=30.0):
             raise RuntimeError(f'reset service {v["reset_service"]} is not available')
-        if v['mode'] == 'trajectory' and not self.action.wait_for_server(timeout_sec=30.0):
+        # stream mode too: the approach to a case's start is a trajectory
+        if not self.action.wait_for_server(timeout_sec=30.0):
             raise RuntimeError(f'no {FOLLOW_TRAJECTORY} action server within 30 s')
         if not self.record.wait_for_subscribers(30.0, self.pub_target):
             raise RuntimeError(
