@@ -193,8 +193,9 @@ def test_the_tracking_trials_pick_the_ka_scale_that_does_not_trip():
 
 def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(tmp_path):
     """`make tracking ARGS="--graph --hosted"` (lockstep, 1 kHz, two cases): every
-    sample in the bags, the runs judged from them as the action judged them, and
-    the tracking controller ahead of the PID following the same reference."""
+    sample in the bags, the runs judged from them as the action judged them, the
+    tracking controller ahead of the PID following the same reference, and the
+    stream of stamped targets to the positioning controller as offline."""
     import json
     import subprocess
     import sys
@@ -204,20 +205,27 @@ def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(t
         [
             sys.executable, '-m', 'pam_experiments.tracking', '--graph', '--hosted',
             '--rate', '1000', '--cases', 'sine_100um_1Hz,ramp_0.5mm/s',
-            '--variants', 'tracking,pid', '--out', str(out), '--json', str(tmp_path / 'r.json'),
+            '--variants', 'tracking,pid,positioning', '--out', str(out),
+            '--json', str(tmp_path / 'r.json'),
         ],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert proc.stdout.count('lost (sequence gaps): /pam/samples 0 of') == 2, proc.stdout
+    assert proc.stdout.count('lost (sequence gaps): /pam/samples 0 of') == 3, proc.stdout
     records = json.loads((tmp_path / 'r.json').read_text())
     by = {(r['case'], r['variant']): r for r in records}
-    assert set(by) == {
-        (c, v) for c in ('sine_100um_1Hz', 'ramp_0.5mm/s') for v in ('tracking', 'pid')
-    }
+    cases = ('sine_100um_1Hz', 'ramp_0.5mm/s')
+    assert set(by) == {(c, v) for c in cases for v in ('tracking', 'pid', 'positioning')}
     for r in records:
-        # the bag's judgement is the controller's own, sample for sample
-        assert r['action_rms_um'] == pytest.approx(r['rms_um'], rel=0.02, abs=0.02), r
+        if r['variant'] != 'positioning':
+            # the bag's judgement is the controller's own, sample for sample
+            assert r['action_rms_um'] == pytest.approx(r['rms_um'], rel=0.02, abs=0.02), r
+    base = load_config(default_config_file())
+    for seed, case in enumerate(cases):
+        offline = tracking.run_case(
+            PlantParams.default(), base, case, tracking.CASES[case], 1000.0, 'stream', seed
+        )
+        assert by[case, 'positioning']['rms_um'] == pytest.approx(offline.rms_um, rel=0.05)
     for case in ('sine_100um_1Hz', 'ramp_0.5mm/s'):
         assert 3.0 * by[case, 'tracking']['rms_um'] <= by[case, 'pid']['rms_um'], case
         assert by[case, 'tracking']['final_um'] < 1.0, case

@@ -20,6 +20,7 @@ sample stamps, so it runs alike in lockstep and in real time.
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 
@@ -27,6 +28,7 @@ import rclpy
 from builtin_interfaces.msg import Time
 from rclpy.action import ActionClient
 from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
 from pam_common.node import TARGET_QOS, declare
@@ -52,10 +54,23 @@ from .tracking_protocol import (
 
 REFERENCE_RATE = 1000.0  # [Hz] the stream mode's reference (targets are picked from it)
 ARM_DELAY = 0.5  # [s] of sample time between arming a reset and its sample (stalls included)
+# [s] of sample time a streamed target is sent ahead of its stamp: a hosted
+# lockstep graph runs up to 10x real time, and the runner sees its samples on
+# the 100 Hz live topics, so its view of the sample time lags by up to tenths
+# of a second (0.25 s was not enough: targets came late and applied late)
+STREAM_LEAD = 1.0
 
 
 def _stamp(msg) -> float:
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+STREAM_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def _time(t: float) -> Time:
+    ns = int(round(t * 1e9))
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
 
 
 def trajectory_msg(spec) -> Trajectory:
@@ -78,7 +93,8 @@ class TrackingRunner(Node):
         config = load_config(v['controller_config'] or default_config_file(), 'proposed')
         self.limits = Limits.of(config)
         self.record = ExperimentRecord(self, v['min_recorders'])
-        self.pub_target = self.create_publisher(PositionTarget, '/pam/target', TARGET_QOS)
+        # deep enough for the streamed targets in flight (STREAM_LEAD x stream_rate)
+        self.pub_target = self.create_publisher(PositionTarget, '/pam/target', STREAM_QOS)
         self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, TARGET_QOS)
         self.create_subscription(
             ControllerState, '/pam/controller_state', self.on_state, TARGET_QOS
@@ -191,9 +207,11 @@ class TrackingRunner(Node):
                 raise RuntimeError(f'the approach to the start failed: {result["message"]}')
         else:
             self.wait_sample_time(v['pre_hold'], 60.0 + 10.0 * v['pre_hold'])
+        # a stream starts a lead ahead: its targets are stamped with their samples
+        t0 = self.t + (STREAM_LEAD if v['mode'] == 'stream' else 0.0)
         self.record.event(
             'trajectory_start',
-            self.t,
+            t0,
             spec=spec_record(spec),
             start=start,
             limits=self.limits.__dict__,
@@ -203,7 +221,7 @@ class TrackingRunner(Node):
         if v['mode'] == 'trajectory':
             result = self.follow(spec)
         else:
-            result = self.stream(spec, start)
+            result = self.stream(spec, start, t0)
         self.record.event('case_end', self.t, **label, **result)
         return result
 
@@ -215,7 +233,7 @@ class TrackingRunner(Node):
         delay = ARM_DELAY
         for _ in range(5):
             t0 = round((self.t + delay) * 1000.0) / 1000.0
-            stamp = Time(sec=int(t0), nanosec=int(round((t0 % 1.0) * 1e9)) % 1_000_000_000)
+            stamp = _time(t0)
             request = ResetPlant.Request(position=start, seed=seed, at=stamp)
             future = self.reset.call_async(request)
             target = PositionTarget(position=start, restart=True)
@@ -254,23 +272,28 @@ class TrackingRunner(Node):
             duration=r.duration,
         )
 
-    def stream(self, spec, start) -> dict:
-        """The reference as targets, each sent when the samples pass its time."""
+    def stream(self, spec, start, t0: float) -> dict:
+        """The reference as targets at stream_rate from sample time t0, the
+        last one (the end) at t0 + its duration. Each is stamped with its
+        sample (the controller applies it there, as the offline kernel does)
+        and sent STREAM_LEAD ahead: only a few are in flight at once, and the
+        runner's own timing (it sees the 100 Hz live samples when hosted, and
+        a lockstep graph runs up to 10x real time) does not move them."""
         ref = build_reference(spec, REFERENCE_RATE, start, self.limits)
         every = 1.0 / self.values['stream_rate']
-        t0, k = self.t, 0
+        n = int(math.ceil(ref.duration / every - 1e-9))  # then the end at t0 + duration
         timeout = 120.0 + 20.0 * (ref.duration + hold_of(spec))
         deadline = time.monotonic() + timeout
-        while self.t < t0 + ref.duration:
-            if self.t >= t0 + k * every:
-                i = min(int(round(k * every * REFERENCE_RATE)), ref.x.size - 1)
-                self.pub_target.publish(PositionTarget(position=float(ref.x[i])))
-                k += 1
+        for k in range(n + 1):
+            at = t0 + k * every if k < n else t0 + ref.duration
+            i = min(int(round(k * every * REFERENCE_RATE)), ref.x.size - 1) if k < n else -1
+            self.spin_until(lambda a=at: self.t >= a - STREAM_LEAD, timeout, 'the samples')
+            target = PositionTarget(position=float(ref.x[i]))
+            target.header.stamp = _time(at)
+            self.pub_target.publish(target)
             if time.monotonic() > deadline:
                 raise RuntimeError(f'the stream did not end within {timeout:g} s')
-            rclpy.spin_once(self, timeout_sec=0.002)
-        self.pub_target.publish(PositionTarget(position=float(ref.x[-1])))
-        self.wait_sample_time(hold_of(spec), timeout)
+        self.spin_until(lambda: self.t >= t0 + ref.duration + hold_of(spec), timeout, 'the hold')
         fault = self.state.phase == ControllerState.PHASE_FAULT
         return dict(
             success=not fault,
