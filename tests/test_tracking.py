@@ -231,6 +231,14 @@ def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(t
         assert by[case, 'tracking']['final_um'] < 1.0, case
     assert by['sine_100um_1Hz', 'tracking']['phase_lag_deg'] is not None
     assert len(list((out / 'figures').glob('*.png'))) == 2
+    # the same bags judged again later (as a rig's would be): the same records
+    again = tmp_path / 'again.json'
+    bags = [str(b) for b in (out / 'bags').iterdir() if b.is_dir()]
+    assert (
+        tracking.main(['--analyze', *bags, '--out', str(tmp_path / 'a'), '--json', str(again)])
+        == 0
+    )
+    assert json.loads(again.read_text()) == records
 
 
 def test_the_tracking_runner_refuses_an_unknown_case_at_start_up(processes):

@@ -185,8 +185,6 @@ def run_graph_protocol(args) -> int:
 
     from pam_common.graph import executable
 
-    from .bag import read_bag
-
     try:
         if args.set:
             raise ValueError('--set is offline only (the graph runs the default plant)')
@@ -251,13 +249,25 @@ def run_graph_protocol(args) -> int:
             print(f'tracking: {exc}', file=sys.stderr)
             return 1
         print(f'  {name}: {time.monotonic() - t:.0f} s', flush=True)
+    analyse_bags(bags, out, args.json, f'through the graph at {args.rate:g} Hz ({mode})')
+    print(f'bags in {out / "bags"}')
+    return 0
+
+
+def analyse_bags(bags, out: Path, json_path, title: str) -> list[TrackingResult]:
+    """Judge the runs of tracking bags (tracking_runner's events); print the
+    table, write out/summary.json, the JSON asked for and the figures."""
+    from .bag import read_bag
+
     results = []
     for bag in bags:
         results += runs_from_bag(read_bag(bag, targets=True))
-    order = {c: i for i, c in enumerate(cases)}
-    results.sort(key=lambda r: (order[r.case], r.run, VARIANTS.index(r.variant)))
-    print(table(results, f'Tracking protocol through the graph at {args.rate:g} Hz ({mode})'
-                + TABLE_UNITS))  # fmt: skip
+    order = {c: i for i, c in enumerate(CASES)}
+    results.sort(
+        key=lambda r: (order.get(r.case, len(order)), r.run, VARIANTS.index(r.variant)
+                       if r.variant in VARIANTS else len(VARIANTS))
+    )  # fmt: skip
+    print(table(results, f'Tracking protocol {title}' + TABLE_UNITS))
     agree = [r for r in results if r.action_rms_um is not None]
     if agree:
         worst = max(abs(r.rms_um - r.action_rms_um) for r in agree)
@@ -266,14 +276,15 @@ def run_graph_protocol(args) -> int:
             f'({len(agree)} runs)'
         )
     records = [r.record() for r in results]
+    out.mkdir(parents=True, exist_ok=True)
     (out / 'summary.json').write_text(json.dumps(records, indent=1))
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(records, indent=1))
-        print(f'wrote {args.json}')
+    if json_path:
+        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(json_path).write_text(json.dumps(records, indent=1))
+        print(f'wrote {json_path}')
     files = figures(results, out / 'figures')
-    print(f'wrote {len(files)} figures in {out / "figures"}; bags in {out / "bags"}')
-    return 0
+    print(f'wrote {len(files)} figures in {out / "figures"}')
+    return results
 
 
 def _case_seconds(case: str) -> float:
@@ -309,7 +320,24 @@ def main(argv=None) -> int:
     )
     graph.add_argument('--runs', type=int, default=1, help='runs per case')
     graph.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
+    ap.add_argument(
+        '--analyze',
+        nargs='+',
+        metavar='BAG',
+        help='judge recorded tracking bags (tracking_runner and recorder, e.g. on a rig)',
+    )
     args = ap.parse_args(argv)
+    if args.analyze:
+        missing = [b for b in args.analyze if not Path(b).exists()]
+        if missing:
+            print(f'tracking: no such bag {missing}', file=sys.stderr)
+            return 2
+        out = Path(args.out or Path(args.analyze[0]).parent / 'analysis')
+        results = analyse_bags(args.analyze, out, args.json, 'from the bags')
+        if not results:
+            print('tracking: no complete tracking run in these bags', file=sys.stderr)
+            return 1
+        return 0
     if args.graph:
         return run_graph_protocol(args)
     args.out = 'results/tracking' if args.out is None else args.out
