@@ -25,7 +25,6 @@ import sys
 import time
 
 import rclpy
-from builtin_interfaces.msg import Time
 from rclpy.action import ActionClient
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -33,6 +32,7 @@ from std_srvs.srv import Trigger
 
 from pam_common.node import TARGET_QOS, declare
 from pam_common.schema import SchemaError
+from pam_common.stamps import ns_from_seconds, seconds_of, stamp_of
 from pam_common.topics import FOLLOW_TRAJECTORY
 from pam_controller.config import default_config_file, load_config
 from pam_controller.trajectory import Limits, build_reference
@@ -61,16 +61,11 @@ ARM_DELAY = 0.5  # [s] of sample time between arming a reset and its sample (sta
 STREAM_LEAD = 1.0
 
 
-def _stamp(msg) -> float:
-    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-
-
 STREAM_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 
 
-def _time(t: float) -> Time:
-    ns = int(round(t * 1e9))
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+def _time(t: float):
+    return stamp_of(ns_from_seconds(t))
 
 
 def trajectory_msg(spec) -> Trajectory:
@@ -108,7 +103,7 @@ class TrackingRunner(Node):
         self.state = None
 
     def on_sample(self, msg):
-        self.t = _stamp(msg)
+        self.t = seconds_of(msg.header.stamp)
 
     def on_state(self, msg):
         self.state = msg
