@@ -38,6 +38,9 @@ NEWEST_QOS = QoSProfile(
 TARGET_QOS = QoSProfile(
     depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
 )
+TARGET_QOS_DEEP = QoSProfile(
+    depth=200, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
+)
 # Experiment events and parameters are kept for late joiners: a recorder whose
 # subscription matches a moment after the first event still gets it.
 EVENTS_QOS = QoSProfile(

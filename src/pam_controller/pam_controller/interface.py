@@ -19,7 +19,7 @@ from rclpy.task import Future
 from std_srvs.srv import Trigger
 
 from pam_common import topics
-from pam_common.node import PAM_QOS, TARGET_QOS, diagnostics
+from pam_common.node import PAM_QOS, TARGET_QOS, TARGET_QOS_DEEP, diagnostics
 from pam_common.stamps import ns_of
 from pam_msgs.action import FollowTrajectory, MoveTo
 from pam_msgs.msg import ControllerState, PositionTarget, Trajectory
@@ -52,7 +52,9 @@ class ControllerInterface:
         self.hosted, self.prefix = hosted, prefix
         self.inbox = collections.deque()
         self.pub_state = node.create_publisher(ControllerState, topics.CONTROLLER_STATE, PAM_QOS)
-        node.create_subscription(PositionTarget, topics.TARGET, self.on_target, TARGET_QOS)
+        # deep: a client may send stamped targets ahead (a stream, a schedule), and
+        # a burst beyond the depth would drop the oldest unread ones
+        node.create_subscription(PositionTarget, topics.TARGET, self.on_target, TARGET_QOS_DEEP)
         node.create_service(Trigger, '~/clear_fault', self.on_clear_fault)
         node.add_on_set_parameters_callback(self.on_set_parameters)
         self.action = ActionServer(

@@ -30,7 +30,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
-from pam_common.node import TARGET_QOS, declare
+from pam_common.node import declare
 from pam_common.schema import SchemaError
 from pam_common.stamps import ns_from_seconds, seconds_of, stamp_of
 from pam_common.topics import FOLLOW_TRAJECTORY
@@ -62,6 +62,7 @@ STREAM_LEAD = 1.0
 
 
 STREAM_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+NEWEST_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 
 
 def _time(t: float):
@@ -90,9 +91,11 @@ class TrackingRunner(Node):
         self.record = ExperimentRecord(self, v['min_recorders'])
         # deep enough for the streamed targets in flight (STREAM_LEAD x stream_rate)
         self.pub_target = self.create_publisher(PositionTarget, '/pam/target', STREAM_QOS)
-        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, TARGET_QOS)
+        # the newest only: a queue of them made the runner's sample time lag
+        # half a second behind a lockstep graph running at 10x real time
+        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, NEWEST_QOS)
         self.create_subscription(
-            ControllerState, '/pam/controller_state', self.on_state, TARGET_QOS
+            ControllerState, '/pam/controller_state', self.on_state, NEWEST_QOS
         )
         self.action = ActionClient(self, FollowTrajectory, FOLLOW_TRAJECTORY)
         name = v['reset_service']
@@ -183,13 +186,15 @@ class TrackingRunner(Node):
         spec, start = CASES[case], start_of(case)
         label = dict(case=case, run=run, variant=v['variant_label'])
         self.record.event('case_start', self.t, seed=seed, **label)
+        t_home = None
         if self.reset is not None:
-            t0 = self.restart_at(HOME, seed)  # at rest at home, the run's seed
-            following = ControllerState.PHASE_FOLLOWING
+            t_home = t0 = self.restart_at(HOME, seed)  # at rest at home, the run's seed
+            # a stream is stamped from the restart on: no need to see it settle
+            phases = (ControllerState.PHASE_FOLLOWING,) + (
+                (ControllerState.PHASE_REACHING,) if v['mode'] == 'stream' else ()
+            )
             self.spin_until(
-                lambda: (
-                    self.t >= t0 and self.state.target == HOME and self.state.phase == following
-                ),
+                lambda: self.t >= t0 and self.state.target == HOME and self.state.phase in phases,
                 30.0,
                 'the controller restarted at home',
             )
@@ -200,10 +205,16 @@ class TrackingRunner(Node):
             result = self.follow(approach)  # held there pre_hold by its hold_time
             if not result['success']:
                 raise RuntimeError(f'the approach to the start failed: {result["message"]}')
+            t0 = self.t + (STREAM_LEAD if v['mode'] == 'stream' else 0.0)
+        elif v['mode'] == 'stream' and t_home is not None and t_home + hold > self.t + 0.5:
+            # stamped from the restart: the stream begins pre_hold after it, at
+            # the very sample the offline kernel begins it (the open-loop reaching
+            # phases it strings together depend on the state the hold left)
+            t0 = t_home + hold
         else:
-            self.wait_sample_time(v['pre_hold'], 60.0 + 10.0 * v['pre_hold'])
-        # a stream starts a lead ahead: its targets are stamped with their samples
-        t0 = self.t + (STREAM_LEAD if v['mode'] == 'stream' else 0.0)
+            self.wait_sample_time(hold, 60.0 + 10.0 * hold)
+            # a stream starts a lead ahead: its targets are stamped with their samples
+            t0 = self.t + (STREAM_LEAD if v['mode'] == 'stream' else 0.0)
         self.record.event(
             'trajectory_start',
             t0,
