@@ -109,3 +109,39 @@ class ExperimentRecord:
         future = client.call_async(request)
         rclpy.spin_until_future_complete(self.node, future, timeout_sec=5.0)
         return future.result()
+
+
+def run_runner(name: str, schema, make, body, args=None) -> int:
+    """main() of an experiment runner: --describe-parameters, then make() the
+    node and node.start() (refused: exit 2 with the reason), then body(node)
+    -> ok, and before exiting the recorders must hold every event. Exit 0 when
+    ok, 1 when not (or interrupted)."""
+    import sys
+
+    from pam_common.schema import SchemaError
+
+    argv = sys.argv[1:] if args is None else args
+    if any(a.startswith('--describe-parameters') for a in argv):
+        print(schema.listing())
+        return 0
+    rclpy.init(args=args)
+    try:
+        node = make()
+        node.start()
+    except (ValueError, RuntimeError, SchemaError) as exc:
+        print(f'{name}: refusing to start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    ok = False
+    try:
+        ok = bool(body(node))
+        # the last events must reach the recorders before this process goes
+        ok = node.record.finish() and ok
+    except RuntimeError as exc:
+        print(f'{name}: {exc}', file=sys.stderr)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0 if ok else 1

@@ -21,11 +21,10 @@ import rclpy
 from rclpy.node import Node
 
 from pam_common.node import TARGET_QOS, declare
-from pam_common.schema import SchemaError
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
 
-from .experiment_io import ExperimentRecord
+from .experiment_io import ExperimentRecord, run_runner
 from .positioning_protocol import Protocol, RunSequencer
 from .schema import RUNNER_SCHEMA
 
@@ -227,31 +226,13 @@ class PositioningRunner(Node):
         self.record.handshake()
 
 
+def _until_done(node):
+    rclpy.spin_until_future_complete(node, node.done)
+    return node.done.result()
+
+
 def main(args=None):
-    argv = sys.argv[1:] if args is None else args
-    if any(a.startswith('--describe-parameters') for a in argv):
-        print(RUNNER_SCHEMA.listing())
-        return 0
-    rclpy.init(args=args)
-    try:
-        node = PositioningRunner()
-        node.start()
-    except (ValueError, RuntimeError, SchemaError) as exc:
-        print(f'positioning: refusing to start: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    ok = False
-    try:
-        rclpy.spin_until_future_complete(node, node.done)
-        ok = bool(node.done.result())
-        # the last events must reach the recorders before this process goes
-        ok = node.record.finish() and ok
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0 if ok else 1
+    return run_runner('positioning', RUNNER_SCHEMA, PositioningRunner, _until_done, args)
 
 
 if __name__ == '__main__':

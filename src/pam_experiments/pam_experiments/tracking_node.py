@@ -31,7 +31,6 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
 from pam_common.node import declare
-from pam_common.schema import SchemaError
 from pam_common.stamps import ns_from_seconds, seconds_of, stamp_of
 from pam_common.topics import FOLLOW_TRAJECTORY
 from pam_controller.config import default_config_file, load_config
@@ -40,7 +39,7 @@ from pam_msgs.action import FollowTrajectory
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, Trajectory
 from pam_msgs.srv import ResetPlant
 
-from .experiment_io import ExperimentRecord
+from .experiment_io import ExperimentRecord, run_runner
 from .schema import TRACKING_RUNNER_SCHEMA
 from .tracking_protocol import (
     CASES,
@@ -310,30 +309,9 @@ class TrackingRunner(Node):
 
 
 def main(args=None):
-    argv = sys.argv[1:] if args is None else args
-    if any(a.startswith('--describe-parameters') for a in argv):
-        print(TRACKING_RUNNER_SCHEMA.listing())
-        return 0
-    rclpy.init(args=args)
-    try:
-        node = TrackingRunner()
-        node.start()
-    except (ValueError, RuntimeError, SchemaError) as exc:
-        print(f'tracking_runner: refusing to start: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    ok = False
-    try:
-        ok = node.run()
-        ok = node.record.finish() and ok
-    except RuntimeError as exc:
-        print(f'tracking_runner: {exc}', file=sys.stderr)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0 if ok else 1
+    return run_runner(
+        'tracking_runner', TRACKING_RUNNER_SCHEMA, TrackingRunner, TrackingRunner.run, args
+    )
 
 
 if __name__ == '__main__':
