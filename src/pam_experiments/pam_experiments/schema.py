@@ -28,6 +28,29 @@ RECORDER_SCHEMA = Schema(
     ),
 )
 
+# every experiment runner's handshake with the recorders (experiment_io)
+MIN_RECORDERS = Param(
+    'min_recorders',
+    int,
+    0,
+    '',
+    'wait until this many recorders hold the events before starting and exiting',
+    0,
+    100,
+)
+
+
+def describe_nodes(default: list) -> Param:
+    return Param(
+        'describe_nodes',
+        list,
+        default,
+        '',
+        'nodes whose parameters are recorded with the experiment',
+        item=str,
+    )
+
+
 RUNNER_SCHEMA = Schema(
     'positioning',
     (
@@ -82,23 +105,8 @@ RUNNER_SCHEMA = Schema(
             0.0,
             3600.0,
         ),
-        Param(
-            'min_recorders',
-            int,
-            0,
-            '',
-            'wait until this many recorders hold the events before starting and exiting',
-            0,
-            100,
-        ),
-        Param(
-            'describe_nodes',
-            list,
-            ['sim_node', 'controller_node'],
-            '',
-            'nodes whose parameters are recorded with the experiment',
-            item=str,
-        ),
+        MIN_RECORDERS,
+        describe_nodes(['sim_node', 'controller_node']),
     ),
 )
 
@@ -175,22 +183,7 @@ TRACKING_RUNNER_SCHEMA = Schema(
             '("" : a trip ends the protocol)',
         ),
         Param('seed_base', int, 0, '', 'seed of the first run (sim)', 0, 2**62),
-        Param(
-            'min_recorders',
-            int,
-            0,
-            '',
-            'wait until this many recorders hold the events before starting and exiting',
-            0,
-            100,
-        ),
-        Param(
-            'describe_nodes',
-            list,
-            ['sim_node'],
-            '',
-            'nodes whose parameters are recorded with the experiment',
-            item=str,
-        ),
+        MIN_RECORDERS,
+        describe_nodes(['sim_node']),
     ),
 )
