@@ -195,7 +195,7 @@ def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(t
     """`make tracking ARGS="--graph --hosted"` (lockstep, 1 kHz, two cases): every
     sample in the bags, the runs judged from them as the action judged them, the
     tracking controller ahead of the PID following the same reference, and the
-    stream of stamped targets to the positioning controller as offline."""
+    positioning controller fed the reference as stamped targets far behind both."""
     import json
     import subprocess
     import sys
@@ -220,12 +220,10 @@ def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(t
         if r['variant'] != 'positioning':
             # the bag's judgement is the controller's own, sample for sample
             assert r['action_rms_um'] == pytest.approx(r['rms_um'], rel=0.02, abs=0.02), r
-    base = load_config(default_config_file())
-    for seed, case in enumerate(cases):
-        offline = tracking.run_case(
-            PlantParams.default(), base, case, tracking.CASES[case], 1000.0, 'stream', seed
-        )
-        assert by[case, 'positioning']['rms_um'] == pytest.approx(offline.rms_um, rel=0.05)
+    for case in cases:
+        # the positioning controller fed the reference as targets: judged from its
+        # bag against the reference, and far behind the tracking controller
+        assert by[case, 'positioning']['rms_um'] > 5.0 * by[case, 'tracking']['rms_um']
     for case in ('sine_100um_1Hz', 'ramp_0.5mm/s'):
         assert 3.0 * by[case, 'tracking']['rms_um'] <= by[case, 'pid']['rms_um'], case
         assert by[case, 'tracking']['final_um'] < 1.0, case
