@@ -300,12 +300,15 @@ def test_launch_files_name_installed_executables_and_existing_files():
         assert (share / 'pam_experiments/share/pam_experiments/launch' / f.name).exists()
 
 
-def test_half_micrometre_stairs_are_resolved_near_the_centre():
-    """Fig. 18: 0.5 um resolution (near 0 mm here; +/-1 mm is not, see the notes)."""
+@pytest.mark.parametrize('base', [0.5e-3, 0.996e-3, 0.0, -0.5e-3, -1.0e-3])
+def test_the_10khz_design_resolves_half_micrometre_stairs_at_the_five_bases(base):
+    """Fig. 18: the paper's 0.5 um resolution with the shipped 10 kHz design, offline."""
     from pam_controller.config import default_config_file, load_config
     from pam_experiments.resolution import staircase
     from pam_sim.params import PlantParams
 
-    r = staircase(PlantParams.default(), load_config(default_config_file()), 0.0, stairs=4)
+    cfg = load_config(default_config_file(10000.0))
+    assert cfg.design_rates == (10000.0,)
+    r = staircase(PlantParams.default(), cfg, base, rate=1e4, stairs=4, dwell=2.0)
     assert r.resolved, r.rises
     assert np.all(np.abs(r.rises - 0.5e-6) < 0.25e-6)

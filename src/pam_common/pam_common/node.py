@@ -34,6 +34,11 @@ PAM_QOS = QoSProfile(
 NEWEST_QOS = QoSProfile(
     depth=1, reliability=ReliabilityPolicy.BEST_EFFORT, history=HistoryPolicy.KEEP_LAST
 )
+# A real-time executor's valve commands (driver_node, sim_node in real time): the
+# newest only, best effort. Reliable and 1000 deep, a driver whose executor fell
+# behind for a moment worked through a backlog of answers to old samples, each
+# refused as stale, and never caught up (the mover stood still, 290 um short).
+COMMAND_QOS_REALTIME = NEWEST_QOS
 # Targets: a few, reliable.
 TARGET_QOS = QoSProfile(
     depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST

@@ -34,7 +34,14 @@ from std_srvs.srv import Trigger
 from pam_common import hosting, topics
 from pam_common.arbiter import CommandArbiter
 from pam_common.messages import encoder_sample, fluid_pressure
-from pam_common.node import LATCHED_QOS, PAM_QOS, declare, diagnostics, run_node
+from pam_common.node import (
+    COMMAND_QOS_REALTIME,
+    LATCHED_QOS,
+    PAM_QOS,
+    declare,
+    diagnostics,
+    run_node,
+)
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
@@ -86,7 +93,11 @@ class DriverNode(LifecycleNode):
 
         self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
         self.pub_p = [self.create_publisher(FluidPressure, t, PAM_QOS) for t in topics.PRESSURES]
-        self.create_subscription(ValveCommand, topics.VALVE_COMMAND, self.on_command, PAM_QOS)
+        # the newest command only: a queue of them is a backlog of answers to samples
+        # long gone (a reliable 1000-deep input ran 1000 samples behind here)
+        self.create_subscription(
+            ValveCommand, topics.VALVE_COMMAND, self.on_command, COMMAND_QOS_REALTIME
+        )
         self.create_subscription(Bool, topics.ESTOP, lambda m: m.data and self.estop('topic'), 10)
         self.create_service(Trigger, '~/estop', self.on_estop)
         self.create_service(Trigger, '~/clear_fault', self.on_clear)

@@ -46,7 +46,14 @@ from std_srvs.srv import Trigger
 from pam_common import hosting, topics
 from pam_common.arbiter import CommandArbiter
 from pam_common.messages import encoder_sample, fluid_pressure
-from pam_common.node import LATCHED_QOS, PAM_QOS, declare, diagnostics, run_node
+from pam_common.node import (
+    COMMAND_QOS_REALTIME,
+    LATCHED_QOS,
+    PAM_QOS,
+    declare,
+    diagnostics,
+    run_node,
+)
 from pam_common.stamps import ns_of, stamp_of
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
@@ -98,7 +105,14 @@ class SimNode(Node):
         self.pub_clock = (
             self.create_publisher(Clock, topics.CLOCK, 10) if mode == 'lockstep' else None
         )
-        self.create_subscription(ValveCommand, topics.VALVE_COMMAND, self.on_command, PAM_QOS)
+        # lockstep: every answer (one is in flight at a time); real time: the newest
+        # only, a queue of answers to samples long gone is a backlog, not a command
+        self.create_subscription(
+            ValveCommand,
+            topics.VALVE_COMMAND,
+            self.on_command,
+            PAM_QOS if mode == 'lockstep' else COMMAND_QOS_REALTIME,
+        )
         if mode == 'lockstep':
             self.create_subscription(
                 UInt64, topics.RECORDER_PROGRESS, self.on_recorder_progress, 10
