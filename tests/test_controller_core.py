@@ -199,3 +199,19 @@ def test_an_unstable_gain_set_trips_before_the_mover_leaves_the_limit(rate, kd):
 def test_the_designed_gains_never_trip():
     trace, loop = run_library_loop(load_config(default_config_file()), 1000.0, seconds=4.0)
     assert loop.stats['trips'] == 0 and trace[-1, 2] == core.PHASE_FOLLOWING
+
+
+def test_a_refusal_message_is_cleared_by_the_next_accepted_target():
+    """The state's message says why the last request was refused, until a later
+    request is accepted (also one stamped ahead, which applies later)."""
+    from pam_controller.loop import ControllerLoop
+
+    loop = ControllerLoop(load_config(default_config_file()), 1e-3)
+    reason, _ = loop.offer_target(0, 5e-3)
+    assert 'outside the working range' in reason and loop.message.startswith('rejected target')
+    reason, when = loop.offer_target(2_000_000_000, 0.3e-3)  # stamped 2 s ahead
+    assert reason is None and when == 'scheduled'
+    assert loop.message == ''
+    assert loop.check_goal(float('nan')) and loop.message.startswith('rejected goal')
+    loop.offer_target(0, 0.2e-3)
+    assert loop.message == ''

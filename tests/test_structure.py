@@ -20,6 +20,7 @@ ALLOWED = {
     'pam_sim': {'pam_msgs', 'pam_common'},
     'pam_controller': {'pam_msgs', 'pam_common'},
     'pam_driver': {'pam_msgs', 'pam_common'},
+    'pam_cli': {'pam_msgs', 'pam_common'},
     'pam_experiments': {'pam_msgs', 'pam_common', 'pam_sim', 'pam_controller', 'pam_driver'},
 }
 # the board emulator plays the rig on the simulator: it alone may use pam_sim

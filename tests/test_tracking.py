@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from action_msgs.msg import GoalStatus
 from conftest import controller_probe, ros2run, spin_until
 from rclpy.action import ActionClient
 
@@ -124,7 +125,12 @@ def test_the_action_follows_a_sine_on_the_sim_graph_and_reports_its_errors(proce
     bad = Trajectory(kind='sine', amplitude=500e-6, frequency=5.0, cycles=1.0)
     send = client.send_goal_async(FollowTrajectory.Goal(trajectory=bad))
     spin_until(ros_node, send.done, 20, 'the refusal')
-    assert not send.result().accepted
+    refused = send.result().get_result_async()
+    spin_until(ros_node, refused.done, 20, 'the refusal\'s result')
+    # the client is told why, in the result (a rejected goal could carry no reason)
+    assert refused.result().status == GoalStatus.STATUS_ABORTED
+    r = refused.result().result
+    assert not r.success and r.message.startswith('refused: ') and "peak velocity" in r.message
     spin_until(ros_node, lambda: "sine's peak velocity" in states[-1].message, 10, 'the reason')
 
     sine = Trajectory(kind='sine', amplitude=100e-6, frequency=1.0, cycles=2.0, hold_time=2.0)

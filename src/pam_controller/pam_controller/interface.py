@@ -156,15 +156,24 @@ class ControllerInterface:
         self.resolve_goals()
 
     # --- the action ---
+    # A goal is accepted, then checked: a refused one is aborted at once with the
+    # reason in the result's message. (A GoalResponse.REJECT carries no reason: the
+    # client would see accepted=False and nothing else.)
     def on_goal(self, goal):
-        reason = self.loop.check_goal(goal.target_position)
-        if reason:
-            self.node.get_logger().warn(self.loop.message)
-            return GoalResponse.REJECT
         return GoalResponse.ACCEPT
 
     async def execute_goal(self, handle):
         g = handle.request
+        reason = self.loop.check_goal(g.target_position)
+        if reason:
+            self.node.get_logger().warn(self.loop.message)
+            handle.abort()
+            return MoveTo.Result(
+                settled=False,
+                max_abs_error=float('nan'),
+                final_error=float('nan'),
+                message=f'refused: {reason}',
+            )
         tolerance = g.tolerance if g.tolerance > 0 else 1e-6
         settle = g.settle_time if g.settle_time > 0 else 2.0
         timeout = g.timeout if g.timeout > 0 else 10.0
@@ -237,17 +246,20 @@ class ControllerInterface:
             self._do(lambda: self.loop.start_trajectory(run))
 
     def on_trajectory_goal(self, goal):
-        self._pending_run, _ = self._make_run(goal.trajectory)
-        return GoalResponse.ACCEPT if self._pending_run is not None else GoalResponse.REJECT
+        return GoalResponse.ACCEPT  # checked in execute_trajectory, refused with the reason
 
     async def execute_trajectory(self, handle):
-        run = getattr(self, '_pending_run', None)
-        self._pending_run = None
-        if run is None:  # (accepted without the check: build it now)
-            run, reason = self._make_run(handle.request.trajectory)
-            if run is None:
-                handle.abort()
-                return FollowTrajectory.Result(success=False, message=f'refused: {reason}')
+        run, reason = self._make_run(handle.request.trajectory)
+        if run is None:
+            handle.abort()
+            return FollowTrajectory.Result(
+                success=False,
+                rms_error=float('nan'),
+                max_error=float('nan'),
+                final_error=float('nan'),
+                settle_time=-1.0,
+                message=f'refused: {reason}',
+            )
         r = await self._run(
             handle, run, self.trajectory_handles, self.loop.start_trajectory, 'done'
         )

@@ -52,6 +52,8 @@ class ControllerLoop:
         if reason:
             return self._refuse('target', reason), 'refused'
         when = self.schedule.offer(stamp_ns, position, restart)
+        if self.message.startswith('rejected '):
+            self.message = ''  # the refusal belonged to an earlier request
         if when != 'scheduled':
             reason = self.apply_target(position, restart)
         return reason, when

@@ -1,0 +1,1 @@
+"""pam: the command line of the PAM graph (see pam_cli.main)."""

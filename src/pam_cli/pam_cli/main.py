@@ -1,0 +1,527 @@
+"""pam: the command line of the graph (what `ros2 topic pub`, `ros2 action send_goal`
+and `ros2 service call` do on a full install, with the graph's own sense).
+
+    pam target 0.3mm                      a target on /pam/target, seen applied
+    pam move-to -0.5mm --tolerance 1um    the move_to action, progress and result
+    pam follow sine --amplitude 100um --frequency 1 --cycles 2
+    pam follow ramp --to 0.5mm --velocity 1mm/s
+    pam follow point-to-point --to 0.2mm [--velocity V --acceleration A --jerk J]
+    pam follow samples path.csv [--unit mm]
+    pam state [--once]                    phase, target, position, error, owner
+    pam clear-fault [--node /driver_node]
+    pam estop
+    pam board stall 0.5 | drop S | corrupt S | disconnect S | status
+
+Lengths take a unit (m, mm, um; a bare number is m), durations s or ms,
+velocities mm/s. Every command waits for the controller itself (the node
+that publishes /pam/controller_state, and its subscription matched) rather
+than for any subscriber, prints what it did and what came back, and exits
+0 on success, 1 when the request was refused or did not succeed, 3 when the
+controller is in FAULT, 4 when no controller answered within --wait.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import socket
+import sys
+import time
+
+from . import units
+
+EXIT_OK, EXIT_REFUSED, EXIT_USAGE, EXIT_FAULT, EXIT_NO_GRAPH = 0, 1, 2, 3, 4
+PHASES = {0: 'IDLE', 1: 'REACHING', 2: 'FOLLOWING', 3: 'FAULT'}
+BOARD_FAULTS = ('stall', 'drop', 'corrupt', 'disconnect')
+
+
+class NoGraph(RuntimeError):
+    """What the command waited for did not come."""
+
+
+def um(x: float) -> str:
+    return f'{x * 1e6:+.2f} um'
+
+
+def mm(x: float) -> str:
+    return f'{x * 1e3:+.6f} mm'
+
+
+class Graph:
+    """The command's own node: the controller's states, waits on conditions."""
+
+    def __init__(self, wait: float):
+        import rclpy
+        from rclpy.qos import qos_profile_sensor_data
+        from std_msgs.msg import String
+
+        from pam_common import topics
+        from pam_common.node import LATCHED_QOS
+        from pam_msgs.msg import ControllerState
+
+        self.rclpy, self.topics, self.wait = rclpy, topics, wait
+        rclpy.init()
+        self.node = rclpy.create_node(f'pam_cli_{__import__("os").getpid()}')
+        self.executor = rclpy.executors.SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+        self.state = None
+        self.states = 0
+        self.owner = None
+        # best effort: a slow terminal never throttles the controller's publisher
+        self.node.create_subscription(
+            ControllerState, topics.CONTROLLER_STATE, self._on_state, qos_profile_sensor_data
+        )
+        self.node.create_subscription(String, topics.VALVE_OWNER, self._on_owner, LATCHED_QOS)
+
+    def _on_state(self, msg):
+        self.state = msg
+        self.states += 1
+
+    def _on_owner(self, msg):
+        self.owner = msg.data
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.rclpy.try_shutdown()
+
+    def spin_until(self, predicate, timeout: float, what: str):
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if time.monotonic() > deadline:
+                raise NoGraph(f'no {what} within {timeout:g} s')
+            self.executor.spin_once(timeout_sec=0.02)
+
+    def spin_for(self, seconds: float):
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=min(0.02, max(0.0, deadline - time.monotonic())))
+
+    def controller(self) -> str:
+        """The fully qualified name of the node that publishes the controller's state
+        (controller_node, or sim_node / driver_node hosting it), once it publishes."""
+        self.spin_until(
+            lambda: self.state is not None and self._controller_names(),
+            self.wait,
+            'controller (nothing publishes /pam/controller_state: is controller_node, or '
+            'sim_node/driver_node with controller:=hosted, running in this ROS_DOMAIN_ID?)',
+        )
+        return self._controller_names()[0]
+
+    def _controller_names(self) -> list[str]:
+        infos = self.node.get_publishers_info_by_topic(self.topics.CONTROLLER_STATE)
+        # an endpoint can be discovered before its node's name
+        return [_fqn(i.node_namespace, i.node_name) for i in infos if _known(i)]
+
+    def publisher_to_controller(self, msg_type, topic: str, qos):
+        """A publisher on ``topic`` once the controller's own subscription matched it
+        (not merely some subscriber: a recorder listens to /pam/target too)."""
+        name = self.controller()
+        pub = self.node.create_publisher(msg_type, topic, qos)
+
+        def matched():
+            infos = self.node.get_subscriptions_info_by_topic(topic)
+            nodes = [_fqn(i.node_namespace, i.node_name) for i in infos]
+            return name in nodes and pub.get_subscription_count() >= len(infos)
+
+        self.spin_until(matched, self.wait, f'subscription of {name} on {topic}')
+        # discovery has seen the reader; give the writer's match a moment to settle
+        self.spin_for(0.1)
+        return pub, name
+
+    def service(self, srv_type, name: str):
+        client = self.node.create_client(srv_type, name)
+        self.spin_until(client.service_is_ready, self.wait, f'service {name}')
+        return client
+
+    def call(self, client, request):
+        future = client.call_async(request)
+        self.spin_until(future.done, self.wait, f'answer from {client.srv_name}')
+        return future.result()
+
+
+def _known(info) -> bool:
+    return not info.node_name.startswith('_NODE_NAME_UNKNOWN')
+
+
+def _fqn(namespace: str, name: str) -> str:
+    return f'{namespace.rstrip("/")}/{name}'
+
+
+# --- commands ------------------------------------------------------------------
+def cmd_target(g: Graph, args) -> int:
+    from pam_common.node import TARGET_QOS
+    from pam_msgs.msg import PositionTarget
+
+    pub, name = g.publisher_to_controller(PositionTarget, g.topics.TARGET, TARGET_QOS)
+    before = g.state
+    rejected = before.rejected_targets
+    pub.publish(PositionTarget(position=args.position, restart=args.restart))
+    print(f'target {mm(args.position)} sent to {name}')
+
+    def answered():
+        s = g.state
+        return s.rejected_targets > rejected or (
+            s.target == args.position and s.samples_answered > before.samples_answered
+        )
+
+    g.spin_until(answered, g.wait, 'answer to the target')
+    s = g.state
+    if s.rejected_targets > rejected:
+        print(f'refused: {s.message}', file=sys.stderr)
+        return EXIT_REFUSED
+    print(f'applied: phase {PHASES.get(s.phase, s.phase)}, error {um(s.error)}')
+    return watch(g, args.watch, args.position)
+
+
+def watch(g: Graph, seconds: float, target: float) -> int:
+    """Print the error for ``seconds``; the max |error| over the last second."""
+    if seconds <= 0:
+        return EXIT_OK
+    end = time.monotonic() + seconds
+    tail = []
+    next_print = time.monotonic()
+    seen = g.states
+    while time.monotonic() < end:
+        g.executor.spin_once(timeout_sec=0.02)
+        if g.states != seen:
+            seen = g.states
+            tail.append((time.monotonic(), g.state.error))
+        s = g.state
+        if s.phase == 3:
+            print(f'FAULT: {s.message}', file=sys.stderr)
+            return EXIT_FAULT
+        if time.monotonic() >= next_print:
+            next_print += 0.5
+            print(f'  {PHASES.get(s.phase, s.phase):<9} error {um(s.error)}  u {s.voltage:+.3f} V')
+    last = [abs(e) for t, e in tail if t > end - 1.0]
+    worst = max(last) if last else float('nan')
+    print(
+        f'max |error| over the last second: {worst * 1e6:.2f} um '
+        f'({len(last)} states, phase {PHASES.get(g.state.phase)})'
+    )
+    return EXIT_OK
+
+
+def cmd_move_to(g: Graph, args) -> int:
+    from rclpy.action import ActionClient
+
+    from pam_msgs.action import MoveTo
+
+    name = g.controller()
+    client = ActionClient(g.node, MoveTo, g.topics.MOVE_TO)
+    g.spin_until(client.server_is_ready, g.wait, f'{g.topics.MOVE_TO} action server')
+    goal = MoveTo.Goal(
+        target_position=args.position,
+        tolerance=args.tolerance,
+        settle_time=args.settle,
+        timeout=args.timeout,
+    )
+    last = [0.0]
+
+    def feedback(f):
+        now = time.monotonic()
+        if now - last[0] >= 0.5:
+            last[0] = now
+            fb = f.feedback
+            print(
+                f'  {PHASES.get(fb.phase, fb.phase):<9} error {um(fb.error)}  window max '
+                f'{fb.window_max_abs_error * 1e6:.2f} um  {fb.elapsed:.1f} s'
+            )
+
+    print(f'move_to {mm(args.position)} on {name}')
+    return _goal(g, client, goal, feedback, lambda r: r.settled, _move_result)
+
+
+def _move_result(r) -> str:
+    if r.message.startswith('refused'):
+        return r.message
+    return (
+        f'{r.message}: max |error| {abs(r.max_abs_error) * 1e6:.2f} um over the settle window, '
+        f'final {um(r.final_error)}, {r.elapsed:.2f} s'
+    )
+
+
+def _goal(g: Graph, client, goal, feedback, succeeded, describe) -> int:
+    sent = client.send_goal_async(goal, feedback_callback=feedback)
+    g.spin_until(sent.done, g.wait, 'goal acceptance')
+    handle = sent.result()
+    if not handle.accepted:
+        print('refused: the goal was rejected (no reason given)', file=sys.stderr)
+        return EXIT_REFUSED
+    result = handle.get_result_async()
+    try:
+        g.spin_until(result.done, 1e9, 'result')
+    except KeyboardInterrupt:
+        cancel = handle.cancel_goal_async()
+        g.spin_until(cancel.done, 5.0, 'cancel')
+        print('canceled', file=sys.stderr)
+        return EXIT_REFUSED
+    r = result.result().result
+    text = describe(r)
+    if succeeded(r):
+        print(text)
+        return EXIT_OK
+    print(text, file=sys.stderr)
+    return EXIT_FAULT if r.message.startswith('fault') else EXIT_REFUSED
+
+
+def trajectory_from_args(args):
+    from pam_msgs.msg import Trajectory
+
+    kind = args.kind.replace('-', '_')
+    t = Trajectory(kind=kind, hold_time=args.hold)
+    if kind == 'sine':
+        t.offset, t.amplitude = args.offset, args.amplitude
+        t.frequency, t.cycles = args.frequency, args.cycles
+    elif kind in ('ramp', 'point_to_point'):
+        t.end_position = args.to
+        t.max_velocity = args.velocity
+        if kind == 'point_to_point':
+            t.max_acceleration, t.max_jerk = args.acceleration, args.jerk
+    else:
+        t.times, t.positions = units.read_samples(args.file, args.unit)
+    return t
+
+
+def cmd_follow(g: Graph, args) -> int:
+    from rclpy.action import ActionClient
+
+    from pam_msgs.action import FollowTrajectory
+
+    trajectory = trajectory_from_args(args)
+    name = g.controller()
+    client = ActionClient(g.node, FollowTrajectory, g.topics.FOLLOW_TRAJECTORY)
+    g.spin_until(client.server_is_ready, g.wait, f'{g.topics.FOLLOW_TRAJECTORY} action server')
+    last = [0.0]
+
+    def feedback(f):
+        now = time.monotonic()
+        if now - last[0] >= 0.5:
+            last[0] = now
+            fb = f.feedback
+            print(
+                f'  {fb.progress * 100:5.1f} %  error {um(fb.error)}  RMS '
+                f'{fb.rms_error * 1e6:.2f} um  max {fb.max_error * 1e6:.2f} um'
+            )
+
+    print(f'follow {trajectory.kind} on {name}')
+    goal = FollowTrajectory.Goal(trajectory=trajectory)
+    return _goal(g, client, goal, feedback, lambda r: r.success, _follow_result)
+
+
+def _follow_result(r) -> str:
+    if r.message.startswith('refused'):
+        return r.message
+    settle = f'{r.settle_time:.2f} s' if r.settle_time >= 0 else 'never'
+    return (
+        f'{r.message}: RMS {r.rms_error * 1e6:.2f} um, max {r.max_error * 1e6:.2f} um, final '
+        f'{um(r.final_error)}, settled below 1 um after {settle}, {r.duration:.2f} s'
+    )
+
+
+def cmd_state(g: Graph, args) -> int:
+    name = g.controller()
+    g.spin_for(0.2)  # the latched owner, if any
+    while True:
+        s = g.state
+        print(
+            f'{name}  {PHASES.get(s.phase, s.phase):<9} {s.variant:<8} target {mm(s.target)}  '
+            f'position {mm(s.position)}  error {um(s.error)}  u {s.voltage:+.3f} V  '
+            f'owner {g.owner or "?"}' + (f'  [{s.message}]' if s.message else ''),
+            flush=True,
+        )
+        if args.once:
+            return EXIT_FAULT if s.phase == 3 else EXIT_OK
+        g.spin_for(args.every)
+
+
+def cmd_clear_fault(g: Graph, args) -> int:
+    from std_srvs.srv import Trigger
+
+    name = args.node or g.controller()
+    client = g.service(Trigger, f'{name}/clear_fault')
+    r = g.call(client, Trigger.Request())
+    print(f'{name}: {r.message}', file=sys.stdout if r.success else sys.stderr)
+    return EXIT_OK if r.success else EXIT_REFUSED
+
+
+def cmd_estop(g: Graph, args) -> int:
+    """Every ``*/estop`` Trigger service in the graph (the driver's), and the topic."""
+    from std_msgs.msg import Bool
+    from std_srvs.srv import Trigger
+
+    g.spin_for(0.5)  # discovery
+    services = [
+        n
+        for n, types in g.node.get_service_names_and_types()
+        if n.endswith('/estop') and 'std_srvs/srv/Trigger' in types
+    ]
+    pub = g.node.create_publisher(Bool, g.topics.ESTOP, 10)
+    for name in services:
+        r = g.call(g.service(Trigger, name), Trigger.Request())
+        print(f'{name}: {r.message}')
+    if pub.get_subscription_count():
+        pub.publish(Bool(data=True))
+        g.spin_for(0.2)
+        print(f'{g.topics.ESTOP}: sent to {pub.get_subscription_count()} subscriber(s)')
+    if not services and not pub.get_subscription_count():
+        print('estop: nobody serves */estop or listens on /pam/estop', file=sys.stderr)
+        return EXIT_NO_GRAPH
+    return EXIT_OK
+
+
+def cmd_board(args) -> int:
+    """The emulated board's control socket (board_emulator --control PATH)."""
+    if args.action == 'status':
+        line = 'status'
+    elif args.seconds is None:
+        print(
+            f'pam board {args.action} needs SECONDS, e.g. pam board {args.action} 0.5',
+            file=sys.stderr,
+        )
+        return EXIT_USAGE
+    else:
+        line = f'{args.action} {args.seconds:g}'
+    try:
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as s:
+            s.settimeout(5.0)
+            s.connect(args.control)
+            s.sendall(line.encode() + b'\n')
+            answer = s.makefile().readline()
+    except OSError as exc:
+        print(
+            f'board: cannot reach {args.control} ({exc}); start board_emulator with '
+            f'--control {args.control}',
+            file=sys.stderr,
+        )
+        return EXIT_NO_GRAPH
+    reply = json.loads(answer)
+    print(json.dumps(reply, indent=1) if args.action == 'status' else answer.strip())
+    return EXIT_OK if reply.get('ok', True) else EXIT_REFUSED
+
+
+# --- the parser ----------------------------------------------------------------
+def _unit(parse, name):
+    def f(text):
+        try:
+            return parse(text)
+        except units.UnitError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+
+    f.__name__ = name
+    return f
+
+
+LENGTH = _unit(units.length, 'length')
+VELOCITY = _unit(units.velocity, 'velocity')
+ACCELERATION = _unit(units.acceleration, 'acceleration')
+JERK = _unit(units.jerk, 'jerk')
+DURATION = _unit(units.duration, 'duration')
+FREQUENCY = _unit(units.frequency, 'frequency')
+
+
+class Parser(argparse.ArgumentParser):
+    """'-0.5mm' is a value, not an option: argparse takes only bare negative
+    numbers for values."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = re.compile(r'^-\.?\d')
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = Parser(
+        prog='pam',
+        description=__doc__.split('\n\n')[0],
+        epilog='Exit status: 0 done, 1 refused or not achieved, 2 usage, 3 FAULT, '
+        '4 nothing answered.',
+    )
+    ap.add_argument(
+        '--wait', type=DURATION, default=20.0, help='how long to wait for the graph (20 s)'
+    )
+    sub = ap.add_subparsers(dest='command', required=True, metavar='COMMAND', parser_class=Parser)
+
+    p = sub.add_parser('target', help='publish a target on /pam/target, see it applied')
+    p.add_argument('position', type=LENGTH, help='e.g. 0.3mm, -500um, 3e-4 (m)')
+    p.add_argument('--restart', action='store_true', help='a new run: filters start afresh')
+    p.add_argument(
+        '--watch', type=DURATION, default=3.0, help='print the error this long after (3 s; 0: no)'
+    )
+    p.set_defaults(func=cmd_target)
+
+    p = sub.add_parser('move-to', help='the move_to action: move, settle, report')
+    p.add_argument('position', type=LENGTH)
+    p.add_argument('--tolerance', type=LENGTH, default=1e-6, help='(1um)')
+    p.add_argument('--settle', type=DURATION, default=2.0, help='settle window (2 s)')
+    p.add_argument('--timeout', type=DURATION, default=10.0, help='(10 s)')
+    p.set_defaults(func=cmd_move_to)
+
+    p = sub.add_parser('follow', help='the follow_trajectory action')
+    kinds = p.add_subparsers(dest='kind', required=True, metavar='KIND', parser_class=Parser)
+    hold = dict(type=DURATION, default=0.0, help='hold the end this long (0: 1 s)')
+    k = kinds.add_parser('sine', help='offset + amplitude sin(2 pi f t)')
+    k.add_argument('--amplitude', type=LENGTH, required=True)
+    k.add_argument('--frequency', type=FREQUENCY, required=True, help='e.g. 1, 2Hz')
+    k.add_argument('--cycles', type=float, default=1.0)
+    k.add_argument('--offset', type=LENGTH, default=0.0)
+    k.add_argument('--hold', **hold)
+    for name in ('ramp', 'point-to-point'):
+        k = kinds.add_parser(name, help=f'{name} to --to')
+        k.add_argument('--to', type=LENGTH, required=True)
+        k.add_argument('--velocity', type=VELOCITY, default=0.0, help='0: the limit')
+        if name == 'point-to-point':
+            k.add_argument('--acceleration', type=ACCELERATION, default=0.0)
+            k.add_argument('--jerk', type=JERK, default=0.0)
+        k.add_argument('--hold', **hold)
+    k = kinds.add_parser('samples', help='(time, position) rows from a CSV file')
+    k.add_argument('file')
+    k.add_argument('--unit', default='m', choices=('m', 'mm', 'um'), help='of the positions')
+    k.add_argument('--hold', **hold)
+    p.set_defaults(func=cmd_follow)
+
+    p = sub.add_parser('state', help='the controller\'s live state')
+    p.add_argument('--once', action='store_true')
+    p.add_argument('--every', type=DURATION, default=0.5)
+    p.set_defaults(func=cmd_state)
+
+    p = sub.add_parser('clear-fault', help='~/clear_fault of the controller (or --node)')
+    p.add_argument('--node', default='', help='e.g. /driver_node')
+    p.set_defaults(func=cmd_clear_fault)
+
+    p = sub.add_parser('estop', help='the driver\'s e-stop (service and /pam/estop)')
+    p.set_defaults(func=cmd_estop)
+
+    p = sub.add_parser('board', help='the emulated board\'s fault injection and status')
+    p.add_argument('action', choices=(*BOARD_FAULTS, 'status'))
+    p.add_argument('seconds', nargs='?', type=DURATION, default=None)
+    p.add_argument('--control', default='/tmp/pam_board.ctl', help='(/tmp/pam_board.ctl)')
+    p.set_defaults(func=None)
+    return ap
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    if args.command == 'board':
+        return cmd_board(args)
+    if args.command == 'follow':
+        try:
+            trajectory_from_args(args)  # a bad CSV is a usage error, before any waiting
+        except units.UnitError as exc:
+            print(f'pam follow: {exc}', file=sys.stderr)
+            return EXIT_USAGE
+    g = Graph(args.wait)
+    try:
+        return args.func(g, args)
+    except NoGraph as exc:
+        print(f'pam {args.command}: {exc}', file=sys.stderr)
+        return EXIT_NO_GRAPH
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        g.close()
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,93 @@
+"""pam, the command line: units, the parser, and the commands against a graph."""
+
+import subprocess
+import sys
+
+import pytest
+from conftest import ROOT, ros2run
+
+from pam_cli import units
+from pam_cli.main import build_parser
+
+
+@pytest.mark.parametrize(
+    'text,value',
+    [('0.3mm', 3e-4), ('-500um', -5e-4), ('3e-4m', 3e-4), ('3e-4', 3e-4), ('.5 mm', 5e-4)],
+)
+def test_lengths_take_units_and_a_bare_number_is_metres(text, value):
+    assert units.length(text) == pytest.approx(value, rel=1e-12)
+
+
+def test_a_bad_unit_says_what_is_accepted():
+    with pytest.raises(units.UnitError, match=r"unknown unit 'furlong' \(accepted: m, mm, um"):
+        units.length('3furlong')
+    with pytest.raises(units.UnitError, match='not a number'):
+        units.length('nan')
+    assert units.velocity('2mm/s') == pytest.approx(2e-3)
+    assert units.duration('500ms') == pytest.approx(0.5)
+    assert units.frequency('5Hz') == units.frequency('5') == 5.0
+
+
+def test_negative_lengths_are_values_not_options():
+    args = build_parser().parse_args(['move-to', '-0.5mm', '--tolerance', '2um'])
+    assert args.position == pytest.approx(-5e-4) and args.tolerance == pytest.approx(2e-6)
+    args = build_parser().parse_args(
+        ['follow', 'sine', '--amplitude', '100um', '--frequency', '1', '--offset', '-0.2mm']
+    )
+    assert args.offset == pytest.approx(-2e-4) and args.kind == 'sine'
+
+
+def test_samples_from_a_csv_with_a_header_and_a_unit(tmp_path):
+    f = tmp_path / 'ref.csv'
+    f.write_text('t,x\n0,0\n0.5,0.1\n1.0,0.2\n')
+    times, positions = units.read_samples(str(f), 'mm')
+    assert times == (0.0, 0.5, 1.0) and positions == pytest.approx((0.0, 1e-4, 2e-4))
+    f.write_text('t,x\n0,0\n0.5,oops\n')
+    with pytest.raises(units.UnitError, match=r'ref.csv:3: expected two numbers'):
+        units.read_samples(str(f))
+
+
+def test_board_without_seconds_is_a_usage_error_naming_the_form():
+    out = subprocess.run(
+        [sys.executable, '-m', 'pam_cli.main', 'board', 'stall'], capture_output=True, text=True
+    )
+    assert out.returncode == 2 and 'pam board stall 0.5' in out.stderr
+
+
+def pam(*args, env, timeout=120):
+    return subprocess.run(
+        ros2run('pam_cli', 'pam', *args), capture_output=True, text=True, env=env, timeout=timeout
+    )
+
+
+@pytest.mark.graph
+def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
+    processes.start('sim', ros2run('pam_sim', 'sim_node'))
+    processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
+    )
+    out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert 'sent to /controller_node' in out.stdout and 'applied' in out.stdout
+    out = pam('target', '5mm', '--watch', '0', env=ros_env)
+    assert out.returncode == 1 and 'outside the working range' in out.stderr, out.stderr
+    # the action's refusal reaches the client, with the reason
+    out = pam('move-to', '5mm', env=ros_env)
+    assert out.returncode == 1 and out.stderr.startswith('refused: target 0.005 m is outside')
+    out = pam('follow', 'ramp', '--to', '0.5mm', '--velocity', '50mm/s', env=ros_env)
+    assert out.returncode == 1 and 'exceeds the controller\'s limit' in out.stderr, out.stderr
+    out = pam('move-to', '-0.2mm', '--settle', '0.5s', env=ros_env)
+    assert out.returncode == 0 and out.stdout.splitlines()[-1].startswith('settled'), out.stdout
+    out = pam('state', '--once', env=ros_env)
+    assert out.returncode == 0 and 'FOLLOWING' in out.stdout and '-0.200000 mm' in out.stdout
+
+
+@pytest.mark.graph
+def test_pam_says_when_no_controller_answers(ros_env):
+    out = pam('--wait', '1s', 'target', '0.1mm', env=ros_env, timeout=60)
+    assert out.returncode == 4 and 'nothing publishes /pam/controller_state' in out.stderr
+
+
+def test_the_workspace_puts_pam_on_the_path():
+    assert (ROOT / 'scripts' / 'pam').stat().st_mode & 0o111
