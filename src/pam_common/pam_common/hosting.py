@@ -18,6 +18,7 @@ from __future__ import annotations
 import abc
 from importlib.metadata import entry_points
 
+from . import realtime
 from .blocks import PARTS, BlockBuilder
 from .schema import Param
 
@@ -166,6 +167,8 @@ def host_params() -> tuple:
             1.0e-4,
             10.0,
         ),
+        # real time: the loop thread (and the command path) as ros2_control's update thread
+        *realtime.params(),
     )
 
 

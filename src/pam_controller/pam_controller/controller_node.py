@@ -24,6 +24,8 @@ from std_msgs.msg import String
 
 from pam_common import topics
 from pam_common.node import LATCHED_QOS, NEWEST_QOS, PAM_QOS, declare, run_node
+from pam_common.realtime import ThreadConfig
+from pam_common.sample_path import SamplePath
 from pam_common.schema import read_parameter_file
 from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
@@ -57,7 +59,13 @@ class ControllerNode(Node):
         )
         check_design_rate(self, config, self.sample_rate, values['allow_other_rate'])
         self.loop = ControllerLoop(config, self.period)
-        self.ui = ControllerInterface(self, self.loop, self.sample_rate, values)
+        lockstep = self.get_parameter('use_sim_time').value
+        # Real time: the samples are answered in a thread of their own (SamplePath),
+        # so what users send is queued to it as to a hosted loop. Lockstep keeps the
+        # executor: one sample is in flight at a time and the run must repeat exactly.
+        self.ui = ControllerInterface(
+            self, self.loop, self.sample_rate, values, hosted=not lockstep
+        )
         self.ui.clear_fault_check = self.encoder_missing
         # The watchdog runs on wall time. In lockstep (use_sim_time) samples come
         # at the pace of the graph, so only a long silence means the source died.
@@ -66,16 +74,28 @@ class ControllerNode(Node):
         else:
             self.encoder_timeout = config.encoder_timeout_periods * self.period
 
-        self.pub_cmd = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
-        # Real time: the newest sample only. A controller that fell behind (a
-        # stall, start-up) answers what is now, not a backlog: a deep queue kept it
-        # a constant 1 s behind at 1 kHz here, every answer stale. Lockstep keeps
-        # every sample (one is in flight at a time, and none may be lost).
-        lockstep = self.get_parameter('use_sim_time').value
-        self.create_subscription(
-            EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS if lockstep else NEWEST_QOS
-        )
+        self.rt_report = {}
+        self.path = None
+        if lockstep:
+            self.pub_cmd = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
+            self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS)
+        else:
+            # Real time: the newest sample only (a controller that fell behind answers
+            # what is now, not a backlog: a deep queue kept it a constant 1 s behind
+            # at 1 kHz here), on a wait set of its own in a SCHED_FIFO thread: the
+            # executor's 270 us a message made the answers 1.25 periods late.
+            self.path = SamplePath(
+                self,
+                'sample_path',
+                EncoderSample,
+                topics.ENCODER,
+                NEWEST_QOS,
+                self.on_sample,
+                ThreadConfig.from_params(values),
+                on_configured=self.on_rt_configured,
+            )
+            self.pub_cmd = self.path.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         # who the valve takes commands from: a second controller is told it is ignored
         self.name = self.get_fully_qualified_name()
         self.owner = ''
@@ -87,15 +107,32 @@ class ControllerNode(Node):
         self.create_timer(
             1.0,
             lambda: self.pub_diag.publish(
-                self.ui.diagnostics({'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner})
+                self.ui.diagnostics(
+                    {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner} | self.rt_report
+                )
             ),
         )
+        if self.path is not None:
+            self.path.start()
         self.get_logger().info(
             f'controller_node: variant {config.variant}, {self.sample_rate:g} Hz, config {source}'
         )
 
+    def on_rt_configured(self, rt: ThreadConfig):
+        self.rt_report = {f'rt_{k}': v for k, v in rt.applied.items()}
+        self.rt_report['rt_warnings'] = '; '.join(rt.warnings)
+        for w in rt.warnings:
+            self.get_logger().warn(f'sample path: {w}')
+        self.get_logger().info(f'sample path thread: {rt.summary()}')
+
+    def stop(self):
+        if self.path is not None:
+            self.path.stop()
+
     # --- the loop ---
     def on_sample(self, msg: EncoderSample):
+        if self.path is not None:
+            self.ui.drain()  # what users sent since the last sample, in this thread
         u = self.loop.on_sample(ns_of(msg.header.stamp), msg.position)
         if u is None:
             return
@@ -110,7 +147,8 @@ class ControllerNode(Node):
         cmd.header.frame_id = msg.header.frame_id
         self.pub_cmd.publish(cmd)
         self.ui.publish_state(msg.header, msg.position)
-        self.ui.resolve_goals()
+        if self.path is None:
+            self.ui.resolve_goals()  # real time: the interface's timer does
 
     def on_owner(self, msg: String):
         self.owner = msg.data
@@ -165,6 +203,7 @@ def main(args=None):
         ControllerNode,
         (ConfigError, ValueError, OSError),
         args,
+        on_shutdown=lambda node: node.stop(),
         schema=CONTROLLER_SCHEMA,
     )
 

@@ -10,11 +10,18 @@ units chosen for the paper's Table 1 are explained in pam_controller.config.
 
 from __future__ import annotations
 
+from pam_common import realtime
 from pam_common.schema import ABSENT, REQUIRED, Param, Schema
 
 VARIANTS = ('pid', 'proposed', 'proposed_linear_d')
 
-NODE_ONLY = ('config_file', 'sample_rate', 'lockstep_encoder_timeout', 'allow_other_rate')
+NODE_ONLY = (
+    'config_file',
+    'sample_rate',
+    'lockstep_encoder_timeout',
+    'allow_other_rate',
+    *(p.name for p in realtime.params()),
+)
 
 
 def _gain(name, default, unit, high, desc):
@@ -59,6 +66,8 @@ CONTROLLER_SCHEMA = Schema(
             'run a controller file at a sample_rate it was not designed for (design_rates) '
             'with a warning instead of refusing to start',
         ),
+        # real time (not lockstep): the sample path's thread, as ros2_control's update thread
+        *realtime.params(),
         # --- the controller (Fig. 9-11) ---
         Param(
             'design_rates',

@@ -28,6 +28,7 @@ import tty
 
 import numpy as np
 
+from pam_common.realtime import ThreadConfig
 from pam_sim import model
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
@@ -238,6 +239,12 @@ def serve(args):
         f'{args.watchdog * 1e3:.0f} ms, safe mode {args.safe_mode}',
         flush=True,
     )
+    # the firmware's loop: SCHED_FIFO, 1 ns timer slack, memory locked (a warning
+    # where refused), as the driver's and the controller's loop threads
+    rt = ThreadConfig(args.priority, args.cpu, not args.no_lock_memory).apply()
+    for w in rt.warnings:
+        print(f'board_emulator: {w}', flush=True)
+    print(f'board_emulator: loop thread {rt.summary()}', flush=True)
     slice_dt = period / slices
     next_t = time.monotonic()
     next_control = next_t
@@ -333,6 +340,11 @@ def main(argv=None):
     ap.add_argument('--safe-mode', choices=('hold', 'vent'), default='hold')
     ap.add_argument('--plant', default=None, help='plant YAML (default config/plant.yaml)')
     ap.add_argument('--seed', type=int, default=1)
+    ap.add_argument(
+        '--priority', type=int, default=50, help='SCHED_FIFO priority of the loop (0: normal)'
+    )
+    ap.add_argument('--cpu', type=int, default=-1, help='CPU to pin the loop to (-1: any)')
+    ap.add_argument('--no-lock-memory', action='store_true', help='do not mlockall')
     ap.add_argument('--position', type=float, default=1e-6, help='start position [m]')
     args, _ = ap.parse_known_args(argv)  # ignore --ros-args from ros2 run
     try:

@@ -24,6 +24,7 @@ import sys
 import threading
 import time
 
+import rclpy
 import serial
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
@@ -42,6 +43,8 @@ from pam_common.node import (
     diagnostics,
     run_node,
 )
+from pam_common.realtime import ThreadConfig
+from pam_common.sample_path import SamplePath
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
@@ -93,10 +96,21 @@ class DriverNode(LifecycleNode):
 
         self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
         self.pub_p = [self.create_publisher(FluidPressure, t, PAM_QOS) for t in topics.PRESSURES]
-        # the newest command only: a queue of them is a backlog of answers to samples
-        # long gone (a reliable 1000-deep input ran 1000 samples behind here)
-        self.create_subscription(
-            ValveCommand, topics.VALVE_COMMAND, self.on_command, COMMAND_QOS_REALTIME
+        # the newest command only (a queue of them is a backlog of answers to samples
+        # long gone: a reliable 1000-deep input ran 1000 samples behind here), taken
+        # in a real-time thread of its own, straight to the board (the executor
+        # cost 270 us a message)
+        self.rt = ThreadConfig.from_params(p)
+        self.rt_report = {}
+        self.command_path = SamplePath(
+            self,
+            'command_path',
+            ValveCommand,
+            topics.VALVE_COMMAND,
+            COMMAND_QOS_REALTIME,
+            self.on_command,
+            ThreadConfig.from_params(p),
+            on_configured=lambda rt: self.on_rt_configured('command path', rt),
         )
         self.create_subscription(Bool, topics.ESTOP, lambda m: m.data and self.estop('topic'), 10)
         self.create_service(Trigger, '~/estop', self.on_estop)
@@ -121,6 +135,7 @@ class DriverNode(LifecycleNode):
             f'driver_node: {p["port"]} at {self.rate:g} Hz, safe mode '
             f'{p["safe_mode"]}, autostart {p["autostart"]}'
         )
+        self.command_path.start()
         if p['autostart']:
             self.autostart_timer = self.create_timer(1.0, self.autostart)
             self.autostart()
@@ -201,14 +216,35 @@ class DriverNode(LifecycleNode):
             self.get_logger().warn(f'board not reachable: {exc}', throttle_duration_sec=2.0)
             return False
 
+    def on_rt_configured(self, what: str, rt: ThreadConfig):
+        key = what.replace(' ', '_')
+        self.rt_report.update({f'{key}_{k}': v for k, v in rt.applied.items()})
+        self.rt_report[f'{key}_warnings'] = '; '.join(rt.warnings)
+        for w in rt.warnings:
+            self.get_logger().warn(f'{what}: {w}')
+        self.get_logger().info(f'{what} thread: {rt.summary()}')
+
     def io_loop(self, connected=False):
+        self.on_rt_configured('I/O loop', self.rt.apply())
+        try:
+            self._io_loop(connected)
+        except Exception:
+            # the context went down under us at shutdown: not an error to print
+            if self.running and rclpy.ok():
+                raise
+
+    def _io_loop(self, connected):
         silent_since = None
+        lost = False
         while self.running:
             if not connected:
                 connected = self.connect()
                 if not connected:
                     time.sleep(0.2)  # retry period while the port is absent
                     continue
+                if lost:
+                    lost = False
+                    self.get_logger().info(f'board link back on {self.params["port"]}')
             try:
                 samples = self.board.read(timeout=2.0 / self.rate)
             except ConnectionError as exc:
@@ -216,7 +252,7 @@ class DriverNode(LifecycleNode):
                 with self.lock:
                     self.supervisor.board_silent = True
                 self.get_logger().error(f'board link lost: {exc}; reconnecting')
-                connected = False
+                connected, lost = False, True
                 continue
             now = time.monotonic()
             if not samples:
@@ -398,6 +434,7 @@ class DriverNode(LifecycleNode):
             values.update({f'refused_{k}': n for k, n in self.arbiter.refused.items()})
             values['valve_owner'] = self.arbiter.owner or ''
             values.update(self.compute.summary('compute'))
+            values.update(self.rt_report)
             message = sup.latched or (
                 f'{self.state_name}: valve safe'
                 if not self.active
@@ -414,6 +451,7 @@ class DriverNode(LifecycleNode):
 
 def main(args=None):
     def stop(node):
+        node.command_path.stop()
         node.close_board()  # leave the valve safe on the way out
 
     return run_node(

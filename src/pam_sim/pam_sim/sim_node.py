@@ -54,6 +54,8 @@ from pam_common.node import (
     diagnostics,
     run_node,
 )
+from pam_common.realtime import ThreadConfig
+from pam_common.sample_path import SamplePath
 from pam_common.stamps import ns_of, stamp_of
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
@@ -105,14 +107,25 @@ class SimNode(Node):
         self.pub_clock = (
             self.create_publisher(Clock, topics.CLOCK, 10) if mode == 'lockstep' else None
         )
-        # lockstep: every answer (one is in flight at a time); real time: the newest
-        # only, a queue of answers to samples long gone is a backlog, not a command
-        self.create_subscription(
-            ValveCommand,
-            topics.VALVE_COMMAND,
-            self.on_command,
-            PAM_QOS if mode == 'lockstep' else COMMAND_QOS_REALTIME,
-        )
+        # lockstep: every answer (one is in flight at a time), on the executor; real
+        # time: the newest only (a queue of answers to samples long gone is a backlog,
+        # not a command) in a real-time thread of its own (pam_common.sample_path)
+        self.rt = ThreadConfig.from_params(p)
+        self.rt_report = {}
+        self.command_path = None
+        if mode == 'lockstep':
+            self.create_subscription(ValveCommand, topics.VALVE_COMMAND, self.on_command, PAM_QOS)
+        else:
+            self.command_path = SamplePath(
+                self,
+                'command_path',
+                ValveCommand,
+                topics.VALVE_COMMAND,
+                COMMAND_QOS_REALTIME,
+                self.on_command,
+                ThreadConfig.from_params(p),
+                on_configured=lambda rt: self.on_rt_configured('command path', rt),
+            )
         if mode == 'lockstep':
             self.create_subscription(
                 UInt64, topics.RECORDER_PROGRESS, self.on_recorder_progress, 10
@@ -155,6 +168,8 @@ class SimNode(Node):
             target = self.realtime_loop if mode == 'realtime' else self.hosted_lockstep_loop
             self.thread = threading.Thread(target=target, name='sim_loop', daemon=True)
             self.thread.start()
+        if self.command_path is not None:
+            self.command_path.start()
         self.get_logger().info(
             f'sim_node: {mode} at {self.rate:g} Hz, controller '
             f'{"hosted (" + self.controller.variant + ")" if self.hosted else "external"}, '
@@ -310,7 +325,16 @@ class SimNode(Node):
                 return
 
     # --- realtime ---
+    def on_rt_configured(self, what: str, rt: ThreadConfig):
+        key = what.replace(' ', '_')
+        self.rt_report.update({f'{key}_{k}': v for k, v in rt.applied.items()})
+        self.rt_report[f'{key}_warnings'] = '; '.join(rt.warnings)
+        for w in rt.warnings:
+            self.get_logger().warn(f'{what}: {w}')
+        self.get_logger().info(f'{what} thread: {rt.summary()}')
+
     def realtime_loop(self):
+        self.on_rt_configured('loop', self.rt.apply())
         self.pacer.started = True
         period = self.period
         spin = self.spin_wait
@@ -430,6 +454,7 @@ class SimNode(Node):
             values.update(self.latency_window.summary('latency_window'))
             self.latency_window = Histogram()
         values.update(self.compute.summary('compute'))
+        values.update(self.rt_report)
         if self.mode == 'realtime':
             values.update(self.intervals.summary('interval'))
         level, message = DiagnosticStatus.OK, f'{self.mode} {self.rate:g} Hz'
@@ -449,6 +474,8 @@ class SimNode(Node):
 
     def stop(self):
         self.running = False
+        if self.command_path is not None:
+            self.command_path.stop()
         if self.thread is not None:
             self.thread.join(timeout=2.0)
         if self.hosted:

@@ -1,0 +1,172 @@
+"""Real-time configuration of a loop thread, as ros2_control configures its update
+thread (no rclpy).
+
+ros2_control_node puts its update thread under SCHED_FIFO at priority 50
+(``thread_priority``), can pin it to a CPU (``cpu_affinity``) and locks the
+process's memory (``lock_memory``), and where the OS refuses it warns and
+runs on with normal scheduling. The same here, plus the thread's timer slack
+at 1 ns: Linux lets a normal thread's sleep end up to 50 us late (the
+default slack) so that wake-ups can be merged, which alone is half a 10 kHz
+period. Scheduling, slack and affinity are set in the calling thread only
+(Linux applies them per thread), so the executor and DDS threads stay
+normal; memory locking is per process.
+
+Granting it on a rig (as ros2_control's docs say): a ``realtime`` group with
+``@realtime - rtprio 99`` and ``@realtime - memlock unlimited`` in
+/etc/security/limits.conf, the user in that group, then log in again; a
+PREEMPT_RT kernel for the tightest latencies.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import os
+from dataclasses import dataclass, field
+
+from .schema import Param
+
+PR_SET_TIMERSLACK, PR_GET_TIMERSLACK = 29, 30
+MCL_CURRENT, MCL_FUTURE = 1, 2
+GRANT = (
+    'to grant it: a "realtime" group with "@realtime - rtprio 99" and "@realtime - memlock '
+    'unlimited" in /etc/security/limits.conf, the user in it, log in again'
+)
+
+_libc = None
+
+
+def libc():
+    global _libc
+    if _libc is None:
+        _libc = ctypes.CDLL(ctypes.util.find_library('c') or 'libc.so.6', use_errno=True)
+    return _libc
+
+
+def params() -> tuple:
+    """The real-time parameters of every node with a loop thread (one definition)."""
+    return (
+        Param(
+            'thread_priority',
+            int,
+            50,
+            '',
+            'SCHED_FIFO priority of the loop thread (ros2_control\'s default 50); 0: normal '
+            'scheduling. Refused by the OS: a warning, and the loop runs normally',
+            0,
+            99,
+        ),
+        Param(
+            'cpu_affinity',
+            int,
+            -1,
+            '',
+            'CPU the loop thread is pinned to; -1: any',
+            -1,
+            1023,
+        ),
+        Param(
+            'lock_memory',
+            bool,
+            True,
+            '',
+            'mlockall the process (no page fault in the loop); refused: a warning',
+        ),
+        Param(
+            'timer_slack',
+            int,
+            1,
+            'ns',
+            'timer slack of the loop thread (Linux default 50000: sleeps end up to 50 us late)',
+            1,
+            1000000,
+        ),
+    )
+
+
+@dataclass
+class ThreadConfig:
+    """What a loop thread asked for, what it got, and what was refused."""
+
+    priority: int = 50
+    cpu: int = -1
+    lock_memory: bool = True
+    timer_slack_ns: int = 1
+    applied: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)
+
+    @classmethod
+    def from_params(cls, p: dict) -> ThreadConfig:
+        return cls(p['thread_priority'], p['cpu_affinity'], p['lock_memory'], p['timer_slack'])
+
+    def apply(self) -> ThreadConfig:
+        """Configure the calling thread; never raises: refusals become warnings."""
+        self.warnings = []
+        if self.timer_slack_ns > 0:
+            if libc().prctl(PR_SET_TIMERSLACK, ctypes.c_ulong(self.timer_slack_ns), 0, 0, 0):
+                self.warnings.append(f'timer slack {self.timer_slack_ns} ns refused')
+        if self.priority > 0:
+            try:
+                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(self.priority))
+            except (PermissionError, OSError) as exc:
+                self.warnings.append(
+                    f'SCHED_FIFO priority {self.priority} refused ({exc.strerror}); the loop '
+                    f'runs with normal scheduling; {GRANT}'
+                )
+        if self.cpu >= 0:
+            try:
+                os.sched_setaffinity(0, {self.cpu})
+            except OSError as exc:
+                self.warnings.append(
+                    f'CPU affinity {self.cpu} refused ({exc.strerror}; CPUs here: '
+                    f'{sorted(os.sched_getaffinity(0))})'
+                )
+        if self.lock_memory:
+            if libc().mlockall(MCL_CURRENT | MCL_FUTURE):
+                err = ctypes.get_errno()
+                self.warnings.append(
+                    f'lock_memory refused ({os.strerror(err)}); pages may fault in the loop; '
+                    f'{GRANT}'
+                )
+        self.applied = effective()
+        return self
+
+    def summary(self) -> str:
+        a = self.applied
+        return (
+            f'{a.get("policy", "?")} priority {a.get("priority", "?")}, timer slack '
+            f'{a.get("timer_slack_ns", "?")} ns, CPUs {a.get("cpus", "?")}, memory '
+            f'{"locked" if a.get("memory_locked") else "not locked"}'
+        )
+
+
+POLICIES = {
+    getattr(os, n): n.removeprefix('SCHED_')
+    for n in ('SCHED_OTHER', 'SCHED_FIFO', 'SCHED_RR', 'SCHED_BATCH', 'SCHED_IDLE')
+    if hasattr(os, n)
+}
+
+
+def effective() -> dict:
+    """The calling thread's scheduling as the OS reports it (read back, not assumed)."""
+    policy = os.sched_getscheduler(0)
+    slack = libc().prctl(PR_GET_TIMERSLACK, 0, 0, 0, 0)
+    return dict(
+        policy=POLICIES.get(policy, str(policy)),
+        priority=os.sched_getparam(0).sched_priority,
+        timer_slack_ns=int(slack),
+        cpus=','.join(str(c) for c in sorted(os.sched_getaffinity(0))),
+        memory_locked=memory_locked(),
+    )
+
+
+def memory_locked() -> bool:
+    """VmLck of this process above zero (mlockall took effect)."""
+    try:
+        with open('/proc/self/status') as f:
+            for line in f:
+                if line.startswith('VmLck:'):
+                    return int(line.split()[1]) > 0
+    except OSError:
+        pass
+    return False

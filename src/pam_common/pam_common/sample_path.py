@@ -1,0 +1,108 @@
+"""A hot-path subscription served by a real-time thread of its own, not the executor.
+
+rclpy's executor costs about 270 us a message on this machine (it rebuilds
+its wait set from every entity of the node, actions and services included,
+on every wake-up), a quarter of a 1 kHz period per hop; controller_node
+answering a driver took 1.25 periods at the median and the proposed 1 kHz
+design went unstable. Here one subscription lives on a small node of its
+own (no parameter services, no rosout) that no executor spins; a thread
+configured as ros2_control configures its update thread
+(pam_common.realtime) waits on a wait set holding that subscription alone
+and calls the callback with each message (``newest_only``: with the newest
+of those waiting, so a thread that fell behind answers the present).
+rclpy's own ``wait_for_message`` waits the same way.
+"""
+
+from __future__ import annotations
+
+import threading
+
+import rclpy
+from rclpy.guard_condition import GuardCondition
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+
+from .realtime import ThreadConfig
+
+
+class SamplePath:
+    def __init__(
+        self,
+        owner,
+        suffix: str,
+        msg_type,
+        topic: str,
+        qos,
+        callback,
+        rt: ThreadConfig | None = None,
+        newest_only: bool = True,
+        on_configured=None,
+    ):
+        self.owner, self.msg_type, self.callback = owner, msg_type, callback
+        self.rt, self.newest_only, self.on_configured = rt, newest_only, on_configured
+        self.node = rclpy.create_node(
+            f'{owner.get_name()}_{suffix}',
+            namespace=owner.get_namespace(),
+            context=owner.context,
+            start_parameter_services=False,
+            enable_rosout=False,
+        )
+        self.sub = self.node.create_subscription(msg_type, topic, lambda _: None, qos)
+        self.wake = GuardCondition(None, None, context=owner.context)
+        self.running = False
+        self.thread = None
+        self.messages = 0
+
+    def create_publisher(self, *args, **kwargs):
+        """A publisher on the path's node (published from the path's thread)."""
+        return self.node.create_publisher(*args, **kwargs)
+
+    def start(self) -> None:
+        self.running = True
+        self.thread = threading.Thread(
+            target=self._run, name=f'{self.node.get_name()}', daemon=True
+        )
+        self.thread.start()
+
+    def stop(self) -> None:
+        self.running = False
+        try:
+            self.wake.trigger()
+        except Exception:  # the context is already down
+            pass
+        if self.thread is not None and self.thread is not threading.current_thread():
+            self.thread.join(timeout=2.0)
+
+    def _run(self) -> None:
+        if self.rt is not None:
+            self.rt.apply()
+            if self.on_configured is not None:
+                self.on_configured(self.rt)
+        context = self.owner.context
+        wait_set = _rclpy.WaitSet(1, 1, 0, 0, 0, 0, context.handle)
+        handle, msg_type = self.sub.handle, self.msg_type
+        try:
+            while self.running and context.ok():
+                wait_set.clear_entities()
+                wait_set.add_subscription(handle)
+                wait_set.add_guard_condition(self.wake.handle)
+                wait_set.wait(100_000_000)  # 0.1 s: shutdown is noticed by the guard
+                if not self.running:
+                    break
+                if handle.pointer not in wait_set.get_ready_entities('subscription'):
+                    continue
+                newest = None
+                while True:
+                    taken = handle.take_message(msg_type, False)
+                    if taken is None:
+                        break
+                    if self.newest_only:
+                        newest = taken[0]
+                    else:
+                        self.messages += 1
+                        self.callback(taken[0])
+                if newest is not None:
+                    self.messages += 1
+                    self.callback(newest)
+        except Exception:
+            if self.running and context.ok():
+                raise
