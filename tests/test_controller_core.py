@@ -215,3 +215,16 @@ def test_a_refusal_message_is_cleared_by_the_next_accepted_target():
     assert loop.check_goal(float('nan')) and loop.message.startswith('rejected goal')
     loop.offer_target(0, 0.2e-3)
     assert loop.message == ''
+
+
+def test_commands_that_do_not_act_are_noticed_while_moving():
+    from pam_controller.applied import AppliedWatch
+
+    w = AppliedWatch(100)
+    assert w.check(1000, 0, moving=False) == 0  # idle: nothing to notice
+    assert w.check(1050, 1049, moving=True) == 0  # applied one sample behind
+    assert w.check(1101, 1049, moving=True) == 0  # 52 samples: within the limit
+    assert w.check(1150, 1049, moving=True) == 101  # beyond it: reported
+    w.reset()
+    assert w.check(5000, 1049, moving=True) == 0  # afresh from the next sample
+    assert w.check(5101, 1049, moving=True) == 101  # never applied since

@@ -5,6 +5,7 @@ import math
 import os
 import signal
 import socket
+import subprocess
 import time
 
 import numpy as np
@@ -420,3 +421,47 @@ def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, t
     assert 'FAULT' in states[-1].message
     status, _ = wait_board(board, lambda s: abs(s['valve_voltage']) < 1e-3, 2.0, 'a safe valve')
     assert abs(status['position'] - 0.3e-3) < 0.5e-3  # it did not run off to a stop
+
+
+def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
+    processes, ros_env, ros_node, tmp_path
+):
+    """The README's rig quick start, in real time: board_emulator, driver_node and
+    controller_node (the proposed 1 kHz design, all defaults), then
+    `pam target 0.3mm`. The command path is newest-only and off the executor in
+    every node (a reliable 1000-deep command queue in the driver answered 1000
+    samples late, and the executor's 270 us a hop made the loop unstable)."""
+    from pam_msgs.msg import ControllerState
+
+    board = Board(processes, tmp_path)
+    processes.start(
+        'driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}')
+    )
+    processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    states = []
+    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    out = subprocess.run(
+        ros2run('pam_cli', 'pam', '--wait', '60s', 'target', '0.3mm', '--watch', '4s'),
+        capture_output=True,
+        text=True,
+        env=ros_env,
+        timeout=120,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert 'applied' in out.stdout and 'max |error| over the last second' in out.stdout
+    spin_until(ros_node, lambda: len(states) > 500, 30, 'the states')
+    errors = np.abs([s.error for s in states[-500:]])
+    assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
+    assert states[-1].target == 0.3e-3
+    # judged by the median: a stall of this machine can hold the emulated valve
+    assert np.median(errors) < 1e-6, (np.median(errors), errors.max())
+
+
+def test_the_emulator_names_the_fault_form_and_cleans_up_its_files(processes, tmp_path):
+    board = Board(processes, tmp_path)
+    assert board.ask('stall') == {'ok': False, 'error': 'stall needs SECONDS, e.g. "stall 0.5"'}
+    assert 'accepted: corrupt SECONDS' in board.ask('freeze 1')['error']
+    assert board.ask('stall 0.01')['ok']
+    processes.stop('board')  # SIGINT, as Ctrl-C
+    assert board.proc.returncode == 0
+    assert not os.path.lexists(board.link) and not os.path.lexists(board.ctl)

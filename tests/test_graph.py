@@ -282,3 +282,33 @@ def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(proce
     before = [m for m in samples if stamp(m) < at - 1e-9]
     assert abs(first.position - 0.2e-3) < 1e-9 and abs(stamp(first) - at) < 1e-6
     assert all(abs(m.position) < 0.1e-3 for m in before[-200:])  # no earlier jump
+
+
+def test_commands_the_valve_refuses_latch_fault_with_the_reason(processes, ros_node):
+    """No silent stall: the sim takes commands from another source only (as after a
+    second controller claimed the valve, or with every answer refused as stale),
+    so this controller's answers never show in EncoderSample.applied_sequence;
+    moving, it latches FAULT with the reason within command_ack_timeout instead
+    of sitting in FOLLOWING with a constant error."""
+    processes.start(
+        'sim',
+        ros2run(
+            'pam_sim',
+            'sim_node',
+            '--ros-args',
+            '-p',
+            'clock_mode:=realtime',
+            '-p',
+            'command_source:=/another_controller',
+        ),
+    )
+    processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    states, pub = controller_probe(ros_node, 'the loop')
+    samples = []
+    ros_node.create_subscription(EncoderSample, '/pam/encoder', samples.append, 10)
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 20, 'the FAULT')
+    message = states[-1].message
+    assert "applied none of this controller's commands" in message, message
+    assert 'refused as stale or as not the owner' in message
+    assert samples and samples[-1].applied_sequence == 0

@@ -12,10 +12,14 @@ from pam_msgs.msg import EncoderSample
 
 
 def encoder_sample(
-    stamp, frame_id: str, sequence: int, counts: int, resolution: float
+    stamp, frame_id: str, sequence: int, counts: int, resolution: float, applied: int = 0
 ) -> EncoderSample:
     msg = EncoderSample(
-        sequence=sequence, counts=counts, position=counts * resolution, resolution=resolution
+        sequence=sequence,
+        counts=counts,
+        position=counts * resolution,
+        resolution=resolution,
+        applied_sequence=applied,
     )
     msg.header.stamp = stamp
     msg.header.frame_id = frame_id

@@ -19,7 +19,7 @@ from rclpy.exceptions import ParameterUninitializedException
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from .schema import Schema, SchemaError
+from .schema import STANDARD_PARAMETERS, Schema, SchemaError
 
 # QoS of the /pam sample topics on every node: reliable, so that lockstep never
 # waits for a lost sample and the recorder sees every message; keep last 1000
@@ -61,8 +61,6 @@ LATCHED_QOS = QoSProfile(
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
 
-# parameters every rclpy node has, and per-topic QoS overrides
-STANDARD_PARAMETERS = ('use_sim_time', 'start_type_description_service')
 _UNSET = {
     float: Parameter.Type.DOUBLE,
     int: Parameter.Type.INTEGER,
@@ -108,6 +106,7 @@ def declare(node, schema: Schema, defaults: Mapping | None = None) -> dict:
     the values validated as a whole. Raises SchemaError with the reason."""
     defaults = dict(defaults or {})
     refuse_unknown_overrides(node, schema)
+    widen_integer_overrides(node, schema)
     # the values as they will be, checked as a whole before anything is declared,
     # so that a bad value is refused with the schema's message (what is accepted)
     given = {n: v.value for n, v in (getattr(node, '_parameter_overrides', {}) or {}).items()}
@@ -133,6 +132,24 @@ def declare(node, schema: Schema, defaults: Mapping | None = None) -> dict:
                 value = [str(v) if p.item is str else float(v) for v in value]
             node.declare_parameter(p.name, value, descriptor(p))
     return schema.validate(current(node, schema))
+
+
+def widen_integer_overrides(node, schema: Schema) -> None:
+    """`-p rate:=2000` gives rclpy an INTEGER, which it refuses for a DOUBLE
+    parameter; a person who typed 2000 Hz meant 2000.0."""
+    overrides = getattr(node, '_parameter_overrides', None)
+    if not overrides:
+        return
+    for name, value in list(overrides.items()):
+        if name in schema and value.type_ == Parameter.Type.INTEGER:
+            p = schema[name]
+            if p.type is float:
+                overrides[name] = Parameter(name, Parameter.Type.DOUBLE, float(value.value))
+        elif name in schema and value.type_ == Parameter.Type.INTEGER_ARRAY:
+            if schema[name].type is list and schema[name].item is float:
+                overrides[name] = Parameter(
+                    name, Parameter.Type.DOUBLE_ARRAY, [float(v) for v in value.value]
+                )
 
 
 def current(node, schema: Schema) -> dict:

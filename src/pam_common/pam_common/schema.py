@@ -24,6 +24,9 @@ from typing import Any, Iterable, Mapping
 
 import yaml
 
+# the parameters every rclpy node has
+STANDARD_PARAMETERS = ('use_sim_time', 'start_type_description_service')
+
 REQUIRED = object()  # a default that says: no default, the value must be given
 ABSENT = None  # an optional parameter that may be left out
 
@@ -141,7 +144,9 @@ class Schema:
     def unknown_message(self, names: list[str], where: str = '') -> str:
         parts = []
         for name in names:
-            near = difflib.get_close_matches(name, list(self.by_name), n=1, cutoff=0.5)
+            # rclpy's own parameters are candidates too: 'use_sim_tme' means use_sim_time
+            candidates = list(self.by_name) + list(STANDARD_PARAMETERS)
+            near = difflib.get_close_matches(name, candidates, n=1, cutoff=0.5)
             parts.append(f'{name!r}' + (f' (did you mean {near[0]!r}?)' if near else ''))
         return (
             f'{where}unknown parameter{"s" if len(names) > 1 else ""} of {self.node}: '

@@ -31,6 +31,7 @@ from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from . import core
+from .applied import AppliedWatch
 from .config import ConfigError, check_design_rate, default_config_file, load_config_dict
 from .interface import ControllerInterface, controller_values
 from .loop import ControllerLoop
@@ -100,6 +101,7 @@ class ControllerNode(Node):
         self.name = self.get_fully_qualified_name()
         self.owner = ''
         self.create_subscription(String, topics.VALVE_OWNER, self.on_owner, LATCHED_QOS)
+        self.applied = AppliedWatch(round(values['command_ack_timeout'] * self.sample_rate))
         self.encoder_gaps = 0
         self.gap_at = None
         self.last_sample_wall = None
@@ -136,6 +138,20 @@ class ControllerNode(Node):
         u = self.loop.on_sample(ns_of(msg.header.stamp), msg.position)
         if u is None:
             return
+        if self.loop.ctrl.phase == core.PHASE_FAULT:
+            self.applied.reset()  # counted afresh once the fault is cleared
+        lag = self.applied.check(msg.sequence, msg.applied_sequence, self.loop.ctrl.moving)
+        if lag:
+            self.loop.fault(
+                f'FAULT: the valve has applied none of this controller\'s commands for {lag} '
+                f'samples ({lag * self.period * 1e3:.0f} ms, limit '
+                f'{self.applied.limit * self.period * 1e3:.0f} ms; the last applied answers '
+                f'sample {msg.applied_sequence}, this is {msg.sequence}): refused as stale or '
+                'as not the owner, held safe, or lost; see the executor\'s /diagnostics '
+                '(refused_*, last refused); safe valve command until ~/clear_fault'
+            )
+            self.get_logger().error(self.loop.message)
+            u = self.loop.ctrl.config.safe_voltage
         self.last_sample_wall = time.monotonic()
         cmd = ValveCommand(
             voltage=u,

@@ -12,6 +12,8 @@ queued to the loop thread without a lock (pam_controller.interface).
 
 from __future__ import annotations
 
+from rclpy.parameter import Parameter
+
 from pam_common.hosting import HostedController
 from pam_common.node import descriptor
 from pam_common.schema import read_parameter_file
@@ -41,6 +43,12 @@ class PaperController(HostedController):
                     value = [float(v) for v in value]
                 elif p.type is float:
                     value = float(value)
+                    given = overrides.get(PREFIX + p.name)
+                    if given is not None and given.type_ == Parameter.Type.INTEGER:
+                        # -p hosted.proposed.kp:=4 meant 4.0
+                        overrides[PREFIX + p.name] = Parameter(
+                            PREFIX + p.name, Parameter.Type.DOUBLE, float(given.value)
+                        )
                 node.declare_parameter(PREFIX + p.name, value, descriptor(p))
                 if PREFIX + p.name in overrides:
                     values[p.name] = node.get_parameter(PREFIX + p.name).value

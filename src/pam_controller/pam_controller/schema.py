@@ -20,6 +20,7 @@ NODE_ONLY = (
     'sample_rate',
     'lockstep_encoder_timeout',
     'allow_other_rate',
+    'command_ack_timeout',
     *(p.name for p in realtime.params()),
 )
 
@@ -65,6 +66,16 @@ CONTROLLER_SCHEMA = Schema(
             '',
             'run a controller file at a sample_rate it was not designed for (design_rates) '
             'with a warning instead of refusing to start',
+        ),
+        Param(
+            'command_ack_timeout',
+            float,
+            0.1,
+            's',
+            'while moving: FAULT when the valve executor has applied none of this '
+            'controller\'s commands for this long (EncoderSample.applied_sequence); 0: off',
+            0.0,
+            10.0,
         ),
         # real time (not lockstep): the sample path's thread, as ros2_control's update thread
         *realtime.params(),

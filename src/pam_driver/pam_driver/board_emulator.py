@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import socket
 import sys
 import time
@@ -314,11 +315,25 @@ def serve_control(ctl, clients, board, port, now):
                 port.close()
                 board.disconnected_until = now + float(words[1])
             c.sendall(json.dumps({'ok': True, 'fault': words[0]}).encode() + b'\n')
+        elif words[0] in ('corrupt', 'drop', 'stall', 'disconnect'):
+            c.sendall(
+                json.dumps(
+                    {'ok': False, 'error': f'{words[0]} needs SECONDS, e.g. "{words[0]} 0.5"'}
+                ).encode()
+                + b'\n'
+            )
         elif words[0] == 'status':
             c.sendall(json.dumps(board.status()).encode() + b'\n')
         else:
             c.sendall(
-                json.dumps({'ok': False, 'error': f'unknown command {line!r}'}).encode() + b'\n'
+                json.dumps(
+                    {
+                        'ok': False,
+                        'error': f'unknown command {line!r}; accepted: corrupt SECONDS, drop '
+                        'SECONDS, stall SECONDS, disconnect SECONDS, status',
+                    }
+                ).encode()
+                + b'\n'
             )
 
 
@@ -346,11 +361,22 @@ def main(argv=None):
     ap.add_argument('--cpu', type=int, default=-1, help='CPU to pin the loop to (-1: any)')
     ap.add_argument('--no-lock-memory', action='store_true', help='do not mlockall')
     ap.add_argument('--position', type=float, default=1e-6, help='start position [m]')
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if any(a.startswith('--describe-parameters') for a in argv):
+        # not a ROS node: its settings are these options
+        print(ap.format_help())
+        return 0
     args, _ = ap.parse_known_args(argv)  # ignore --ros-args from ros2 run
+    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
     try:
         serve(args)
     except KeyboardInterrupt:
-        return 0
+        pass
+    finally:
+        # the link and the socket name a board that is gone
+        for path in (args.link, args.control):
+            if path and os.path.lexists(path):
+                os.unlink(path)
     return 0
 
 

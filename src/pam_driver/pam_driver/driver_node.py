@@ -124,6 +124,7 @@ class DriverNode(LifecycleNode):
         self.board_counter = [(0, 0)] * 1024  # our sample sequence -> the board's counter
         self.last = (0.0, 0.0, 0.0)  # position, p1, p2 of the last sample
         self.sequence = 0
+        self.applied_sequence = 0  # the sample the last command sent to the board answers
         self.stats = dict(samples=0, timeouts=0, disconnects=0, limit_hits=0)
         self.window = (time.monotonic(), 0)
         self.state_name = 'unconfigured'
@@ -315,7 +316,12 @@ class DriverNode(LifecycleNode):
 
     def publish_sample(self, stamp, seq, raw, p1, p2):
         msg = encoder_sample(
-            stamp, self.frame_id, seq, self.encoder.counts(raw), self.encoder.resolution
+            stamp,
+            self.frame_id,
+            seq,
+            self.encoder.counts(raw),
+            self.encoder.resolution,
+            self.applied_sequence,
         )
         self.pub_enc.publish(msg)
         for pub, p, sensor in zip(self.pub_p, (p1, p2), self.sensors, strict=True):
@@ -381,6 +387,7 @@ class DriverNode(LifecycleNode):
                 self.board.command(
                     self.dac.counts(u), counter if seq == msg.answered_sequence else 0
                 )
+            self.applied_sequence = msg.answered_sequence
         except ConnectionError:
             pass  # the I/O loop notices and reconnects
 

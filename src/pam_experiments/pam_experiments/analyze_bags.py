@@ -20,7 +20,14 @@ def analyze(bags, out: Path | None, note: str = ''):
         data = read_bag(bag, store)
         runs = runs_from_bag(data)
         if not runs:
-            raise ValueError(f'{bag}: no complete run (no run_start/run_end events) in the bag')
+            raise ValueError(
+                f'{bag}: no complete run (no run_start/run_end events on '
+                '/pam/experiment/events) in the bag. analyze judges runs that a protocol '
+                'runner marked: record with `ros2 run pam_experiments recorder --ros-args -p '
+                'bag:=DIR` while `ros2 run pam_experiments positioning` (or `make '
+                'positioning`) runs the experiment; a bag of hand-sent targets has no runs '
+                'to judge (tracking bags: `make tracking ARGS="--analyze BAG"`)'
+            )
         results += runs
     rows = summarize(results)
     files = write_report(out, results, [Path(b) for b in bags], note) if out else []

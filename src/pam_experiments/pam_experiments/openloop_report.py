@@ -258,42 +258,43 @@ def main(argv=None):
     fit = t3['fit']
     k = MPA / MM
     print(f'Simulator calibration against the paper (plant: {args.plant or default_plant_file()})')
-    print(f'{"id":<4}{"observation":<46}{"paper":<26}{"simulator"}')
-    print(f'{"T1":<4}{"static x-u monotone":<46}{"yes":<26}{"yes" if t1["monotone"] else "NO"}')
+    print(f'{"id":<4}{"observation":<46}{"paper":<28}{"simulator"}')
+    print(f'{"T1":<4}{"static x-u monotone":<46}{"yes":<28}{"yes" if t1["monotone"] else "NO"}')
     print(
-        f'{"":<4}{"x at u = -1.2 / +1.2 V [mm]":<46}{"about -1.5 / +1.5 (Fig. 4)":<26}'
+        f'{"":<4}{"x at u = -1.2 / +1.2 V [mm]":<46}{"about -1.5 / +1.5 (Fig. 4)":<28}'
         f'{t1["x_range_mm"][0]:+.3f} / {t1["x_range_mm"][1]:+.3f}'
     )
     print(
-        f'{"":<4}{"gain |u|<=0.3 V / beyond 1.2 V [mm/V]":<46}{"saturates beyond 1.2 V":<26}'
+        f'{"":<4}{"gain |u|<=0.3 V / beyond 1.2 V [mm/V]":<46}{"saturates beyond 1.2 V":<28}'
         f'{t1["gain_centre_mm_per_v"]:.3f} / {t1["gain_saturated_mm_per_v"]:.3f}'
     )
     print(
-        f'{"":<4}{"up/down hysteresis of x [um]":<46}{"(not given)":<26}{t1["hysteresis_um"]:.1f}'
+        f'{"":<4}{"up/down hysteresis of x [um]":<46}{"(not given)":<28}{t1["hysteresis_um"]:.1f}'
     )
     worst_os = max(s['overshoot_percent'] for s in t2)
     worst_rev = max(s['reversals'] for s in t2)
     print(
-        f'{"T2":<4}{"open-loop steps: max overshoot [%]":<46}{"0 (no overshoot)":<26}'
+        f'{"T2":<4}{"open-loop steps: max overshoot [%]":<46}{"0 (no overshoot)":<28}'
         f'{worst_os:.2f}'
     )
     print(
-        f'{"":<4}{"open-loop steps: direction reversals":<46}{"0 (no vibration)":<26}{worst_rev}'
+        f'{"":<4}{"open-loop steps: direction reversals":<46}{"0 (no vibration)":<28}{worst_rev}'
     )
     print(
-        f'{"T3":<4}{"amplitude relation slope [MPa/mm]":<46}{"0.4":<26}'
+        f'{"T3":<4}{"amplitude relation slope [MPa/mm]":<46}{"0.4":<28}'
         f'{fit.slope / k:.3f} +/- {fit.slope_stderr / k:.3f}'
     )
     print(
-        f'{"":<4}{"dead zone [MPa]":<46}{"0.002":<26}'
+        f'{"":<4}{"dead zone [MPa]":<46}{"0.002":<28}'
         f'{fit.dead_zone / MPA:.4f} +/- {fit.dead_zone_stderr / MPA:.4f}'
     )
     freq = ', '.join(f'{f:g} Hz {t3["by_frequency"][f].slope / k:.3f}' for f in SWEEP_FREQUENCIES)
     offs = ', '.join(f'{o:+.1f} V {t3["by_offset"][o].slope / k:.3f}' for o in SWEEP_OFFSETS)
-    print(f'{"":<4}{"slope by frequency [MPa/mm]":<46}{"independent":<26}{freq}')
-    print(f'{"":<4}{"slope by offset (position) [MPa/mm]":<46}{"independent":<26}{offs}')
+    print(f'{"":<4}{"slope by frequency [MPa/mm]":<46}{"independent":<28}{freq}')
+    print(f'{"":<4}{"slope by offset (position) [MPa/mm]":<46}{"independent":<28}{offs}')
     print(
-        'T4-T6 (closed loop, needs the controller): python -m pam_experiments.closed_loop_targets'
+        'T4-T6 are closed-loop targets (sim and controller together): next, from '
+        'python -m pam_experiments.closed_loop_targets'
     )
     print('figures: ' + ', '.join(str(f) for f in files))
 

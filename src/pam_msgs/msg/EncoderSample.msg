@@ -19,3 +19,10 @@ float64 position
 
 # Size of one count [m]; 1.0e-7 on the paper's rig.
 float64 resolution
+
+# The sequence of the sample that the last valve command this source applied
+# answers (ValveCommand.answered_sequence); 0 while none was applied. A
+# controller whose answers stop showing here knows that its commands do not
+# act (refused as stale or as not the owner, the valve held safe, lost), and
+# says so instead of waiting silently.
+uint64 applied_sequence

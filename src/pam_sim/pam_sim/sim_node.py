@@ -136,6 +136,7 @@ class SimNode(Node):
         self.add_on_set_parameters_callback(self.on_set_parameters)
 
         self.lock = threading.Lock()  # external: the command, between two threads
+        self.applied_sequence = 0  # the sample the last applied command answers
         self.stats = dict(
             samples=0,
             commands=0,
@@ -227,7 +228,12 @@ class SimNode(Node):
     def publish_sample(self, stamp, seq: int) -> EncoderSample:
         sim = self.sim
         msg = encoder_sample(
-            stamp, self.frame_id, seq, sim.counts, self.plant.params.encoder_resolution
+            stamp,
+            self.frame_id,
+            seq,
+            sim.counts,
+            self.plant.params.encoder_resolution,
+            seq if self.hosted else self.applied_sequence,
         )
         self.pub_encoder.publish(msg)
         variance = self.plant.params.pressure_noise**2
@@ -261,6 +267,7 @@ class SimNode(Node):
             )
         with self.lock:
             self.sim.command = u
+            self.applied_sequence = msg.answered_sequence
             self.stats['commands'] += 1
         seq, sent = self.sent_at[msg.answered_sequence % len(self.sent_at)]
         if msg.answered_sequence and seq == msg.answered_sequence:

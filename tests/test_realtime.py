@@ -1,0 +1,67 @@
+"""The real-time thread configuration (pam_common.realtime): applied where the OS
+permits it, read back from the OS, and refused with one warning that says how to
+grant it where it does not. No timing is asserted."""
+
+import json
+import os
+import resource
+import subprocess
+import sys
+import threading
+
+import pytest
+
+from pam_common.realtime import ThreadConfig, effective
+
+PERMITTED = os.geteuid() == 0 or resource.getrlimit(resource.RLIMIT_RTPRIO)[0] >= 50
+
+
+def in_thread(config: ThreadConfig) -> tuple[ThreadConfig, dict]:
+    out = {}
+
+    def run():
+        config.apply()
+        out['after'] = effective()
+
+    t = threading.Thread(target=run)
+    t.start()
+    t.join()
+    return config, out['after']
+
+
+@pytest.mark.skipif(not PERMITTED, reason='SCHED_FIFO is not permitted to this user')
+def test_the_loop_thread_gets_fifo_and_1ns_slack_and_the_caller_stays_normal():
+    before = effective()
+    config, after = in_thread(ThreadConfig(priority=50, cpu=0, lock_memory=False))
+    assert not config.warnings, config.warnings
+    assert after['policy'] == 'FIFO' and after['priority'] == 50
+    # (kernels from 6.7 give SCHED_FIFO threads no slack at all: 0)
+    assert after['timer_slack_ns'] <= 1 and after['cpus'] == '0'
+    # per thread: this (the executor's) thread keeps its scheduling
+    assert effective()['policy'] == before['policy'] and effective()['priority'] == 0
+    assert config.summary().startswith('FIFO priority 50, timer slack ')
+
+
+def test_priority_0_leaves_normal_scheduling():
+    config, after = in_thread(ThreadConfig(priority=0, lock_memory=False))
+    assert after['policy'] == 'OTHER' and after['priority'] == 0 and not config.warnings
+
+
+REFUSED = """
+import json, os
+from pam_common.realtime import ThreadConfig
+os.setgid(65534); os.setuid(65534)  # nobody: no rtprio, a small memlock limit
+c = ThreadConfig(priority=50, cpu=-1, lock_memory=True).apply()
+print(json.dumps(dict(warnings=c.warnings, applied=c.applied)))
+"""
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason='needs root to become an unprivileged user')
+def test_a_refused_configuration_warns_how_to_grant_it_and_runs_normally():
+    out = subprocess.run([sys.executable, '-c', REFUSED], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    r = json.loads(out.stdout)
+    assert r['applied']['policy'] == 'OTHER'
+    fifo = [w for w in r['warnings'] if w.startswith('SCHED_FIFO priority 50 refused')]
+    assert fifo and 'rtprio' in fifo[0] and 'limits.conf' in fifo[0]
+    assert r['applied']['timer_slack_ns'] == 1  # slack needs no privilege
