@@ -5,10 +5,11 @@ SHELL := /bin/bash
 IN_ENV := source env.sh &&
 PYTEST_ARGS ?=
 
-.PHONY: help setup build lint test bench margin disturbance campaign tracking calibrate-sim calibrate resolution positioning table2 clean lock
+.PHONY: help setup build lint test test-fast bench margin disturbance campaign tracking calibrate-sim calibrate resolution positioning table2 clean lock
 
 help:
 	@echo "make test          set up (venv, wheels, colcon build), lint, and run the tests"
+	@echo "make test-fast     the tests that start no process (under 2 minutes): iterate on these"
 	@echo "make lint          ruff (E, F, I, B; line length 99, as ament_flake8)"
 	@echo "make positioning   the main job: a positioning experiment on the simulator graph, recorded, Table 2 and figures"
 	@echo "                   (ARGS=--full: the paper protocol, 7 targets x 20 runs; ARGS=--help for the options)"
@@ -34,6 +35,10 @@ lint: build
 
 test: build lint
 	@$(IN_ENV) python -m pytest tests $(PYTEST_ARGS)
+
+# the tier that starts no process (the rest is marked graph; conftest keeps it so)
+test-fast: build lint
+	@$(IN_ENV) python -m pytest tests -m "not graph" $(PYTEST_ARGS)
 
 bench: build
 	@$(IN_ENV) python -m pam_experiments.bench && \

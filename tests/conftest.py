@@ -8,6 +8,7 @@ test's own node), never on fixed sleeps.
 
 import itertools
 import os
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -22,6 +23,26 @@ sys.path.insert(0, str(ROOT / 'tests'))
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 os.environ.pop('ROS_STATIC_PEERS', None)
 _domain_ids = itertools.count((os.getpid() * 7) % 90 + 1)
+
+
+@pytest.fixture(autouse=True)
+def _process_tier(request, monkeypatch):
+    """Keeps the tiers honest: a test that starts a process must be marked
+    ``graph`` (``make test-fast`` runs the others, in one process)."""
+    started = []
+    real_init = subprocess.Popen.__init__
+
+    def init(self, *args, **kwargs):
+        started.append(args[0] if args else kwargs.get('args'))
+        real_init(self, *args, **kwargs)
+
+    monkeypatch.setattr(subprocess.Popen, '__init__', init)
+    yield
+    if started and request.node.get_closest_marker('graph') is None:
+        pytest.fail(
+            f'{request.node.nodeid} starts a process ({started[0]!r}) but is not marked '
+            '@pytest.mark.graph (make test-fast must start none)'
+        )
 
 
 @pytest.fixture
@@ -129,3 +150,10 @@ def controller_probe(node, what='the loop', min_states=5, timeout=60):
         node, lambda: len(states) > min_states and pub.get_subscription_count() > 0, timeout, what
     )
     return states, pub
+
+
+def pytest_collection_modifyitems(config, items):
+    """A test that asks for the ``processes`` fixture starts processes: graph."""
+    for item in items:
+        if 'processes' in getattr(item, 'fixturenames', ()):
+            item.add_marker(pytest.mark.graph)

@@ -1,7 +1,6 @@
 """pam, the command line: units, the parser, and the commands against a graph."""
 
 import subprocess
-import sys
 
 import pytest
 from conftest import ROOT, ros2run
@@ -47,11 +46,13 @@ def test_samples_from_a_csv_with_a_header_and_a_unit(tmp_path):
         units.read_samples(str(f))
 
 
-def test_board_without_seconds_is_a_usage_error_naming_the_form():
-    out = subprocess.run(
-        [sys.executable, '-m', 'pam_cli.main', 'board', 'stall'], capture_output=True, text=True
-    )
-    assert out.returncode == 2 and 'pam board stall 0.5' in out.stderr
+def test_board_without_seconds_is_a_usage_error_naming_the_form(capsys):
+    from pam_cli.main import main
+
+    assert main(['board', 'stall']) == 2
+    assert 'pam board stall 0.5' in capsys.readouterr().err
+    assert main(['board', 'status', '--control', '/nonexistent/board.ctl']) == 4
+    assert 'start board_emulator with --control' in capsys.readouterr().err
 
 
 def pam(*args, env, timeout=120):

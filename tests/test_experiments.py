@@ -97,6 +97,7 @@ def synthetic_bag(path, store, error_of_run):
                     counts=int(round(x / 1e-7)),
                     position=x,
                     resolution=1e-7,
+                    applied_sequence=seq - 1,
                 ),
             )
         t += 1e-3
@@ -219,6 +220,7 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     assert ev.reliability == QosReliability.RELIABLE
 
 
+@pytest.mark.graph
 def test_main_job_runs_the_graph_records_and_reports(tmp_path):
     out = tmp_path / 'result'
     proc = subprocess.run(

@@ -56,6 +56,7 @@ print(json.dumps(dict(warnings=c.warnings, applied=c.applied)))
 """
 
 
+@pytest.mark.graph
 @pytest.mark.skipif(os.geteuid() != 0, reason='needs root to become an unprivileged user')
 def test_a_refused_configuration_warns_how_to_grant_it_and_runs_normally():
     out = subprocess.run([sys.executable, '-c', REFUSED], capture_output=True, text=True)

@@ -152,6 +152,7 @@ def test_schema_messages_say_what_is_accepted():
         DRIVER_SCHEMA.validate({'command_timout': 0.1})
 
 
+@pytest.mark.graph
 @pytest.mark.parametrize(
     'package,node',
     [
@@ -172,6 +173,7 @@ def test_every_node_lists_its_parameters_without_starting(package, node):
     assert len(out.stdout.splitlines()) > 2
 
 
+@pytest.mark.graph
 def test_the_readme_parameter_tables_come_from_the_schemas():
     out = subprocess.run(
         [sys.executable, str(ROOT / 'scripts' / 'param_docs.py'), '--check'],
@@ -310,6 +312,7 @@ def test_the_valve_takes_commands_from_one_owner_and_never_a_stale_one():
     assert 'hosted' in hosted.accept('/ctl_a', 1, 1, now=0.0)
 
 
+@pytest.mark.graph
 def test_an_unknown_key_is_refused_by_the_node_and_by_the_offline_command(tmp_path):
     """The issue's check: `kp_typo: 3.0` in a controller file stops controller_node
     at start-up and `make table2 ARGS="--config F"`, both naming the key."""

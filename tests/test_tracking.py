@@ -197,6 +197,7 @@ def test_the_tracking_trials_pick_the_ka_scale_that_does_not_trip():
     assert 'trips' in lines[0] and len(lines) == 4
 
 
+@pytest.mark.graph
 def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(tmp_path):
     """`make tracking ARGS="--graph --hosted"` (lockstep, 1 kHz, two cases): every
     sample in the bags, the runs judged from them as the action judged them, the

@@ -218,6 +218,7 @@ def _file_designed_for(tmp_path, rates):
     return path
 
 
+@pytest.mark.graph
 def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
     path = _file_designed_for(tmp_path, [1000.0])
     cfg = load_config(path)
@@ -263,6 +264,7 @@ def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
     assert 'WARNING: the controller file was designed for 1000 Hz, not 10000 Hz' in offline.stdout
 
 
+@pytest.mark.graph
 def test_a_filter_above_nyquist_is_refused_at_start_up(tmp_path):
     doc = yaml.safe_load((ROOT / 'config/controller_500hz.yaml').read_text())
     doc['controller_node']['ros__parameters']['derivative_cutoff'] = 300.0

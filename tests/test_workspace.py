@@ -47,17 +47,20 @@ def test_package_manifest_is_format_3_with_a_valid_maintainer_email(package):
     assert emails and all(re.fullmatch(r'[^@\s]+@[^@\s]+\.[a-z]{2,}', e) for e in emails)
 
 
+@pytest.mark.graph
 def test_ros2run_reports_an_unknown_executable_with_what_exists():
     out = subprocess.run(ros2run('pam_sim', 'no_such_node'), capture_output=True, text=True)
     assert out.returncode != 0
     assert "no executable 'no_such_node'" in out.stderr and 'sim_node' in out.stderr
 
 
+@pytest.mark.graph
 def test_ros2run_reports_an_unknown_package():
     out = subprocess.run(ros2run('pam_nothing', 'x'), capture_output=True, text=True)
     assert out.returncode != 0 and "package 'pam_nothing' not found" in out.stderr
 
 
+@pytest.mark.graph
 def test_cmake_repair_is_in_place_and_checked():
     out = subprocess.run(
         [sys.executable, str(ROOT / 'scripts/fix_wheel_cmake.py'), '--check', str(ROOT / '.venv')],
@@ -67,6 +70,7 @@ def test_cmake_repair_is_in_place_and_checked():
     assert out.returncode == 0, out.stderr
 
 
+@pytest.mark.graph
 def test_cmake_repair_refuses_wheels_that_export_an_unknown_build_path(tmp_path):
     cmake = tmp_path / 'share' / 'foo_msgs' / 'cmake'
     cmake.mkdir(parents=True)
@@ -83,6 +87,7 @@ def test_cmake_repair_refuses_wheels_that_export_an_unknown_build_path(tmp_path)
     assert 'python3.12' in (cmake / 'export_foo.cmake').read_text()  # left untouched
 
 
+@pytest.mark.graph
 def test_cmake_repair_refuses_a_prefix_without_the_wheels(tmp_path):
     out = subprocess.run(
         [sys.executable, str(ROOT / 'scripts/fix_wheel_cmake.py'), str(tmp_path)],

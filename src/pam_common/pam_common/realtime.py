@@ -20,7 +20,6 @@ PREEMPT_RT kernel for the tightest latencies.
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import os
 from dataclasses import dataclass, field
 
@@ -39,7 +38,8 @@ _libc = None
 def libc():
     global _libc
     if _libc is None:
-        _libc = ctypes.CDLL(ctypes.util.find_library('c') or 'libc.so.6', use_errno=True)
+        # the process's own symbols include libc's (find_library would run ldconfig)
+        _libc = ctypes.CDLL(None, use_errno=True)
     return _libc
 
 
