@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""The README's parameter tables, written from the nodes' schemas (pam_common.schema).
+"""The parameter tables of docs/parameters.md, written from the nodes' schemas (pam_common.schema).
 
-    python scripts/param_docs.py           # rewrite the tables in README.md
-    python scripts/param_docs.py --check   # exit 1 if README.md is out of date (a test runs it)
+    python scripts/param_docs.py           # rewrite the tables in docs/parameters.md
+    python scripts/param_docs.py --check   # exit 1 if docs/parameters.md is out of date
 
 Each table stands between ``<!-- params:NODE -->`` and ``<!-- /params:NODE -->``.
 """
@@ -11,7 +11,7 @@ import re
 import sys
 from pathlib import Path
 
-README = Path(__file__).resolve().parents[1] / 'README.md'
+README = Path(__file__).resolve().parents[1] / 'docs' / 'parameters.md'
 
 
 def schemas():
@@ -39,7 +39,9 @@ def render(text: str) -> str:
     for name, schema in schemas().items():
         pattern = re.compile(rf'(<!-- params:{name} -->\n).*?(<!-- /params:{name} -->)', re.S)
         if not pattern.search(text):
-            raise SystemExit(f'param_docs: README.md has no <!-- params:{name} --> section')
+            raise SystemExit(
+                f'param_docs: docs/parameters.md has no <!-- params:{name} --> section'
+            )
         text = pattern.sub(lambda m, s=schema: m.group(1) + s.markdown() + '\n' + m.group(2), text)
     return text
 
@@ -49,7 +51,7 @@ def main(argv):
     new = render(text)
     if '--check' in argv:
         if new != text:
-            print('README.md parameter tables are out of date: run python scripts/param_docs.py')
+            print('docs/parameters.md is out of date: run python scripts/param_docs.py')
             return 1
         return 0
     README.write_text(new)

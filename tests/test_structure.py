@@ -173,15 +173,25 @@ def test_every_node_lists_its_parameters_without_starting(package, node):
     assert len(out.stdout.splitlines()) > 2
 
 
-@pytest.mark.graph
-def test_the_readme_parameter_tables_come_from_the_schemas():
-    out = subprocess.run(
-        [sys.executable, str(ROOT / 'scripts' / 'param_docs.py'), '--check'],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
-    assert out.returncode == 0, out.stdout + out.stderr
+def test_the_parameter_tables_come_from_the_schemas():
+    """docs/parameters.md is written from the schemas (scripts/param_docs.py)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location('param_docs', ROOT / 'scripts' / 'param_docs.py')
+    param_docs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(param_docs)
+    text = param_docs.README.read_text()
+    assert param_docs.render(text) == text, 'run python scripts/param_docs.py'
+
+
+def test_the_readme_is_short_and_its_links_exist():
+    readme = (ROOT / 'README.md').read_text()
+    assert len(readme.splitlines()) <= 200
+    for link in re.findall(r'\]\(((?:docs/)[^)#]*)\)', readme):
+        assert (ROOT / link).exists(), link
+    history = re.compile(r'previous session|first release|issue [0-9]+', re.I)
+    for f in [ROOT / 'README.md', *(ROOT / 'docs').rglob('*.md'), *(ROOT / 'src').rglob('*.py')]:
+        assert not history.search(f.read_text()), f'{f}: says history, not what the software does'
 
 
 def test_the_crc_is_the_standard_librarys_and_keeps_its_check_vector():

@@ -152,7 +152,7 @@ class ControllerConfig:
 
     def rate_mismatch(self, rate: float) -> str | None:
         """None if the file was designed for ``rate`` (within 1 %), else what is wrong:
-        the gains, the filters and the margin depend on the sample rate (issue 13)."""
+        the gains, the filters and the margin depend on the sample rate."""
         if not self.design_rates:
             return (
                 f'the controller file records no design_rates; it is used at {rate:g} Hz '

@@ -36,7 +36,7 @@ DRIVER_SCHEMA = Schema(
             's',
             'no valid sample from the board for this long (and at least 5 periods): the '
             'driver sends the safe command (the board watchdog acts on its own after '
-            'board_watchdog); 10 ms rides out this sandbox\'s stalls at 10 kHz',
+            'board_watchdog); 10 ms rides out the stalls of a 2-core machine at 10 kHz',
             0.0001,
             10.0,
         ),

@@ -1,4 +1,4 @@
-"""The robustness campaign (issue 13): the whole design procedure, untouched, on
+"""The robustness campaign: the whole design procedure, untouched, on
 random plants around the default, at each design rate, then Table 2 there.
 
     python -m pam_experiments.campaign --plants N --seed S [--rates 1000,10000]

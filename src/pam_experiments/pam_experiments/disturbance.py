@@ -1,4 +1,4 @@
-"""Disturbance rejection (issue 13; the paper's claim that raised PD gains make the loop
+"""Disturbance rejection (the paper's claim that raised PD gains make the loop
 robust to disturbance forces, section 5), offline on the library sim.
 
     python -m pam_experiments.disturbance [--force 2.0] [--target 0.5] [--rates 10000,1000]

@@ -1,4 +1,4 @@
-"""The margin check of the design procedure (issue 13), offline on the library sim.
+"""The margin check of the design procedure, offline on the library sim.
 
     python -m pam_experiments.margin [--config F] [--rates 1000,10000] [--extra-delay 1]
                                      [--gain-scale 1.5] [--runs 2] [--set k=v]   (make margin)

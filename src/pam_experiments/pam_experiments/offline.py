@@ -18,7 +18,7 @@ from pam_controller.config import ControllerConfig
 from pam_sim import model as plant_model
 from pam_sim.params import PlantParams, steps_per_period
 
-# the probe vector: what the design procedure's checks do to a run (issue 13)
+# the probe vector: what the design procedure's checks do to a run
 P_DELAY = 0  # extra samples of command delay
 P_GAIN_SCALE = 1  # factor on the feedback part of the command
 P_DIST_KIND = 2  # 0 none, 1 step, 2 pulse, 3 sinusoid

@@ -1,4 +1,4 @@
-"""The tracking protocol (issue 14): point-to-point moves, ramps and sinusoids.
+"""The tracking protocol: point-to-point moves, ramps and sinusoids.
 
     python -m pam_experiments.tracking [--rate 10000] [--json F] [--out DIR] [--cases a,b]
     python -m pam_experiments.tracking --graph [--hosted] [--clock realtime] [--rate 10000]

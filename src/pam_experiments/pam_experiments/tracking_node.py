@@ -1,4 +1,4 @@
-"""tracking_runner: the tracking protocol (issue 14) through the graph.
+"""tracking_runner: the tracking protocol through the graph.
 
     ros2 run pam_experiments tracking_runner --ros-args -p use_sim_time:=true \
         [-p cases:="['sine_100um_1Hz']"] [-p mode:=stream -p variant_label:=positioning]

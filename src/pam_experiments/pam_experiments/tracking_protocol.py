@@ -1,4 +1,4 @@
-"""The tracking protocol (issue 14): its cases, how a run is judged, the table.
+"""The tracking protocol: its cases, how a run is judged, the table.
 
 Pure numpy: the offline kernel (``tracking``), the graph runner
 (``tracking_node``) and the bag analysis (``runs_from_bag`` below) share it,

@@ -19,7 +19,7 @@ step did not. A trial is judged as the paper judges a run (Table 2): the
 max |error| over the window after the step, over a few targets; a trial in
 which any run trips (the core's following-error or oscillation trip, which
 commands the safe voltage) or exceeds ``stable_limit`` is unstable, and the
-search backs off from that direction. Then the margin (issue 13): the
+search backs off from that direction. Then the margin: the
 winner must stay stable with ``margin_delay`` more samples of command delay
 and with the feedback part of the command raised by ``margin_gain``; if it
 does not, every feedback gain is multiplied by ``backoff`` until it does.
@@ -437,7 +437,7 @@ TRACKING_TRIALS = {
 
 
 def tune_tracking(config, tracking_runner, rates, progress=print):
-    """The tracking controller's one tuned gain (issue 14): the factor on Ka while
+    """The tracking controller's one tuned gain: the factor on Ka while
     the mover slides. ``tracking_runner(config, rate)`` -> [(case, rms [m], tripped)]
     of a few tracking trials; the scale with the lowest worst RMS over the cases and
     rates, among those that never trip, wins. (values, [lines])."""
