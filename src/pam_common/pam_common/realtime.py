@@ -170,3 +170,57 @@ def memory_locked() -> bool:
     except OSError:
         pass
     return False
+
+
+def wakeup_lateness(period: float, seconds: float = 5.0, config: ThreadConfig | None = None):
+    """The machine's floor under a real-time figure: how late a bare sleep loop at
+    ``period`` wakes [s], in a fresh thread configured by ``config`` (None: the
+    default scheduling and 50 us timer slack). Returns (median, p99, max, the
+    fraction of wake-ups within one period, the thread's settings)."""
+    import threading
+    import time
+
+    import numpy as np
+
+    out = {}
+
+    def run():
+        applied = config.apply().summary() if config is not None else 'default scheduling'
+        late = []
+        next_t = time.monotonic()
+        end = next_t + seconds
+        while next_t < end:
+            next_t += period
+            now = time.monotonic()
+            if now < next_t:
+                time.sleep(next_t - now)
+            late.append(time.monotonic() - next_t)
+        out['late'], out['applied'] = np.array(late), applied
+
+    t = threading.Thread(target=run, name='floor')
+    t.start()
+    t.join()
+    late = out['late']
+    return (
+        float(np.median(late)),
+        float(np.percentile(late, 99)),
+        float(late.max()),
+        float(np.mean(late < period)),
+        out['applied'],
+    )
+
+
+def floor_lines(period: float, seconds: float = 5.0) -> list[str]:
+    """Both floors, as a benchmark prints them beside its figures."""
+    lines = []
+    for name, cfg in (
+        ('default scheduling', None),
+        ('real-time configuration', ThreadConfig(50, -1, False, 1)),
+    ):
+        p50, p99, worst, within, applied = wakeup_lateness(period, seconds, cfg)
+        lines.append(
+            f'floor, {name} ({applied}): a bare {period * 1e3:g} ms sleep loop wakes late by '
+            f'median {p50 * 1e6:.0f} us, p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us; '
+            f'{within * 100:.2f} % within the period'
+        )
+    return lines

@@ -23,25 +23,8 @@ from diagnostic_msgs.msg import DiagnosticArray
 from std_srvs.srv import Trigger
 
 from pam_common.graph import Graph, executable, isolated_env
+from pam_common.realtime import floor_lines
 from pam_msgs.msg import PositionTarget
-
-
-def platform_wakeup_lateness(seconds: float = 5.0, period: float = 1e-3):
-    """How late a bare 1 ms sleep loop wakes on this machine [s]: the floor
-    under any real-time figure of the graph."""
-    import numpy as np
-
-    late = []
-    next_t = time.monotonic()
-    end = next_t + seconds
-    while next_t < end:
-        next_t += period
-        now = time.monotonic()
-        if now < next_t:
-            time.sleep(next_t - now)
-        late.append(time.monotonic() - next_t)
-    late = np.array(late)
-    return np.median(late), np.percentile(late, 99), late.max()
 
 
 def main(argv=None):
@@ -76,12 +59,10 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     if args.mode == 'realtime':
-        # the floor under every real-time figure: a bare loop at the same period
-        p50, p99, worst = platform_wakeup_lateness(period=1.0 / args.rate)
-        print(
-            f'platform floor: a bare {1e3 / args.rate:g} ms sleep loop wakes late by median '
-            f'{p50 * 1e6:.0f} us, p99 {p99 * 1e6:.0f} us, max {worst * 1e6:.0f} us'
-        )
+        # the floors under every real-time figure: a bare loop at the same period,
+        # with the default scheduling and with the loops' real-time configuration
+        for line in floor_lines(1.0 / args.rate):
+            print(line, flush=True)
     env = isolated_env(args.domain)
     os.environ.update(
         ROS_DOMAIN_ID=env['ROS_DOMAIN_ID'], ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST'
@@ -170,6 +151,12 @@ def main(argv=None):
         f'{"SCHED_FIFO " + str(args.fifo) if args.fifo else "normal scheduling"}, '
         f'{samples} samples ({samples / args.seconds:.1f} per s)'
     )
+    rt = {k: v for k, v in sim.items() if k.startswith(('loop_', 'command_path_'))}
+    if rt:
+        print(
+            '  sim_node threads: '
+            + ', '.join(f'{k}={v}' for k, v in rt.items() if not k.endswith('warnings') or v)
+        )
     print(
         f"  answered within the period: {float(sim['answered_within_period']) * 100:.3f} % "
         f"of {sim.get('latency_count')} answers"
