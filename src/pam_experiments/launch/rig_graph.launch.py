@@ -1,24 +1,34 @@
 """The rig graph, for a full ROS 2 install:
 
-    ros2 launch pam_experiments rig_graph.launch.py port:=/dev/ttyACM0 \
-        [controller_file:=config/rig2.yaml] [bag:=bags/rig]
+    ros2 launch pam_experiments rig_graph.launch.py port:=/dev/ttyACM0 [rate:=1000.0] \
+        [controller:=external|hosted] [controller_file:=config/rig2.yaml] \
+        [thread_priority:=50] [bag:=bags/rig]
 
-driver_node on the I/O board, controller_node (real time: no sim clock) and
-the recorder. Run the protocol with
+driver_node on the I/O board and the recorder; the controller either as
+controller_node over the topics (external, real time: no sim clock) or
+inside driver_node's I/O thread (hosted: no controller_node). An empty
+controller_file takes the installed design for the rate
+(config/controller_<rate>hz.yaml, controller.yaml at 1 kHz): a 1 kHz file
+at another rate is refused, so the default follows the rate. The loop
+threads run SCHED_FIFO at thread_priority (0: normal scheduling), as
+ros2_control_node's update thread. Run the protocol with
 `ros2 run pam_experiments positioning --ros-args -p reset_service:=""`
 (a rig has no plant reset: the runner waits settle_time at the start).
 """
 
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
-from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch.conditions import IfCondition
+from launch.substitutions import LaunchConfiguration, PythonExpression
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
-from launch_ros.substitutions import FindPackageShare
 
 
 def generate_launch_description():
     rate = LaunchConfiguration('rate')
+    controller = LaunchConfiguration('controller')
+    priority = ParameterValue(LaunchConfiguration('thread_priority'), value_type=int)
+    external = PythonExpression(["'", controller, "' == 'external'"])
     return LaunchDescription(
         [
             DeclareLaunchArgument(
@@ -30,11 +40,20 @@ def generate_launch_description():
             DeclareLaunchArgument('safe_mode', default_value='hold', description='hold or vent'),
             DeclareLaunchArgument('variant', default_value='proposed'),
             DeclareLaunchArgument(
+                'controller',
+                default_value='external',
+                description='external (controller_node) or hosted (inside driver_node)',
+            ),
+            DeclareLaunchArgument(
                 'controller_file',
-                default_value=PathJoinSubstitution(
-                    [FindPackageShare('pam_controller'), 'config', 'controller.yaml']
-                ),
-                description='controller YAML, e.g. one written by calibrate',
+                default_value='',
+                description='controller YAML (e.g. written by calibrate); empty: the '
+                'installed design for the rate',
+            ),
+            DeclareLaunchArgument(
+                'thread_priority',
+                default_value='50',
+                description='SCHED_FIFO priority of the loop threads (0: normal)',
             ),
             DeclareLaunchArgument(
                 'bag', default_value='bags/rig_graph', description='new bag folder'
@@ -48,6 +67,10 @@ def generate_launch_description():
                         'port': LaunchConfiguration('port'),
                         'rate': ParameterValue(rate, value_type=float),
                         'safe_mode': LaunchConfiguration('safe_mode'),
+                        'controller': controller,
+                        'controller_config': LaunchConfiguration('controller_file'),
+                        'variant': LaunchConfiguration('variant'),
+                        'thread_priority': priority,
                     }
                 ],
             ),
@@ -55,11 +78,13 @@ def generate_launch_description():
                 package='pam_controller',
                 executable='controller_node',
                 output='screen',
+                condition=IfCondition(external),
                 parameters=[
-                    LaunchConfiguration('controller_file'),
                     {
+                        'config_file': LaunchConfiguration('controller_file'),
                         'variant': LaunchConfiguration('variant'),
                         'sample_rate': ParameterValue(rate, value_type=float),
+                        'thread_priority': priority,
                     },
                 ],
             ),

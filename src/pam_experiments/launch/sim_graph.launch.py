@@ -1,11 +1,12 @@
 """The simulator graph, for a full ROS 2 install:
 
     ros2 launch pam_experiments sim_graph.launch.py [variant:=pid] [clock_mode:=realtime] \
-        [bag:=bags/x]
+        [rate:=10000.0] [controller:=external|hosted] [thread_priority:=50] [bag:=bags/x]
 
-sim_node (plant from config/plant.yaml), controller_node (config/controller.yaml)
-and the recorder; in lockstep the controller and the recorder run on sim
-time. Command targets on /pam/target, or run the protocol with
+sim_node (plant from config/plant.yaml), the controller (controller_node with
+the installed design for the rate, or hosted inside sim_node) and the
+recorder; in lockstep the controller and the recorder run on sim time.
+Command targets on /pam/target, or run the protocol with
 `ros2 run pam_experiments positioning --ros-args -p use_sim_time:=true`.
 On machines without `ros2 launch`, `make positioning` starts the same
 processes (pam_experiments.main_job).
@@ -13,6 +14,7 @@ processes (pam_experiments.main_job).
 
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
+from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution, PythonExpression
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
@@ -24,6 +26,8 @@ def generate_launch_description():
     rate = LaunchConfiguration('rate')
     clock_mode = LaunchConfiguration('clock_mode')
     bag = LaunchConfiguration('bag')
+    controller = LaunchConfiguration('controller')
+    priority = ParameterValue(LaunchConfiguration('thread_priority'), value_type=int)
     sim_time = ParameterValue(
         PythonExpression(["'", clock_mode, "' == 'lockstep'"]), value_type=bool
     )
@@ -41,27 +45,44 @@ def generate_launch_description():
             DeclareLaunchArgument(
                 'bag', default_value='bags/sim_graph', description='new bag folder'
             ),
+            DeclareLaunchArgument(
+                'controller',
+                default_value='external',
+                description='external (controller_node) or hosted (inside sim_node)',
+            ),
+            DeclareLaunchArgument(
+                'thread_priority',
+                default_value='50',
+                description='SCHED_FIFO priority of the loop threads (0: normal)',
+            ),
             Node(
                 package='pam_sim',
                 executable='sim_node',
                 output='screen',
                 parameters=[
                     PathJoinSubstitution([FindPackageShare('pam_sim'), 'config', 'plant.yaml']),
-                    {'rate': ParameterValue(rate, value_type=float), 'clock_mode': clock_mode},
+                    {
+                        'rate': ParameterValue(rate, value_type=float),
+                        'clock_mode': clock_mode,
+                        'controller': controller,
+                        'variant': variant,
+                        'thread_priority': priority,
+                    },
                 ],
             ),
             Node(
                 package='pam_controller',
                 executable='controller_node',
                 output='screen',
+                condition=IfCondition(PythonExpression(["'", controller, "' == 'external'"])),
                 parameters=[
-                    PathJoinSubstitution(
-                        [FindPackageShare('pam_controller'), 'config', 'controller.yaml']
-                    ),
                     {
+                        # empty: the installed design for the rate
+                        'config_file': '',
                         'variant': variant,
                         'sample_rate': ParameterValue(rate, value_type=float),
                         'use_sim_time': sim_time,
+                        'thread_priority': priority,
                     },
                 ],
             ),
