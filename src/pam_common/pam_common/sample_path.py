@@ -106,3 +106,90 @@ class SamplePath:
         except Exception:
             if self.running and context.ok():
                 raise
+
+
+class TopicReader:
+    """Many subscriptions read in a thread of their own, every message in order,
+    on one wait set (not the executor): a recorder's intake. Through rclpy's
+    executor each message cost about 270 us here, so a recorder of five topics
+    at 1 kHz in real time lost most of them (61 140 of 73 385 encoder samples
+    in a 2-minute run); taken here, a wake-up takes every message waiting."""
+
+    def __init__(
+        self, owner, suffix: str, rt: ThreadConfig | None = None, on_start=None, on_stop=None
+    ):
+        """``on_start`` and ``on_stop`` run in the reader's thread, before its first
+        wait and after its last message (a writer bound to its thread opens and
+        closes there)."""
+        self.owner, self.rt = owner, rt
+        self.on_start, self.on_stop = on_start, on_stop
+        self.node = rclpy.create_node(
+            f'{owner.get_name()}_{suffix}',
+            namespace=owner.get_namespace(),
+            context=owner.context,
+            start_parameter_services=False,
+            enable_rosout=False,
+        )
+        self.entries = []  # (subscription, msg_type, raw, callback)
+        self.wake = GuardCondition(None, None, context=owner.context)
+        self.running = False
+        self.thread = None
+
+    def add(self, msg_type, topic: str, qos, callback, raw: bool = False):
+        sub = self.node.create_subscription(msg_type, topic, lambda _: None, qos, raw=raw)
+        self.entries.append((sub, msg_type, raw, callback))
+        return sub
+
+    def start(self) -> None:
+        self.running = True
+        self.thread = threading.Thread(target=self._run, name=self.node.get_name(), daemon=True)
+        self.thread.start()
+
+    def stop(self) -> None:
+        self.running = False
+        try:
+            self.wake.trigger()
+        except Exception:
+            pass
+        if self.thread is not None and self.thread is not threading.current_thread():
+            self.thread.join()  # on_stop may close a large bag: let it finish
+
+    def drain(self) -> int:
+        """Take every message waiting now (the caller's thread); how many."""
+        n = 0
+        for sub, msg_type, raw, callback in self.entries:
+            while True:
+                taken = sub.handle.take_message(msg_type, raw)
+                if taken is None:
+                    break
+                n += 1
+                callback(taken[0])
+        return n
+
+    def _run(self) -> None:
+        if self.rt is not None:
+            self.rt.apply()
+        if self.on_start is not None:
+            self.on_start()
+        context = self.owner.context
+        wait_set = _rclpy.WaitSet(len(self.entries), 1, 0, 0, 0, 0, context.handle)
+        try:
+            self._serve(context, wait_set)
+        finally:
+            if self.on_stop is not None:
+                self.on_stop()
+
+    def _serve(self, context, wait_set) -> None:
+        try:
+            while self.running and context.ok():
+                wait_set.clear_entities()
+                for sub, *_ in self.entries:
+                    wait_set.add_subscription(sub.handle)
+                wait_set.add_guard_condition(self.wake.handle)
+                wait_set.wait(100_000_000)
+                if not self.running:
+                    break
+                self.drain()
+        except Exception:
+            if self.running and context.ok():
+                raise

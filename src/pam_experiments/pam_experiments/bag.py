@@ -122,7 +122,10 @@ class BagWriter:
         storage: str = 'mcap',
         store=None,
         compression: str = 'zstd',
+        open_now: bool = True,
     ):
+        """``open_now`` False: ``open()`` later, in the thread that writes (sqlite3
+        connections belong to the thread that made them)."""
         if storage not in STORAGE:
             raise ValueError(f'storage {storage!r} is not one of {sorted(STORAGE)}')
         self.path = Path(path)
@@ -137,11 +140,18 @@ class BagWriter:
             # mcap's own chunk compression: what ros2 bag record's
             # storage_preset_profile=zstd_fast writes, read by every mcap tool
             self._writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
-        self._writer.open()
+        self._open = False
+        if open_now:
+            self.open()
         # a topic's connection is made with its first message, so that it can
         # carry the QoS its publishers offer (ros2 bag play replays with it)
         self._connections = {}
         self.written = {topic: 0 for topic in self.topics}
+
+    def open(self) -> None:
+        if not self._open:
+            self._writer.open()
+            self._open = True
 
     def write(self, topic: str, timestamp_ns: int, data: bytes, offered_qos=None) -> None:
         """``offered_qos``: a callable giving the publishers' [Qos], asked once, at

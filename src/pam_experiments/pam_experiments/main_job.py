@@ -50,6 +50,8 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
         'min_recorders:=1',
         '-p',
         f'describe_nodes:={describe}',
+        '-p',
+        f'clear_fault_service:=/{"sim_node" if args.hosted else "controller_node"}/clear_fault',
     ]
     n_runs = len(args.targets) * args.runs
     return run_graph(variant, variant, runner, ' done (target', n_runs, args, out, domain)

@@ -19,6 +19,7 @@ import time
 
 import rclpy
 from rclpy.node import Node
+from std_srvs.srv import Trigger
 
 from pam_common.node import TARGET_QOS, declare
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
@@ -70,6 +71,10 @@ class PositioningRunner(Node):
             ControllerState, '/pam/controller_state', self.on_state, FRESH_QOS
         )
         self.controller_target = None
+        self.controller_phase, self.controller_message = None, ''
+        name = g('clear_fault_service')
+        self.clear = self.create_client(Trigger, name) if name else None
+        self.clearing = None  # the clear_fault call in flight
         self.awaiting = None  # (target, wall time to publish it again)
         self.step_check = None  # (sample time by which the step must show, run)
         self.reset = self.create_client(ResetPlant, self.reset_name) if self.reset_name else None
@@ -101,6 +106,7 @@ class PositioningRunner(Node):
     # --- the schedule, clocked by the samples ---
     def on_state(self, msg: ControllerState):
         self.controller_target = msg.target
+        self.controller_phase, self.controller_message = msg.phase, msg.message
         if self.step_check is not None and _stamp(msg) >= self.step_check[0]:
             due, run = self.step_check
             self.step_check = None
@@ -142,6 +148,10 @@ class PositioningRunner(Node):
         if self.awaiting is not None:
             # the start target must have reached the controller before the run is armed
             target, retry = self.awaiting
+            if self.controller_phase == ControllerState.PHASE_FAULT:
+                self.clear_fault()
+                return
+            self.clearing = None
             if self.controller_target != target:
                 if time.monotonic() > retry:
                     self.pub_target.publish(PositionTarget(position=target))
@@ -206,10 +216,31 @@ class PositioningRunner(Node):
                 f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm); '
                 f'{wall:.0f} s so far, about {wall / done * (n - done):.0f} s left'
             )
-        elif kind == 'done':
-            self.event('done', t)
+        elif kind == 'done' and not self.done.done():
+            self.event('done', t)  # once: samples keep coming until the runner exits
+            self.done.set_result(True)
+
+    def clear_fault(self):
+        """The last run ended in FAULT (it is in the bag as it happened): clear it so
+        that the next run starts, or end the protocol with the reason."""
+        if self.clearing is not None and not self.clearing.done():
+            return
+        if self.clearing is not None and not self.clearing.result().success:
+            self.get_logger().warn(f'clear_fault: {self.clearing.result().message}; again')
+        if self.clear is None:
+            self.get_logger().error(
+                f'the controller is in FAULT ({self.controller_message}) and no '
+                'clear_fault_service is set: the protocol ends here'
+            )
             if not self.done.done():
-                self.done.set_result(True)
+                self.done.set_result(False)
+            return
+        if self.clearing is None:
+            self.get_logger().warn(
+                f'run {self.sequencer.current.index}: the controller is in FAULT '
+                f'({self.controller_message}); clearing it for the next run'
+            )
+        self.clearing = self.clear.call_async(Trigger.Request())
 
     def start(self):
         """Wait for the graph, record the parameters, then let the samples drive."""

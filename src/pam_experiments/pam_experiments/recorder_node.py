@@ -23,6 +23,7 @@ from __future__ import annotations
 import importlib
 import json
 import sys
+import threading
 from pathlib import Path
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -31,6 +32,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from std_msgs.msg import String, UInt64
 
 from pam_common.node import declare, diagnostics, run_node
+from pam_common.sample_path import TopicReader
 
 from .bag import TOPICS, BagWriter, qos_record
 from .loss import LossCounter
@@ -63,16 +65,24 @@ class Recorder(Node):
         compression = p['compression']
         if not path:
             raise ValueError('parameter "bag" (the path of the new bag) is required')
-        self.writer = BagWriter(path, TOPICS, storage=storage, compression=compression)
+        # opened and closed in the intake's thread (sqlite3 binds to its thread)
+        self.writer = BagWriter(
+            path, TOPICS, storage=storage, compression=compression, open_now=False
+        )
         self.loss = LossCounter()
         self.received = {t: 0 for t in TOPICS}
+        # every topic read on a wait set of its own thread, not the executor (whose
+        # 270 us a message lost most samples of a real-time graph at 1 kHz)
+        self.lock = threading.Lock()  # the counters, between the intake and the timers
+        self.summary = None
+        self.reader = TopicReader(self, 'intake', on_start=self.writer.open, on_stop=self.finish)
         for topic, type_name in TOPICS.items():
             qos = LATCHED if topic.startswith('/pam/experiment/') else RELIABLE
-            self.create_subscription(
+            self.reader.add(
                 ros_type(type_name),
                 topic,
-                lambda data, t=topic: self.on_message(t, data),
                 qos,
+                lambda data, t=topic: self.on_message(t, data),
                 raw=True,
             )
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -87,21 +97,24 @@ class Recorder(Node):
         self.last_encoder = 0
         self.create_timer(0.5, self.publish_diagnostics)
         self.create_timer(0.1, self.publish_progress)
+        self.reader.start()
         self.get_logger().info(f'recording {len(TOPICS)} topics to {path} ({storage})')
 
     def publish_diagnostics(self):
-        values = {f'received {t}': n for t, n in self.received.items()}
-        values.update({f'lost {t}': n for t, n in self.loss.summary()['lost'].items()})
-        level = (
-            DiagnosticStatus.WARN
-            if any(self.loss.summary()['lost'].values())
-            else DiagnosticStatus.OK
-        )
+        with self.lock:
+            values = {f'received {t}': n for t, n in self.received.items()}
+            lost = self.loss.summary()['lost']
+        values.update({f'lost {t}': n for t, n in lost.items()})
+        level = DiagnosticStatus.WARN if any(lost.values()) else DiagnosticStatus.OK
         self.pub_diag.publish(
             diagnostics(self, 'pam_experiments: recorder', level, str(self.writer.path), values)
         )
 
     def on_message(self, topic: str, data: bytes):
+        with self.lock:
+            self._on_message(topic, data)
+
+    def _on_message(self, topic: str, data: bytes):
         self.received[topic] += 1
         if topic == '/pam/experiment/events':
             held = {'recorder': self.get_fully_qualified_name(), 'events': self.received[topic]}
@@ -118,7 +131,11 @@ class Recorder(Node):
     def offered_qos(self, topic: str) -> list:
         """The distinct QoS profiles the topic's publishers offer, as rosbag2 records them."""
         out = []
-        for info in self.get_publishers_info_by_topic(topic):
+        try:
+            infos = self.get_publishers_info_by_topic(topic)
+        except Exception:  # at shutdown: the writer's default profile
+            return out
+        for info in infos:
             q = info.qos_profile
             rec = qos_record(
                 q.history.value,
@@ -139,13 +156,26 @@ class Recorder(Node):
         if self.last_encoder:
             self.pub_progress.publish(UInt64(data=self.last_encoder))
 
-    def close(self):
+    def finish(self):
+        """In the intake's thread, after its last wake-up: what is still waiting,
+        then the summary into the bag, and the bag closed."""
+        try:
+            self.reader.drain()
+        except Exception:  # the context is down: nothing more can be taken
+            pass
         summary = dict(
             received=self.received, written=dict(self.writer.written), **self.loss.summary()
         )
         self.writer.set_custom_data('pam_recording_summary', json.dumps(summary))
         self.writer.close()
         Path(str(self.writer.path) + '.summary.json').write_text(json.dumps(summary, indent=2))
+        self.summary = summary
+
+    def close(self):
+        self.reader.stop()
+        summary = self.summary
+        if summary is None:
+            return
         lost = summary['lost']
         print(
             f"recorder: {self.writer.path}: received {sum(self.received.values())} messages, "

@@ -40,6 +40,16 @@ MIN_RECORDERS = Param(
 )
 
 
+CLEAR_FAULT_SERVICE = Param(
+    'clear_fault_service',
+    str,
+    '',
+    '',
+    'the controller\'s ~/clear_fault: a run that ends in FAULT is recorded as it is, and '
+    'the fault cleared before the next ("" : a FAULT ends the protocol, with its reason)',
+)
+
+
 def describe_nodes(default: list) -> Param:
     return Param(
         'describe_nodes',
@@ -96,6 +106,7 @@ RUNNER_SCHEMA = Schema(
             '',
             'plant reset service; "" on a rig (then settle_time is waited)',
         ),
+        CLEAR_FAULT_SERVICE,
         Param(
             'settle_time',
             float,
@@ -174,14 +185,7 @@ TRACKING_RUNNER_SCHEMA = Schema(
             'plant reset service (at rest at home with the run\'s seed before each case); '
             '"" on a rig',
         ),
-        Param(
-            'clear_fault_service',
-            str,
-            '',
-            '',
-            'the controller\'s ~/clear_fault: a case that trips is cleared before the next '
-            '("" : a trip ends the protocol)',
-        ),
+        CLEAR_FAULT_SERVICE,
         Param('seed_base', int, 0, '', 'seed of the first run (sim)', 0, 2**62),
         MIN_RECORDERS,
         describe_nodes(['sim_node']),
