@@ -15,6 +15,8 @@ rclpy's own ``wait_for_message`` waits the same way.
 
 from __future__ import annotations
 
+import os
+import sys
 import threading
 
 import rclpy
@@ -22,6 +24,16 @@ from rclpy.guard_condition import GuardCondition
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 
 from .realtime import ThreadConfig
+
+SWITCH_INTERVAL = float(os.environ.get('PAM_SWITCH_INTERVAL', '5e-5'))
+
+
+def share_interpreter_quickly() -> None:
+    """A hot path shares the interpreter with the executor's thread, which holds it
+    through its Python wait-set rebuilds (about 270 us here): hand it over every
+    SWITCH_INTERVAL (50 us) instead of CPython's 5 ms, so that a sample waits for
+    the interpreter at most about that long."""
+    sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
 
 
 class SamplePath:
@@ -58,6 +70,7 @@ class SamplePath:
 
     def start(self) -> None:
         self.running = True
+        share_interpreter_quickly()
         self.thread = threading.Thread(
             target=self._run, name=f'{self.node.get_name()}', daemon=True
         )

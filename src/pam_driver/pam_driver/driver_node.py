@@ -44,7 +44,7 @@ from pam_common.node import (
     run_node,
 )
 from pam_common.realtime import ThreadConfig
-from pam_common.sample_path import SamplePath
+from pam_common.sample_path import SamplePath, share_interpreter_quickly
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
@@ -226,6 +226,7 @@ class DriverNode(LifecycleNode):
         self.get_logger().info(f'{what} thread: {rt.summary()}')
 
     def io_loop(self, connected=False):
+        share_interpreter_quickly()
         self.on_rt_configured('I/O loop', self.rt.apply())
         try:
             self._io_loop(connected)
