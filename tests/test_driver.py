@@ -113,7 +113,13 @@ class Board:
         self.proc = processes.start(
             'board',
             ros2run(
-                'pam_driver', 'board_emulator', '--link', self.link, '--control', self.ctl, *extra
+                'pam_emulator',
+                'board_emulator',
+                '--link',
+                self.link,
+                '--control',
+                self.ctl,
+                *extra,
             ),
         )
         deadline = time.monotonic() + 30
@@ -423,6 +429,18 @@ def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, t
     assert abs(status['position'] - 0.3e-3) < 0.5e-3  # it did not run off to a stop
 
 
+def without_simulator(env: dict, tmp_path) -> dict:
+    """``env`` with pam_sim and pam_experiments shadowed by packages that refuse
+    to import, first on PYTHONPATH."""
+    shadow = tmp_path / 'no_simulator'
+    for name in ('pam_sim', 'pam_experiments'):
+        (shadow / name).mkdir(parents=True)
+        (shadow / name / '__init__.py').write_text(
+            f'raise ImportError("{name} is not part of a rig install")\n'
+        )
+    return dict(env, PYTHONPATH=f'{shadow}{os.pathsep}{env.get("PYTHONPATH", "")}')
+
+
 def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
     processes, ros_env, ros_node, tmp_path
 ):
@@ -434,17 +452,22 @@ def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
     from pam_msgs.msg import ControllerState
 
     board = Board(processes, tmp_path)
+    # a rig install has no simulator: the rig's processes run with pam_sim and
+    # pam_experiments unimportable (only the emulator, the board's stand-in, has them)
+    rig_env = without_simulator(ros_env, tmp_path)
     processes.start(
-        'driver', ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}')
+        'driver',
+        ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}'),
+        env=rig_env,
     )
-    processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    processes.start('controller', ros2run('pam_controller', 'controller_node'), env=rig_env)
     states = []
     ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
     out = subprocess.run(
         ros2run('pam_cli', 'pam', '--wait', '60s', 'target', '0.3mm', '--watch', '4s'),
         capture_output=True,
         text=True,
-        env=ros_env,
+        env=rig_env,
         timeout=120,
     )
     assert out.returncode == 0, out.stdout + out.stderr

@@ -21,10 +21,10 @@ ALLOWED = {
     'pam_controller': {'pam_msgs', 'pam_common'},
     'pam_driver': {'pam_msgs', 'pam_common'},
     'pam_cli': {'pam_msgs', 'pam_common'},
+    'pam_emulator': {'pam_msgs', 'pam_common', 'pam_sim', 'pam_driver'},
     'pam_experiments': {'pam_msgs', 'pam_common', 'pam_sim', 'pam_controller', 'pam_driver'},
 }
-# the board emulator plays the rig on the simulator: it alone may use pam_sim
-EXCEPTIONS = {'pam_driver/board_emulator.py': {'pam_sim'}}
+EXCEPTIONS = {}
 
 
 def imported_packages(path: Path) -> set:

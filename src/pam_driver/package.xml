@@ -18,8 +18,7 @@
   <exec_depend>pam_common</exec_depend>
   <exec_depend>python3-serial</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <!-- board_emulator (a development tool, not the rig install) also needs pam_sim -->
-  <test_depend>pam_sim</test_depend>
+  <!-- nothing of the simulator: the board emulator is pam_emulator, which depends on this -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -22,7 +22,6 @@ setup(
     entry_points={
         'console_scripts': [
             'driver_node = pam_driver.driver_node:main',
-            'board_emulator = pam_driver.board_emulator:main',
         ],
     },
 )

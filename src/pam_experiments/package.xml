@@ -18,13 +18,14 @@
   <exec_depend>pam_sim</exec_depend>
   <exec_depend>pam_controller</exec_depend>
   <exec_depend>pam_driver</exec_depend>
+  <exec_depend>pam_emulator</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>launch</exec_depend>
   <exec_depend>launch_ros</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <!-- pip only (no rosdep key): numba, rosbags, dask, distributed; see the README's full-install section -->
+  <!-- pip only (no rosdep key): numba, rosbags, dask, distributed; see docs/architecture.md, a full ROS 2 install -->
 
   <test_depend>python3-pytest</test_depend>
 

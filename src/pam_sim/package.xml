@@ -20,7 +20,7 @@
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <!-- pip only (no rosdep key): numba; see the README's full-install section -->
+  <!-- pip only (no rosdep key): numba; see docs/architecture.md, a full ROS 2 install -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -51,7 +51,7 @@ def main(argv=None):
     graph.start(
         'board',
         [
-            executable('pam_driver', 'board_emulator'),
+            executable('pam_emulator', 'board_emulator'),
             '--link',
             link,
             '--control',

@@ -1,6 +1,6 @@
 """board_emulator: the rig's I/O board on a pseudo-terminal, backed by the pam_sim model.
 
-    ros2 run pam_driver board_emulator --link /tmp/pam_board --control /tmp/pam_board.ctl
+    ros2 run pam_emulator board_emulator --link /tmp/pam_board --control /tmp/pam_board.ctl
 
 Speaks the board protocol (pam_driver.protocol) on a pty whose path is
 kept at --link (a symlink, stable across reconnects), at the board's rate in
@@ -30,12 +30,11 @@ import tty
 import numpy as np
 
 from pam_common.realtime import ThreadConfig
+from pam_driver import board_protocol as proto
+from pam_driver.conversions import Encoder, PressureSensor, ValveDac
 from pam_sim import model
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
-
-from . import board_protocol as proto
-from .conversions import Encoder, PressureSensor, ValveDac
 
 
 class Board:
