@@ -92,3 +92,33 @@ def test_pam_says_when_no_controller_answers(ros_env):
 
 def test_the_workspace_puts_pam_on_the_path():
     assert (ROOT / 'scripts' / 'pam').stat().st_mode & 0o111
+
+
+@pytest.mark.graph
+def test_two_simulated_rigs_run_side_by_side_under_namespaces(processes, ros_env):
+    """Relative names: `-r __ns:=/rigN` moves a whole graph; two in one domain, each
+    with its own target, owner and state; pam reaches each by its namespace."""
+    for ns in ('/rig1', '/rig2'):
+        ros = ['--ros-args', '-r', f'__ns:={ns}']
+        processes.start(
+            f'sim{ns[1:]}', ros2run('pam_sim', 'sim_node', *ros, '-p', 'clock_mode:=realtime')
+        )
+        # the PID: two real-time graphs share these 2 cores, and the test is of the names
+        processes.start(
+            f'controller{ns[1:]}',
+            ros2run('pam_controller', 'controller_node', *ros, '-p', 'variant:=pid'),
+        )
+    one = pam('--namespace', '/rig1', 'target', '0.3mm', '--watch', '0', env=ros_env)
+    two = pam('--namespace', '/rig2', 'target', '-0.2mm', '--watch', '0', env=ros_env)
+    assert one.returncode == 0 and 'sent to /rig1/controller_node' in one.stdout, one.stderr
+    assert two.returncode == 0 and 'sent to /rig2/controller_node' in two.stdout, two.stderr
+    state = {
+        ns: pam('--namespace', ns, 'state', '--once', env=ros_env).stdout
+        for ns in ('/rig1', '/rig2')
+    }
+    assert (
+        'target +0.300000 mm' in state['/rig1'] and 'owner /rig1/controller_node' in state['/rig1']
+    )
+    assert (
+        'target -0.200000 mm' in state['/rig2'] and 'owner /rig2/controller_node' in state['/rig2']
+    )

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import socket
 import sys
@@ -51,7 +52,7 @@ def mm(x: float) -> str:
 class Graph:
     """The command's own node: the controller's states, waits on conditions."""
 
-    def __init__(self, wait: float):
+    def __init__(self, wait: float, namespace: str = ''):
         import rclpy
         from rclpy.qos import qos_profile_sensor_data
         from std_msgs.msg import String
@@ -62,7 +63,10 @@ class Graph:
 
         self.rclpy, self.topics, self.wait = rclpy, topics, wait
         rclpy.init()
-        self.node = rclpy.create_node(f'pam_cli_{__import__("os").getpid()}')
+        # in the graph's namespace: the topic names are relative (pam_common.topics)
+        self.node = rclpy.create_node(
+            f'pam_cli_{os.getpid()}', namespace=namespace or os.environ.get('PAM_NAMESPACE', '')
+        )
         self.executor = rclpy.executors.SingleThreadedExecutor()
         self.executor.add_node(self.node)
         self.state = None
@@ -323,7 +327,10 @@ def _follow_result(r) -> str:
 
 def cmd_state(g: Graph, args) -> int:
     name = g.controller()
-    g.spin_for(0.2)  # the latched owner, if any
+    try:  # the latched owner, if the valve's executor publishes one
+        g.spin_until(lambda: g.owner is not None, 2.0, 'owner')
+    except NoGraph:
+        pass
     while True:
         s = g.state
         print(
@@ -441,6 +448,12 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument(
         '--wait', type=DURATION, default=20.0, help='how long to wait for the graph (20 s)'
     )
+    ap.add_argument(
+        '--namespace',
+        default='',
+        help='the graph\'s namespace, as its nodes got it with -r __ns:=/rig2 '
+        '(default: $PAM_NAMESPACE, else none)',
+    )
     sub = ap.add_subparsers(dest='command', required=True, metavar='COMMAND', parser_class=Parser)
 
     p = sub.add_parser('target', help='publish a target on /pam/target, see it applied')
@@ -511,7 +524,7 @@ def main(argv=None) -> int:
         except units.UnitError as exc:
             print(f'pam follow: {exc}', file=sys.stderr)
             return EXIT_USAGE
-    g = Graph(args.wait)
+    g = Graph(args.wait, args.namespace)
     try:
         return args.func(g, args)
     except NoGraph as exc:

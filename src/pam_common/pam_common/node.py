@@ -168,9 +168,8 @@ def refuse_unknown_overrides(node, schema: Schema) -> None:
     """rclpy silently ignores an override (-p, --params-file) for a parameter that
     was never declared: a typo would go unnoticed. Refuse it instead."""
     given = getattr(node, '_parameter_overrides', {}) or {}
-    bad = [
-        n for n in schema.unknown(given, STANDARD_PARAMETERS) if not n.startswith('qos_overrides.')
-    ]
+    # (qos_overrides.* too: no publisher here offers them, so they would do nothing)
+    bad = schema.unknown(given, STANDARD_PARAMETERS)
     if bad:
         raise SchemaError(schema.unknown_message(bad))
 

@@ -22,6 +22,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from std_srvs.srv import Trigger
 
+from pam_common import topics
 from pam_common.graph import Graph, executable, isolated_env
 from pam_common.realtime import floor_lines
 from pam_msgs.msg import PositionTarget
@@ -116,7 +117,7 @@ def main(argv=None):
             last[s.name] = {kv.key: kv.value for kv in s.values}
 
     node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 50)
-    pub = node.create_publisher(PositionTarget, '/pam/target', 10)
+    pub = node.create_publisher(PositionTarget, topics.TARGET, 10)
     try:
         deadline = time.monotonic() + 60
         while 'pam_sim: plant' not in last or pub.get_subscription_count() == 0:

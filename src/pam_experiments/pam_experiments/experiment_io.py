@@ -20,6 +20,7 @@ from rclpy.duration import Duration
 from rclpy.parameter import parameter_value_to_python
 from std_msgs.msg import String
 
+from pam_common import topics
 from pam_common.node import EVENTS_QOS, LATCHED_QOS
 
 
@@ -27,12 +28,12 @@ class ExperimentRecord:
     def __init__(self, node, min_recorders: int):
         self.node = node
         self.min_recorders = int(min_recorders)
-        self.pub_events = node.create_publisher(String, '/pam/experiment/events', EVENTS_QOS)
-        self.pub_params = node.create_publisher(String, '/pam/experiment/parameters', LATCHED_QOS)
+        self.pub_events = node.create_publisher(String, topics.EXPERIMENT_EVENTS, EVENTS_QOS)
+        self.pub_params = node.create_publisher(String, topics.EXPERIMENT_PARAMETERS, LATCHED_QOS)
         self.recorded: dict[str, int] = {}  # each recorder's count of the events it holds
         self.published = 0
         node.create_subscription(
-            String, '/pam/recorder/events_received', self._on_recorded, LATCHED_QOS
+            String, topics.RECORDER_EVENTS_RECEIVED, self._on_recorded, LATCHED_QOS
         )
 
     def _on_recorded(self, msg: String):

@@ -21,6 +21,7 @@ import rclpy
 from rclpy.node import Node
 from std_srvs.srv import Trigger
 
+from pam_common import topics
 from pam_common.node import TARGET_QOS, declare
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
@@ -59,16 +60,16 @@ class PositioningRunner(Node):
         self.arm_delay = 0.5
         self.reset_future = None
 
-        self.pub_target = self.create_publisher(PositionTarget, '/pam/target', 10)
+        self.pub_target = self.create_publisher(PositionTarget, topics.TARGET, 10)
         self.record = ExperimentRecord(self, g('min_recorders'))
         # shallow on purpose: the schedule needs the newest sample time, not every
         # sample; a deep queue made the runner lag seconds behind a free-running
         # lockstep graph while it started, and arm its runs in the past
-        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, FRESH_QOS)
+        self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, FRESH_QOS)
         # the controller's own account of its target: a target is only taken as
         # sent once the controller shows it (discovery can lose the first ones)
         self.create_subscription(
-            ControllerState, '/pam/controller_state', self.on_state, FRESH_QOS
+            ControllerState, topics.CONTROLLER_STATE, self.on_state, FRESH_QOS
         )
         self.controller_target = None
         self.controller_phase, self.controller_message = None, ''

@@ -31,6 +31,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String, UInt64
 
+from pam_common import topics
 from pam_common.node import declare, diagnostics, run_node
 from pam_common.sample_path import TopicReader
 
@@ -80,19 +81,19 @@ class Recorder(Node):
             qos = LATCHED if topic.startswith('/pam/experiment/') else RELIABLE
             self.reader.add(
                 ros_type(type_name),
-                topic,
+                topics.subscription_name(topic),  # relative: the graph's namespace
                 qos,
                 lambda data, t=topic: self.on_message(t, data),
                 raw=True,
             )
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.pub_progress = self.create_publisher(UInt64, '/pam/recorder/progress', 10)
+        self.pub_progress = self.create_publisher(UInt64, topics.RECORDER_PROGRESS, 10)
         # how many experiment events this recorder holds: the runner waits on
         # it before its first run and before it exits, so that no event is lost
         # to discovery (a subscription seen by the runner is not yet a match
         # on the recorder's side)
         self.pub_events_received = self.create_publisher(
-            String, '/pam/recorder/events_received', LATCHED
+            String, topics.RECORDER_EVENTS_RECEIVED, LATCHED
         )
         self.last_encoder = 0
         self.create_timer(0.5, self.publish_diagnostics)

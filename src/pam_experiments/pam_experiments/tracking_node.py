@@ -30,6 +30,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
+from pam_common import topics
 from pam_common.node import declare
 from pam_common.stamps import ns_from_seconds, seconds_of, stamp_of
 from pam_common.topics import FOLLOW_TRAJECTORY
@@ -89,12 +90,12 @@ class TrackingRunner(Node):
         self.limits = Limits.of(config)
         self.record = ExperimentRecord(self, v['min_recorders'])
         # deep enough for the streamed targets in flight (STREAM_LEAD x stream_rate)
-        self.pub_target = self.create_publisher(PositionTarget, '/pam/target', STREAM_QOS)
+        self.pub_target = self.create_publisher(PositionTarget, topics.TARGET, STREAM_QOS)
         # the newest only: a queue of them made the runner's sample time lag
         # half a second behind a lockstep graph running at 10x real time
-        self.create_subscription(EncoderSample, '/pam/encoder', self.on_sample, NEWEST_QOS)
+        self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, NEWEST_QOS)
         self.create_subscription(
-            ControllerState, '/pam/controller_state', self.on_state, NEWEST_QOS
+            ControllerState, topics.CONTROLLER_STATE, self.on_state, NEWEST_QOS
         )
         self.action = ActionClient(self, FollowTrajectory, FOLLOW_TRAJECTORY)
         name = v['reset_service']
