@@ -97,28 +97,23 @@ def test_the_workspace_puts_pam_on_the_path():
 @pytest.mark.graph
 def test_two_simulated_rigs_run_side_by_side_under_namespaces(processes, ros_env):
     """Relative names: `-r __ns:=/rigN` moves a whole graph; two in one domain, each
-    with its own target, owner and state; pam reaches each by its namespace."""
+    with its own target and state; pam reaches each by its namespace. (Hosted
+    loops: two real-time external graphs on 2 cores stall each other.)"""
     for ns in ('/rig1', '/rig2'):
-        ros = ['--ros-args', '-r', f'__ns:={ns}']
         processes.start(
-            f'sim{ns[1:]}', ros2run('pam_sim', 'sim_node', *ros, '-p', 'clock_mode:=realtime')
-        )
-        # the PID: two real-time graphs share these 2 cores, and the test is of the names
-        processes.start(
-            f'controller{ns[1:]}',
-            ros2run('pam_controller', 'controller_node', *ros, '-p', 'variant:=pid'),
-        )
+            f'sim{ns[1:]}',
+            ros2run(
+                'pam_sim', 'sim_node', '--ros-args', '-r', f'__ns:={ns}',
+                '-p', 'clock_mode:=realtime', '-p', 'controller:=hosted',
+            ),
+        )  # fmt: skip
     one = pam('--namespace', '/rig1', 'target', '0.3mm', '--watch', '0', env=ros_env)
     two = pam('--namespace', '/rig2', 'target', '-0.2mm', '--watch', '0', env=ros_env)
-    assert one.returncode == 0 and 'sent to /rig1/controller_node' in one.stdout, one.stderr
-    assert two.returncode == 0 and 'sent to /rig2/controller_node' in two.stdout, two.stderr
+    assert one.returncode == 0 and 'sent to /rig1/sim_node' in one.stdout, one.stderr
+    assert two.returncode == 0 and 'sent to /rig2/sim_node' in two.stdout, two.stderr
     state = {
         ns: pam('--namespace', ns, 'state', '--once', env=ros_env).stdout
         for ns in ('/rig1', '/rig2')
     }
-    assert (
-        'target +0.300000 mm' in state['/rig1'] and 'owner /rig1/controller_node' in state['/rig1']
-    )
-    assert (
-        'target -0.200000 mm' in state['/rig2'] and 'owner /rig2/controller_node' in state['/rig2']
-    )
+    assert state['/rig1'].startswith('/rig1/sim_node') and 'target +0.300000 mm' in state['/rig1']
+    assert state['/rig2'].startswith('/rig2/sim_node') and 'target -0.200000 mm' in state['/rig2']

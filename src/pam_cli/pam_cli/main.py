@@ -213,29 +213,23 @@ def cmd_move_to(g: Graph, args) -> int:
 
     from pam_msgs.action import MoveTo
 
-    name = g.controller()
-    client = ActionClient(g.node, MoveTo, g.topics.MOVE_TO)
-    g.spin_until(client.server_is_ready, g.wait, f'{g.topics.MOVE_TO} action server')
     goal = MoveTo.Goal(
         target_position=args.position,
         tolerance=args.tolerance,
         settle_time=args.settle,
         timeout=args.timeout,
     )
-    last = [0.0]
 
-    def feedback(f):
-        now = time.monotonic()
-        if now - last[0] >= 0.5:
-            last[0] = now
-            fb = f.feedback
-            print(
-                f'  {PHASES.get(fb.phase, fb.phase):<9} error {um(fb.error)}  window max '
-                f'{fb.window_max_abs_error * 1e6:.2f} um  {fb.elapsed:.1f} s'
-            )
+    def line(fb):
+        return (
+            f'  {PHASES.get(fb.phase, fb.phase):<9} error {um(fb.error)}  window max '
+            f'{fb.window_max_abs_error * 1e6:.2f} um  {fb.elapsed:.1f} s'
+        )
 
-    print(f'move_to {mm(args.position)} on {name}')
-    return _goal(g, client, goal, feedback, lambda r: r.settled, _move_result)
+    return _action(
+        g, ActionClient, MoveTo, g.topics.MOVE_TO, goal, line, f'move_to {mm(args.position)}',
+        lambda r: r.settled, _move_result,
+    )  # fmt: skip
 
 
 def _move_result(r) -> str:
@@ -245,6 +239,24 @@ def _move_result(r) -> str:
         f'{r.message}: max |error| {abs(r.max_abs_error) * 1e6:.2f} um over the settle window, '
         f'final {um(r.final_error)}, {r.elapsed:.2f} s'
     )
+
+
+def _action(g, client_type, action_type, name, goal, line, what, succeeded, describe) -> int:
+    """Send ``goal`` to the controller's action ``name``, print its feedback (``line``)
+    every 0.5 s, then the result (``describe``); the exit status."""
+    controller = g.controller()
+    client = client_type(g.node, action_type, name)
+    g.spin_until(client.server_is_ready, g.wait, f'{name} action server')
+    last = [0.0]
+
+    def feedback(f):
+        now = time.monotonic()
+        if now - last[0] >= 0.5:
+            last[0] = now
+            print(line(f.feedback))
+
+    print(f'{what} on {controller}')
+    return _goal(g, client, goal, feedback, succeeded, describe)
 
 
 def _goal(g: Graph, client, goal, feedback, succeeded, describe) -> int:
@@ -295,24 +307,18 @@ def cmd_follow(g: Graph, args) -> int:
     from pam_msgs.action import FollowTrajectory
 
     trajectory = trajectory_from_args(args)
-    name = g.controller()
-    client = ActionClient(g.node, FollowTrajectory, g.topics.FOLLOW_TRAJECTORY)
-    g.spin_until(client.server_is_ready, g.wait, f'{g.topics.FOLLOW_TRAJECTORY} action server')
-    last = [0.0]
 
-    def feedback(f):
-        now = time.monotonic()
-        if now - last[0] >= 0.5:
-            last[0] = now
-            fb = f.feedback
-            print(
-                f'  {fb.progress * 100:5.1f} %  error {um(fb.error)}  RMS '
-                f'{fb.rms_error * 1e6:.2f} um  max {fb.max_error * 1e6:.2f} um'
-            )
+    def line(fb):
+        return (
+            f'  {fb.progress * 100:5.1f} %  error {um(fb.error)}  RMS '
+            f'{fb.rms_error * 1e6:.2f} um  max {fb.max_error * 1e6:.2f} um'
+        )
 
-    print(f'follow {trajectory.kind} on {name}')
-    goal = FollowTrajectory.Goal(trajectory=trajectory)
-    return _goal(g, client, goal, feedback, lambda r: r.success, _follow_result)
+    return _action(
+        g, ActionClient, FollowTrajectory, g.topics.FOLLOW_TRAJECTORY,
+        FollowTrajectory.Goal(trajectory=trajectory), line, f'follow {trajectory.kind}',
+        lambda r: r.success, _follow_result,
+    )  # fmt: skip
 
 
 def _follow_result(r) -> str:

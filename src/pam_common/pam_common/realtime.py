@@ -140,6 +140,24 @@ class ThreadConfig:
         )
 
 
+class ThreadReport(dict):
+    """What each configured loop thread of a node got, for its /diagnostics
+    (``<what>_policy``, ``<what>_priority``, ..., ``<what>_warnings``), logged
+    once when the thread configures itself."""
+
+    def __init__(self, logger):
+        super().__init__()
+        self.logger = logger
+
+    def configured(self, what: str, rt: ThreadConfig) -> None:
+        key = what.replace(' ', '_')
+        self.update({f'{key}_{k}': v for k, v in rt.applied.items()})
+        self[f'{key}_warnings'] = '; '.join(rt.warnings)
+        for w in rt.warnings:
+            self.logger.warn(f'{what}: {w}')
+        self.logger.info(f'{what} thread: {rt.summary()}')
+
+
 POLICIES = {
     getattr(os, n): n.removeprefix('SCHED_')
     for n in ('SCHED_OTHER', 'SCHED_FIFO', 'SCHED_RR', 'SCHED_BATCH', 'SCHED_IDLE')

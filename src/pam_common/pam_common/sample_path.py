@@ -36,6 +36,39 @@ def share_interpreter_quickly() -> None:
     sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
 
 
+def side_node(owner, suffix: str):
+    """A small node beside ``owner`` (same namespace and context) that no executor
+    spins: no parameter services, no rosout."""
+    return rclpy.create_node(
+        f'{owner.get_name()}_{suffix}',
+        namespace=owner.get_namespace(),
+        context=owner.context,
+        start_parameter_services=False,
+        enable_rosout=False,
+    )
+
+
+def command_path(owner, callback, params: dict, report) -> 'SamplePath':
+    """The valve commands of an executor (driver_node, real-time sim_node): the
+    newest only, in a configured thread (``params``: its real-time parameters;
+    ``report``: a realtime.ThreadReport)."""
+    from pam_msgs.msg import ValveCommand
+
+    from . import topics
+    from .node import COMMAND_QOS_REALTIME
+
+    return SamplePath(
+        owner,
+        'command_path',
+        ValveCommand,
+        topics.VALVE_COMMAND,
+        COMMAND_QOS_REALTIME,
+        callback,
+        ThreadConfig.from_params(params),
+        on_configured=lambda rt: report.configured('command path', rt),
+    )
+
+
 class SamplePath:
     def __init__(
         self,
@@ -51,13 +84,7 @@ class SamplePath:
     ):
         self.owner, self.msg_type, self.callback = owner, msg_type, callback
         self.rt, self.newest_only, self.on_configured = rt, newest_only, on_configured
-        self.node = rclpy.create_node(
-            f'{owner.get_name()}_{suffix}',
-            namespace=owner.get_namespace(),
-            context=owner.context,
-            start_parameter_services=False,
-            enable_rosout=False,
-        )
+        self.node = side_node(owner, suffix)
         self.sub = self.node.create_subscription(msg_type, topic, lambda _: None, qos)
         self.wake = GuardCondition(None, None, context=owner.context)
         self.running = False
@@ -136,13 +163,7 @@ class TopicReader:
         closes there)."""
         self.owner, self.rt = owner, rt
         self.on_start, self.on_stop = on_start, on_stop
-        self.node = rclpy.create_node(
-            f'{owner.get_name()}_{suffix}',
-            namespace=owner.get_namespace(),
-            context=owner.context,
-            start_parameter_services=False,
-            enable_rosout=False,
-        )
+        self.node = side_node(owner, suffix)
         self.entries = []  # (subscription, msg_type, raw, callback)
         self.wake = GuardCondition(None, None, context=owner.context)
         self.running = False

@@ -24,7 +24,7 @@ from std_msgs.msg import String
 
 from pam_common import topics
 from pam_common.node import LATCHED_QOS, NEWEST_QOS, PAM_QOS, declare, run_node
-from pam_common.realtime import ThreadConfig
+from pam_common.realtime import ThreadConfig, ThreadReport
 from pam_common.sample_path import SamplePath
 from pam_common.schema import read_parameter_file
 from pam_common.stamps import ns_of
@@ -76,7 +76,7 @@ class ControllerNode(Node):
             self.encoder_timeout = config.encoder_timeout_periods * self.period
 
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
-        self.rt_report = {}
+        self.rt_report = ThreadReport(self.get_logger())
         self.path = None
         if lockstep:
             self.pub_cmd = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
@@ -94,7 +94,7 @@ class ControllerNode(Node):
                 NEWEST_QOS,
                 self.on_sample,
                 ThreadConfig.from_params(values),
-                on_configured=self.on_rt_configured,
+                on_configured=lambda rt: self.rt_report.configured('sample path', rt),
             )
             self.pub_cmd = self.path.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         # who the valve takes commands from: a second controller is told it is ignored
@@ -119,13 +119,6 @@ class ControllerNode(Node):
         self.get_logger().info(
             f'controller_node: variant {config.variant}, {self.sample_rate:g} Hz, config {source}'
         )
-
-    def on_rt_configured(self, rt: ThreadConfig):
-        self.rt_report = {f'rt_{k}': v for k, v in rt.applied.items()}
-        self.rt_report['rt_warnings'] = '; '.join(rt.warnings)
-        for w in rt.warnings:
-            self.get_logger().warn(f'sample path: {w}')
-        self.get_logger().info(f'sample path thread: {rt.summary()}')
 
     def stop(self):
         if self.path is not None:

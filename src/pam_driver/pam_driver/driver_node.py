@@ -36,15 +36,14 @@ from pam_common import hosting, topics
 from pam_common.arbiter import CommandArbiter
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import (
-    COMMAND_QOS_REALTIME,
     LATCHED_QOS,
     PAM_QOS,
     declare,
     diagnostics,
     run_node,
 )
-from pam_common.realtime import ThreadConfig
-from pam_common.sample_path import SamplePath, share_interpreter_quickly
+from pam_common.realtime import ThreadConfig, ThreadReport
+from pam_common.sample_path import command_path, share_interpreter_quickly
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
@@ -101,17 +100,8 @@ class DriverNode(LifecycleNode):
         # in a real-time thread of its own, straight to the board (the executor
         # cost 270 us a message)
         self.rt = ThreadConfig.from_params(p)
-        self.rt_report = {}
-        self.command_path = SamplePath(
-            self,
-            'command_path',
-            ValveCommand,
-            topics.VALVE_COMMAND,
-            COMMAND_QOS_REALTIME,
-            self.on_command,
-            ThreadConfig.from_params(p),
-            on_configured=lambda rt: self.on_rt_configured('command path', rt),
-        )
+        self.rt_report = ThreadReport(self.get_logger())
+        self.command_path = command_path(self, self.on_command, p, self.rt_report)
         self.create_subscription(Bool, topics.ESTOP, lambda m: m.data and self.estop('topic'), 10)
         self.create_service(Trigger, '~/estop', self.on_estop)
         self.create_service(Trigger, '~/clear_fault', self.on_clear)
@@ -217,17 +207,9 @@ class DriverNode(LifecycleNode):
             self.get_logger().warn(f'board not reachable: {exc}', throttle_duration_sec=2.0)
             return False
 
-    def on_rt_configured(self, what: str, rt: ThreadConfig):
-        key = what.replace(' ', '_')
-        self.rt_report.update({f'{key}_{k}': v for k, v in rt.applied.items()})
-        self.rt_report[f'{key}_warnings'] = '; '.join(rt.warnings)
-        for w in rt.warnings:
-            self.get_logger().warn(f'{what}: {w}')
-        self.get_logger().info(f'{what} thread: {rt.summary()}')
-
     def io_loop(self, connected=False):
         share_interpreter_quickly()
-        self.on_rt_configured('I/O loop', self.rt.apply())
+        self.rt_report.configured('I/O loop', self.rt.apply())
         try:
             self._io_loop(connected)
         except Exception:

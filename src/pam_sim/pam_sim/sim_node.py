@@ -47,15 +47,14 @@ from pam_common import hosting, topics
 from pam_common.arbiter import CommandArbiter
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import (
-    COMMAND_QOS_REALTIME,
     LATCHED_QOS,
     PAM_QOS,
     declare,
     diagnostics,
     run_node,
 )
-from pam_common.realtime import ThreadConfig
-from pam_common.sample_path import SamplePath
+from pam_common.realtime import ThreadConfig, ThreadReport
+from pam_common.sample_path import command_path
 from pam_common.stamps import ns_of, stamp_of
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
@@ -111,21 +110,12 @@ class SimNode(Node):
         # time: the newest only (a queue of answers to samples long gone is a backlog,
         # not a command) in a real-time thread of its own (pam_common.sample_path)
         self.rt = ThreadConfig.from_params(p)
-        self.rt_report = {}
+        self.rt_report = ThreadReport(self.get_logger())
         self.command_path = None
         if mode == 'lockstep':
             self.create_subscription(ValveCommand, topics.VALVE_COMMAND, self.on_command, PAM_QOS)
         else:
-            self.command_path = SamplePath(
-                self,
-                'command_path',
-                ValveCommand,
-                topics.VALVE_COMMAND,
-                COMMAND_QOS_REALTIME,
-                self.on_command,
-                ThreadConfig.from_params(p),
-                on_configured=lambda rt: self.on_rt_configured('command path', rt),
-            )
+            self.command_path = command_path(self, self.on_command, p, self.rt_report)
         if mode == 'lockstep':
             self.create_subscription(
                 UInt64, topics.RECORDER_PROGRESS, self.on_recorder_progress, 10
@@ -332,16 +322,8 @@ class SimNode(Node):
                 return
 
     # --- realtime ---
-    def on_rt_configured(self, what: str, rt: ThreadConfig):
-        key = what.replace(' ', '_')
-        self.rt_report.update({f'{key}_{k}': v for k, v in rt.applied.items()})
-        self.rt_report[f'{key}_warnings'] = '; '.join(rt.warnings)
-        for w in rt.warnings:
-            self.get_logger().warn(f'{what}: {w}')
-        self.get_logger().info(f'{what} thread: {rt.summary()}')
-
     def realtime_loop(self):
-        self.on_rt_configured('loop', self.rt.apply())
+        self.rt_report.configured('loop', self.rt.apply())
         self.pacer.started = True
         period = self.period
         spin = self.spin_wait
