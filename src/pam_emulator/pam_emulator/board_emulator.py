@@ -366,7 +366,10 @@ def main(argv=None):
         print(ap.format_help())
         return 0
     args, _ = ap.parse_known_args(argv)  # ignore --ros-args from ros2 run
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    # Ctrl-C and SIGTERM end it cleanly, also when started with SIGINT ignored (a
+    # background job of a non-interactive shell inherits that)
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
     try:
         serve(args)
     except KeyboardInterrupt:
