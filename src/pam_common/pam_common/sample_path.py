@@ -89,7 +89,6 @@ class SamplePath:
         self.wake = GuardCondition(None, None, context=owner.context)
         self.running = False
         self.thread = None
-        self.messages = 0
 
     def create_publisher(self, *args, **kwargs):
         """A publisher on the path's node (published from the path's thread)."""
@@ -138,10 +137,8 @@ class SamplePath:
                     if self.newest_only:
                         newest = taken[0]
                     else:
-                        self.messages += 1
                         self.callback(taken[0])
                 if newest is not None:
-                    self.messages += 1
                     self.callback(newest)
         except Exception:
             if self.running and context.ok():
