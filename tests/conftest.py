@@ -111,6 +111,18 @@ def spin_until(node, predicate, timeout, what='condition'):
         node.executor_for_test.spin_once(timeout_sec=0.05)
 
 
+def call_trigger(node, service, timeout=10.0):
+    """Call a std_srvs/Trigger service from the test node; its response."""
+    from std_srvs.srv import Trigger
+
+    client = node.create_client(Trigger, service)
+    spin_until(node, lambda: client.service_is_ready(), timeout, f'the service {service}')
+    future = client.call_async(Trigger.Request())
+    spin_until(node, future.done, timeout, f'the answer of {service}')
+    node.destroy_client(client)
+    return future.result()
+
+
 def spin_for(node, seconds):
     """Spin the test node for a fixed wall time: only to show that something
     does not happen (for anything that should happen, use spin_until)."""

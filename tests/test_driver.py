@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import collect_diagnostics, controller_probe, ros2run, spin_until
+from conftest import call_trigger, collect_diagnostics, controller_probe, ros2run, spin_until
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -406,10 +406,25 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
         'live_rate:=1000.0',
         f'controller_config:={config}',
     )
-    pub.publish(PositionTarget(position=0.3e-3))
-    spin_until(ros_node, lambda: states[-1].target == 0.3e-3, 10, 'the target')
-    start = len(states)
-    spin_until(ros_node, lambda: len(states) > start + 4000, 60, '4 s of samples')
+    # A stall of the driver beyond the board's watchdog (100 ms) holds the valve
+    # centred while the mover drifts, up to a millimetre, and the trip latches:
+    # right on a rig, not the loop's doing. Such a run counts only as the board's
+    # watchdog trip shows it; the fault is cleared through the one ~/clear_fault
+    # and the target sent again, up to three times.
+    for attempt in range(3):
+        trips = board.ask('status')['watchdog_trips']
+        target = 0.3e-3 + attempt * 1e-7  # a new target each time
+        pub.publish(PositionTarget(position=target))
+        spin_until(ros_node, lambda t=target: states[-1].target == t, 10, 'the target')
+        start = len(states)
+        spin_until(ros_node, lambda n=start: len(states) > n + 4000, 60, '4 s of samples')
+        if states[-1].phase != ControllerState.PHASE_FAULT:
+            break
+        stalled = board.ask('status')['watchdog_trips'] - trips
+        assert stalled, f'a FAULT with no stall of the driver: {states[-1].message}'
+        print(f'attempt {attempt}: the driver stalled beyond the board watchdog ({stalled}x)')
+        reply = call_trigger(ros_node, '/driver_node/clear_fault')
+        assert reply.success and 'fault cleared' in reply.message, reply.message
     errors = np.abs([s.error for s in states[-1000:]])
     assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
     # judged by the median: the emulated board runs in real time, and a stall of
@@ -427,6 +442,14 @@ def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, t
     assert 'FAULT' in states[-1].message
     status, _ = wait_board(board, lambda s: abs(s['valve_voltage']) < 1e-3, 2.0, 'a safe valve')
     assert abs(status['position'] - 0.3e-3) < 0.5e-3  # it did not run off to a stop
+    # the node's one ~/clear_fault clears the hosted controller's latch (a second
+    # service of the same name, the driver's, would answer some calls instead)
+    for _ in range(3):
+        reply = call_trigger(ros_node, '/driver_node/clear_fault')
+        assert reply.success and 'fault cleared' in reply.message, reply.message
+        spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_IDLE, 10, 'idle')
+        pub.publish(PositionTarget(position=0.3e-3))
+        spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'trip')
 
 
 def without_simulator(env: dict, tmp_path) -> dict:

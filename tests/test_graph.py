@@ -303,12 +303,17 @@ def test_commands_the_valve_refuses_latch_fault_with_the_reason(processes, ros_n
         ),
     )
     processes.start('controller', ros2run('pam_controller', 'controller_node'))
-    states, pub = controller_probe(ros_node, 'the loop')
     samples = []
     ros_node.create_subscription(EncoderSample, '/pam/encoder', samples.append, 10)
+    states, pub = controller_probe(ros_node, 'the loop')
+    # the FAULT comes about 0.1 s after the target: the encoder subscription must
+    # have matched before, or it sees no sample of the run
+    spin_until(ros_node, lambda: samples, 30, 'encoder samples')
     pub.publish(PositionTarget(position=0.3e-3))
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 20, 'the FAULT')
     message = states[-1].message
     assert "applied none of this controller's commands" in message, message
     assert 'refused as stale or as not the owner' in message
-    assert samples and samples[-1].applied_sequence == 0
+    after_fault = len(samples)
+    spin_until(ros_node, lambda: len(samples) > after_fault, 10, 'a sample after the FAULT')
+    assert samples[-1].applied_sequence == 0

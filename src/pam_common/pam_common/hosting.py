@@ -62,6 +62,15 @@ class HostedController(abc.ABC):
     def moving(self) -> bool:
         """True while a motion is under way (a gap in the samples is then a fault)."""
 
+    @abc.abstractmethod
+    def set_host_clear_fault(self, clear) -> None:
+        """The host's own fault latch joins the controller's ``~/clear_fault``.
+
+        One node has one ``~/clear_fault``: the hosted controller's. ``clear()``
+        is called first on every request and returns (cleared, message): False
+        keeps both faults with the host's reason; a host with no latched fault
+        returns (True, '')."""
+
 
 def available() -> list[str]:
     return sorted(ep.name for ep in entry_points(group=GROUP))

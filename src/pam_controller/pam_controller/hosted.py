@@ -107,5 +107,8 @@ class PaperController(HostedController):
     def moving(self) -> bool:
         return self.loop.ctrl.moving
 
+    def set_host_clear_fault(self, clear) -> None:
+        self.ui.host_clear_fault = clear
+
     def diagnostics(self, extra=None):
         return self.ui.diagnostics(extra)

@@ -80,6 +80,7 @@ class ControllerInterface:
         self.trajectory_handles = {}  # TrajectoryRun -> (goal handle, Future)
         self.position = 0.0  # the last measured position (the start of a new trajectory)
         self.clear_fault_check = None  # () -> reason the fault must stay, or ''
+        self.host_clear_fault = None  # hosted: () -> (cleared, message) of the host's latch
         if hosted:
             node.create_timer(0.01, self.resolve_goals)
 
@@ -318,15 +319,24 @@ class ControllerInterface:
         self.pub_state.publish(s)
 
     def on_clear_fault(self, request, response):
+        host = ''
+        if self.host_clear_fault is not None:
+            cleared, host = self.host_clear_fault()
+            if not cleared:
+                response.success, response.message = False, f'{host}; fault kept'
+                return response
         if self.loop.ctrl.phase != core.PHASE_FAULT:
-            response.success, response.message = True, 'no fault'
+            response.success = True
+            response.message = f'{host}; no controller fault' if host else 'no fault'
             return response
         reason = self.clear_fault_check() if self.clear_fault_check else ''
         if reason:
             response.success, response.message = False, f'{reason}; fault kept'
             return response
         self._do(self.loop.clear_fault)
-        response.success, response.message = True, 'fault cleared; idle, waiting for a target'
+        response.success = True
+        response.message = f'{host}; ' if host else ''
+        response.message += 'fault cleared; idle, waiting for a target'
         return response
 
     def diagnostics(self, extra: dict | None = None):

@@ -104,7 +104,10 @@ class DriverNode(LifecycleNode):
         self.command_path = command_path(self, self.on_command, p, self.rt_report)
         self.create_subscription(Bool, topics.ESTOP, lambda m: m.data and self.estop('topic'), 10)
         self.create_service(Trigger, '~/estop', self.on_estop)
-        self.create_service(Trigger, '~/clear_fault', self.on_clear)
+        if self.controller is None:
+            self.create_service(Trigger, '~/clear_fault', self.on_clear)
+        else:  # one ~/clear_fault, the hosted controller's, clears both latches
+            self.controller.set_host_clear_fault(self.clear_supervisor)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
         self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
@@ -385,14 +388,20 @@ class DriverNode(LifecycleNode):
         response.success, response.message = True, 'e-stop: valve in the safe state'
         return response
 
-    def on_clear(self, request, response):
+    def clear_supervisor(self) -> tuple[bool, str]:
+        """(cleared, message) of the driver's own latch; (True, '') when none is latched."""
         with self.lock:
             if not self.supervisor.latched:
-                response.success, response.message = True, 'no fault'
-                return response
+                return True, ''
             reason = self.supervisor.clear(*self.last)
-        response.success = not reason
-        response.message = reason or 'fault cleared; waiting for a fresh command'
+        return (False, f'driver: {reason}') if reason else (True, 'driver fault cleared')
+
+    def on_clear(self, request, response):
+        cleared, message = self.clear_supervisor()
+        response.success = cleared
+        response.message = (
+            (message + '; waiting for a fresh command') if cleared and message else message
+        ) or 'no fault'
         return response
 
     def publish_diagnostics(self):
