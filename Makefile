@@ -42,6 +42,8 @@ test-fast: build lint
 
 bench: build
 	@$(IN_ENV) python -m pam_experiments.bench && \
+	  python -m pam_experiments.bench_transport --seconds 10 && \
+	  python -m pam_experiments.bench_transport --seconds 10 --rate 10000 && \
 	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record && \
 	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record --hosted && \
 	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 && \

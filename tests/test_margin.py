@@ -67,6 +67,21 @@ def test_the_delay_probe_delays_the_command_by_whole_samples(plant, proposed):
     assert np.array_equal(ub[1003:1500], ua[1000:1497])
 
 
+def test_a_fractional_delay_holds_the_last_command_for_that_part_of_the_period(plant, proposed):
+    """0.5 sample (an answer that reaches the valve mid-period, as through the
+    topics): the command is the undelayed one, and the mover lags the undelayed
+    run and leads the run one sample late while reaching (open loop)."""
+    x, u = {}, {}
+    for d in (0.0, 0.5, 1.0):
+        r = run_positioning(
+            plant, proposed, [0.3e-3], [0], sample_rate=1000.0, trace_decimate=1, extra_delay=d
+        )
+        x[d], u[d] = r.traces[0][:, 0], r.traces[0][:, 2]
+    reach = slice(1005, 1100)  # the step at 1.0 s; the reaching phase's first 0.1 s
+    assert np.array_equal(u[0.5][1000:1500], u[0.0][1000:1500])
+    assert np.all(x[0.0][reach] > x[0.5][reach]) and np.all(x[0.5][reach] > x[1.0][reach])
+
+
 def test_probes_refuse_what_they_cannot_do():
     with pytest.raises(ValueError, match='extra_delay'):
         make_probe(1e-3, extra_delay=-1)

@@ -426,3 +426,23 @@ def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
     u = _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
     assert any(tripped for *_, tripped in player.results())
     assert u[-1] == base.safe_voltage
+
+
+def test_every_trial_runs_on_the_loop_delay_and_the_file_records_what_was_checked():
+    """A design for a loop whose answers come 0.75 sample late (through the topics):
+    the nominal trials run with 0.75, the delay probe with 0.75 + 1, and the file
+    says the design was checked stable up to 1.75 samples."""
+    from pam_common.schema import flatten
+    from pam_controller.calibration.tuning import make_tuning_hook
+
+    base = load_config(default_config_file())
+    toy = ToyLoop(limit=14.0)
+    s = TuningSettings(max_trials=30, loop_delay=0.75)
+    values, provenance, *_rest, margin_met = make_tuning_hook(
+        toy, [1000.0], s, progress=lambda line: None
+    )(flatten(base.source))
+    assert {d for _, d, _ in toy.calls} == {0.75, 1.75}
+    assert margin_met and values['answer_delay_tolerance'] == 1.75
+    assert 'on a loop delay of 0.75 sample' in provenance['tuning']
+    with pytest.raises(ValueError, match='loop_delay'):
+        TuningSettings(loop_delay=-1.0)

@@ -31,3 +31,51 @@ class AppliedWatch:
             return 0
         lag = sequence - max(applied, self.first)
         return lag if lag > self.limit else 0
+
+
+class AnswerDelay:
+    """How late this controller's answers act, from the same field: at sample n
+    the valve holds the answer to sample a, so the answer took at least
+    lag = n - 1 - a whole periods beyond its sample's (0: in place by the next
+    sample). A design is checked stable up to ``tolerated`` samples of constant
+    answer delay (the design procedure's loop delay plus its margin); a loop
+    whose p99 lag reaches it is slower than the design was made for."""
+
+    def __init__(self, tolerated: float, window: int):
+        self.tolerated = float(tolerated)
+        self.window = max(int(window), 100)
+        self.counts = {}  # lag -> samples, since the last summary
+        self.n = 0
+        self.last = None  # the last summary
+
+    def add(self, sequence: int, applied: int) -> None:
+        if applied <= 0 or applied >= sequence:
+            return  # nothing of ours applied yet (or a restarted source)
+        lag = sequence - 1 - applied
+        self.counts[lag] = self.counts.get(lag, 0) + 1
+        self.n += 1
+
+    def percentile(self, q: float) -> int:
+        need, seen = q * self.n, 0
+        for lag in sorted(self.counts):
+            seen += self.counts[lag]
+            if seen >= need:
+                return lag
+        return 0
+
+    def summary(self) -> dict | None:
+        """The lags since the last call (None below ``window`` samples, which are
+        kept for the next): median, p99, max [samples], and whether the loop is
+        slower than the design (p99 at or beyond ``tolerated``)."""
+        if self.n < self.window:
+            return None
+        p99 = self.percentile(0.99)
+        self.last = dict(
+            samples=self.n,
+            p50=self.percentile(0.5),
+            p99=p99,
+            max=max(self.counts),
+            slower_than_design=p99 >= self.tolerated,
+        )
+        self.counts, self.n = {}, 0
+        return self.last

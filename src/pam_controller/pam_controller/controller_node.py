@@ -31,7 +31,7 @@ from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from . import core
-from .applied import AppliedWatch
+from .applied import AnswerDelay, AppliedWatch
 from .config import ConfigError, check_design_rate, default_config_file, load_config_dict
 from .interface import ControllerInterface, controller_values
 from .loop import ControllerLoop
@@ -106,14 +106,10 @@ class ControllerNode(Node):
         self.gap_at = None
         self.last_sample_wall = None
         self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
-        self.create_timer(
-            1.0,
-            lambda: self.pub_diag.publish(
-                self.ui.diagnostics(
-                    {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner} | self.rt_report
-                )
-            ),
-        )
+        # real time: how late the answers act, against what the design tolerates
+        self.answer_delay = AnswerDelay(values['answer_delay_tolerance'], round(self.sample_rate))
+        self.delay_warning = ''
+        self.create_timer(1.0, self.publish_diagnostics)
         if self.path is not None:
             self.path.start()
         self.get_logger().info(
@@ -134,6 +130,8 @@ class ControllerNode(Node):
         if self.loop.ctrl.phase == core.PHASE_FAULT:
             self.applied.reset()  # counted afresh once the fault is cleared
         lag = self.applied.check(msg.sequence, msg.applied_sequence, self.loop.ctrl.moving)
+        if self.path is not None:
+            self.answer_delay.add(msg.sequence, msg.applied_sequence)
         if lag:
             self.loop.fault(
                 f'FAULT: the valve has applied none of this controller\'s commands for {lag} '
@@ -158,6 +156,28 @@ class ControllerNode(Node):
         self.ui.publish_state(msg.header, msg.position)
         if self.path is None:
             self.ui.resolve_goals()  # real time: the interface's timer does
+
+    def publish_diagnostics(self):
+        extra = {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner}
+        delay = self.answer_delay.summary()
+        if delay is not None:
+            self.delay_warning = ''
+            if delay['slower_than_design']:
+                self.delay_warning = (
+                    f'the loop answers later than this design tolerates: p99 answer delay '
+                    f'>= {delay["p99"]} sample(s) ({delay["p99"] * self.period * 1e3:g} ms '
+                    f'beyond the sample\'s own period) over the last {delay["samples"]} '
+                    f'samples; the design was checked stable up to '
+                    f'{self.answer_delay.tolerated:g} (answer_delay_tolerance): expect '
+                    'trips. Host the controller in the driver or sim (controller:=hosted), '
+                    'or make a design for this loop (calibrate through the topics, or '
+                    'offline with --loop-delay)'
+                )
+                self.get_logger().warn(self.delay_warning, throttle_duration_sec=30.0)
+        last = self.answer_delay.last
+        if last is not None:
+            extra |= {f'answer_delay_{k}_samples': last[k] for k in ('p50', 'p99', 'max')}
+        self.pub_diag.publish(self.ui.diagnostics(extra | self.rt_report, self.delay_warning))
 
     def on_owner(self, msg: String):
         self.owner = msg.data

@@ -339,7 +339,8 @@ class ControllerInterface:
         response.message += 'fault cleared; idle, waiting for a target'
         return response
 
-    def diagnostics(self, extra: dict | None = None):
+    def diagnostics(self, extra: dict | None = None, warning: str = ''):
+        """The loop's DiagnosticStatus; ``warning``: the host's, WARN unless worse."""
         ctrl = self.loop.ctrl
         values = dict(
             self.loop.stats,
@@ -351,10 +352,14 @@ class ControllerInterface:
         level = DiagnosticStatus.OK
         if ctrl.phase == core.PHASE_FAULT:
             level = DiagnosticStatus.ERROR
-        elif self.loop.message:
+        elif self.loop.message or warning:
             level = DiagnosticStatus.WARN
         return diagnostics(
-            self.node, 'pam_controller: loop', level, self.loop.message or ctrl.phase_name, values
+            self.node,
+            'pam_controller: loop',
+            level,
+            self.loop.message or warning or ctrl.phase_name,
+            values,
         )
 
 

@@ -21,6 +21,7 @@ NODE_ONLY = (
     'lockstep_encoder_timeout',
     'allow_other_rate',
     'command_ack_timeout',
+    'answer_delay_tolerance',
     *(p.name for p in realtime.params()),
 )
 
@@ -76,6 +77,18 @@ CONTROLLER_SCHEMA = Schema(
             'controller\'s commands for this long (EncoderSample.applied_sequence); 0: off',
             0.0,
             10.0,
+        ),
+        Param(
+            'answer_delay_tolerance',
+            float,
+            1.0,
+            'samples',
+            'the constant answer delay this design was checked stable at (the design '
+            "procedure's loop delay plus its delay margin; the shipped designs: 0 + 1); "
+            'real time: a warning and a WARN diagnostic when the p99 of the measured '
+            'answer delay (EncoderSample.applied_sequence) reaches it',
+            0.0,
+            100.0,
         ),
         # real time (not lockstep): the sample path's thread, as ros2_control's update thread
         *realtime.params(),

@@ -193,9 +193,17 @@ def main(argv=None) -> int:
     )
     ap.add_argument(
         '--margin-delay',
-        type=int,
+        type=float,
         default=TuningSettings.margin_delay,
         help='extra samples of delay the gains must tolerate (default %(default)s)',
+    )
+    ap.add_argument(
+        '--loop-delay',
+        type=float,
+        default=TuningSettings.loop_delay,
+        help='[samples] the answer delay of the loop the design is for, in every trial '
+        '(0: hosted, the answer within the sample; a fraction: it reaches the valve '
+        'mid-period, as through the topics; default %(default)s)',
     )
     ap.add_argument(
         '--margin-gain',
@@ -217,6 +225,7 @@ def main(argv=None) -> int:
             max_trials=args.max_trials,
             runs_per_target=args.trial_runs,
             margin_delay=args.margin_delay,
+            loop_delay=args.loop_delay,
             margin_gain=args.margin_gain,
         )
         CalibrationPlan(position_limit=args.position_limit)

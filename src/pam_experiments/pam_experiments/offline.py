@@ -75,9 +75,16 @@ def _run_one(
     max_err = 0.0
     err_min = 1e9
     err_max = -1e9
+    # the answer's delay [samples]: whole samples queue the command; a fraction
+    # keeps the previous command for that part of the period (an answer that
+    # reaches the valve mid-period, as through the topics), in plant steps
     delay = int(probe[P_DELAY])
+    late_steps = int(round((probe[P_DELAY] - delay) * n_sub))
+    if late_steps >= n_sub:
+        delay, late_steps = delay + 1, 0
     scale = probe[P_GAIN_SCALE]
     held = np.zeros(delay + 1)  # the commands of the last delay samples
+    u_applied = 0.0  # the command the valve holds from the last period
     for k in range(n_samples):
         if k == step_sample:
             core.set_target(cfg, cs, target, s_x, s_u)
@@ -107,7 +114,12 @@ def _run_one(
             trace[j, 2] = u
             trace[j, 3] = st[plant_model.S_P1] - st[plant_model.S_P2]
             trace[j, 4] = cs[core.K_PHASE]
-        plant_model.advance(p, st, rng, u, n_sub)
+        if late_steps > 0:
+            plant_model.advance(p, st, rng, u_applied, late_steps)
+            plant_model.advance(p, st, rng, u, n_sub - late_steps)
+        else:
+            plant_model.advance(p, st, rng, u, n_sub)
+        u_applied = u
     return max_err, 0.5 * (err_max - err_min), target - st[plant_model.S_X], cs[core.K_PHASE]
 
 
@@ -186,7 +198,7 @@ def run_positioning(
     window: tuple[float, float] = (3.0, 5.0),
     start_position: float = 1.0e-6,
     trace_decimate: int = 0,
-    extra_delay: int = 0,
+    extra_delay: float = 0,
     gain_scale: float = 1.0,
     disturbance: dict | None = None,
 ) -> PositioningResult:
@@ -250,12 +262,13 @@ def run_positioning(
 
 
 def make_probe(
-    period: float, extra_delay: int = 0, gain_scale: float = 1.0, disturbance: dict | None = None
+    period: float, extra_delay: float = 0, gain_scale: float = 1.0, disturbance: dict | None = None
 ) -> np.ndarray:
     """The probe vector of a run; ValueError with what is accepted."""
-    if int(extra_delay) != extra_delay or not 0 <= extra_delay <= 1000:
+    if not (np.isfinite(extra_delay) and 0 <= extra_delay <= 1000):
         raise ValueError(
-            f'extra_delay {extra_delay!r} must be a whole number of samples in [0, 1000]'
+            f'extra_delay {extra_delay!r} must be a number of samples in [0, 1000] (a '
+            'fraction: the answer reaches the valve that part of a period late)'
         )
     if not (np.isfinite(gain_scale) and 0.0 < gain_scale <= 100.0):
         raise ValueError(f'gain_scale {gain_scale!r} must be in (0, 100]')

@@ -29,6 +29,7 @@ from pam_common.node import PAM_QOS, declare
 from pam_common.schema import Param, Schema, SchemaError
 from pam_msgs.msg import EncoderSample, ValveCommand
 
+from ..applied import AnswerDelay
 from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
 from .trials import TrackingTrialPlayer, TrialPlayer
@@ -172,6 +173,8 @@ class CalibrateNode(Node):
         self.player = PlanPlayer(self.plan, self.rate)
         self.pressures = {}
         self.resolution = None
+        # the answer delay of this loop, as the valve saw it over every sample
+        self.answer_delay = AnswerDelay(0.0, 1)
         self.pub = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS)
         self.create_subscription(
@@ -218,6 +221,7 @@ class CalibrateNode(Node):
     def on_sample(self, msg: EncoderSample):
         self.last_sample_wall = time.monotonic()
         self.resolution = msg.resolution
+        self.answer_delay.add(msg.sequence, msg.applied_sequence)
         if self.player.finished:
             # after the open-loop plan: a closed-loop trial, or the safe command between them
             trial = self.trial
@@ -297,6 +301,9 @@ def run(argv):
             settings,
             log.info,
             tracking_runner=trials.tracking if v['tracking_trials'] else None,
+            # the trials ran with this loop's own delay: the answers' p99.9 whole
+            # periods late, plus the period in which they came
+            loop_delay=lambda: node.answer_delay.percentile(0.999) + 1.0,
         )
     result = {}
 

@@ -82,7 +82,13 @@ class TuningSettings:
     max_steps: int = 4  # per direction
     improvement: float = 0.02  # a step must lower the score by this fraction to count
     stable_limit: float = 5.0e-6  # [m] any run beyond: unstable (the campaign's "stable")
-    margin_delay: int = 1  # [samples] extra command delay the winner must tolerate
+    # [samples] the answer delay of the loop the design is for, in every trial: the
+    # valve takes the answer to a sample this long after it (0: within the sample, as
+    # a hosted loop does; a fraction: mid-period, as through the topics). Offline it
+    # is a parameter (LOOP_DELAY by configuration); through the topics the loop's
+    # own delay is in every trial already and this stays 0
+    loop_delay: float = 0.0
+    margin_delay: float = 1.0  # [samples] extra command delay the winner must tolerate
     margin_gain: float = 1.5  # factor on the feedback part the winner must tolerate
     backoff: float = 0.8  # factor on every feedback gain while the margin fails
     max_backoffs: int = 5
@@ -104,6 +110,10 @@ class TuningSettings:
             (self.step_factor > 1.0, 'step_factor must be > 1'),
             (0.0 < self.backoff < 1.0, 'backoff must be in (0, 1)'),
             (self.margin_delay >= 0, 'margin_delay must be >= 0 samples'),
+            (
+                math.isfinite(self.loop_delay) and 0.0 <= self.loop_delay <= 100.0,
+                'loop_delay must be in [0, 100] samples',
+            ),
             (self.margin_gain >= 1.0, 'margin_gain must be >= 1'),
             (0.0 < self.nyquist_fraction <= 1.0, 'nyquist_fraction must be in (0, 1]'),
             (self.stable_limit > 0.0, 'stable_limit must be > 0'),
@@ -245,7 +255,7 @@ class Tuner:
         # targets alone missed a 6 um vibration at 0.7 mm in the gain probe)
         targets, seeds = (self.targets, self.seeds) if name == 'nominal' else self.probe_runs
         for rate in self.rates:
-            m = self.runner(cfg, rate, targets, seeds, delay, scale)
+            m = self.runner(cfg, rate, targets, seeds, self.s.loop_delay + delay, scale)
             scores.append(float(np.mean(m.max_abs_error)))
             per_rate[rate] = round(scores[-1] * 1e6, 4)
             worst = max(worst, float(np.max(m.max_abs_error)))
@@ -302,7 +312,7 @@ class Tuner:
 
     def margin(self, values: dict, stage: str) -> tuple[bool, list]:
         probes = [
-            (f'extra_delay={self.s.margin_delay}', self.s.margin_delay, 1.0),
+            (f'extra_delay={self.s.margin_delay:g}', self.s.margin_delay, 1.0),
             (f'gain_scale={self.s.margin_gain:g}', 0, self.s.margin_gain),
         ]
         out = [self.evaluate(values, stage, p) for p in probes]
@@ -388,7 +398,12 @@ class Tuner:
             f' at {", ".join(f"{r:g}" for r in self.rates)} Hz) among '
             f'{sum(t.probe == "nominal" for t in self.trials)} stable-checked gain sets'
             + (
-                f'; margin met (+{self.s.margin_delay} sample, x{self.s.margin_gain:g})'
+                f'; margin met (+{self.s.margin_delay:g} sample, x{self.s.margin_gain:g})'
+                + (
+                    f' on a loop delay of {self.s.loop_delay:g} sample'
+                    if self.s.loop_delay
+                    else ''
+                )
                 if margin_met
                 else '; MARGIN NOT MET'
             )
@@ -461,8 +476,14 @@ def tune_tracking(config, tracking_runner, rates, progress=print):
     return {'tracking.ka_scale': best[0]}, lines
 
 
-def make_tuning_hook(runner, rates, settings, progress=print, tracking_runner=None):
-    """The ``tune`` hook of write_controller_file: tune on the measured tables."""
+def make_tuning_hook(
+    runner, rates, settings, progress=print, tracking_runner=None, loop_delay=None
+):
+    """The ``tune`` hook of write_controller_file: tune on the measured tables.
+
+    ``loop_delay``: () -> the answer delay [samples] the trials ran with, measured
+    (through the topics); else the settings' loop_delay (offline). With the delay
+    margin, when met, it is the file's answer_delay_tolerance."""
 
     def tune(params: dict):
         base = load_config_dict(params, 'proposed')
@@ -479,6 +500,14 @@ def make_tuning_hook(runner, rates, settings, progress=print, tracking_runner=No
                 with_values(base, values), tracking_runner, rates, progress
             )
             values.update(extra)
+        delay = float(loop_delay()) if loop_delay is not None else settings.loop_delay
+        values['answer_delay_tolerance'] = round(
+            delay + (settings.margin_delay if result.margin_met else 0.0), 3
+        )
+        progress(
+            f'tuning: the answer delay the trials ran with: {delay:g} sample(s); checked '
+            f'stable up to {values["answer_delay_tolerance"]:g} (answer_delay_tolerance)'
+        )
         progress('tuning: ' + result.reason)
         trials = [t.record() for t in result.trials]
         provenance = dict(
