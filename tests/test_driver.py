@@ -10,7 +10,14 @@ import time
 
 import numpy as np
 import pytest
-from conftest import call_trigger, collect_diagnostics, controller_probe, ros2run, spin_until
+from conftest import (
+    call_trigger,
+    collect_diagnostics,
+    controller_probe,
+    ros2run,
+    spin_for,
+    spin_until,
+)
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -375,10 +382,8 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
     processes, ros_node, tmp_path
 ):
     """controller:=hosted: the controller answers each board sample inside the
-    driver's I/O thread (no topic between), at 1 kHz over the pty. The PID
-    baseline: the board's sample -> command round trip over the pty (about a
-    period here) is more delay than the proposed gains at 1 kHz tolerate, and
-    they trip (the following-error trip, next test); issue 13's margin."""
+    driver's I/O thread (no topic between), at 1 kHz over the pty: the PID
+    baseline holds (the proposed design: the README's rig quick start)."""
     # A stall of this machine holds the emulated valve for tens of ms while the
     # board runs on in real time: a 0.1 mm excursion, which the following-error
     # trip rightly calls a fault (on a rig it is one), and a mover held still
@@ -467,11 +472,13 @@ def without_simulator(env: dict, tmp_path) -> dict:
 def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
     processes, ros_env, ros_node, tmp_path
 ):
-    """The README's rig quick start, in real time: board_emulator, driver_node and
-    controller_node (the proposed 1 kHz design, all defaults), then
-    `pam target 0.3mm`. The command path is newest-only and off the executor in
-    every node (a reliable 1000-deep command queue in the driver answered 1000
-    samples late, and the executor's 270 us a hop made the loop unstable)."""
+    """The README's rig quick start, in real time: board_emulator, driver_node
+    hosting the controller (the proposed 1 kHz design, all defaults), then
+    `pam target 0.3mm` and `pam clear-fault` (nothing latched: the one service
+    answers). The controller answers each board sample in the driver's I/O
+    thread, as ros2_control runs a controller beside its hardware: over the
+    topics two rclpy hops alone take about 0.3 ms here (bench_transport), more
+    answer delay than the 1 kHz design tolerates (its warning has a test)."""
     from pam_msgs.msg import ControllerState
 
     board = Board(processes, tmp_path)
@@ -480,10 +487,17 @@ def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
     rig_env = without_simulator(ros_env, tmp_path)
     processes.start(
         'driver',
-        ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}'),
+        ros2run(
+            'pam_driver',
+            'driver_node',
+            '--ros-args',
+            '-p',
+            f'port:={board.link}',
+            '-p',
+            'controller:=hosted',
+        ),
         env=rig_env,
     )
-    processes.start('controller', ros2run('pam_controller', 'controller_node'), env=rig_env)
     states = []
     ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
     out = subprocess.run(
@@ -495,12 +509,29 @@ def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
     )
     assert out.returncode == 0, out.stdout + out.stderr
     assert 'applied' in out.stdout and 'max |error| over the last second' in out.stdout
-    spin_until(ros_node, lambda: len(states) > 500, 30, 'the states')
-    errors = np.abs([s.error for s in states[-500:]])
+    # the states of the second after pam returned (the test node did not spin
+    # meanwhile: what it receives first is the queue of the move)
+    done = time.time()
+
+    def stamp(m):
+        return m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec
+
+    spin_until(ros_node, lambda: states and stamp(states[-1]) > done + 1.0, 30, 'a second')
+    errors = np.abs([s.error for s in states if stamp(s) > done])
     assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
     assert states[-1].target == 0.3e-3
     # judged by the median: a stall of this machine can hold the emulated valve
     assert np.median(errors) < 1e-6, (np.median(errors), errors.max())
+    out = subprocess.run(
+        ros2run('pam_cli', 'pam', 'clear-fault'),
+        capture_output=True,
+        text=True,
+        env=rig_env,
+        timeout=60,
+    )
+    spin_for(ros_node, 0.5)
+    faults = [m.message for m in states if m.phase == ControllerState.PHASE_FAULT][:1]
+    assert out.returncode == 0 and 'driver_node: no fault' in out.stdout, (out.stdout, faults)
 
 
 def test_the_emulator_names_the_fault_form_and_cleans_up_its_files(processes, tmp_path):

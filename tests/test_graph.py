@@ -317,3 +317,43 @@ def test_commands_the_valve_refuses_latch_fault_with_the_reason(processes, ros_n
     after_fault = len(samples)
     spin_until(ros_node, lambda: len(samples) > after_fault, 10, 'a sample after the FAULT')
     assert samples[-1].applied_sequence == 0
+
+
+def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node):
+    """controller_node measures how late its answers act (applied_sequence) and
+    says so when the p99 reaches the design's answer_delay_tolerance: here 0
+    samples, which any loop over the topics reaches (a design that tolerates no
+    delay at all), so the warning must come, with the figures in /diagnostics."""
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+
+    processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
+    )
+    processes.start(
+        'controller',
+        ros2run(
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            'answer_delay_tolerance:=0.0',
+        ),
+    )
+    seen = []
+
+    def on_diag(msg):
+        seen.extend(s for s in msg.status if s.name == 'pam_controller: loop')
+
+    ros_node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
+    spin_until(
+        ros_node,
+        lambda: any('answers later than this design tolerates' in s.message for s in seen),
+        30,
+        'the slow-loop warning',
+    )
+    status = next(s for s in seen if 'answers later' in s.message)
+    values = {kv.key: kv.value for kv in status.values}
+    assert status.level == DiagnosticStatus.WARN
+    assert int(values['answer_delay_p99_samples']) >= 0
+    assert 'answer_delay_tolerance' in status.message and 'controller:=hosted' in status.message
+    assert 'answers later' in processes.output('controller')

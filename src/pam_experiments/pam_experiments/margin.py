@@ -47,7 +47,7 @@ def check_margin(
     plant,
     config,
     rate: float,
-    extra_delay: int = 1,
+    extra_delay: float = 1,
     gain_scale: float = 1.5,
     runs: int = 2,
     limit: float = 5e-6,
@@ -58,7 +58,7 @@ def check_margin(
     seeds = np.tile(np.arange(runs), len(targets))
     out = []
     for name, kw in (
-        (f'extra_delay={extra_delay}', dict(extra_delay=extra_delay)),
+        (f'extra_delay={extra_delay:g}', dict(extra_delay=extra_delay)),
         (f'gain_scale={gain_scale:g}', dict(gain_scale=gain_scale)),
     ):
         r = run_positioning(plant, config, t, seeds, sample_rate=rate, **kw)
@@ -82,7 +82,12 @@ def main(argv=None):
     )
     ap.add_argument('--variant', default=None, help='proposed, pid or proposed_linear_d')
     ap.add_argument('--rates', default='1000,10000', help='sample rates [Hz], comma separated')
-    ap.add_argument('--extra-delay', type=int, default=1, help='samples of extra command delay')
+    ap.add_argument(
+        '--extra-delay',
+        type=float,
+        default=1,
+        help='samples of extra command delay (or a fraction)',
+    )
     ap.add_argument('--gain-scale', type=float, default=1.5, help='factor on the feedback part')
     ap.add_argument('--runs', type=int, default=2, help='runs per Table 2 target')
     ap.add_argument(

@@ -117,7 +117,7 @@ def main(argv=None):
     ap.add_argument('--json', help='also write the figures to this JSON file')
     ap.add_argument(
         '--extra-delay',
-        type=int,
+        type=float,
         default=0,
         help='samples of extra command delay (the margin check; default 0)',
     )
