@@ -60,6 +60,9 @@ build_sha=$( {
 if [ "$force" = "--force" ] || [ ! -f install/setup.bash ] || [ "$(cat install/.pam-build.sha256 2>/dev/null)" != "$build_sha" ]; then
   say "colcon build --symlink-install"
   mkdir -p log
+  # a file moved or deleted in src/ leaves a dangling symlink in build/ (symlink
+  # install), on which setuptools' copy fails: they go first
+  if [ -d build ]; then find build -xtype l -delete; fi
   (
     set +u
     # shellcheck disable=SC1091

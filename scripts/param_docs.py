@@ -18,7 +18,8 @@ def schemas():
     from pam_controller.calibration.node import CALIBRATE_SCHEMA
     from pam_controller.schema import CONTROLLER_SCHEMA
     from pam_driver.schema import DRIVER_SCHEMA
-    from pam_experiments.schema import RECORDER_SCHEMA, RUNNER_SCHEMA, TRACKING_RUNNER_SCHEMA
+    from pam_experiments.schema import RUNNER_SCHEMA, TRACKING_RUNNER_SCHEMA
+    from pam_recording.schema import RECORDER_SCHEMA
     from pam_sim.schema import sim_schema
 
     return {

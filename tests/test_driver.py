@@ -498,6 +498,13 @@ def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
         ),
         env=rig_env,
     )
+    # and the rig's recorder (pam_recording), also without the simulator
+    bag = tmp_path / 'rig_bag'
+    recorder = processes.start(
+        'recorder',
+        ros2run('pam_recording', 'recorder', '--ros-args', '-p', f'bag:={bag}'),
+        env=rig_env,
+    )
     states = []
     ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
     out = subprocess.run(
@@ -532,6 +539,14 @@ def test_the_readme_rig_quick_start_reaches_the_target_at_1khz(
     spin_for(ros_node, 0.5)
     faults = [m.message for m in states if m.phase == ControllerState.PHASE_FAULT][:1]
     assert out.returncode == 0 and 'driver_node: no fault' in out.stdout, (out.stdout, faults)
+    processes.stop('recorder')
+    assert recorder.returncode == 0, processes.output('recorder')
+    from pam_recording.bag import read_bag
+
+    data = read_bag(bag)
+    # hosted: every sample of the run in the blocks, the target reached in them
+    assert data.counts.get('/pam/samples', 0) > 400, data.counts
+    assert abs(data.encoder_x[-1] - 0.3e-3) < 2e-6
 
 
 def test_the_emulator_names_the_fault_form_and_cleans_up_its_files(processes, tmp_path):

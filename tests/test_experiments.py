@@ -9,8 +9,8 @@ import pytest
 from conftest import ROOT, collect_diagnostics, ros2run, spin_until
 
 from pam_experiments.analysis import runs_from_bag, summarize
-from pam_experiments.bag import TOPICS, BagWriter, read_bag, typestore
 from pam_experiments.positioning_protocol import Protocol, RunSequencer
+from pam_recording.bag import TOPICS, BagWriter, read_bag, typestore
 
 
 @pytest.fixture(scope='module')
@@ -140,7 +140,7 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     rec = processes.start(
         'recorder',
         ros2run(
-            'pam_experiments',
+            'pam_recording',
             'recorder',
             '--ros-args',
             '-p',
@@ -152,7 +152,7 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     from pam_msgs.msg import PositionTarget
 
     pub = ros_node.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
-    counts = collect_diagnostics(ros_node, 'pam_experiments: recorder')
+    counts = collect_diagnostics(ros_node, 'pam_recording: recorder')
     # warm up on another topic until the recorder has matched and received
     from std_msgs.msg import String
 
@@ -257,14 +257,26 @@ def test_main_job_runs_the_graph_records_and_reports(tmp_path):
         assert (out / f).is_file(), f
 
 
+def launched(tree):
+    """The constant keywords of every Node(...) of a launch file."""
+    import ast
+
+    return [
+        {k.arg: k.value.value for k in n.keywords if isinstance(k.value, ast.Constant)}
+        for n in ast.walk(tree)
+        if isinstance(n, ast.Call) and getattr(n.func, 'id', '') == 'Node'
+    ]
+
+
 def test_launch_files_name_installed_executables_and_existing_files():
     """No `launch` here: check what a launch would need, statically."""
     import ast
 
     share = ROOT / 'install'
-    files = sorted((ROOT / 'src/pam_experiments/launch').glob('*.launch.py'))
-    assert files
+    files = sorted((ROOT / 'src').glob('*/launch/*.launch.py'))
+    assert {f.parent.parent.name for f in files} == {'pam_experiments', 'pam_recording'}
     for f in files:
+        owner = f.parent.parent.name
         tree = ast.parse(f.read_text())
         nodes = [
             n
@@ -299,7 +311,9 @@ def test_launch_files_name_installed_executables_and_existing_files():
                 rest = [p.value for p in parts[1:]]
                 path = share / pkg / 'share' / pkg / '/'.join(rest)
                 assert path.is_file(), f'{f.name}: {path} does not exist'
-        assert (share / 'pam_experiments/share/pam_experiments/launch' / f.name).exists()
+        assert (share / owner / 'share' / owner / 'launch' / f.name).exists()
+        if owner == 'pam_recording':  # the rig's launch: nothing of the simulator
+            assert not {kw['package'] for kw in launched(tree)} & {'pam_sim', 'pam_experiments'}
 
 
 @pytest.mark.parametrize('base', [0.5e-3, 0.996e-3, 0.0, -0.5e-3, -1.0e-3])

@@ -52,8 +52,8 @@ def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):
     """The main job hosted in lockstep against the offline batch (the library):
     the same seed gives the same encoder samples, every one of the run."""
     from pam_controller.config import default_config_file, load_config
-    from pam_experiments.bag import read_bag
     from pam_experiments.offline import run_positioning
+    from pam_recording.bag import read_bag
     from pam_sim.params import PlantParams
 
     out = tmp_path / 'job'

@@ -22,7 +22,15 @@ ALLOWED = {
     'pam_driver': {'pam_msgs', 'pam_common'},
     'pam_cli': {'pam_msgs', 'pam_common'},
     'pam_emulator': {'pam_msgs', 'pam_common', 'pam_sim', 'pam_driver'},
-    'pam_experiments': {'pam_msgs', 'pam_common', 'pam_sim', 'pam_controller', 'pam_driver'},
+    'pam_recording': {'pam_msgs', 'pam_common'},
+    'pam_experiments': {
+        'pam_msgs',
+        'pam_common',
+        'pam_sim',
+        'pam_controller',
+        'pam_driver',
+        'pam_recording',
+    },
 }
 EXCEPTIONS = {}
 
@@ -159,7 +167,7 @@ def test_schema_messages_say_what_is_accepted():
         ('pam_sim', 'sim_node'),
         ('pam_controller', 'controller_node'),
         ('pam_driver', 'driver_node'),
-        ('pam_experiments', 'recorder'),
+        ('pam_recording', 'recorder'),
         ('pam_experiments', 'positioning'),
         ('pam_controller', 'calibrate'),
     ],

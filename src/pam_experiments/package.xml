@@ -3,7 +3,7 @@
 <package format="3">
   <name>pam_experiments</name>
   <version>0.1.0</version>
-  <description>Experiments of the PAM positioning graph: the paper's protocol runner, a rosbag2 recorder that accounts for every message, analysis of the bags (Table 2, residual vibration, Fig. 14-18) and the launch files.</description>
+  <description>Experiments of the PAM positioning graph: the paper's protocol runners, the offline kernels and the design procedure on the simulator, analysis of the bags (Table 2, residual vibration, Fig. 14-18), the benchmarks and the simulated graph's launch file.</description>
   <maintainer email="maintainers@pam-positioning.org">PAM positioning maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -19,6 +19,7 @@
   <exec_depend>pam_controller</exec_depend>
   <exec_depend>pam_driver</exec_depend>
   <exec_depend>pam_emulator</exec_depend>
+  <exec_depend>pam_recording</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>launch</exec_depend>
   <exec_depend>launch_ros</exec_depend>

@@ -17,13 +17,12 @@ setup(
     zip_safe=True,
     maintainer='PAM positioning maintainers',
     maintainer_email='maintainers@pam-positioning.org',
-    description='Protocol runner, recorder, bag analysis and launch files of the PAM graph.',
+    description='Protocol runners, offline kernels, bag analysis and benchmarks of the PAM graph.',
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
             'positioning = pam_experiments.positioning_node:main',
             'tracking_runner = pam_experiments.tracking_node:main',
-            'recorder = pam_experiments.recorder_node:main',
             'analyze = pam_experiments.analyze_bags:main',
             'calibrate_sim = pam_experiments.openloop_report:main',
             'table2 = pam_experiments.table2:main',

@@ -87,7 +87,7 @@ def generate_launch_description():
                 ],
             ),
             Node(
-                package='pam_experiments',
+                package='pam_recording',
                 executable='recorder',
                 output='screen',
                 parameters=[{'bag': bag, 'use_sim_time': sim_time}],

@@ -2,7 +2,8 @@
 
 The offline closed-loop batch (offline, table2, closed_loop_targets), the
 open-loop report of the sim beside the paper, the offline calibration, the
-protocol runner, the recorder, the bag analysis, the main job, benchmarks.
+protocol runners, the bag analysis (bags of pam_recording), the main job,
+benchmarks.
 """
 
 from pam_common import kernel_cache as _kernel_cache

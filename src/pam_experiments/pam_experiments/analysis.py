@@ -21,8 +21,7 @@ import numpy as np
 from pam_common.paper import TABLE2_MEAN_UM as PAPER_MEAN_UM
 from pam_common.paper import TABLE2_STD_UM as PAPER_STD_UM
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
-
-from .bag import BagData
+from pam_recording.bag import BagData
 
 UM, MM = 1e-6, 1e-3
 

@@ -9,8 +9,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from pam_recording.bag import read_bag, typestore
+
 from .analysis import format_table, runs_from_bag, summarize, write_report
-from .bag import read_bag, typestore
 
 
 def analyze(bags, out: Path | None, note: str = ''):
@@ -23,7 +24,7 @@ def analyze(bags, out: Path | None, note: str = ''):
             raise ValueError(
                 f'{bag}: no complete run (no run_start/run_end events on '
                 '/pam/experiment/events) in the bag. analyze judges runs that a protocol '
-                'runner marked: record with `ros2 run pam_experiments recorder --ros-args -p '
+                'runner marked: record with `ros2 run pam_recording recorder --ros-args -p '
                 'bag:=DIR` while `ros2 run pam_experiments positioning` (or `make '
                 'positioning`) runs the experiment; a bag of hand-sent targets has no runs '
                 'to judge (tracking bags: `make tracking ARGS="--analyze BAG"`)'

@@ -37,7 +37,7 @@ def main(argv=None):
     ap.add_argument(
         '--record',
         action='store_true',
-        help='also run the recorder and print what it lost (pam_experiments)',
+        help='also run the recorder and print what it lost (pam_recording)',
     )
     ap.add_argument(
         '--fifo',
@@ -106,7 +106,7 @@ def main(argv=None):
         bag = os.path.join(logs, 'bag')
         graph.start(
             'recorder',
-            [executable('pam_experiments', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
+            [executable('pam_recording', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
         )
     rclpy.init()
     node = rclpy.create_node('bench_graph')

@@ -95,7 +95,7 @@ def run_graph(name, variant, runner_cmd, done_text, n_runs, args, out: Path, dom
         recorder = graph.start(
             'recorder',
             [
-                executable('pam_experiments', 'recorder'),
+                executable('pam_recording', 'recorder'),
                 '--ros-args',
                 '-p',
                 f'use_sim_time:={sim_time}',

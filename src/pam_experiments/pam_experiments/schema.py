@@ -1,4 +1,4 @@
-"""The parameters of the recorder and of the positioning runner (pam_common.schema), no rclpy."""
+"""The parameters of the experiment runners (pam_common.schema), no rclpy."""
 
 from __future__ import annotations
 
@@ -8,25 +8,6 @@ from pam_common.schema import Param, Schema
 from .tracking_protocol import CASES as TRACKING_CASES
 from .tracking_protocol import PRE_HOLD as TRACKING_PRE_HOLD
 from .tracking_protocol import STREAM_RATE as TRACKING_STREAM_RATE
-
-RECORDER_SCHEMA = Schema(
-    'recorder',
-    (
-        Param('bag', str, '', '', 'path of the new bag (a folder); required'),
-        Param(
-            'storage', str, 'mcap', '', 'the bag\'s storage plugin', choices=('mcap', 'sqlite3')
-        ),
-        Param(
-            'compression',
-            str,
-            'zstd',
-            '',
-            'mcap chunk compression (zstd, as ros2 bag\'s '
-            'zstd presets) or none; sqlite3 bags are not compressed',
-            choices=('zstd', 'none'),
-        ),
-    ),
-)
 
 # every experiment runner's handshake with the recorders (experiment_io)
 MIN_RECORDERS = Param(

@@ -257,7 +257,7 @@ def run_graph_protocol(args) -> int:
 def analyse_bags(bags, out: Path, json_path, title: str) -> list[TrackingResult]:
     """Judge the runs of tracking bags (tracking_runner's events); print the
     table, write out/summary.json, the JSON asked for and the figures."""
-    from .bag import read_bag
+    from pam_recording.bag import read_bag
 
     results = []
     for bag in bags:

@@ -1,19 +1,23 @@
 """The rig graph, for a full ROS 2 install:
 
-    ros2 launch pam_experiments rig_graph.launch.py port:=/dev/ttyACM0 [rate:=1000.0] \
-        [controller:=external|hosted] [controller_file:=config/rig2.yaml] \
+    ros2 launch pam_recording rig_graph.launch.py port:=/dev/ttyACM0 [rate:=1000.0] \
+        [controller:=hosted|external] [controller_file:=config/rig2.yaml] \
         [thread_priority:=50] [bag:=bags/rig]
 
-driver_node on the I/O board and the recorder; the controller either as
-controller_node over the topics (external, real time: no sim clock) or
-inside driver_node's I/O thread (hosted: no controller_node). An empty
+driver_node on the I/O board and the recorder; the controller inside
+driver_node's I/O thread (hosted, the default: as ros2_control runs a
+controller beside its hardware) or as controller_node over the topics
+(external, real time: no sim clock; its answers come later, see
+docs/realtime.md). An empty
 controller_file takes the installed design for the rate
 (config/controller_<rate>hz.yaml, controller.yaml at 1 kHz): a 1 kHz file
 at another rate is refused, so the default follows the rate. The loop
 threads run SCHED_FIFO at thread_priority (0: normal scheduling), as
 ros2_control_node's update thread. Run the protocol with
 `ros2 run pam_experiments positioning --ros-args -p reset_service:=""`
-(a rig has no plant reset: the runner waits settle_time at the start).
+where pam_experiments is installed (a rig has no plant reset: the runner
+waits settle_time at the start); this launch needs pam_driver,
+pam_controller, pam_recording and pam_common only.
 """
 
 from launch import LaunchDescription
@@ -41,8 +45,8 @@ def generate_launch_description():
             DeclareLaunchArgument('variant', default_value='proposed'),
             DeclareLaunchArgument(
                 'controller',
-                default_value='external',
-                description='external (controller_node) or hosted (inside driver_node)',
+                default_value='hosted',
+                description='hosted (inside driver_node) or external (controller_node)',
             ),
             DeclareLaunchArgument(
                 'controller_file',
@@ -89,7 +93,7 @@ def generate_launch_description():
                 ],
             ),
             Node(
-                package='pam_experiments',
+                package='pam_recording',
                 executable='recorder',
                 output='screen',
                 parameters=[{'bag': LaunchConfiguration('bag')}],

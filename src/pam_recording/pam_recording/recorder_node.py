@@ -1,6 +1,6 @@
 """recorder: a rosbag2 recorder for the graph, for machines without `ros2 bag`.
 
-    ros2 run pam_experiments recorder --ros-args -p bag:=bags/run1 [-p storage:=sqlite3]
+    ros2 run pam_recording recorder --ros-args -p bag:=bags/run1 [-p storage:=sqlite3]
 
 Subscribes raw (serialized CDR, as the bag stores it) to every /pam topic,
 /diagnostics and the experiment's events and parameters, and writes them
@@ -108,7 +108,7 @@ class Recorder(Node):
         values.update({f'lost {t}': n for t, n in lost.items()})
         level = DiagnosticStatus.WARN if any(lost.values()) else DiagnosticStatus.OK
         self.pub_diag.publish(
-            diagnostics(self, 'pam_experiments: recorder', level, str(self.writer.path), values)
+            diagnostics(self, 'pam_recording: recorder', level, str(self.writer.path), values)
         )
 
     def on_message(self, topic: str, data: bytes):
