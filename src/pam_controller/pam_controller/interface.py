@@ -81,8 +81,13 @@ class ControllerInterface:
         self.position = 0.0  # the last measured position (the start of a new trajectory)
         self.clear_fault_check = None  # () -> reason the fault must stay, or ''
         self.host_clear_fault = None  # hosted: () -> (cleared, message) of the host's latch
-        if hosted:
-            node.create_timer(0.01, self.resolve_goals)
+        # hosted: the goals in flight are looked at 100 times a second, and only
+        # while there are any (an idle executor leaves the loop thread the
+        # interpreter: 100 wake-ups a second cost the 10 kHz loop 4.6 % of its
+        # samples within the period)
+        self.goal_timer = node.create_timer(0.01, self.resolve_goals) if hosted else None
+        if self.goal_timer is not None:
+            self.goal_timer.cancel()
 
     def _do(self, fn) -> None:
         """Run fn in the loop's thread: now, or at the hosted loop's next sample."""
@@ -201,6 +206,8 @@ class ControllerInterface:
         self._do(lambda: start(owner))
         if not self.hosted:
             self.resolve_goals()
+        elif self.goal_timer.is_canceled():
+            self.goal_timer.reset()
         await done
         r = owner.result
         if r.outcome == success:
@@ -230,6 +237,8 @@ class ControllerInterface:
                     )
                 )
         _hand_over(self.loop.finished, self.handles)
+        if self.goal_timer is not None and not (self.handles or self.trajectory_handles):
+            self.goal_timer.cancel()  # none in flight: reset by the next
 
     # --- trajectories ---
     def _make_run(self, msg):
