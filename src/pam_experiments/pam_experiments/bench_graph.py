@@ -57,6 +57,13 @@ def main(argv=None):
         default=0.0,
         help='hosted real time: sim_node spin_wait [s] (0: sleep only)',
     )
+    ap.add_argument(
+        '--sim-arg',
+        action='append',
+        default=[],
+        metavar='NAME:=VALUE',
+        help='a further sim_node parameter (repeatable), e.g. live_rate:=20.0',
+    )
     args = ap.parse_args(argv)
 
     if args.mode == 'realtime':
@@ -75,6 +82,7 @@ def main(argv=None):
     hosted = (
         ['-p', 'controller:=hosted', '-p', f'spin_wait:={args.spin_wait}'] if args.hosted else []
     )
+    hosted += [w for a in args.sim_arg for w in ('-p', a)]
     graph.start(
         'sim',
         rt
