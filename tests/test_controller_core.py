@@ -155,8 +155,9 @@ def test_proposed_reaches_every_table2_target_below_1um_and_beats_pid(plant):
     assert proposed.half_range.mean() < 0.5 * pid.half_range.mean()
 
 
-def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1):
-    """Plant and ControllerLoop stepped as a host does; returns (trace, loop)."""
+def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1, knock=None):
+    """Plant and ControllerLoop stepped as a host does; returns (trace, loop).
+    ``knock``: (start [s], seconds, force [N]) on the mover."""
     from pam_controller.loop import ControllerLoop
 
     plant = Plant(PlantParams.default(), 1.0 / rate, seed=seed)
@@ -166,6 +167,9 @@ def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1):
     for k in range(int(seconds * rate)):
         if k == int(0.5 * rate):
             loop.offer_target(0, target)
+        if knock is not None:
+            start, length, force = knock
+            plant.set_external_force(force if start <= k / rate < start + length else 0.0)
         x = plant.measured_position()
         u = loop.on_sample((k + 1) * period_ns, x)
         rows.append((plant.position, u, loop.ctrl.phase, loop.ctrl.state[core.K_TRIP_ARMED]))
@@ -199,6 +203,39 @@ def test_an_unstable_gain_set_trips_before_the_mover_leaves_the_limit(rate, kd):
 def test_the_designed_gains_never_trip():
     trace, loop = run_library_loop(load_config(default_config_file()), 1000.0, seconds=4.0)
     assert loop.stats['trips'] == 0 and trace[-1, 2] == core.PHASE_FOLLOWING
+
+
+def test_a_knock_on_the_settled_mover_is_recovered_not_tripped():
+    """A 10 N, 20 ms knock while the 1 kHz design holds 0.3 mm pushes the mover
+    tens of um away: beyond recovery_band the settled loop re-enters the
+    reaching phase from where the mover is, says so, and holds the target again;
+    with the recovery off the same knock trips (the following phase's response
+    to it grows). The PID baseline (no reaching phase) rides it out."""
+    import dataclasses
+
+    knock = (2.5, 0.02, 10.0)
+    cfg = load_config(default_config_file())
+    trace, loop = run_library_loop(cfg, 1000.0, seconds=5.0, knock=knock)
+    assert loop.stats['trips'] == 0 and loop.stats['recoveries'] == 1, loop.stats
+    assert loop.message.startswith('recovered: a disturbance pushed the settled mover')
+    assert 'reaching again' in loop.message
+    after = slice(int(2.5e3), int(2.6e3))
+    assert np.abs(trace[after, 0] - 0.3e-3).max() > cfg.recovery_band
+    assert core.PHASE_REACHING in trace[after, 2]
+    assert np.abs(trace[-1000:, 0] - 0.3e-3).max() < 2e-6  # held again (true position)
+    off = dataclasses.replace(cfg, recovery_band=0.0)
+    assert run_library_loop(off, 1000.0, seconds=5.0, knock=knock)[0][-1, 2] == core.PHASE_FAULT
+    pid = load_config(default_config_file(), 'pid')
+    pid, loop = run_library_loop(pid, 1000.0, seconds=5.0, knock=knock)
+    assert loop.stats['trips'] == 0 and pid[-1, 2] == core.PHASE_FOLLOWING
+    assert np.abs(pid[-1000:, 0] - 0.3e-3).max() < 5e-6
+
+
+def test_a_recovery_band_outside_settled_and_the_trip_is_refused(raw):
+    for band in (1e-6, 1e-4):  # switch_band 2 um, following_error_limit 100 um
+        with pytest.raises(ConfigError, match='recovery_band .* must lie between switch_band'):
+            load_config_dict(dict(raw, recovery_band=band))
+    assert load_config_dict(dict(raw, recovery_band=0.0)).recovery_band == 0.0
 
 
 def test_a_refusal_message_is_cleared_by_the_next_accepted_target():

@@ -101,6 +101,7 @@ class ControllerConfig:
     oscillation_window: float = CONTROLLER_SCHEMA['oscillation_window'].default
     oscillation_windows: int = CONTROLLER_SCHEMA['oscillation_windows'].default
     oscillation_floor: float = CONTROLLER_SCHEMA['oscillation_floor'].default
+    recovery_band: float = CONTROLLER_SCHEMA['recovery_band'].default
     tracking: TrackingSettings = None  # type: ignore[assignment]  (set by load_config_dict)
     design_rates: tuple = ()  # [Hz] the rates it was designed for; () not recorded
     provenance: dict = field(default_factory=dict)
@@ -133,6 +134,7 @@ class ControllerConfig:
         )
         c[core.C_TRIP_WINDOWS] = self.oscillation_windows
         c[core.C_TRIP_FLOOR] = self.oscillation_floor
+        c[core.C_RECOVER_BAND] = self.recovery_band
         tracking = self.tracking or TrackingSettings()
         c[core.C_KV_FF] = tracking.velocity_gain
         c[core.C_KACC_FF] = tracking.acceleration_gain
@@ -236,6 +238,13 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
     else:
         gains = Gains(v['proposed.kp'], v['proposed.ki'], v['proposed.kd'], v['proposed.ka'])
 
+    band, limit = v['recovery_band'], v['following_error_limit']
+    if band > 0.0 and (band <= v['switch_band'] or (limit > 0.0 and band >= limit)):
+        raise ConfigError(
+            f'recovery_band {band:g} m must lie between switch_band {v["switch_band"]:g} m '
+            f'(what counts as settled) and following_error_limit {limit:g} m (the trip '
+            'would act first), or be 0 (no knock recovery)'
+        )
     s_x = np.array(v['tables.feedforward_position'])
     s_u = np.array(v['tables.feedforward_voltage'])
     if s_x.size != s_u.size:
@@ -309,6 +318,7 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
         oscillation_window=v['oscillation_window'],
         oscillation_windows=v['oscillation_windows'],
         oscillation_floor=v['oscillation_floor'],
+        recovery_band=v['recovery_band'],
         tracking=TrackingSettings(
             **{
                 k[len('tracking.') :]: float(val)

@@ -55,7 +55,8 @@ C_TRIP_FLOOR = 17  # [m] window peaks below this never count as growing
 C_KV_FF = 18  # tracking feed-forward: voltage per reference velocity [V/(m/s)] (measured)
 C_KACC_FF = 19  # tracking feed-forward: voltage per reference acceleration [V/(m/s^2)]
 C_KA_TRACK = 20  # factor on Ka while tracking: the sliding mover tolerates less than the stuck
-N_CONFIG = 21
+C_RECOVER_BAND = 21  # [m] a settled loop knocked beyond this re-enters reaching; <= 0: off
+N_CONFIG = 22
 
 TRIP_NONE = 0
 TRIP_ERROR = 1  # |e| beyond C_TRIP_ERROR in the following phase
@@ -91,7 +92,9 @@ K_TRACKING = 24  # 1 while x_r follows a trajectory (track), 0 when it holds a t
 K_V_REF = 25  # the reference's velocity while tracking [m/s] (0 when holding)
 K_A_REF = 26  # the reference's acceleration while tracking [m/s^2] (0 when holding)
 K_HOLD_SETTLE = 27  # >0 while the mover stops after a trajectory (1 + samples since its end)
-N_STATE = 28
+K_SETTLED = 28  # 1 once the following phase held |e| within switch_band for switch_count
+K_RECOVERIES = 29  # disturbances recovered from (the knock recovery), since the reset
+N_STATE = 30
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -143,6 +146,7 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_TRIP_COUNT] = 0.0
     cs[K_TRIP_GROWING] = 0.0
     cs[K_HOLD_SETTLE] = 0.0
+    cs[K_SETTLED] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -272,6 +276,29 @@ def _following_error_trips(cfg, cs, e):
 
 
 @numba.njit(cache=True)
+def _knocked(cfg, cs, e):
+    """True when a settled loop is pushed beyond C_RECOVER_BAND: a disturbance
+    (a knock, a stall of the host), not a new target. The loop counts as settled
+    once |e| stayed within switch_band for switch_count samples of the following
+    phase (the reaching phase's own test); a loop that never settles (unstable,
+    a limit cycle) is left to the trips. One recovery per settling: a second
+    departure before the loop settled again trips as before."""
+    band = cfg[C_RECOVER_BAND]
+    if band <= 0.0 or cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0:
+        return False
+    a = abs(e)
+    if cs[K_SETTLED] < 0.5:
+        if a <= cfg[C_SWITCH_BAND]:
+            cs[K_BAND_COUNT] += 1.0
+            if cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT]:
+                cs[K_SETTLED] = 1.0
+        else:
+            cs[K_BAND_COUNT] = 0.0
+        return False
+    return a > band
+
+
+@numba.njit(cache=True)
 def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
     """One sample: measured position x [m] in, valve command [V] out."""
     ts = cfg[C_TS]
@@ -313,6 +340,7 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
             cs[K_INTEGRAL] = -(p_pd - p_a) - cfg[C_KI] * e * ts
             cs[K_PHASE] = PHASE_FOLLOWING
             cs[K_SAMPLES_IN_PHASE] = 0.0
+            cs[K_BAND_COUNT] = 0.0  # settling is counted afresh in the following phase
             phase = PHASE_FOLLOWING
         else:
             cs[K_U_FB] = 0.0
@@ -328,6 +356,30 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
 
     # following phase (Fig. 11)
     cs[K_SAMPLES_IN_PHASE] += 1.0
+    if _knocked(cfg, cs, e):
+        cs[K_RECOVERIES] += 1.0
+        cs[K_SETTLED] = 0.0
+        cs[K_BAND_COUNT] = 0.0
+        cs[K_TRIP_ARMED] = 0.0  # the error trip re-arms once |e| is back within its limit
+        cs[K_TRIP_PEAK] = 0.0
+        cs[K_TRIP_LAST_PEAK] = 0.0
+        cs[K_TRIP_COUNT] = 0.0
+        cs[K_TRIP_GROWING] = 0.0
+        if cfg[C_USE_FEEDFORWARD] > 0.5:
+            # the paper's switch, as on a new target (section 3.2): the open-loop
+            # reaching phase from where the mover is, then following again
+            cs[K_PHASE] = PHASE_REACHING
+            cs[K_SAMPLES_IN_PHASE] = 0.0
+            cs[K_U_FB] = 0.0
+            cs[K_P_PD] = 0.0
+            cs[K_P_A] = 0.0
+            cs[K_P_I] = 0.0
+            lim = cfg[C_U_LIMIT]
+            u = min(max(u_ff, -lim), lim)
+            cs[K_SATURATED] = 1.0 if abs(u_ff) > lim else 0.0
+            cs[K_U] = u
+            return u
+        # the PID baseline has no reaching phase: it rides the knock out
     if _following_error_trips(cfg, cs, e):
         # an industrial servo's following-error trip: latch FAULT, safe command
         cs[K_PHASE] = PHASE_FAULT

@@ -34,8 +34,10 @@ class ControllerLoop:
             faults=0,
             trips=0,
             saturated_samples=0,
+            recoveries=0,
         )
         self.last_stamp_ns = -1
+        self.core_recoveries = 0.0  # the core's count of knock recoveries, as last seen
         # goal results not yet taken by the host (a deque: another thread takes them)
         self.finished: collections.deque[GoalResult] = collections.deque()
         self.finished_trajectories: collections.deque = collections.deque()
@@ -173,10 +175,22 @@ class ControllerLoop:
         if ref is not None:
             self.ctrl.track(*ref)
         was = self.ctrl.phase
+        new = False
         u = self.ctrl.step(position)
         s = self.ctrl.state
         if was != core.PHASE_FAULT and self.ctrl.phase == core.PHASE_FAULT:
             self.tripped(float(s[core.K_ERROR]), int(s[core.K_TRIP]))
+        elif s[core.K_RECOVERIES] != self.core_recoveries:
+            new = s[core.K_RECOVERIES] > self.core_recoveries  # not a reset of the core
+            self.core_recoveries = s[core.K_RECOVERIES]
+        if new:
+            self.stats['recoveries'] += 1
+            self.message = (
+                f'recovered: a disturbance pushed the settled mover {s[core.K_ERROR] * 1e6:+.1f} '
+                f'um off the target (recovery_band '
+                f'{self.ctrl.config.recovery_band * 1e6:g} um); '
+                + ('reaching again' if self.ctrl.phase == core.PHASE_REACHING else 'holding on')
+            )
         self.stats['samples_answered'] += 1
         self.stats['saturated_samples'] += int(s[core.K_SATURATED] > 0.5)
         if run is not None and self.trajectory is run:

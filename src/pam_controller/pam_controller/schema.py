@@ -241,6 +241,18 @@ CONTROLLER_SCHEMA = Schema(
             0.0,
             1.0e-2,
         ),
+        Param(
+            'recovery_band',
+            float,
+            2.0e-5,
+            'm',
+            'knock recovery: a settled loop (|e| within switch_band for switch_count samples) '
+            'pushed beyond this re-enters the reaching phase from where the mover is (the '
+            'PID rides it out), instead of tripping at following_error_limit; once per '
+            'settling (0 disables)',
+            0.0,
+            1.0e-2,
+        ),
         # --- gains (Table 1) ---
         _gain('pid.kp', 1200.0, 'V/m', 1e12, 'PID baseline: proportional gain (1.2 V/mm)'),
         _gain('pid.ki', 3.0e4, 'V/(m s)', 1e14, 'PID baseline: integral gain (30 V/(mm s))'),

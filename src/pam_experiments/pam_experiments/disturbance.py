@@ -9,7 +9,15 @@ Each run positions at the target as in Table 2 (step at 1 s), then a step of
 of the run (6 s). Per run: the peak |error| after the step, and the
 recovery time: from the step until |error| stays below 1 um (the encoder
 reading). Proposed against the PID baseline, printed, and plotted (Fig.
-disturbance.png). Every figure is offline (compiled sim, seeded).
+disturbance.png).
+
+Then the knocks (KNOCKS: pulses of 2-20 N for 20 ms and sines of 0.5-2 N at 5
+Hz for 0.4 s, while the loop holds the target): per rate and variant, the
+runs that recovered (no trip, max |error| over the last second below 1 um
+or within 0.2 um of what the run held before),
+the trips, and the peak. A settled loop pushed beyond recovery_band re-enters
+the reaching phase instead of tripping (pam_controller.core). Every figure is
+offline (compiled sim, seeded).
 """
 
 from __future__ import annotations
@@ -27,6 +35,43 @@ from .offline import run_positioning
 from .table2 import parse_overrides
 
 STEP_AT, DURATION = 3.0, 6.0
+# (name, disturbance) while the loop holds: at 3 s, the run ends at 6 s
+KNOCKS = (
+    ('pulse 2 N 20 ms', dict(kind='pulse', force=2.0, duration=0.02)),
+    ('pulse 10 N 20 ms', dict(kind='pulse', force=10.0, duration=0.02)),
+    ('pulse 20 N 20 ms', dict(kind='pulse', force=20.0, duration=0.02)),
+    ('pulse -10 N 20 ms', dict(kind='pulse', force=-10.0, duration=0.02)),
+    ('sine 0.5 N 5 Hz 0.4 s', dict(kind='sine', force=0.5, frequency=5.0, duration=0.4)),
+    ('sine 2 N 5 Hz 0.4 s', dict(kind='sine', force=2.0, frequency=5.0, duration=0.4)),
+)
+
+
+def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0):
+    """[(name, recovered runs, trips, median peak |e| [m])] for each knock: recovered
+    = no trip, and max |e| over the last second (5-6 s) below 1 um or within 0.2 um
+    of the run's own before the knock (2-3 s; the PID holds a few um)."""
+    out = []
+    for name, d in cases:
+        res = run_positioning(
+            plant,
+            cfg,
+            np.full(runs, target),
+            np.arange(runs) + seed,
+            sample_rate=rate,
+            duration=DURATION,
+            window=(DURATION - 1.0, DURATION),
+            trace_decimate=max(1, int(rate // 1000)),
+            disturbance=dict(d, time=STEP_AT),
+        )
+        per_s = rate / res.decimate
+        k0, k2 = int(round(STEP_AT * per_s)), int(round(2.0 * per_s))
+        peak = np.median([np.abs(target - tr[k0:, 1]).max() for tr in res.traces])
+        before = np.array([np.abs(target - tr[k2:k0, 1]).max() for tr in res.traces])
+        # back where it was: below 1 um, or within 0.2 um of its residual before
+        back = res.max_abs_error <= np.maximum(before, 1e-6) + 0.2e-6
+        recovered = int(np.sum(~res.faulted & back))
+        out.append((name, recovered, int(res.faulted.sum()), float(peak)))
+    return out
 
 
 def rejection(plant, cfg, rate, target, force, runs, seed=0):
@@ -109,6 +154,19 @@ def main(argv=None):
         'before: max |e| over 2-3 s (the residual before the step); peak: max |e| after it; '
         'median (max) of the runs; recovery: from the step until |e| stays below 1 um'
     )
+    print(
+        f'\nknocks at {STEP_AT:g} s while holding {args.target:g} mm, {args.runs} runs each: '
+        'recovered (no trip, max |e| over 5-6 s below 1 um or within 0.2 um of the run\'s '
+        'before) / trips / median peak |e| [um]'
+    )
+    print(f'{"variant":<10}{"rate [Hz]":>10}  ' + ''.join(f'{n:>24}' for n, _ in KNOCKS))
+    for v, rate, *_ in rows:
+        cfg = load_config(args.config or default_config_file(rate), v)
+        cells = knocks(plant, cfg, rate, args.target * 1e-3, args.runs)
+        print(
+            f'{v:<10}{rate:>10g}  '
+            + ''.join(f'{f"{r}/{args.runs} {k} {p * 1e6:.0f}":>24}' for _, r, k, p in cells)
+        )
     plot(args.out, rows, args.target * 1e-3)
     return 0
 
