@@ -93,8 +93,11 @@ class DriverNode(LifecycleNode):
         self.arbiter = CommandArbiter.from_params(p, self.rate, self.controller is not None)
         self.compute = Histogram()
 
-        self.pub_enc = self.create_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
-        self.pub_p = [self.create_publisher(FluidPressure, t, PAM_QOS) for t in topics.PRESSURES]
+        # the rig's topics are lifecycle publishers: silent unless the node is active
+        self.pub_enc = self.create_lifecycle_publisher(EncoderSample, topics.ENCODER, PAM_QOS)
+        self.pub_p = [
+            self.create_lifecycle_publisher(FluidPressure, t, PAM_QOS) for t in topics.PRESSURES
+        ]
         # the newest command only (a queue of them is a backlog of answers to samples
         # long gone: a reliable 1000-deep input ran 1000 samples behind here), taken
         # in a real-time thread of its own, straight to the board (the executor
@@ -110,7 +113,7 @@ class DriverNode(LifecycleNode):
             self.controller.set_host_clear_fault(self.clear_supervisor)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
-        self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
+        self.pub_block = self.create_lifecycle_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
         self.create_timer(1.0, self.publish_diagnostics)
         self.lock = threading.Lock()  # the supervisor and the sample state
         self.write_lock = threading.Lock()  # the serial port, written by two threads
@@ -121,7 +124,7 @@ class DriverNode(LifecycleNode):
         self.stats = dict(samples=0, timeouts=0, disconnects=0, limit_hits=0)
         self.window = (time.monotonic(), 0)
         self.state_name = 'unconfigured'
-        self.active = False  # forwarding commands, publishing samples
+        self.active = False  # forwarding commands to the valve (the board safe otherwise)
         self.running = False  # the I/O thread (configured)
         self.thread = None
         self.autostart_timer = None
