@@ -2,6 +2,7 @@
 and the plain state machines the nodes wire (no processes started here)."""
 
 import ast
+import os
 import re
 import subprocess
 import sys
@@ -354,3 +355,128 @@ def test_an_unknown_key_is_refused_by_the_node_and_by_the_offline_command(tmp_pa
         timeout=120,
     )
     assert offline.returncode == 2 and 'proposed.kp_typo' in offline.stderr, offline.stderr
+
+
+class FakeClock:
+    """A monotonic clock that moves only when slept on (or stalled)."""
+
+    def __init__(self):
+        self.t = 100.0
+
+    def __call__(self):
+        return self.t
+
+    def sleep(self, seconds):
+        self.t += seconds
+
+
+@pytest.mark.parametrize('hosted', [True, False])
+def test_the_real_time_pacing_computes_each_sample_on_time_and_after_a_stall(hosted):
+    """On time: one sample per wake-up, at its due time. After a 25-period stall
+    the hosted loop computes every missed sample at once (the physics skips no
+    time, the controller sees every sample); the external loop skips ahead to
+    now (a burst of old samples would be refused as stale), its time stretched."""
+    from pam_sim.realtime_pacing import RealtimePacer
+
+    clock = FakeClock()
+    pacing = RealtimePacer(1e-3, hosted, clock=clock, sleep=clock.sleep)
+    pacing.start()
+    done = []
+    for _ in range(5):
+        wake, _ = pacing.wait()
+        done += [(index, due) for _, index, due in pacing.samples(wake)]
+    assert [i for i, _ in done] == [0, 1, 2, 3, 4]
+    assert all(abs(due - (100.0 + i * 1e-3)) < 1e-12 for i, due in done)
+    assert pacing.counts == dict(caught_up=0, resyncs=0, overruns=0)
+    clock.t += 0.0255  # the machine stalls for 25.5 periods
+    wake, interval = pacing.wait()
+    after = [index for _, index, _ in pacing.samples(wake)]
+    assert interval > 0.025
+    if hosted:
+        assert after == list(range(5, 30)) and pacing.counts['caught_up'] == 24
+        assert pacing.counts['resyncs'] == 0
+    else:  # skipped ahead: the next sample is the one due after now
+        assert after == [] and pacing.counts['resyncs'] == 1
+    wake, _ = pacing.wait()  # on time again: one sample, the next in the sim's time
+    assert [index for _, index, _ in pacing.samples(wake)] == [30]
+    with pytest.raises(ValueError, match='period'):
+        RealtimePacer(0.0, hosted)
+
+
+def test_the_driver_runs_on_an_injected_backend_and_owns_safety_in_process():
+    """driver_node takes its board as a Backend (the serial board by default): on
+    a board held in memory it configures the board, answers nothing while
+    inactive, and a sample beyond the soft position limit latches the fault and
+    sends the safe command, with no process and no serial port."""
+    import threading
+    import time
+
+    import rclpy
+    from rclpy.parameter import Parameter
+
+    from pam_driver.backend import Backend, BoardSample
+    from pam_driver.conversions import Encoder, PressureSensor
+    from pam_driver.driver_node import DriverNode
+
+    encoder, sensor = Encoder(), PressureSensor()
+
+    class MemoryBoard(Backend):
+        def __init__(self):
+            self.position, self.counter = 0.0, 0
+            self.configured, self.safe_frames, self.commands = [], 0, []
+            self.lock = threading.Lock()
+
+        def open(self):
+            pass
+
+        def read(self, timeout):
+            time.sleep(1e-3)  # one sample a millisecond
+            with self.lock:
+                self.counter += 1
+                adc = sensor.adc(3.0e5)
+                return [BoardSample(self.counter, encoder.raw(self.position), adc, adc, 0)]
+
+        def command(self, dac, answered):
+            self.commands.append((dac, answered))
+
+        def configure(self, rate, watchdog, safe_mode):
+            self.configured.append((rate, watchdog, safe_mode))
+
+        def safe(self):
+            with self.lock:
+                self.safe_frames += 1
+
+        def close(self):
+            pass
+
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=(os.getpid() % 50) + 150)
+    board = MemoryBoard()
+    node = DriverNode(
+        backend=board,
+        context=context,
+        parameter_overrides=[Parameter('autostart', value=False)],
+    )
+    try:
+        node.trigger_configure()
+        assert board.configured == [(1000.0, node.board_watchdog, node.safe_mode)]
+        node.trigger_activate()
+        deadline = time.monotonic() + 10.0
+        while node.stats['samples'] < 50 and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert node.stats['samples'] >= 50 and not node.supervisor.latched
+        safe_before = board.safe_frames
+        with board.lock:
+            board.position = node.params['position_max'] + 1e-4  # beyond the soft limit
+        while not node.supervisor.latched and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert 'position' in node.supervisor.latched, node.supervisor.latched
+        while board.safe_frames <= safe_before and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert board.safe_frames > safe_before  # the safe command went to the board
+        assert node.stats['limit_hits'] == 1
+    finally:
+        node.command_path.stop()
+        node.close_board()
+        node.destroy_node()
+        rclpy.shutdown(context=context)

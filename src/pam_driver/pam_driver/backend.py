@@ -48,6 +48,10 @@ class Backend(abc.ABC):
     @abc.abstractmethod
     def close(self) -> None: ...
 
+    def link_counts(self) -> dict:
+        """The link's error counters for the diagnostics (name -> count)."""
+        return {}
+
 
 class SerialBoard(Backend):
     def __init__(self, port: str, baud: int = 1_000_000):
@@ -111,6 +115,15 @@ class SerialBoard(Backend):
 
     def safe(self):
         self._send(proto.SAFE)
+
+    def link_counts(self) -> dict:
+        d = self.decoder
+        return dict(
+            crc_errors=d.crc_errors,
+            bad_frames=d.bad_frames,
+            lost_frames=d.lost_frames,
+            skipped_bytes=d.skipped_bytes,
+        )
 
     def close(self):
         if self.port is not None:

@@ -48,15 +48,18 @@ from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
 from . import board_protocol as proto
-from .backend import SerialBoard
+from .backend import Backend, SerialBoard
 from .conversions import Encoder, PressureSensor, ValveDac
 from .safety import Limits, Supervisor
 from .schema import DRIVER_SCHEMA
 
 
 class DriverNode(LifecycleNode):
-    def __init__(self):
-        super().__init__('driver_node')
+    def __init__(self, backend: Backend | None = None, **node_kwargs):
+        """``backend``: the board (a Backend); None: SerialBoard on ``port``. Tests and
+        tools pass their own; ``node_kwargs`` go to the LifecycleNode (a context,
+        parameter overrides)."""
+        super().__init__('driver_node', **node_kwargs)
         p = declare(self, DRIVER_SCHEMA)  # validated as a whole; refuses a bad value
         if p['encoder.sign'] not in (1, -1):
             raise ValueError(f"encoder.sign {p['encoder.sign']} must be +1 or -1")
@@ -75,7 +78,7 @@ class DriverNode(LifecycleNode):
         self.board_silence = max(p['board_silence'], 5.0 / self.rate)
         self.frame_id = p['frame_id']
         self.params = p
-        self.board = SerialBoard(p['port'], p['baud'])
+        self.board = backend if backend is not None else SerialBoard(p['port'], p['baud'])
         # a SAMPLE frame up and a COMMAND frame down every period, 10 bits a byte
         # on a UART (a USB CDC port or a pty ignores the baud rate)
         need = self.rate * (proto.frame_size(proto.SAMPLE)) * 10
@@ -411,17 +414,13 @@ class DriverNode(LifecycleNode):
         now = time.monotonic()
         t0, n0 = self.window
         self.window = (now, self.stats['samples'])
-        d = self.board.decoder
         with self.lock:
             sup = self.supervisor
             values = dict(
                 self.stats,
                 **sup.counts,
                 rate_hz=round((self.stats['samples'] - n0) / (now - t0), 1),
-                crc_errors=d.crc_errors,
-                bad_frames=d.bad_frames,
-                lost_frames=d.lost_frames,
-                skipped_bytes=d.skipped_bytes,
+                **self.board.link_counts(),
                 safe=sup.safe,
                 watchdog=sup.watchdog,
                 board_silent=sup.board_silent,

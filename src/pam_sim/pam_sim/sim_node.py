@@ -64,6 +64,7 @@ from .lockstep import LockstepPacer
 from .loop import SimLoop
 from .params import SPECS, ParameterError, PlantParams
 from .plant import Plant
+from .realtime_pacing import RealtimePacer
 from .schema import sim_schema
 
 
@@ -325,42 +326,18 @@ class SimNode(Node):
     def realtime_loop(self):
         self.rt_report.configured('loop', self.rt.apply())
         self.pacer.started = True
-        period = self.period
-        spin = self.spin_wait
-        t0 = time.monotonic()
+        pacing = RealtimePacer(self.period, self.hosted, self.spin_wait, counts=self.stats)
         epoch_ns = self.get_clock().now().nanoseconds
-        k = 0
-        last = None
+        pacing.start()
         try:
             while self.running:
-                due = t0 + k * period
-                now = time.monotonic()
-                if now < due - spin:
-                    # sleep, never spin for long: a busy wait holds the GIL (handed
-                    # over every switch interval) and a core
-                    time.sleep(due - spin - now)
-                    now = time.monotonic()
-                while now < due:  # the last spin_wait seconds: wake on time
-                    now = time.monotonic()
-                if last is not None:
-                    self.intervals.add(now - last)
-                last = now
-                behind = time.monotonic() - (t0 + k * period)
-                if not self.hosted and behind > 10 * period:
-                    # external: a burst of old samples would only be answered late
-                    # (and refused as stale): re-sync, time stretches over the stall
-                    skip = math.ceil(behind / period)
-                    t0 += skip * period
-                    epoch_ns += skip * self.period_ns
-                    self.stats['resyncs'] += 1
-                # hosted: catch up sample by sample, a stall never changes the physics
-                while self.running and t0 + k * period <= time.monotonic():
-                    if k and t0 + k * period < now - period:
-                        self.stats['caught_up'] += 1
-                    self.step_sample(epoch_ns + k * self.period_ns, t0 + k * period)
-                    k += 1
-                if time.monotonic() - (t0 + k * period) > 0.0:
-                    self.stats['overruns'] += 1
+                wake, interval = pacing.wait()
+                if interval is not None:
+                    self.intervals.add(interval)
+                for _k, index, due in pacing.samples(wake):
+                    if not self.running:
+                        break
+                    self.step_sample(epoch_ns + index * self.period_ns, due)
         except Exception:  # the context went down under us at shutdown
             if self.running and rclpy.ok():
                 raise
