@@ -480,3 +480,16 @@ def test_the_driver_runs_on_an_injected_backend_and_owns_safety_in_process():
         node.close_board()
         node.destroy_node()
         rclpy.shutdown(context=context)
+
+
+def test_no_command_line_imports_another():
+    """pam_experiments' command lines (modules with a main) share libraries
+    (offline, offline_design, tracking_offline, graph_run, analysis, cli_common),
+    never each other."""
+    base = SRC / 'pam_experiments' / 'pam_experiments'
+    clis = {p.stem for p in base.glob('*.py') if 'def main(' in p.read_text()}
+    assert {'table2', 'main_job', 'calibrate_offline', 'tracking', 'campaign'} <= clis
+    for path in sorted(base.glob('*.py')):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level == 1:
+                assert node.module not in clis, f'{path.stem} imports the CLI {node.module}'

@@ -18,7 +18,7 @@ from pam_controller.trajectory import (
     build_reference,
     point_to_point,
 )
-from pam_experiments import tracking
+from pam_experiments import tracking, tracking_offline
 from pam_msgs.action import FollowTrajectory
 from pam_msgs.msg import PositionTarget, Trajectory
 from pam_sim.params import PlantParams
@@ -95,7 +95,7 @@ def test_a_trajectory_preempts_a_target_and_a_target_preempts_a_trajectory():
 
 @pytest.fixture(scope='module')
 def protocol():
-    return tracking.run_protocol(
+    return tracking_offline.run_protocol(
         PlantParams.default(), 10000.0, cases=['ramp_1mm/s', 'sine_500um_0.5Hz', 'p2p_0.5mm']
     )
 

@@ -19,9 +19,9 @@ from pam_controller.calibration.tuning import (
     with_values,
 )
 from pam_controller.config import ConfigError, default_config_file, load_config
-from pam_experiments import calibrate_offline, campaign
-from pam_experiments.calibrate_offline import OfflineTrials
+from pam_experiments import calibrate_offline, campaign, offline_design
 from pam_experiments.offline import run_positioning
+from pam_experiments.offline_design import OfflineTrials
 from pam_sim.params import PlantParams
 
 # Table 1 of the paper with the acceleration feedback the first release shipped
@@ -393,7 +393,7 @@ def test_a_staircase_that_passes_the_position_limit_is_run_again_shorter():
     assert player.command(0.0) == player.experiments[0].u[0]  # the shorter staircase starts
 
     plant, _ = campaign.draw_plant(1, 53)
-    recs = calibrate_offline.run_offline(plant, plan, 1000.0, seed=1)
+    recs = offline_design.run_offline(plant, plan, 1000.0, seed=1)
     assert recs[0][0].levels[-1] < plan.max_voltage
     result = analyse(plan, recs, plant.encoder_resolution)
     assert result.feedforward_position[-1] > 1.0e-3
@@ -406,7 +406,7 @@ def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
     the player counts and answers with the safe command."""
     from pam_controller.calibration.trials import TrackingTrialPlayer
     from pam_controller.calibration.tuning import TRACKING_TRIALS
-    from pam_experiments.tracking import run_case
+    from pam_experiments.tracking_offline import run_case
     from pam_sim.plant import Plant
 
     base = with_values(load_config(default_config_file()), {'tracking.ka_scale': 0.25})

@@ -280,3 +280,28 @@ def write_figures(out: Path, results: list[RunResult]) -> list[Path]:
         plt.close(fig)
         files.append(path)
     return files
+
+
+def analyze_experiment(bags, out: Path | None, note: str = ''):
+    """(runs, Table 2 rows, report files) of the experiment bags; ValueError when a
+    bag holds no run a protocol runner marked."""
+    from pam_recording.bag import read_bag, typestore
+
+    store = typestore()
+    results = []
+    for bag in bags:
+        data = read_bag(bag, store)
+        runs = runs_from_bag(data)
+        if not runs:
+            raise ValueError(
+                f'{bag}: no complete run (no run_start/run_end events on '
+                '/pam/experiment/events) in the bag. analyze judges runs that a protocol '
+                'runner marked: record with `ros2 run pam_recording recorder --ros-args -p '
+                'bag:=DIR` while `ros2 run pam_experiments positioning` (or `make '
+                'positioning`) runs the experiment; a bag of hand-sent targets has no runs '
+                'to judge (tracking bags: `make tracking ARGS="--analyze BAG"`)'
+            )
+        results += runs
+    rows = summarize(results)
+    files = write_report(out, results, [Path(b) for b in bags], note) if out else []
+    return results, rows, files

@@ -9,30 +9,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from pam_recording.bag import read_bag, typestore
-
-from .analysis import format_table, runs_from_bag, summarize, write_report
-
-
-def analyze(bags, out: Path | None, note: str = ''):
-    store = typestore()
-    results = []
-    for bag in bags:
-        data = read_bag(bag, store)
-        runs = runs_from_bag(data)
-        if not runs:
-            raise ValueError(
-                f'{bag}: no complete run (no run_start/run_end events on '
-                '/pam/experiment/events) in the bag. analyze judges runs that a protocol '
-                'runner marked: record with `ros2 run pam_recording recorder --ros-args -p '
-                'bag:=DIR` while `ros2 run pam_experiments positioning` (or `make '
-                'positioning`) runs the experiment; a bag of hand-sent targets has no runs '
-                'to judge (tracking bags: `make tracking ARGS="--analyze BAG"`)'
-            )
-        results += runs
-    rows = summarize(results)
-    files = write_report(out, results, [Path(b) for b in bags], note) if out else []
-    return results, rows, files
+from .analysis import analyze_experiment, format_table
 
 
 def main(argv=None):
@@ -41,7 +18,7 @@ def main(argv=None):
     ap.add_argument('--out', type=Path, default=None, help='folder for report.md, CSV and PNG')
     args = ap.parse_args(argv)
     try:
-        _, rows, files = analyze(args.bags, args.out)
+        _, rows, files = analyze_experiment(args.bags, args.out)
     except (ValueError, FileNotFoundError) as exc:
         print(f'analyze: {exc}', file=sys.stderr)
         return 2

@@ -9,13 +9,13 @@ import time
 
 import numpy as np
 
+from pam_common.paper import TABLE2_TARGETS_MM as TARGETS_MM
 from pam_controller.config import default_config_file, load_config
 from pam_controller.controller import Controller
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
 
 from .offline import run_positioning
-from .table2 import TARGETS_MM
 
 
 def controller_step_times(n=20000):

@@ -18,102 +18,16 @@ from __future__ import annotations
 import argparse
 import sys
 
-import numpy as np
-
 from pam_controller.calibration.design import write_controller_file
-from pam_controller.calibration.plan import QUICK, CalibrationPlan, narrowed
+from pam_controller.calibration.plan import QUICK, CalibrationPlan
 from pam_controller.calibration.tuning import (
-    TRACKING_TRIALS,
-    TrialMetrics,
     TuningSettings,
-    dominant_frequency,
     make_tuning_hook,
 )
-from pam_sim.openloop import run_open_loop
 from pam_sim.params import PlantParams
 
-from .offline import run_positioning
-from .table2 import parse_overrides
-from .tracking import run_case
-
-
-def run_offline(plant, plan: CalibrationPlan, rate: float = 1000.0, seed: int = 0):
-    """The plan on the library simulator: [(experiment, recording)]. As on the
-    rig (PlanPlayer): a staircase that passes the position limit is run again
-    short of that stair (plan.narrowed); any other limit stops the procedure,
-    and what came before is kept."""
-    out = []
-    experiments = plan.experiments(rate)
-    k = 0
-    while k < len(experiments):
-        e = experiments[k]
-        rec = run_open_loop(plant, e.u, rate, seed=seed + k, start_position=0.0)
-        beyond = np.nonzero(np.abs(rec.x) > plan.position_limit)[0]
-        if beyond.size:
-            smaller = narrowed(plan, e.u[beyond[0]]) if e.kind == 'staircase' else None
-            if smaller is None:
-                break
-            plan, experiments = smaller, smaller.experiments(rate)
-            continue
-        out.append((e, rec))
-        k += 1
-    return out
-
-
-def effective_plan(plan: CalibrationPlan, recs) -> CalibrationPlan:
-    """The plan as it ran: narrowed when the staircase had to stop short (provenance)."""
-    if recs and recs[0][0].kind == 'staircase':
-        top = recs[0][0].levels[-1]
-        if top < plan.max_voltage - 1e-9:
-            return narrowed(plan, top + plan.step) or plan
-    return plan
-
-
-class OfflineTrials:
-    """Closed-loop trials on the library simulator (a TrialRunner): the Table 2
-    protocol per target, run by the compiled batch kernel."""
-
-    def __init__(self, plant: PlantParams, settings: TuningSettings, seed: int = 0):
-        self.plant = plant
-        self.s = settings
-        self.seed = seed
-
-    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
-        s = self.s
-        decimate = max(1, int(rate // 2000))  # the error at >= 2 kHz for its spectrum
-        r = run_positioning(
-            self.plant,
-            config,
-            targets,
-            np.asarray(seeds) + self.seed,
-            sample_rate=rate,
-            duration=s.duration,
-            step_time=s.step_time,
-            window=s.window,
-            trace_decimate=decimate,
-            extra_delay=extra_delay,
-            gain_scale=gain_scale,
-        )
-        trace_rate = rate / decimate
-        a, b = (int(round(w * trace_rate)) for w in s.window)
-        e = targets[:, None] - r.traces[:, a:b, 1]
-        freq = np.array([dominant_frequency(run, trace_rate) for run in e])
-        return TrialMetrics(r.max_abs_error, r.half_range, e.mean(axis=1), r.faulted, freq)
-
-
-class OfflineTrackingTrials:
-    """Tracking trials on the library simulator: a move, a ramp and a sine of
-    the tracking protocol (TRACKING_TRIALS), with the tracking controller."""
-
-    def __init__(self, plant, seed=0):
-        self.plant, self.seed = plant, seed
-
-    def __call__(self, config, rate):
-        out = []
-        for case, (spec, _start) in TRACKING_TRIALS.items():  # run_case knows the start
-            r = run_case(self.plant, config, case, spec, rate, 'track', self.seed)
-            out.append((case, r.rms_um * 1e-6, r.faulted))
-        return out
+from .cli_common import parse_overrides
+from .offline_design import OfflineTrackingTrials, OfflineTrials, effective_plan, run_offline
 
 
 def parse_rates(text: str) -> list[float]:

@@ -113,8 +113,8 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     from pam_controller.calibration.tuning import TuningSettings, make_tuning_hook
     from pam_controller.config import load_config_dict
 
-    from .calibrate_offline import OfflineTrials, effective_plan, run_offline
     from .offline import run_positioning
+    from .offline_design import OfflineTrials, effective_plan, run_offline
 
     t0 = time.perf_counter()
     plant, drawn = draw_plant(seed, index)

@@ -17,11 +17,12 @@ import sys
 
 import numpy as np
 
+from pam_common.paper import TABLE2_MEAN_UM as PAPER_MEAN_UM
+from pam_common.paper import TABLE2_TARGETS_MM as TARGETS_MM
 from pam_controller.config import default_config_file, load_config
 from pam_sim.params import PlantParams
 
 from .offline import run_positioning
-from .table2 import PAPER_MEAN_UM, TARGETS_MM
 
 
 def dominant_frequencies(res, window_start=3.0):

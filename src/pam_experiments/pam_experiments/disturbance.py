@@ -31,8 +31,8 @@ import numpy as np
 from pam_controller.config import default_config_file, load_config
 from pam_sim.params import PlantParams
 
+from .cli_common import parse_overrides
 from .offline import run_positioning
-from .table2 import parse_overrides
 
 STEP_AT, DURATION = 3.0, 6.0
 # (name, disturbance) while the loop holds: at 3 s, the run ends at 6 s

@@ -22,11 +22,11 @@ import time
 from datetime import datetime
 from pathlib import Path
 
-from pam_common.graph import Graph, executable, isolated_env
+from pam_common.graph import executable
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
 
-from .analysis import format_table
-from .analyze_bags import analyze
+from .analysis import analyze_experiment, format_table
+from .graph_run import run_graph
 
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
 
@@ -55,107 +55,6 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
     ]
     n_runs = len(args.targets) * args.runs
     return run_graph(variant, variant, runner, ' done (target', n_runs, args, out, domain)
-
-
-def run_graph(name, variant, runner_cmd, done_text, n_runs, args, out: Path, domain: int) -> Path:
-    """One graph (sim, controller or hosted, recorder, a runner) in its own
-    domain until the runner ends; the bag out/bags/<name>. The runner's log
-    lines containing done_text count its runs."""
-    bag = out / 'bags' / name
-    graph = Graph(isolated_env(domain), out / 'logs' / name)
-    sim_time = 'true' if args.clock == 'lockstep' else 'false'
-    sim = [
-        executable('pam_sim', 'sim_node'),
-        '--ros-args',
-        '-p',
-        f'rate:={args.rate}',
-        '-p',
-        f'clock_mode:={args.clock}',
-    ]
-    if args.hosted:
-        sim += ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
-    try:
-        watched = [graph.start('sim', sim)]
-        if not args.hosted:
-            watched.append(
-                graph.start(
-                    'controller',
-                    [
-                        executable('pam_controller', 'controller_node'),
-                        '--ros-args',
-                        '-p',
-                        f'use_sim_time:={sim_time}',
-                        '-p',
-                        f'sample_rate:={args.rate}',
-                        '-p',
-                        f'variant:={variant}',
-                    ],
-                )
-            )
-        recorder = graph.start(
-            'recorder',
-            [
-                executable('pam_recording', 'recorder'),
-                '--ros-args',
-                '-p',
-                f'use_sim_time:={sim_time}',
-                '-p',
-                f'bag:={bag}',
-                '-p',
-                f'storage:={args.storage}',
-            ],
-        )
-        watched.append(recorder)
-        wait_for_log(graph, 'recorder', 'recording', recorder, 60)
-        runner = graph.start('runner', runner_cmd)
-        t0 = time.monotonic()
-        shown = 0
-        while runner.poll() is None:
-            time.sleep(0.5)
-            for node, proc in zip(graph.names(), graph_procs(graph), strict=True):
-                if proc in watched and proc.poll() is not None:
-                    raise RuntimeError(
-                        f'{node} ended ({proc.returncode}) during the runs:\n'
-                        f'{graph.output(node)[-3000:]}'
-                    )
-            done = graph.output('runner').count(done_text)
-            if done != shown:
-                shown = done
-                left = (time.monotonic() - t0) / done * (n_runs - done)
-                print(f'  {name}: {done}/{n_runs} runs, about {left:.0f} s left', flush=True)
-        if runner.returncode != 0:
-            raise RuntimeError(
-                f'the runner failed ({runner.returncode}):\n{graph.output("runner")[-3000:]}'
-            )
-        # no new samples, then let the recorder take what is still in flight
-        graph.stop('sim')
-        graph.stop('controller')
-        time.sleep(1.0)
-        graph.stop('recorder')
-        print(
-            '  '
-            + next(
-                line
-                for line in graph.output('recorder').splitlines()
-                if line.startswith('recorder: ')
-            ),
-            flush=True,
-        )
-    finally:
-        graph.stop()
-    return bag
-
-
-def graph_procs(graph):
-    return [proc for _, proc, _ in graph.procs]
-
-
-def wait_for_log(graph, name, text, proc, timeout):
-    deadline = time.monotonic() + timeout
-    while text not in graph.output(name):
-        if proc.poll() is not None or time.monotonic() > deadline:
-            raise RuntimeError(f'{name} did not start:\n{graph.output(name)[-3000:]}')
-        time.sleep(0.1)
 
 
 def main(argv=None):
@@ -216,7 +115,9 @@ def main(argv=None):
         # a domain per graph: the previous graph's participants linger in discovery
         bags.append(run_variant(variant, args, out, domain + k))
         print(f'  {variant}: {time.monotonic() - t:.0f} s', flush=True)
-    _, rows, files = analyze(bags, out, f'Graph at {args.rate:g} Hz, {mode}, recorded as bags.')
+    _, rows, files = analyze_experiment(
+        bags, out, f'Graph at {args.rate:g} Hz, {mode}, recorded as bags.'
+    )
     print(format_table(rows))
     (out / 'summary.json').write_text(json.dumps([r.__dict__ for r in rows], indent=2))
     print(f'report: {out / "report.md"} ({len(files)} files)')

@@ -25,8 +25,8 @@ from pam_common import paper
 from pam_controller.config import default_config_file, load_config
 from pam_sim.params import PlantParams
 
+from .cli_common import parse_overrides
 from .offline import run_positioning
-from .table2 import parse_overrides
 
 
 @dataclass

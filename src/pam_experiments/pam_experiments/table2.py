@@ -24,25 +24,12 @@ from pam_common import paper
 from pam_controller.config import default_config_file, load_config
 from pam_sim.params import PlantParams
 
+from .cli_common import parse_overrides
 from .offline import run_positioning
 
 TARGETS_MM = paper.TABLE2_TARGETS_MM
 PAPER_MEAN_UM = paper.TABLE2_MEAN_UM
 PAPER_STD_UM = paper.TABLE2_STD_UM
-
-
-def parse_overrides(items) -> dict:
-    """['mass=2.0', ...] -> {'mass': 2.0}; the plant validates names and ranges."""
-    out = {}
-    for item in items or []:
-        key, sep, value = item.partition('=')
-        if not sep:
-            raise ValueError(f'override {item!r} must be KEY=VALUE (e.g. mass=2.0)')
-        try:
-            out[key.strip()] = float(value)
-        except ValueError:
-            raise ValueError(f'override {item!r}: {value!r} is not a number') from None
-    return out
 
 
 def offline_table2(

@@ -1,0 +1,116 @@
+"""One simulated graph run to its end, as processes (a library of the CLIs).
+
+sim_node (lockstep or real time), controller_node or the hosted controller,
+the recorder and a protocol runner, in a ROS domain of their own with
+localhost discovery; the runner's log lines count its runs; everything is
+stopped cleanly so that the bag is closed. The main job and the tracking
+protocol run their graphs through it.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from pam_common.graph import Graph, executable, isolated_env
+
+
+def run_graph(name, variant, runner_cmd, done_text, n_runs, args, out: Path, domain: int) -> Path:
+    """One graph (sim, controller or hosted, recorder, a runner) in its own
+    domain until the runner ends; the bag out/bags/<name>. The runner's log
+    lines containing done_text count its runs."""
+    bag = out / 'bags' / name
+    graph = Graph(isolated_env(domain), out / 'logs' / name)
+    sim_time = 'true' if args.clock == 'lockstep' else 'false'
+    sim = [
+        executable('pam_sim', 'sim_node'),
+        '--ros-args',
+        '-p',
+        f'rate:={args.rate}',
+        '-p',
+        f'clock_mode:={args.clock}',
+    ]
+    if args.hosted:
+        sim += ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
+    try:
+        watched = [graph.start('sim', sim)]
+        if not args.hosted:
+            watched.append(
+                graph.start(
+                    'controller',
+                    [
+                        executable('pam_controller', 'controller_node'),
+                        '--ros-args',
+                        '-p',
+                        f'use_sim_time:={sim_time}',
+                        '-p',
+                        f'sample_rate:={args.rate}',
+                        '-p',
+                        f'variant:={variant}',
+                    ],
+                )
+            )
+        recorder = graph.start(
+            'recorder',
+            [
+                executable('pam_recording', 'recorder'),
+                '--ros-args',
+                '-p',
+                f'use_sim_time:={sim_time}',
+                '-p',
+                f'bag:={bag}',
+                '-p',
+                f'storage:={args.storage}',
+            ],
+        )
+        watched.append(recorder)
+        wait_for_log(graph, 'recorder', 'recording', recorder, 60)
+        runner = graph.start('runner', runner_cmd)
+        t0 = time.monotonic()
+        shown = 0
+        while runner.poll() is None:
+            time.sleep(0.5)
+            for node, proc in zip(graph.names(), graph_procs(graph), strict=True):
+                if proc in watched and proc.poll() is not None:
+                    raise RuntimeError(
+                        f'{node} ended ({proc.returncode}) during the runs:\n'
+                        f'{graph.output(node)[-3000:]}'
+                    )
+            done = graph.output('runner').count(done_text)
+            if done != shown:
+                shown = done
+                left = (time.monotonic() - t0) / done * (n_runs - done)
+                print(f'  {name}: {done}/{n_runs} runs, about {left:.0f} s left', flush=True)
+        if runner.returncode != 0:
+            raise RuntimeError(
+                f'the runner failed ({runner.returncode}):\n{graph.output("runner")[-3000:]}'
+            )
+        # no new samples, then let the recorder take what is still in flight
+        graph.stop('sim')
+        graph.stop('controller')
+        time.sleep(1.0)
+        graph.stop('recorder')
+        print(
+            '  '
+            + next(
+                line
+                for line in graph.output('recorder').splitlines()
+                if line.startswith('recorder: ')
+            ),
+            flush=True,
+        )
+    finally:
+        graph.stop()
+    return bag
+
+
+def graph_procs(graph):
+    return [proc for _, proc, _ in graph.procs]
+
+
+def wait_for_log(graph, name, text, proc, timeout):
+    deadline = time.monotonic() + timeout
+    while text not in graph.output(name):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            raise RuntimeError(f'{name} did not start:\n{graph.output(name)[-3000:]}')
+        time.sleep(0.1)
