@@ -191,3 +191,49 @@ def test_a_disturbance_force_on_the_sim_pushes_the_mover(processes, ros_node):
     x0 = samples[-1].position
     pub.publish(Float64(data=200.0))
     spin_until(ros_node, lambda: abs(samples[-1].position - x0) > 10e-6, 20, 'the push')
+
+
+def test_a_knock_on_the_hosted_loop_in_real_time_is_recovered(processes, ros_node):
+    """The knock recovery on the graph, in real time: the hosted 1 kHz design
+    holds 0.3 mm, a 10 N push on the mover for about 20 ms (/pam/disturbance on
+    and off) moves it beyond recovery_band, and the loop re-reaches and holds
+    the target again, with no FAULT; the state says it recovered."""
+    import time
+
+    from std_msgs.msg import Float64
+
+    from pam_msgs.msg import ControllerState, PositionTarget
+
+    processes.start(
+        'sim',
+        ros2run(
+            'pam_sim',
+            'sim_node',
+            '--ros-args',
+            '-p',
+            'clock_mode:=realtime',
+            '-p',
+            'controller:=hosted',
+            '-p',
+            'live_rate:=1000.0',
+        ),
+    )
+    states, target = controller_probe(ros_node, 'the hosted loop', min_states=10)
+    push = ros_node.create_publisher(Float64, '/pam/disturbance', 10)
+    spin_until(ros_node, lambda: push.get_subscription_count() > 0, 30, 'the disturbance input')
+    target.publish(PositionTarget(position=0.3e-3))
+    spin_until(ros_node, lambda: states[-1].target == 0.3e-3, 10, 'the target')
+    start = len(states)
+    spin_until(ros_node, lambda: len(states) > start + 3000, 60, '3 s of holding')
+    assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
+    knocked = len(states)
+    push.publish(Float64(data=10.0))
+    time.sleep(0.02)  # the push's length (the wall clock is the point here)
+    push.publish(Float64(data=0.0))
+    spin_until(ros_node, lambda: len(states) > knocked + 3000, 60, '3 s after the knock')
+    after = states[knocked:]
+    assert max(abs(s.error) for s in after[:1000]) > 20e-6  # pushed beyond recovery_band
+    assert any(s.message.startswith('recovered:') for s in after), states[-1].message
+    assert all(s.phase != ControllerState.PHASE_FAULT for s in after), states[-1].message
+    errors = np.abs([s.error for s in after[-500:]])
+    assert np.median(errors) < 1e-6, (np.median(errors), errors.max())
