@@ -151,6 +151,10 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
             'source:=sim graph',
             '-p',
             'max_trials:=6',
+            '-p',
+            # three of the five default targets: the outer ones and one inside, to
+            # spend less sim time (the test's slowest part)
+            'trial_targets:=[-0.001, 0.0003, 0.001]',
         ),
     )
     assert cal.wait(timeout=600) == 0, processes.output('calibrate')
