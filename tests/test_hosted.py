@@ -195,9 +195,9 @@ def test_a_disturbance_force_on_the_sim_pushes_the_mover(processes, ros_node):
 
 def test_a_knock_on_the_hosted_loop_in_real_time_is_recovered(processes, ros_node):
     """The knock recovery on the graph, in real time: the hosted 1 kHz design
-    holds 0.3 mm, a 10 N push on the mover for about 20 ms (/pam/disturbance on
-    and off) moves it beyond recovery_band, and the loop re-reaches and holds
-    the target again, with no FAULT; the state says it recovered."""
+    holds 0.3 mm, a 10 N push on the mover of some 20-80 ms (/pam/disturbance
+    on and off) moves it beyond recovery_band, and the loop re-reaches and
+    holds the target again, with no FAULT; the state says it recovered."""
     import time
 
     from std_msgs.msg import Float64
@@ -226,13 +226,21 @@ def test_a_knock_on_the_hosted_loop_in_real_time_is_recovered(processes, ros_nod
     start = len(states)
     spin_until(ros_node, lambda: len(states) > start + 3000, 60, '3 s of holding')
     assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
-    knocked = len(states)
-    push.publish(Float64(data=10.0))
-    time.sleep(0.02)  # the push's length (the wall clock is the point here)
-    push.publish(Float64(data=0.0))
-    spin_until(ros_node, lambda: len(states) > knocked + 3000, 60, '3 s after the knock')
+    # a knock: 10 N on, then off; how long it acts depends on how the machine
+    # schedules the two messages, so it is made longer until it moved the
+    # mover beyond the 20 um recovery_band (the loop rejects a short one)
+    for pause in (0.02, 0.04, 0.08):
+        knocked = len(states)
+        push.publish(Float64(data=10.0))
+        time.sleep(pause)  # the push's length (the wall clock is the point here)
+        push.publish(Float64(data=0.0))
+        spin_until(ros_node, lambda n=knocked: len(states) > n + 300, 30, 'the knock')
+        if max(abs(s.error) for s in states[knocked:]) > 25e-6:
+            break
+        spin_until(ros_node, lambda n=knocked: len(states) > n + 1000, 30, 'settling again')
+    assert max(abs(s.error) for s in states[knocked:]) > 25e-6, 'no knock moved the mover'
+    spin_until(ros_node, lambda n=knocked: len(states) > n + 3000, 60, '3 s after the knock')
     after = states[knocked:]
-    assert max(abs(s.error) for s in after[:1000]) > 20e-6  # pushed beyond recovery_band
     assert any(s.message.startswith('recovered:') for s in after), states[-1].message
     assert all(s.phase != ControllerState.PHASE_FAULT for s in after), states[-1].message
     errors = np.abs([s.error for s in after[-500:]])
