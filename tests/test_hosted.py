@@ -40,12 +40,16 @@ def test_a_target_settles_below_1um_on_the_hosted_sim_in_real_time_at_10khz(proc
     this machine delays samples, never changes the physics (the loop catches up),
     so the figure is judged over the last second of three after the target."""
     start_sim(processes, 'clock_mode:=realtime', 'rate:=10000.0', 'controller:=hosted')
+    diag = collect_diagnostics(ros_node, 'pam_sim: plant')
     states, start = settle_on_target(ros_node, 0.3e-3)
     window = [s for s in states if s.target == 0.3e-3 and stamp_s(s) > start + 2.0]
     errors = np.abs([s.error for s in window])
     assert window[-1].phase == ControllerState.PHASE_FOLLOWING
     assert len(window) > 50  # 100 Hz live state
     assert errors.max() < 1e-6, errors.max()
+    # the default loop is the compiled one, and the ring lost nothing on the way out
+    spin_until(ros_node, lambda: 'hosted_loop' in diag, 10, 'the diagnostics')
+    assert diag['hosted_loop'] == 'compiled' and diag['ring_lost_samples'] == '0'
 
 
 def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):

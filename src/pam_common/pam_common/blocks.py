@@ -94,6 +94,37 @@ class BlockBuilder:
         self.add(sequence, stamp_ns, counts, position, p1, p2, voltage, latency)
         return self.take() if self.full else None
 
+    def add_rows(
+        self, sequence, stamp_ns, counts, position, p1, p2, voltage, parts, latency
+    ) -> list[SampleBlock]:
+        """Consecutive samples at once (arrays; ``parts``: one row of PARTS per
+        sample); the blocks that filled up, in order."""
+        out = []
+        total, i = len(sequence), 0
+        if total and self.n and int(sequence[0]) != self.first_sequence + self.n:
+            out.append(self.take())  # a gap: a block holds consecutive samples only
+        while i < total:
+            k = min(self.size - self.n, total - i)
+            rows, dst = slice(i, i + k), slice(self.n, self.n + k)
+            if self.n == 0:
+                self.first_sequence = int(sequence[i])
+            self.stamp_ns[dst] = stamp_ns[rows]
+            self.counts[dst] = counts[rows]
+            v = self.values
+            v['position'][dst] = position[rows]
+            v['pressure_1'][dst] = p1[rows]
+            v['pressure_2'][dst] = p2[rows]
+            v['voltage'][dst] = voltage[rows]
+            v['latency'][dst] = latency[rows]
+            self.phase[dst] = parts[rows, 0]
+            for j in range(1, len(PARTS)):
+                v[PARTS[j]][dst] = parts[rows, j]
+            self.n += k
+            i += k
+            if self.full:
+                out.append(self.take())
+        return out
+
     def take(self) -> SampleBlock | None:
         """The filled rows as a message (None when empty); the builder starts afresh."""
         n = self.n

@@ -16,6 +16,7 @@ the loop through a lock-free queue that ``on_sample`` drains.
 from __future__ import annotations
 
 import abc
+from dataclasses import dataclass
 from importlib.metadata import entry_points
 
 from . import realtime
@@ -25,6 +26,7 @@ from .schema import Param
 __all__ = [
     'GROUP',
     'PARTS',
+    'CompiledLaw',
     'HostedController',
     'available',
     'host_params',
@@ -33,6 +35,34 @@ __all__ = [
 ]
 
 GROUP = 'pam.hosted_controllers'
+
+
+@dataclass
+class CompiledLaw:
+    """A control law a host's compiled loop calls without the interpreter:
+    ``u = step(cfg, state, x, *tables)``, a numba function, and the indices
+    of ``state`` the host reads (``parts``: PARTS order)."""
+
+    step: object
+    cfg: object
+    state: object
+    tables: tuple
+    part_index: object
+    phase_index: int
+    watch_index: int  # a count whose change the host reports at once (knock recoveries)
+    saturated_index: int
+
+    def copy(self) -> CompiledLaw:
+        return CompiledLaw(
+            self.step,
+            self.cfg.copy(),
+            self.state.copy(),
+            tuple(t.copy() for t in self.tables),
+            self.part_index,
+            self.phase_index,
+            self.watch_index,
+            self.saturated_index,
+        )
 
 
 class HostedController(abc.ABC):
@@ -70,6 +100,25 @@ class HostedController(abc.ABC):
         is called first on every request and returns (cleared, message): False
         keeps both faults with the host's reason; a host with no latched fault
         returns (True, '')."""
+
+    # --- a compiled loop (optional: a controller without it runs in the interpreted loop) ---
+    def prepare_compiled(self) -> tuple[CompiledLaw, int] | None:
+        """Apply what users sent, then (the law, the first sample stamp [ns] the
+        compiled loop must leave to ``on_sample``: a target due at it), or None
+        while only ``on_sample`` may answer (a trajectory)."""
+        return None
+
+    def after_compiled(
+        self, n: int, last_stamp_ns: int, phase_before: float | None, saturated: int
+    ) -> None:
+        """The bookkeeping of ``n`` samples the compiled loop answered; ``phase_before``:
+        the phase before the last one when it changed it (or a watched count), else None."""
+        raise NotImplementedError
+
+    def set_attention(self, raise_flag) -> None:
+        """``raise_flag()`` is called (from any thread) when a user's request is queued,
+        so that a compiled loop returns to apply it."""
+        return None
 
 
 def available() -> list[str]:

@@ -26,6 +26,16 @@ class Histogram:
         if seconds > self.max:
             self.max = seconds
 
+    def add_many(self, seconds) -> None:
+        """An array of values at once (the same bins as ``add``)."""
+        values = np.asarray(seconds, dtype=float)
+        if values.size == 0:
+            return
+        k = np.clip((np.maximum(values, 0.0) / BIN).astype(np.int64), 0, N_BINS - 1)
+        self.counts += np.bincount(k, minlength=N_BINS)
+        self.n += values.size
+        self.max = max(self.max, float(values.max()))
+
     def quantile(self, q: float) -> float:
         """Upper edge of the bin holding the q-quantile [s]; nan when empty."""
         if self.n == 0:

@@ -12,9 +12,10 @@ queued to the loop thread without a lock (pam_controller.interface).
 
 from __future__ import annotations
 
+import numpy as np
 from rclpy.parameter import Parameter
 
-from pam_common.hosting import HostedController
+from pam_common.hosting import CompiledLaw, HostedController
 from pam_common.node import descriptor
 from pam_common.schema import read_parameter_file
 
@@ -25,6 +26,12 @@ from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
 
 PREFIX = 'hosted.'
+# the state's entries in pam_common.blocks.PARTS order (what parts() writes)
+PART_INDEX = np.array(
+    [core.K_PHASE, core.K_TARGET, core.K_ERROR, core.K_U_FF, core.K_U_FB, core.K_P_PD, core.K_P_I]
+    + [core.K_P_A],
+    dtype=np.int64,
+)
 
 
 class PaperController(HostedController):
@@ -87,15 +94,32 @@ class PaperController(HostedController):
         return self.loop.on_sample(stamp_ns, position)
 
     def parts(self, out) -> None:
-        s = self.loop.ctrl.state
-        out[0] = s[core.K_PHASE]
-        out[1] = s[core.K_TARGET]
-        out[2] = s[core.K_ERROR]
-        out[3] = s[core.K_U_FF]
-        out[4] = s[core.K_U_FB]
-        out[5] = s[core.K_P_PD]
-        out[6] = s[core.K_P_I]
-        out[7] = s[core.K_P_A]
+        out[:] = self.loop.ctrl.state[PART_INDEX]
+
+    def prepare_compiled(self):
+        self.ui.drain()
+        until = self.loop.compiled_until()
+        if until is None:
+            return None
+        ctrl = self.loop.ctrl
+        # read afresh every time: a re-configuration replaces the arrays
+        law = CompiledLaw(
+            core.step,
+            ctrl._cfg,
+            ctrl.state,
+            tuple(ctrl._tables),
+            PART_INDEX,
+            core.K_PHASE,
+            core.K_RECOVERIES,
+            core.K_SATURATED,
+        )
+        return law, until
+
+    def after_compiled(self, n, last_stamp_ns, phase_before, saturated) -> None:
+        self.loop.after_compiled(n, last_stamp_ns, phase_before, saturated)
+
+    def set_attention(self, raise_flag) -> None:
+        self.ui.attention = raise_flag
 
     def publish_state(self, header, position: float) -> None:
         self.ui.publish_state(header, position)

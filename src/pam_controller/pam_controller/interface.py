@@ -51,6 +51,7 @@ class ControllerInterface:
         self.values = dict(values)  # the validated parameters (flat)
         self.hosted, self.prefix = hosted, prefix
         self.inbox = collections.deque()
+        self.attention = None  # hosted: the host's compiled loop wants to know (set_attention)
         self.pub_state = node.create_publisher(ControllerState, topics.CONTROLLER_STATE, PAM_QOS)
         # deep: a client may send stamped targets ahead (a stream, a schedule), and
         # a burst beyond the depth would drop the oldest unread ones
@@ -93,6 +94,8 @@ class ControllerInterface:
         """Run fn in the loop's thread: now, or at the hosted loop's next sample."""
         if self.hosted:
             self.inbox.append(fn)
+            if self.attention is not None:
+                self.attention()  # a compiled loop returns to drain it
         else:
             fn()
 

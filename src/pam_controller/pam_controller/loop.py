@@ -175,9 +175,33 @@ class ControllerLoop:
         if ref is not None:
             self.ctrl.track(*ref)
         was = self.ctrl.phase
-        new = False
         u = self.ctrl.step(position)
+        self._after_step(was, run, 1, int(self.ctrl.state[core.K_SATURATED] > 0.5))
+        return u
+
+    # --- samples a host's compiled loop answered (pam_sim.compiled_loop) ---
+    def compiled_until(self) -> int | None:
+        """The first sample stamp [ns] that needs ``on_sample`` (a target due at it;
+        2**63 - 1: none), or None while only ``on_sample`` may answer: a trajectory
+        (a reference per sample) or a MoveTo goal (its settle window) in flight."""
+        if self.trajectory is not None or self.goal is not None:
+            return None
+        pending = self.schedule.pending
+        return pending[0].stamp_ns if pending else 2**63 - 1
+
+    def after_compiled(
+        self, n: int, last_stamp_ns: int, phase_before: float | None, saturated: int
+    ) -> None:
+        """``n`` samples answered by the law alone, the same bookkeeping as ``on_sample``;
+        only the last can have changed the phase (the compiled loop stops there)."""
+        self.last_stamp_ns = last_stamp_ns
+        self.schedule.last_sample_ns = last_stamp_ns
+        was = self.ctrl.phase if phase_before is None else int(phase_before)
+        self._after_step(was, None, n, saturated)
+
+    def _after_step(self, was: int, run, n: int, saturated: int) -> None:
         s = self.ctrl.state
+        new = False
         if was != core.PHASE_FAULT and self.ctrl.phase == core.PHASE_FAULT:
             self.tripped(float(s[core.K_ERROR]), int(s[core.K_TRIP]))
         elif s[core.K_RECOVERIES] != self.core_recoveries:
@@ -191,8 +215,8 @@ class ControllerLoop:
                 f'{self.ctrl.config.recovery_band * 1e6:g} um); '
                 + ('reaching again' if self.ctrl.phase == core.PHASE_REACHING else 'holding on')
             )
-        self.stats['samples_answered'] += 1
-        self.stats['saturated_samples'] += int(s[core.K_SATURATED] > 0.5)
+        self.stats['samples_answered'] += n
+        self.stats['saturated_samples'] += saturated
         if run is not None and self.trajectory is run:
             if run.add(float(s[core.K_ERROR])):
                 self.ctrl.end_tracking()  # the reference ended: the positioning law holds
@@ -207,4 +231,3 @@ class ControllerLoop:
             if goal.done:
                 self.finished.append(goal.result)
                 self.goal = None
-        return u

@@ -96,6 +96,16 @@ NODE_PARAMS = (
         0.01,
     ),
     Param(
+        'hosted_loop',
+        str,
+        'compiled',
+        '',
+        'hosted realtime: compiled: the wait, the plant and the control law in one numba '
+        'function off the interpreter lock (pam_sim.compiled_loop), Python only where a '
+        'request, a goal or a trajectory needs it; interpreted: every sample in Python',
+        choices=('compiled', 'interpreted'),
+    ),
+    Param(
         'plant_file',
         str,
         '',

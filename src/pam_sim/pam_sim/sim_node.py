@@ -34,6 +34,7 @@ import sys
 import threading
 import time
 
+import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import SetParametersResult
@@ -60,6 +61,7 @@ from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 from pam_msgs.srv import ResetPlant
 
+from . import compiled_loop as cl
 from .lockstep import LockstepPacer
 from .loop import SimLoop
 from .params import SPECS, ParameterError, PlantParams
@@ -147,6 +149,10 @@ class SimNode(Node):
         self.window_start = (time.monotonic(), 0)
         if self.hosted:
             self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
+        self.compiled = None
+        self.publisher_thread = None
+        if self.hosted and mode == 'realtime' and p['hosted_loop'] == 'compiled':
+            self.compiled = self.make_compiled_loop()
         self.create_timer(1.0, self.publish_diagnostics)
         self.running = True
         self.thread = None
@@ -158,14 +164,21 @@ class SimNode(Node):
                 # not keep the loop thread waiting for a whole 10 kHz period
                 sys.setswitchinterval(min(sys.getswitchinterval(), 2e-4))
             target = self.realtime_loop if mode == 'realtime' else self.hosted_lockstep_loop
+            if self.compiled is not None:
+                target = self.compiled_realtime_loop
+                self.publisher_thread = threading.Thread(
+                    target=self.ring_publisher, name='sim_ring', daemon=True
+                )
+                self.publisher_thread.start()
             self.thread = threading.Thread(target=target, name='sim_loop', daemon=True)
             self.thread.start()
         if self.command_path is not None:
             self.command_path.start()
         self.get_logger().info(
             f'sim_node: {mode} at {self.rate:g} Hz, controller '
-            f'{"hosted (" + self.controller.variant + ")" if self.hosted else "external"}, '
-            f'seed {self.plant.seed}, plant {plant_file or "from parameters"}'
+            f'{"hosted (" + self.controller.variant + ")" if self.hosted else "external"}'
+            f'{", compiled loop" if self.compiled is not None else ""}, seed {self.plant.seed}, '
+            f'plant {plant_file or "from parameters"}'
         )
 
     def on_set_parameters(self, params):
@@ -322,6 +335,99 @@ class SimNode(Node):
                     raise
                 return
 
+    # --- realtime, hosted, compiled (pam_sim.compiled_loop) ---
+    def make_compiled_loop(self):
+        prepared = self.controller.prepare_compiled()
+        if prepared is None:
+            self.get_logger().warn(
+                f'hosted_loop compiled: the hosted controller {type(self.controller).__name__} '
+                'offers no compiled law; the interpreted loop runs'
+            )
+            return None
+        ring = cl.SampleRing(max(4096, int(2 * self.rate)))  # 2 s for the publisher thread
+        loop = cl.CompiledHostedLoop(self.sim, ring, realtime=True)
+        cl.warm_up(self.sim, prepared[0])
+        self.controller.set_attention(lambda: loop.flags.__setitem__(cl.ATTENTION, 1))
+        self.last_wake_ns = 0
+        return loop
+
+    def compiled_realtime_loop(self):
+        """Samples in the kernel, off the interpreter lock; one in Python only where
+        the controller or a reset needs it (a target due at a stamp, a goal, a trajectory)."""
+        self.rt_report.configured('loop', self.rt.apply())
+        self.pacer.started = True
+        epoch_ns = self.get_clock().now().nanoseconds
+        try:
+            self.compiled.serve(
+                self.controller, epoch_ns, time.monotonic_ns(), lambda: self.running
+            )
+        except Exception:  # the context went down under us at shutdown
+            if self.running and rclpy.ok():
+                raise
+
+    def ring_publisher(self):
+        """The samples of the ring as blocks and live topics, in a normal thread."""
+        wait = min(self.block.size, self.live_every) * self.period
+        while self.running:
+            time.sleep(wait)
+            try:
+                self.publish_ring()
+            except Exception:  # the context went down under us at shutdown
+                if self.running and rclpy.ok():
+                    raise
+                return
+
+    def publish_ring(self):
+        ints, floats = self.compiled.ring.take()
+        if len(ints) == 0:
+            return
+        seq, stamp = ints[:, cl.RI_SEQ], ints[:, cl.RI_STAMP]
+        due, wake, ready = ints[:, cl.RI_DUE], ints[:, cl.RI_WAKE], ints[:, cl.RI_READY]
+        late = (ready - due) * 1e-9
+        self.stats['samples'] += len(ints)
+        self.lateness.add_many(np.maximum(late, 0.0))
+        self.stats['late_samples'] += int(np.count_nonzero(late > self.period))
+        self.stats['caught_up'] += int(np.count_nonzero(wake - due > self.period_ns))
+        self.compute.add_many((ready - wake) * 1e-9)
+        waking = np.concatenate(([self.last_wake_ns], wake)) if self.last_wake_ns else wake
+        self.intervals.add_many(np.diff(waking) * 1e-9)
+        self.last_wake_ns = int(wake[-1])
+        for block in self.block.add_rows(
+            seq,
+            stamp,
+            ints[:, cl.RI_COUNTS],
+            floats[:, cl.RF_POSITION],
+            floats[:, cl.RF_P1],
+            floats[:, cl.RF_P2],
+            floats[:, cl.RF_VOLTAGE],
+            floats[:, cl.RF_PARTS :],
+            late,
+        ):
+            self.pub_block.publish(block)
+        live = np.flatnonzero(seq % self.live_every == 0)
+        for i in live:
+            row = floats[i]
+            msg = self.publish_live(
+                stamp_of(int(stamp[i])),
+                int(seq[i]),
+                int(ints[i, cl.RI_COUNTS]),
+                float(row[cl.RF_P1]),
+                float(row[cl.RF_P2]),
+            )
+            self.controller.publish_state(msg.header, msg.position)
+            if self.pub_clock is not None:
+                self.pub_clock.publish(Clock(clock=msg.header.stamp))
+
+    def publish_live(self, stamp, seq: int, counts: int, p1: float, p2: float):
+        msg = encoder_sample(
+            stamp, self.frame_id, seq, counts, self.plant.params.encoder_resolution, seq
+        )
+        self.pub_encoder.publish(msg)
+        variance = self.plant.params.pressure_noise**2
+        self.pub_p1.publish(fluid_pressure(msg.header, p1, variance))
+        self.pub_p2.publish(fluid_pressure(msg.header, p2, variance))
+        return msg
+
     # --- realtime ---
     def realtime_loop(self):
         self.rt_report.configured('loop', self.rt.apply())
@@ -373,6 +479,8 @@ class SimNode(Node):
                 # with a loop thread, at its next sample (never under its feet)
                 at_ns = at_ns or self.sim.time_ns + 1
                 self.sim.schedule_reset(at_ns, request.position, request.seed)
+                if self.compiled is not None:
+                    self.compiled.flags[cl.ATTENTION] = 1  # the kernel stops before it
                 response.message = f'reset scheduled at {at_ns * 1e-9:.6f} s'
             else:
                 with self.lock:
@@ -410,6 +518,9 @@ class SimNode(Node):
         if self.hosted:
             # a sample is in time when its command is ready before the next is due
             values['answered_within_period'] = round(self.lateness.fraction_within(self.period), 5)
+            values['hosted_loop'] = 'compiled' if self.compiled is not None else 'interpreted'
+            if self.compiled is not None:
+                values['ring_lost_samples'] = self.compiled.ring.lost
             values.update(self.lateness.summary('latency'))
         else:
             values['answered_within_period'] = round(self.latency.fraction_within(self.period), 5)
@@ -440,10 +551,16 @@ class SimNode(Node):
 
     def stop(self):
         self.running = False
+        if self.compiled is not None:
+            self.compiled.flags[cl.STOP] = 1
         if self.command_path is not None:
             self.command_path.stop()
         if self.thread is not None:
             self.thread.join(timeout=2.0)
+        if self.publisher_thread is not None:
+            self.publisher_thread.join(timeout=2.0)
+            if rclpy.ok():
+                self.publish_ring()
         if self.hosted:
             tail = self.block.take()
             if tail is not None and rclpy.ok():

@@ -1,0 +1,352 @@
+"""The hosted real-time loop compiled and off the interpreter lock (no rclpy).
+
+In Python, every sample of a hosted 10 kHz loop waits for the interpreter
+lock, which the executor thread holds for up to the 0.2 ms switch interval;
+that alone kept 2 % of the samples late (docs/realtime.md). Here the wait
+(``clock_nanosleep`` to the absolute due time), the plant's step, the
+sensors and the control law run in one numba function that releases the
+lock (``nogil``), so the loop thread, under SCHED_FIFO, wakes and answers
+whatever the Python threads do. Every sample goes into a ring that a
+normal thread turns into SampleBlocks and live topics.
+
+The kernel computes the samples that need nothing but the plant and the
+law, and returns to Python when Python has something to do: a user's
+request (the host raises ``flags[ATTENTION]``), a target due at a stamp, a
+reset, a trajectory, a change of phase (the switch, a trip) or a knock
+recovered, or ``flags[STOP]``. It calls the same kernels in the same order
+as pam_sim.loop.SimLoop.sample, so a run gives the same numbers sample for
+sample (tests/test_compiled_loop.py).
+
+The control law comes from the hosted controller (``compiled_law()`` of
+pam_common.hosting), as a numba function and its arrays: pam_sim imports
+nothing of pam_controller.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numba
+import numpy as np
+
+from . import model
+
+# the ring's columns
+RI_SEQ, RI_STAMP, RI_COUNTS, RI_DUE, RI_WAKE, RI_READY = range(6)
+N_RI = 6
+RF_POSITION, RF_P1, RF_P2, RF_VOLTAGE, RF_PARTS = range(5)
+N_PARTS = 8  # pam_common.blocks.PARTS
+N_RF = RF_PARTS + N_PARTS
+# flags the other threads raise
+ATTENTION, STOP = 0, 1
+# what the kernel reports beside its count of samples
+OUT_PHASE_BEFORE, OUT_SATURATED, OUT_CHANGED = 0, 1, 2
+
+CLOCK_MONOTONIC, TIMER_ABSTIME = 1, 1
+# libc's, called by name from compiled code (cacheable, unlike a ctypes pointer)
+_clock_gettime = numba.types.ExternalFunction(
+    'clock_gettime', numba.types.int32(numba.types.int32, numba.types.voidptr)
+)
+_clock_nanosleep = numba.types.ExternalFunction(
+    'clock_nanosleep',
+    numba.types.int32(
+        numba.types.int32, numba.types.int32, numba.types.voidptr, numba.types.voidptr
+    ),
+)
+
+
+@numba.njit(nogil=True, cache=True)
+def monotonic_ns(ts):
+    """CLOCK_MONOTONIC [ns] (time.monotonic_ns's clock); ts: an int64[2] scratch timespec."""
+    _clock_gettime(CLOCK_MONOTONIC, ts.ctypes.data)
+    return ts[0] * 1_000_000_000 + ts[1]
+
+
+@numba.njit(nogil=True, cache=True)
+def sleep_until_ns(ts, due_ns):
+    ts[0] = due_ns // 1_000_000_000
+    ts[1] = due_ns % 1_000_000_000
+    while _clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, ts.ctypes.data, 0) != 0:
+        pass  # EINTR: a signal; sleep on to the same absolute time
+
+
+@numba.njit(nogil=True, cache=True)
+def run_samples(
+    p,
+    st,
+    rng,
+    n_steps,
+    resolution,
+    hold,
+    law,
+    cfg,
+    cs,
+    t0,
+    t1,
+    t2,
+    t3,
+    t4,
+    t5,
+    part_index,
+    phase_k,
+    watch_k,
+    saturated_k,
+    sequence,
+    epoch_ns,
+    index0,
+    period_ns,
+    due0_ns,
+    stop_stamp_ns,
+    n_max,
+    realtime,
+    flags,
+    ring_i,
+    ring_f,
+    head,
+    out,
+    ts,
+):
+    """Compute up to ``n_max`` samples from sample index ``index0`` (stamp
+    ``epoch_ns + index * period_ns``, due at ``due0_ns + index * period_ns``
+    on CLOCK_MONOTONIC when ``realtime``); ``sequence``: the last sample's.
+    Stops before a sample stamped ``stop_stamp_ns`` or later, when a flag
+    is raised, and after a sample whose phase or ``cs[watch_k]`` changed
+    (``out[OUT_PHASE_BEFORE]``: the phase before it). ``hold[0]``: the command
+    held since the last sample. Returns the number of samples computed."""
+    size = ring_i.shape[0]
+    n = 0
+    while n < n_max:
+        if flags[ATTENTION] != 0 or flags[STOP] != 0:
+            break
+        index = index0 + n
+        stamp = epoch_ns + index * period_ns
+        if stamp >= stop_stamp_ns:
+            break
+        due = due0_ns + index * period_ns
+        wake = 0
+        if realtime:
+            wake = monotonic_ns(ts)
+            if wake < due:
+                sleep_until_ns(ts, due)
+                wake = monotonic_ns(ts)
+        # pam_sim.loop.SimLoop.sample, in its order
+        if sequence > 0:
+            model.advance(p, st, rng, hold[0], n_steps)
+        sequence += 1
+        counts = model.encoder_counts(p, st)
+        p1 = model.measure_pressure(p, st, rng, 1)
+        p2 = model.measure_pressure(p, st, rng, 2)
+        x = counts * resolution
+        was, watched = cs[phase_k], cs[watch_k]
+        u = law(cfg, cs, x, t0, t1, t2, t3, t4, t5)
+        hold[0] = u
+        ready = monotonic_ns(ts) if realtime else 0
+        row = head[0] % size
+        ring_i[row, RI_SEQ] = sequence
+        ring_i[row, RI_STAMP] = stamp
+        ring_i[row, RI_COUNTS] = counts
+        ring_i[row, RI_DUE] = due
+        ring_i[row, RI_WAKE] = wake
+        ring_i[row, RI_READY] = ready
+        ring_f[row, RF_POSITION] = x
+        ring_f[row, RF_P1] = p1
+        ring_f[row, RF_P2] = p2
+        ring_f[row, RF_VOLTAGE] = u
+        for j in range(N_PARTS):
+            ring_f[row, RF_PARTS + j] = cs[part_index[j]]
+        head[0] += 1
+        n += 1
+        if cs[saturated_k] > 0.5:
+            out[OUT_SATURATED] += 1
+        if cs[phase_k] != was or cs[watch_k] != watched:
+            out[OUT_PHASE_BEFORE] = was
+            out[OUT_CHANGED] = 1.0
+            break
+    return n
+
+
+class SampleRing:
+    """The samples the kernel computed, for one reader thread: the kernel writes
+    row ``head % size`` then moves ``head``; ``take`` hands out the rows since
+    the last take (lost ones counted when the reader fell a whole ring behind)."""
+
+    def __init__(self, size: int):
+        self.ints = np.zeros((size, N_RI), dtype=np.int64)
+        self.floats = np.zeros((size, N_RF))
+        self.head = np.zeros(1, dtype=np.int64)
+        self.tail = 0
+        self.lost = 0
+
+    def write(self, ints, floats) -> None:
+        """One row from Python (a sample the interpreted path computed)."""
+        row = int(self.head[0]) % self.ints.shape[0]
+        self.ints[row] = ints
+        self.floats[row] = floats
+        self.head[0] += 1
+
+    def take(self):
+        """(ints, floats) of the rows written since the last take, copies in order."""
+        head = int(self.head[0])
+        size = self.ints.shape[0]
+        if head - self.tail > size:
+            self.lost += head - self.tail - size
+            self.tail = head - size
+        rows = np.arange(self.tail, head) % size
+        self.tail = head
+        return self.ints[rows], self.floats[rows]
+
+
+class CompiledHostedLoop:
+    """The kernel's arguments for one SimLoop and its hosted controller: what
+    changes between calls (the law's arrays after a re-configuration, the
+    sequence) is read afresh on every call."""
+
+    def __init__(self, sim, ring: SampleRing, realtime: bool):
+        self.sim, self.ring, self.realtime = sim, ring, realtime
+        self.flags = np.zeros(2, dtype=np.int64)
+        self.out = np.zeros(3)
+        self.hold = np.zeros(1)
+        self.ts = np.zeros(2, dtype=np.int64)
+
+    @property
+    def stopped_on_change(self) -> bool:
+        """The last run stopped after a sample that changed the phase or the watched count."""
+        return bool(self.out[OUT_CHANGED])
+
+    def run(
+        self,
+        law,
+        epoch_ns: int,
+        index0: int,
+        due0_ns: int,
+        stop_stamp_ns: int,
+        n_max: int,
+    ) -> int:
+        sim, plant, ring = self.sim, self.sim.plant, self.ring
+        self.hold[0] = sim.command
+        self.out[:] = 0.0
+        n = run_samples(
+            plant._p,
+            plant.state,
+            plant.rng,
+            plant._n,
+            plant.params.encoder_resolution,
+            self.hold,
+            law.step,
+            law.cfg,
+            law.state,
+            *law.tables,
+            law.part_index,
+            law.phase_index,
+            law.watch_index,
+            law.saturated_index,
+            sim.sequence,
+            epoch_ns,
+            index0,
+            sim.period_ns,
+            due0_ns,
+            stop_stamp_ns,
+            n_max,
+            self.realtime,
+            self.flags,
+            ring.ints,
+            ring.floats,
+            ring.head,
+            self.out,
+            self.ts,
+        )
+        if n:
+            last = ring.ints[(int(ring.head[0]) - 1) % ring.ints.shape[0]]
+            sim.sequence = int(last[RI_SEQ])
+            sim.time_ns = int(last[RI_STAMP])
+            sim.counts = int(last[RI_COUNTS])
+            row = ring.floats[(int(ring.head[0]) - 1) % ring.ints.shape[0]]
+            sim.p1, sim.p2 = float(row[RF_P1]), float(row[RF_P2])
+            sim.command = float(self.hold[0])
+        return n
+
+    def serve(
+        self,
+        controller,
+        epoch_ns: int,
+        due0_ns: int,
+        keep_going=lambda: True,
+        index: int = 0,
+        end_index: int = 2**62,
+    ) -> int:
+        """Answer samples from ``index`` on while ``keep_going()``: in the kernel where
+        the law alone answers, one in Python (``sim.sample``) where the controller or a
+        reset needs it (a target due at its stamp, a goal, a trajectory). Sample k is
+        stamped ``epoch_ns + k * period`` and, in real time, due at ``due0_ns + k *
+        period`` on CLOCK_MONOTONIC. Returns the next sample's index."""
+        sim, flags, period_ns = self.sim, self.flags, self.sim.period_ns
+        n_max = max(1, round(1e9 / period_ns))  # back to Python at least every second
+        parts = np.zeros(N_PARTS)
+        resolution = sim.plant.params.encoder_resolution
+        while index < end_index and keep_going() and not flags[STOP]:
+            flags[ATTENTION] = 0  # before the drain: a request after it stops the kernel
+            prepared = controller.prepare_compiled()
+            stamp = epoch_ns + index * period_ns
+            reset = sim.pending_reset
+            stop = reset[0] if reset is not None else 2**63 - 1
+            if prepared is not None:
+                law, until = prepared
+                stop = min(stop, until)
+                if stamp < stop:
+                    n = self.run(
+                        law, epoch_ns, index, due0_ns, stop, min(n_max, end_index - index)
+                    )
+                    index += n
+                    if n:
+                        controller.after_compiled(
+                            n,
+                            sim.time_ns,
+                            self.out[OUT_PHASE_BEFORE] if self.stopped_on_change else None,
+                            int(self.out[OUT_SATURATED]),
+                        )
+                    if n or flags[ATTENTION] or flags[STOP]:
+                        continue
+            due_ns = wake = ready = 0
+            if self.realtime:
+                due_ns = due0_ns + index * period_ns
+                now = time.monotonic_ns()
+                if now < due_ns:
+                    time.sleep((due_ns - now) * 1e-9)
+                wake = time.monotonic_ns()
+            u = sim.sample(stamp)
+            if self.realtime:
+                ready = time.monotonic_ns()
+            controller.parts(parts)
+            self.ring.write(
+                (sim.sequence, stamp, sim.counts, due_ns, wake, ready),
+                (
+                    sim.counts * resolution,
+                    sim.p1,
+                    sim.p2,
+                    sim.command if u is None else u,
+                    *parts,
+                ),
+            )
+            index += 1
+        return index
+
+
+def warm_up(sim, law) -> None:
+    """Load the kernel now (numba's cache), not in somebody's real-time loop."""
+    scratch_plant = _Scratch(sim.plant)
+    scratch_law = law.copy()
+    loop = CompiledHostedLoop(_ScratchSim(sim, scratch_plant), SampleRing(4), False)
+    loop.run(scratch_law, 0, 0, time.monotonic_ns(), 2**62, 2)
+
+
+class _Scratch:
+    def __init__(self, plant):
+        self._p, self._n, self.params = plant._p, plant._n, plant.params
+        self.state, self.rng = plant.state.copy(), plant.rng.copy()
+
+
+class _ScratchSim:
+    def __init__(self, sim, plant):
+        self.plant, self.period_ns, self.sequence, self.command = plant, sim.period_ns, 0, 0.0
+        self.time_ns = self.counts = 0
+        self.p1 = self.p2 = 0.0

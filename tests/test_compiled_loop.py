@@ -1,0 +1,144 @@
+"""The compiled hosted loop (pam_sim.compiled_loop) against the interpreted one: the
+same kernels in the same order, so a run gives the same numbers sample for sample,
+with the stamped targets, a knock and a trip handed back to Python where they must be.
+
+In-process (an rclpy Node for the hosted controller's interface, never spun; no
+process started), in lockstep: no wall clock in the figures."""
+
+import os
+
+import numpy as np
+import pytest
+import rclpy
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from pam_controller import core
+from pam_controller.config import default_config_file
+from pam_controller.hosted import PaperController
+from pam_sim import compiled_loop as cl
+from pam_sim.loop import SimLoop
+from pam_sim.params import PlantParams
+from pam_sim.plant import Plant
+
+RATE = 10000.0
+PERIOD_NS = 100_000
+
+
+@pytest.fixture
+def context():
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=(os.getpid() % 50) + 100)
+    nodes = []
+    yield ctx, nodes
+    for n in nodes:
+        n.destroy_node()
+    rclpy.shutdown(context=ctx)
+
+
+def hosted(context, name, overrides=()):
+    ctx, nodes = context
+    node = Node(name, context=ctx, parameter_overrides=list(overrides))
+    nodes.append(node)
+    controller = PaperController(node, RATE, str(default_config_file(RATE)))
+    sim = SimLoop(Plant(PlantParams.default(), 1.0 / RATE, seed=7), PERIOD_NS, controller)
+    return sim, controller
+
+
+def interpreted(sim, controller, start, end):
+    """Samples [start, end) through SimLoop.sample, as ring rows."""
+    ints, floats, parts = [], [], np.zeros(cl.N_PARTS)
+    for k in range(start, end):
+        u = sim.sample(k * PERIOD_NS)
+        controller.parts(parts)
+        ints.append((sim.sequence, k * PERIOD_NS, sim.counts))
+        floats.append((sim.counts * 1e-7, sim.p1, sim.p2, u, *parts))
+    return np.array(ints), np.array(floats)
+
+
+def compiled(loop, controller, start, end):
+    assert loop.serve(controller, 0, 0, index=start, end_index=end) == end
+    ints, floats = loop.ring.take()
+    return ints[:, : cl.RI_DUE], floats
+
+
+def both(context, schedule, overrides=()):
+    """Run the interpreted and the compiled loop through ``schedule``: a list of
+    (samples, what to do to each (sim, controller) before them)."""
+    a = hosted(context, 'interpreted', overrides)
+    b = hosted(context, 'compiled', overrides)
+    loop = cl.CompiledHostedLoop(b[0], cl.SampleRing(1 << 16), realtime=False)
+    out_a, out_b, k = [], [], 0
+    for n, action in schedule:
+        for sim, controller in (a, b):
+            action(sim, controller)
+        out_a.append(interpreted(*a, k, k + n))
+        out_b.append(compiled(loop, b[1], k, k + n))
+        k += n
+    ia, fa = (np.concatenate([o[i] for o in out_a]) for i in (0, 1))
+    ib, fb = (np.concatenate([o[i] for o in out_b]) for i in (0, 1))
+    return a, b, (ia, fa), (ib, fb)
+
+
+def target(position, at_sample=0):
+    def act(sim, controller):
+        controller.loop.offer_target(at_sample * PERIOD_NS, position)
+
+    return act
+
+
+def force(newtons):
+    return lambda sim, controller: sim.plant.set_external_force(newtons)
+
+
+def test_the_compiled_loop_gives_the_interpreted_numbers_sample_for_sample(context):
+    """A target, a second target stamped for a later sample (the kernel hands that
+    sample to Python), and a 40 N, 50 ms knock that the core recovers from."""
+    a, b, (ia, fa), (ib, fb) = both(
+        context,
+        [
+            (4000, target(0.3e-3)),
+            (100, target(0.5e-3, at_sample=4050)),
+            (8000, lambda sim, controller: None),
+            (500, force(40.0)),  # 50 ms: some 40 um, beyond recovery_band
+            (8000, force(0.0)),
+        ],
+    )
+    assert len(ia) == len(ib) == 20600
+    assert np.array_equal(ia, ib)  # sequence, stamp, encoder counts
+    assert np.array_equal(fa, fb)  # position, pressures, command, the loop's parts
+    phases = fa[:, cl.RF_PARTS]
+    assert phases[-1] == core.PHASE_FOLLOWING
+    assert fa[-1, cl.RF_PARTS + 1] == 0.5e-3  # the stamped target took over
+    sa, sb = a[1].loop.stats, b[1].loop.stats
+    assert sa == sb
+    assert sa['recoveries'] == 1 and sa['samples_answered'] == 20600
+    assert a[1].loop.message == b[1].loop.message and 'recovered' in b[1].loop.message
+    assert abs(fb[-1, cl.RF_PARTS + 2]) < 1e-6
+
+
+def test_a_trip_in_the_compiled_loop_latches_fault_with_the_reason(context):
+    """An unstable gain: both loops trip at the same sample, with the same message,
+    and the command goes to the safe voltage."""
+    unstable = [Parameter('hosted.proposed.kd', value=0.6)]
+    a, b, (ia, fa), (ib, fb) = both(context, [(20000, target(0.3e-3))], unstable)
+    assert np.array_equal(fa, fb)
+    phases = fb[:, cl.RF_PARTS]
+    assert phases[-1] == core.PHASE_FAULT
+    assert b[1].loop.stats['trips'] == 1 and b[1].loop.stats == a[1].loop.stats
+    assert b[1].loop.message.startswith('FAULT: ') and b[1].loop.message == a[1].loop.message
+    assert fb[-1, cl.RF_VOLTAGE] == b[1].safe_voltage
+
+
+def test_a_request_from_another_thread_stops_the_kernel_at_once(context):
+    """The interface raises the host's flag when it queues a request, and the kernel
+    returns before its next sample, so that the request is applied there."""
+    sim, controller = hosted(context, 'flagged')
+    loop = cl.CompiledHostedLoop(sim, cl.SampleRing(1024), realtime=False)
+    controller.set_attention(lambda: loop.flags.__setitem__(cl.ATTENTION, 1))
+    law, until = controller.prepare_compiled()
+    assert until == 2**63 - 1
+    controller.ui._do(lambda: None)  # what a target, a goal or a gain change does
+    assert loop.run(law, 0, 0, 0, until, 100) == 0
+    loop.flags[cl.ATTENTION] = 0
+    assert loop.run(law, 0, 0, 0, until, 100) == 100
