@@ -282,15 +282,36 @@ def write_figures(out: Path, results: list[RunResult]) -> list[Path]:
     return files
 
 
-def analyze_experiment(bags, out: Path | None, note: str = ''):
+def loop_timing(latency, period: float) -> str:
+    """How a hosted real-time loop answered, from its blocks' latencies (due time ->
+    command ready, wall clock): one line for a report."""
+    late = np.asarray(latency)
+    if late.size == 0 or not np.any(late):
+        return ''
+    return (
+        f'{np.mean(late <= period) * 100:.3f} % of {late.size} samples answered within the '
+        f'{period * 1e6:g} us period (wall clock); due -> command ready median '
+        f'{np.median(late) * 1e6:.0f} us, p99 {np.percentile(late, 99) * 1e6:.0f} us, max '
+        f'{late.max() * 1e6:.0f} us'
+    )
+
+
+def analyze_experiment(bags, out: Path | None, note: str = '', timing: dict | None = None):
     """(runs, Table 2 rows, report files) of the experiment bags; ValueError when a
-    bag holds no run a protocol runner marked."""
+    bag holds no run a protocol runner marked. ``timing``: filled with each hosted
+    real-time bag's loop_timing line."""
     from pam_recording.bag import read_bag, typestore
 
     store = typestore()
     results = []
     for bag in bags:
         data = read_bag(bag, store)
+        if timing is not None and data.latency.size and data.encoder_t.size > 1:
+            # the stamps in seconds carry float rounding: the period of the nearest rate
+            period = 1.0 / round(1.0 / float(np.median(np.diff(data.encoder_t[:1000]))))
+            line = loop_timing(data.latency, period)
+            if line:
+                timing[str(bag)] = line
         runs = runs_from_bag(data)
         if not runs:
             raise ValueError(

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from pam_common.graph import executable
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
+from pam_common.realtime import floor_lines
 
 from .analysis import analyze_experiment, format_table
 from .graph_run import run_graph
@@ -115,10 +116,17 @@ def main(argv=None):
         # a domain per graph: the previous graph's participants linger in discovery
         bags.append(run_variant(variant, args, out, domain + k))
         print(f'  {variant}: {time.monotonic() - t:.0f} s', flush=True)
+    timing = {}
     _, rows, files = analyze_experiment(
-        bags, out, f'Graph at {args.rate:g} Hz, {mode}, recorded as bags.'
+        bags, out, f'Graph at {args.rate:g} Hz, {mode}, recorded as bags.', timing
     )
     print(format_table(rows))
+    if args.clock == 'realtime':
+        for bag, line in timing.items():
+            print(f'  loop of {Path(bag).name}: {line}')
+        # the machine's floor beside the figure, measured now
+        for line in floor_lines(1.0 / args.rate, 5.0):
+            print(f'  {line}')
     (out / 'summary.json').write_text(json.dumps([r.__dict__ for r in rows], indent=2))
     print(f'report: {out / "report.md"} ({len(files)} files)')
     return 0

@@ -198,6 +198,9 @@ class BagData:
     # reference while tracking
     target_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
     target_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    # hosted, real time: how late each sample's command was ready after its due
+    # time [s] (the blocks' latency; zeros in lockstep)
+    latency: np.ndarray = field(default_factory=lambda: np.zeros(0))
     events: list = field(default_factory=list)
     parameters: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
@@ -278,6 +281,7 @@ def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagD
         data.command_u = np.concatenate([np.asarray(b.voltage) for b in blocks])
         data.pressure_1 = np.concatenate([np.asarray(b.pressure_1) for b in blocks])
         data.pressure_2 = np.concatenate([np.asarray(b.pressure_2) for b in blocks])
+        data.latency = np.concatenate([np.asarray(b.latency) for b in blocks])
         if targets:
             data.target_t = t
             data.target_x = np.concatenate([np.asarray(b.target) for b in blocks])
