@@ -48,9 +48,11 @@ bench: build
 	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record --hosted && \
 	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 && \
 	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 --hosted && \
-	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted && \
+	  python -m pam_experiments.bench_graph --mode realtime --rate 2000 --seconds 30 && \
+	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted --record && \
+	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted --load 1 && \
 	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted \
-	    --spin-wait 0.0003 --record && \
+	    --sim-arg hosted_loop:=interpreted && \
 	  python -m pam_experiments.bench_driver --seconds 30 && \
 	  python -m pam_experiments.bench_driver --seconds 30 --hosted && \
 	  python -m pam_experiments.bench_driver --seconds 30 --hosted --rate 10000

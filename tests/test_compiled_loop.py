@@ -142,3 +142,26 @@ def test_a_request_from_another_thread_stops_the_kernel_at_once(context):
     assert loop.run(law, 0, 0, 0, until, 100) == 0
     loop.flags[cl.ATTENTION] = 0
     assert loop.run(law, 0, 0, 0, until, 100) == 100
+
+
+def test_a_movetos_settle_window_is_stepped_by_the_kernel_to_the_same_sample(context):
+    """A MoveTo goal stays in the kernel (its window is compiled): it settles at the
+    same sample with the same result as in the interpreted loop; a second goal that
+    cannot settle in time times out alike."""
+    from pam_controller.goals import GoalTracker
+
+    def goal(position, tolerance, timeout):
+        def act(sim, controller):
+            controller.loop.start_goal(GoalTracker(position, tolerance, 1000, timeout))
+
+        return act
+
+    a, b, (ia, fa), (ib, fb) = both(
+        context,
+        [(12000, goal(0.3e-3, 1e-6, 50000)), (3000, goal(0.6e-3, 1e-9, 2000))],
+    )
+    assert np.array_equal(ia, ib) and np.array_equal(fa, fb)
+    done_a, done_b = list(a[1].loop.finished), list(b[1].loop.finished)
+    assert [r.outcome for r in done_b] == ['settled', 'timeout']
+    assert done_a == done_b  # the same sample count, window maximum and final error
+    assert b[1].loop.goal is None

@@ -41,7 +41,9 @@ GROUP = 'pam.hosted_controllers'
 class CompiledLaw:
     """A control law a host's compiled loop calls without the interpreter:
     ``u = step(cfg, state, x, *tables)``, a numba function, and the indices
-    of ``state`` the host reads (``parts``: PARTS order)."""
+    of ``state`` the host reads (``parts``: PARTS order); after every step the
+    loop calls ``monitor(*monitor_arrays, state)`` (a numba function: a goal's
+    settle window), which returns 1 when the host must hand over to Python."""
 
     step: object
     cfg: object
@@ -51,6 +53,8 @@ class CompiledLaw:
     phase_index: int
     watch_index: int  # a count whose change the host reports at once (knock recoveries)
     saturated_index: int
+    monitor: object
+    monitor_arrays: tuple
 
     def copy(self) -> CompiledLaw:
         return CompiledLaw(
@@ -62,6 +66,8 @@ class CompiledLaw:
             self.phase_index,
             self.watch_index,
             self.saturated_index,
+            self.monitor,
+            tuple(a.copy() for a in self.monitor_arrays),
         )
 
 

@@ -10,7 +10,51 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .settle import SettleWindow
+import numba
+import numpy as np
+
+from . import core
+from .settle import W_COUNT, W_SAMPLES, SettleWindow, window_add
+
+# a goal's integers and floats, for the compiled step (and a host's compiled loop)
+G_ACTIVE, G_DONE, G_TIMEOUT, G_K_ERROR, G_K_PHASE, G_FOLLOWING, G_FAULT = range(7)
+DONE_SETTLED, DONE_TIMEOUT = 1, 2
+GF_TOLERANCE = 0
+
+
+@numba.njit(cache=True, nogil=True)
+def goal_step(gi, gf, wi, wf, error, following):
+    """One sample's error into the window; marks the goal settled (a full window
+    in the following phase within the tolerance) or timed out. The window's max."""
+    m = window_add(wi, wf, error)
+    if following and wi[W_COUNT] >= wi[W_SAMPLES] and m <= gf[GF_TOLERANCE]:
+        gi[G_DONE] = DONE_SETTLED
+    elif wi[W_COUNT] >= gi[G_TIMEOUT]:
+        gi[G_DONE] = DONE_TIMEOUT
+    return m
+
+
+@numba.njit(cache=True, nogil=True)
+def goal_monitor(gi, gf, wi, wf, cs):
+    """A host's compiled loop calls it after every step of the law: the goal's
+    sample, as ControllerLoop.on_sample takes it; 1 when the goal just ended."""
+    if gi[G_ACTIVE] == 0 or gi[G_DONE] != 0:
+        return 0
+    phase = cs[gi[G_K_PHASE]]
+    if phase == gi[G_FAULT]:
+        return 0  # a trip ends the goal in Python (ControllerLoop.tripped)
+    goal_step(gi, gf, wi, wf, cs[gi[G_K_ERROR]], phase == gi[G_FOLLOWING])
+    return 1 if gi[G_DONE] != 0 else 0
+
+
+def goal_arrays(active: bool, timeout_samples: int, tolerance: float):
+    gi = np.zeros(7, dtype=np.int64)
+    gi[G_ACTIVE] = int(active)
+    gi[G_TIMEOUT] = int(timeout_samples)
+    gi[G_K_ERROR], gi[G_K_PHASE] = core.K_ERROR, core.K_PHASE
+    gi[G_FOLLOWING], gi[G_FAULT] = core.PHASE_FOLLOWING, core.PHASE_FAULT
+    return gi, np.array([float(tolerance)])
+
 
 OUTCOMES = ('settled', 'timeout', 'preempted', 'canceled', 'fault', 'rejected')
 
@@ -45,7 +89,8 @@ class GoalTracker:
         self.timeout_samples = int(timeout_samples)
         self.feedback_every = int(feedback_every)
         self.result: GoalResult | None = None
-        self.feedback_due = False
+        self.ints, self.floats = goal_arrays(True, self.timeout_samples, tolerance)
+        self.last_feedback = 0  # the window's count at the last feedback
 
     @property
     def done(self) -> bool:
@@ -60,19 +105,32 @@ class GoalTracker:
             )
         return self.result
 
-    def add(self, error: float, following: bool) -> bool:
-        """One sample's error; True when feedback is due. The goal settles once a
-        full window in the following phase stayed within the tolerance."""
+    @property
+    def feedback_due(self) -> bool:
+        return self.window.count >= self.last_feedback + self.feedback_every
+
+    def feedback_sent(self) -> None:
+        self.last_feedback = self.window.count
+
+    def add(self, error: float, following: bool) -> None:
+        """One sample's error. The goal settles once a full window in the following
+        phase stayed within the tolerance."""
         if self.done:
-            return False
-        window_max = self.window.add(error)
-        if following and self.window.settled(self.tolerance):
+            return
+        w = self.window
+        goal_step(self.ints, self.floats, w.ints, w.floats, float(error), bool(following))
+        self.check(error)
+
+    def check(self, error: float) -> None:
+        """Finish the goal if its last sample (here or in a compiled loop) ended it."""
+        if self.done or self.ints[G_DONE] == 0:
+            return
+        if self.ints[G_DONE] == DONE_SETTLED:
             self.finish('settled', error)
-        elif self.window.count >= self.timeout_samples:
+        else:
             self.finish(
                 'timeout',
                 error,
-                f'timeout: max |error| {window_max:.3g} m over the '
+                f'timeout: max |error| {self.window.max_abs_error:.3g} m over the '
                 f'last {self.window.samples} samples > tolerance {self.tolerance:g} m',
             )
-        return self.window.count % self.feedback_every == 0

@@ -21,9 +21,11 @@ from pam_common.schema import read_parameter_file
 
 from . import core
 from .config import ConfigError, check_design_rate, default_config_file, load_config_dict
+from .goals import goal_arrays, goal_monitor
 from .interface import ControllerInterface, controller_values
 from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
+from .settle import SettleWindow
 
 PREFIX = 'hosted.'
 # the state's entries in pam_common.blocks.PARTS order (what parts() writes)
@@ -88,6 +90,8 @@ class PaperController(HostedController):
         self.safe_voltage = config.safe_voltage
         self.variant = config.variant
         self.source = source
+        idle = SettleWindow(1)
+        self.no_goal = (*goal_arrays(False, 0, 0.0), idle.ints, idle.floats)
 
     def on_sample(self, stamp_ns: int, position: float):
         self.ui.drain()
@@ -101,7 +105,12 @@ class PaperController(HostedController):
         until = self.loop.compiled_until()
         if until is None:
             return None
-        ctrl = self.loop.ctrl
+        ctrl, goal = self.loop.ctrl, self.loop.goal
+        monitored = (
+            (goal.ints, goal.floats, goal.window.ints, goal.window.floats)
+            if goal is not None
+            else self.no_goal
+        )
         # read afresh every time: a re-configuration replaces the arrays
         law = CompiledLaw(
             core.step,
@@ -112,6 +121,8 @@ class PaperController(HostedController):
             core.K_PHASE,
             core.K_RECOVERIES,
             core.K_SATURATED,
+            goal_monitor,
+            monitored,
         )
         return law, until
 

@@ -230,7 +230,7 @@ class ControllerInterface:
             if handle.is_cancel_requested:
                 self._do(lambda: self.loop.end_goal('canceled'))
             elif goal.feedback_due:
-                goal.feedback_due = False
+                goal.feedback_sent()
                 handle.publish_feedback(
                     MoveTo.Feedback(
                         error=float(self.loop.ctrl.state[core.K_ERROR]),

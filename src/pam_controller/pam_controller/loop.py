@@ -183,8 +183,9 @@ class ControllerLoop:
     def compiled_until(self) -> int | None:
         """The first sample stamp [ns] that needs ``on_sample`` (a target due at it;
         2**63 - 1: none), or None while only ``on_sample`` may answer: a trajectory
-        (a reference per sample) or a MoveTo goal (its settle window) in flight."""
-        if self.trajectory is not None or self.goal is not None:
+        (a reference per sample) in flight. A MoveTo goal's window is stepped by the
+        compiled loop itself (goals.goal_monitor)."""
+        if self.trajectory is not None:
             return None
         pending = self.schedule.pending
         return pending[0].stamp_ns if pending else 2**63 - 1
@@ -197,9 +198,15 @@ class ControllerLoop:
         self.last_stamp_ns = last_stamp_ns
         self.schedule.last_sample_ns = last_stamp_ns
         was = self.ctrl.phase if phase_before is None else int(phase_before)
-        self._after_step(was, None, n, saturated)
+        self._after_step(was, None, n, saturated, goal_sample=False)
+        goal = self.goal
+        if goal is not None:
+            goal.check(float(self.ctrl.state[core.K_ERROR]))
+            if goal.done:
+                self.finished.append(goal.result)
+                self.goal = None
 
-    def _after_step(self, was: int, run, n: int, saturated: int) -> None:
+    def _after_step(self, was: int, run, n: int, saturated: int, goal_sample=True) -> None:
         s = self.ctrl.state
         new = False
         if was != core.PHASE_FAULT and self.ctrl.phase == core.PHASE_FAULT:
@@ -224,10 +231,8 @@ class ControllerLoop:
                 self.finished_trajectories.append(run.result)
                 self.trajectory = None
         goal = self.goal
-        if goal is not None:
-            goal.feedback_due = goal.add(
-                float(s[core.K_ERROR]), self.ctrl.phase == core.PHASE_FOLLOWING
-            )
+        if goal is not None and goal_sample:
+            goal.add(float(s[core.K_ERROR]), self.ctrl.phase == core.PHASE_FOLLOWING)
             if goal.done:
                 self.finished.append(goal.result)
                 self.goal = None

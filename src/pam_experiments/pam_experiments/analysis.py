@@ -306,10 +306,8 @@ def analyze_experiment(bags, out: Path | None, note: str = '', timing: dict | No
     results = []
     for bag in bags:
         data = read_bag(bag, store)
-        if timing is not None and data.latency.size and data.encoder_t.size > 1:
-            # the stamps in seconds carry float rounding: the period of the nearest rate
-            period = 1.0 / round(1.0 / float(np.median(np.diff(data.encoder_t[:1000]))))
-            line = loop_timing(data.latency, period)
+        if timing is not None and data.latency.size and data.sample_period > 0:
+            line = loop_timing(data.latency, data.sample_period)
             if line:
                 timing[str(bag)] = line
         runs = runs_from_bag(data)

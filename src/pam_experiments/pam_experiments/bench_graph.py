@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -63,6 +64,14 @@ def main(argv=None):
         default=[],
         metavar='NAME:=VALUE',
         help='a further sim_node parameter (repeatable), e.g. live_rate:=20.0',
+    )
+    ap.add_argument(
+        '--load',
+        type=int,
+        default=0,
+        metavar='N',
+        help='N other processes busy on a core each for the whole run (a rig PC\'s '
+        'recorder, GUI or build)',
     )
     args = ap.parse_args(argv)
 
@@ -116,6 +125,7 @@ def main(argv=None):
             'recorder',
             [executable('pam_recording', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
         )
+    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.load)]
     rclpy.init()
     node = rclpy.create_node('bench_graph')
     last = {}
@@ -148,6 +158,9 @@ def main(argv=None):
         sim = last['pam_sim: plant']
         ctrl = last.get('pam_controller: loop', {})
     finally:
+        for p in busy:
+            p.kill()
+            p.wait()
         graph.stop()
         node.destroy_node()
         rclpy.try_shutdown()
@@ -159,6 +172,8 @@ def main(argv=None):
         f'{args.seconds:g} s wall, '
         f'{"SCHED_FIFO " + str(args.fifo) if args.fifo else "normal scheduling"}, '
         f'{samples} samples ({samples / args.seconds:.1f} per s)'
+        + (f', hosted loop {sim.get("hosted_loop")}' if args.hosted else '')
+        + (f', under load: {args.load} busy process(es)' if args.load else ', no other load')
     )
     rt = {k: v for k, v in sim.items() if k.startswith(('loop_', 'command_path_'))}
     if rt:

@@ -201,6 +201,7 @@ class BagData:
     # hosted, real time: how late each sample's command was ready after its due
     # time [s] (the blocks' latency; zeros in lockstep)
     latency: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    sample_period: float = 0.0  # [s], from the blocks (0: not known)
     events: list = field(default_factory=list)
     parameters: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
@@ -282,6 +283,7 @@ def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagD
         data.pressure_1 = np.concatenate([np.asarray(b.pressure_1) for b in blocks])
         data.pressure_2 = np.concatenate([np.asarray(b.pressure_2) for b in blocks])
         data.latency = np.concatenate([np.asarray(b.latency) for b in blocks])
+        data.sample_period = float(blocks[0].sample_period)
         if targets:
             data.target_t = t
             data.target_x = np.concatenate([np.asarray(b.target) for b in blocks])

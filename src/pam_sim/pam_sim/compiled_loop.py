@@ -91,6 +91,11 @@ def run_samples(
     phase_k,
     watch_k,
     saturated_k,
+    monitor,
+    m0,
+    m1,
+    m2,
+    m3,
     sequence,
     epoch_ns,
     index0,
@@ -110,8 +115,9 @@ def run_samples(
     ``epoch_ns + index * period_ns``, due at ``due0_ns + index * period_ns``
     on CLOCK_MONOTONIC when ``realtime``); ``sequence``: the last sample's.
     Stops before a sample stamped ``stop_stamp_ns`` or later, when a flag
-    is raised, and after a sample whose phase or ``cs[watch_k]`` changed
-    (``out[OUT_PHASE_BEFORE]``: the phase before it). ``hold[0]``: the command
+    is raised, after a sample whose phase or ``cs[watch_k]`` changed
+    (``out[OUT_PHASE_BEFORE]``: the phase before it) and after one that made
+    ``monitor(m0, m1, m2, m3, cs)`` return non-zero (a goal ended). ``hold[0]``: the command
     held since the last sample. Returns the number of samples computed."""
     size = ring_i.shape[0]
     n = 0
@@ -158,9 +164,12 @@ def run_samples(
         n += 1
         if cs[saturated_k] > 0.5:
             out[OUT_SATURATED] += 1
+        ended = monitor(m0, m1, m2, m3, cs)  # a goal's sample, after the step
         if cs[phase_k] != was or cs[watch_k] != watched:
             out[OUT_PHASE_BEFORE] = was
             out[OUT_CHANGED] = 1.0
+            break
+        if ended != 0:
             break
     return n
 
@@ -240,6 +249,8 @@ class CompiledHostedLoop:
             law.phase_index,
             law.watch_index,
             law.saturated_index,
+            law.monitor,
+            *law.monitor_arrays,
             sim.sequence,
             epoch_ns,
             index0,
