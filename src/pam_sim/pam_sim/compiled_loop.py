@@ -12,10 +12,10 @@ normal thread turns into SampleBlocks and live topics.
 The kernel computes the samples that need nothing but the plant and the
 law, and returns to Python when Python has something to do: a user's
 request (the host raises ``flags[ATTENTION]``), a target due at a stamp, a
-reset, a trajectory, a change of phase (the switch, a trip) or a knock
-recovered, or ``flags[STOP]``. It calls the same kernels in the same order
-as pam_sim.loop.SimLoop.sample, so a run gives the same numbers sample for
-sample (tests/test_compiled_loop.py).
+reset, a trajectory, a change of phase (the switch, a trip), a knock
+recovered, a goal ended (the law's ``monitor``), or ``flags[STOP]``. It
+calls the same kernels in the same order as pam_sim.loop.SimLoop.sample, so
+a run gives the same numbers sample for sample (tests/test_compiled_loop.py).
 
 The control law comes from the hosted controller (``compiled_law()`` of
 pam_common.hosting), as a numba function and its arrays: pam_sim imports
@@ -287,7 +287,7 @@ class CompiledHostedLoop:
     ) -> int:
         """Answer samples from ``index`` on while ``keep_going()``: in the kernel where
         the law alone answers, one in Python (``sim.sample``) where the controller or a
-        reset needs it (a target due at its stamp, a goal, a trajectory). Sample k is
+        reset needs it (a target due at its stamp, a trajectory). Sample k is
         stamped ``epoch_ns + k * period`` and, in real time, due at ``due0_ns + k *
         period`` on CLOCK_MONOTONIC. Returns the next sample's index."""
         sim, flags, period_ns = self.sim, self.flags, self.sim.period_ns

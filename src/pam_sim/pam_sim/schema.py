@@ -102,7 +102,7 @@ NODE_PARAMS = (
         '',
         'hosted realtime: compiled: the wait, the plant and the control law in one numba '
         'function off the interpreter lock (pam_sim.compiled_loop), Python only where a '
-        'request, a goal or a trajectory needs it; interpreted: every sample in Python',
+        'request, a stamped target or a trajectory needs it; interpreted: every sample in Python',
         choices=('compiled', 'interpreted'),
     ),
     Param(
