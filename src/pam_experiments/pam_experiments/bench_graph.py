@@ -12,6 +12,7 @@ arrived before the next sample was due, and the command latency (sample out
 from __future__ import annotations
 
 import argparse
+import atexit
 import json
 import os
 import subprocess
@@ -75,6 +76,9 @@ def main(argv=None):
     )
     args = ap.parse_args(argv)
 
+    # the load first: the floors below are measured under it too
+    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.load)]
+    atexit.register(lambda: [p.kill() for p in busy])  # whatever fails below
     if args.mode == 'realtime':
         # the floors under every real-time figure: a bare loop at the same period,
         # with the default scheduling and with the loops' real-time configuration
@@ -125,7 +129,6 @@ def main(argv=None):
             'recorder',
             [executable('pam_recording', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
         )
-    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.load)]
     rclpy.init()
     node = rclpy.create_node('bench_graph')
     last = {}
