@@ -41,50 +41,50 @@ test-fast: build lint
 	@$(IN_ENV) python -m pytest tests -m "not graph" $(PYTEST_ARGS)
 
 bench: build
-	@$(IN_ENV) python -m pam_experiments.bench && \
-	  python -m pam_experiments.bench_transport --seconds 10 && \
-	  python -m pam_experiments.bench_transport --seconds 10 --rate 10000 && \
-	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record && \
-	  python -m pam_experiments.bench_graph --mode lockstep --seconds 20 --record --hosted && \
-	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 && \
-	  python -m pam_experiments.bench_graph --mode realtime --seconds 30 --hosted && \
-	  python -m pam_experiments.bench_graph --mode realtime --rate 2000 --seconds 30 && \
-	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted --record && \
-	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted --load 1 && \
-	  python -m pam_experiments.bench_graph --mode realtime --rate 10000 --seconds 30 --hosted \
+	@$(IN_ENV) python -m pam_experiments.bench.offline && \
+	  python -m pam_experiments.bench.transport --seconds 10 && \
+	  python -m pam_experiments.bench.transport --seconds 10 --rate 10000 && \
+	  python -m pam_experiments.bench.graph --mode lockstep --seconds 20 --record && \
+	  python -m pam_experiments.bench.graph --mode lockstep --seconds 20 --record --hosted && \
+	  python -m pam_experiments.bench.graph --mode realtime --seconds 30 && \
+	  python -m pam_experiments.bench.graph --mode realtime --seconds 30 --hosted && \
+	  python -m pam_experiments.bench.graph --mode realtime --rate 2000 --seconds 30 && \
+	  python -m pam_experiments.bench.graph --mode realtime --rate 10000 --seconds 30 --hosted --record && \
+	  python -m pam_experiments.bench.graph --mode realtime --rate 10000 --seconds 30 --hosted --load 1 && \
+	  python -m pam_experiments.bench.graph --mode realtime --rate 10000 --seconds 30 --hosted \
 	    --sim-arg hosted_loop:=interpreted && \
-	  python -m pam_experiments.bench_driver --seconds 30 && \
-	  python -m pam_experiments.bench_driver --seconds 30 --hosted && \
-	  python -m pam_experiments.bench_driver --seconds 30 --hosted --rate 10000
+	  python -m pam_experiments.bench.driver --seconds 30 && \
+	  python -m pam_experiments.bench.driver --seconds 30 --hosted && \
+	  python -m pam_experiments.bench.driver --seconds 30 --hosted --rate 10000
 
 
 calibrate-sim: build
-	@$(IN_ENV) python -m pam_experiments.openloop_report --out results/sim_calibration && \
-	  python -m pam_experiments.closed_loop_targets
+	@$(IN_ENV) python -m pam_experiments.cli.calibrate_sim --out results/sim_calibration && \
+	  python -m pam_experiments.cli.closed_loop_targets
 
 calibrate: build
-	@$(IN_ENV) python -m pam_experiments.calibrate_offline $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.calibrate $(ARGS)
 
 margin: build
-	@$(IN_ENV) python -m pam_experiments.margin $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.margin $(ARGS)
 
 disturbance: build
-	@$(IN_ENV) python -m pam_experiments.disturbance $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.disturbance $(ARGS)
 
 campaign: build
-	@$(IN_ENV) python -m pam_experiments.campaign $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.campaign $(ARGS)
 
 tracking: build
-	@$(IN_ENV) python -m pam_experiments.tracking $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.tracking $(ARGS)
 
 positioning: build
-	@$(IN_ENV) python -m pam_experiments.main_job $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.positioning $(ARGS)
 
 resolution: build
-	@$(IN_ENV) python -m pam_experiments.resolution --out results/resolution $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.resolution --out results/resolution $(ARGS)
 
 table2: build
-	@$(IN_ENV) python -m pam_experiments.table2 $(ARGS)
+	@$(IN_ENV) python -m pam_experiments.cli.table2 $(ARGS)
 
 clean:
 	rm -rf build install log

@@ -15,8 +15,8 @@ from pam_controller.calibration.fitting import (
 )
 from pam_controller.calibration.plan import QUICK, CalibrationPlan, PlanPlayer
 from pam_controller.config import load_config
-from pam_experiments.calibrate_offline import run_offline
-from pam_experiments.offline import run_positioning
+from pam_experiments.cli.calibrate import run_offline
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
 
 TARGETS = np.array([-1.0, -0.5, 0.0, 0.3, 0.5, 0.7, 1.0]) * 1e-3

@@ -13,7 +13,7 @@ from pam_controller.config import (
     load_config_dict,
 )
 from pam_controller.controller import Controller, TargetError
-from pam_experiments.offline import run_positioning
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
 

@@ -9,7 +9,7 @@ import pytest
 from conftest import ROOT, collect_diagnostics, ros2run, spin_until
 
 from pam_experiments.analysis import runs_from_bag, summarize
-from pam_experiments.positioning_protocol import Protocol, RunSequencer
+from pam_experiments.protocols.positioning import Protocol, RunSequencer
 from pam_recording.bag import TOPICS, BagWriter, read_bag, typestore
 
 
@@ -227,7 +227,7 @@ def test_main_job_runs_the_graph_records_and_reports(tmp_path):
         [
             sys.executable,
             '-m',
-            'pam_experiments.main_job',
+            'pam_experiments.cli.positioning',
             '--variants',
             'proposed',
             '--targets',
@@ -320,7 +320,7 @@ def test_launch_files_name_installed_executables_and_existing_files():
 def test_the_10khz_design_resolves_half_micrometre_stairs_at_the_five_bases(base):
     """Fig. 18: the paper's 0.5 um resolution with the shipped 10 kHz design, offline."""
     from pam_controller.config import default_config_file, load_config
-    from pam_experiments.resolution import staircase
+    from pam_experiments.cli.resolution import staircase
     from pam_sim.params import PlantParams
 
     cfg = load_config(default_config_file(10000.0))

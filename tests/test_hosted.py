@@ -56,7 +56,7 @@ def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):
     """The main job hosted in lockstep against the offline batch (the library):
     the same seed gives the same encoder samples, every one of the run."""
     from pam_controller.config import default_config_file, load_config
-    from pam_experiments.offline import run_positioning
+    from pam_experiments.offline.closed_loop import run_positioning
     from pam_recording.bag import read_bag
     from pam_sim.params import PlantParams
 
@@ -65,7 +65,7 @@ def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):
         [
             sys.executable,
             '-m',
-            'pam_experiments.main_job',
+            'pam_experiments.cli.positioning',
             '--hosted',
             '--variants',
             'proposed',

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pam_controller.config import default_config_file, load_config
-from pam_experiments.offline import make_probe, run_positioning
+from pam_experiments.offline.closed_loop import make_probe, run_positioning
 from pam_sim.params import PlantParams
 
 TARGETS = np.array([-1e-3, 0.3e-3, 1e-3])
@@ -44,7 +44,7 @@ def test_one_sample_of_delay_breaks_the_fixed_gains_at_1khz_not_the_1khz_design(
     from test_tuning import FIXED_GAINS
 
     from pam_controller.calibration.tuning import with_values
-    from pam_experiments.margin import check_margin
+    from pam_experiments.cli.margin import check_margin
 
     fixed = with_values(proposed, FIXED_GAINS)
     slow = check_margin(plant, fixed, 1000.0, runs=1, targets=TARGETS)
@@ -97,7 +97,7 @@ def test_a_disturbance_step_moves_the_mover_and_the_proposed_loop_rejects_it(pla
     """A 5 N step (above the guide's 3.2 N static friction) in the following phase:
     the open loop is pushed off; the proposed loop holds within a few um and is
     back below 1 um, the PID baseline hunts above 1 um for seconds."""
-    from pam_experiments.disturbance import rejection
+    from pam_experiments.cli.disturbance import rejection
 
     pid = load_config(default_config_file(), 'pid')
     peaks, recovery, res, before = rejection(plant, proposed, 1.0e4, 0.5e-3, 5.0, runs=2)

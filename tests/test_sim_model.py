@@ -170,7 +170,7 @@ def test_a_force_just_above_static_friction_never_freezes_the_physics(params):
     """Regression: with 6.25 us steps this run once stuck at 291 um for good, the
     spool and pressures frozen, while the controller drove u to its limit."""
     from pam_controller.config import default_config_file, load_config
-    from pam_experiments.offline import run_positioning
+    from pam_experiments.offline.closed_loop import run_positioning
 
     fine = params.replace(time_step=6.25e-6)
     r = run_positioning(

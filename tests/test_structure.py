@@ -169,7 +169,7 @@ def test_schema_messages_say_what_is_accepted():
         ('pam_controller', 'controller_node'),
         ('pam_driver', 'driver_node'),
         ('pam_recording', 'recorder'),
-        ('pam_experiments', 'positioning'),
+        ('pam_experiments', 'positioning_runner'),
         ('pam_controller', 'calibrate'),
     ],
 )
@@ -349,7 +349,7 @@ def test_an_unknown_key_is_refused_by_the_node_and_by_the_offline_command(tmp_pa
     assert node.returncode == 2, node.stdout + node.stderr
     assert "'proposed.kp_typo' (did you mean 'proposed.kp'?)" in node.stderr
     offline = subprocess.run(
-        [sys.executable, '-m', 'pam_experiments.table2', '--config', str(bad), '--runs', '1'],
+        [sys.executable, '-m', 'pam_experiments.cli.table2', '--config', str(bad), '--runs', '1'],
         capture_output=True,
         text=True,
         timeout=120,
@@ -482,14 +482,23 @@ def test_the_driver_runs_on_an_injected_backend_and_owns_safety_in_process():
         rclpy.shutdown(context=context)
 
 
-def test_no_command_line_imports_another():
-    """pam_experiments' command lines (modules with a main) share libraries
-    (offline, offline_design, tracking_offline, graph_run, analysis, cli_common),
-    never each other."""
+def test_pam_experiments_is_in_rooms_and_no_command_line_imports_another():
+    """pam_experiments' modules sit in their rooms (protocols, offline, nodes, cli,
+    bench, and the shared libraries at the top); every module with a main is an
+    entry point in cli/, nodes/ or bench/, and none of them imports another
+    entry point: they share the libraries."""
     base = SRC / 'pam_experiments' / 'pam_experiments'
-    clis = {p.stem for p in base.glob('*.py') if 'def main(' in p.read_text()}
-    assert {'table2', 'main_job', 'calibrate_offline', 'tracking', 'campaign'} <= clis
-    for path in sorted(base.glob('*.py')):
+    rooms = {'protocols', 'offline', 'nodes', 'cli', 'bench'}
+    assert {p.name for p in base.iterdir() if p.is_dir() and p.name != '__pycache__'} == rooms
+    entry = {}
+    for path in base.rglob('*.py'):
+        if 'def main(' in path.read_text():
+            room = path.parent.name
+            assert room in ('cli', 'nodes', 'bench'), f'{path} has a main outside cli/nodes/bench'
+            entry[f'pam_experiments.{room}.{path.stem}'] = path
+    assert {'pam_experiments.cli.table2', 'pam_experiments.cli.positioning'} <= set(entry)
+    for path in sorted(base.rglob('*.py')):
         for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.ImportFrom) and node.level == 1:
-                assert node.module not in clis, f'{path.stem} imports the CLI {node.module}'
+            if isinstance(node, ast.ImportFrom):
+                assert node.level == 0, f'{path}: relative import (the rooms import absolutely)'
+                assert node.module not in entry, f'{path.stem} imports {node.module}'

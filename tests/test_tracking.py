@@ -18,7 +18,8 @@ from pam_controller.trajectory import (
     build_reference,
     point_to_point,
 )
-from pam_experiments import tracking, tracking_offline
+from pam_experiments.cli import tracking
+from pam_experiments.offline import tracking as tracking_offline
 from pam_msgs.action import FollowTrajectory
 from pam_msgs.msg import PositionTarget, Trajectory
 from pam_sim.params import PlantParams
@@ -210,7 +211,7 @@ def test_the_tracking_protocol_through_the_hosted_graph_is_recorded_and_judged(t
     out = tmp_path / 'graph'
     proc = subprocess.run(
         [
-            sys.executable, '-m', 'pam_experiments.tracking', '--graph', '--hosted',
+            sys.executable, '-m', 'pam_experiments.cli.tracking', '--graph', '--hosted',
             '--rate', '1000', '--cases', 'sine_100um_1Hz,ramp_0.5mm/s',
             '--variants', 'tracking,pid,positioning', '--out', str(out),
             '--json', str(tmp_path / 'r.json'),

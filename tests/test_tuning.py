@@ -19,9 +19,10 @@ from pam_controller.calibration.tuning import (
     with_values,
 )
 from pam_controller.config import ConfigError, default_config_file, load_config
-from pam_experiments import calibrate_offline, campaign, offline_design
-from pam_experiments.offline import run_positioning
-from pam_experiments.offline_design import OfflineTrials
+from pam_experiments.cli import calibrate, campaign
+from pam_experiments.offline import design as offline_design
+from pam_experiments.offline.closed_loop import run_positioning
+from pam_experiments.offline.design import OfflineTrials
 from pam_sim.params import PlantParams
 
 # Table 1 of the paper with the acceleration feedback the first release shipped
@@ -145,7 +146,7 @@ def test_a_plant_the_fixed_gains_cannot_hold_at_1khz_is_held_by_the_procedure(tm
     plant = PlantParams.default().replace(valve_max_area=8.1e-6)
     targets = np.array([-1e-3, -0.5e-3, 0.0, 0.3e-3, 0.5e-3, 0.7e-3, 1e-3])
     untuned = tmp_path / 'untuned.yaml'
-    code = calibrate_offline.calibrate(
+    code = calibrate.calibrate(
         plant, [1000.0], str(untuned), '', quick=True, tune=False, progress=lambda _: None
     )
     assert code == 0
@@ -154,7 +155,7 @@ def test_a_plant_the_fixed_gains_cannot_hold_at_1khz_is_held_by_the_procedure(tm
     assert before.faulted.any() or before.max_abs_error.max() > 5e-6
 
     tuned = tmp_path / 'tuned.yaml'
-    code = calibrate_offline.calibrate(
+    code = calibrate.calibrate(
         plant,
         [1000.0],
         str(tuned),
@@ -179,7 +180,7 @@ def test_calibrate_says_when_the_margin_cannot_be_met(tmp_path):
     """A margin no gain set meets (the feedback x20): exit code 5, and the file
     says MARGIN NOT MET."""
     out = tmp_path / 'c.yaml'
-    code = calibrate_offline.main(
+    code = calibrate.main(
         [
             '--quick',
             '--rate',
@@ -204,9 +205,9 @@ def test_calibrate_says_when_the_margin_cannot_be_met(tmp_path):
 
 
 def test_bad_rates_are_refused_with_what_is_accepted(capsys):
-    assert calibrate_offline.main(['--rate', '1000,fast']) == 2
+    assert calibrate.main(['--rate', '1000,fast']) == 2
     assert 'expected Hz' in capsys.readouterr().err
-    assert calibrate_offline.main(['--rate', '0']) == 2
+    assert calibrate.main(['--rate', '0']) == 2
     assert '[1, 20000] Hz' in capsys.readouterr().err
 
 
@@ -246,7 +247,7 @@ def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
         [
             sys.executable,
             '-m',
-            'pam_experiments.table2',
+            'pam_experiments.cli.table2',
             '--config',
             str(path),
             '--runs',
@@ -321,7 +322,7 @@ def test_a_four_plant_campaign_on_a_local_cluster_resumes(tmp_path):
     """4 plants on a 2-worker LocalCluster (a small budget), the report printed;
     a re-run finds them done and runs nothing."""
     args = [
-        sys.executable, '-m', 'pam_experiments.campaign', '--plants', '4', '--seed', '3',
+        sys.executable, '-m', 'pam_experiments.cli.campaign', '--plants', '4', '--seed', '3',
         '--rates', '1000', '--max-trials', '4', '--table2-runs', '1', '--quick-plan',
         '--workers', '2', '--out', str(tmp_path),
     ]  # fmt: skip
@@ -406,7 +407,7 @@ def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
     the player counts and answers with the safe command."""
     from pam_controller.calibration.trials import TrackingTrialPlayer
     from pam_controller.calibration.tuning import TRACKING_TRIALS
-    from pam_experiments.tracking_offline import run_case
+    from pam_experiments.offline.tracking import run_case
     from pam_sim.plant import Plant
 
     base = with_values(load_config(default_config_file()), {'tracking.ka_scale': 0.25})

@@ -21,11 +21,11 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'positioning = pam_experiments.positioning_node:main',
-            'tracking_runner = pam_experiments.tracking_node:main',
-            'analyze = pam_experiments.analyze_bags:main',
-            'calibrate_sim = pam_experiments.openloop_report:main',
-            'table2 = pam_experiments.table2:main',
+            'positioning_runner = pam_experiments.nodes.positioning_runner:main',
+            'tracking_runner = pam_experiments.nodes.tracking_runner:main',
+            'analyze = pam_experiments.cli.analyze:main',
+            'calibrate_sim = pam_experiments.cli.calibrate_sim:main',
+            'table2 = pam_experiments.cli.table2:main',
         ],
     },
 )

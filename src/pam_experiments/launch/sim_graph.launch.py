@@ -7,9 +7,9 @@ sim_node (plant from config/plant.yaml), the controller (controller_node with
 the installed design for the rate, or hosted inside sim_node) and the
 recorder; in lockstep the controller and the recorder run on sim time.
 Command targets on /pam/target, or run the protocol with
-`ros2 run pam_experiments positioning --ros-args -p use_sim_time:=true`.
+`ros2 run pam_experiments positioning_runner --ros-args -p use_sim_time:=true`.
 On machines without `ros2 launch`, `make positioning` starts the same
-processes (pam_experiments.main_job).
+processes (pam_experiments.cli.positioning).
 """
 
 from launch import LaunchDescription

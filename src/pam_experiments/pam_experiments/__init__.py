@@ -1,9 +1,10 @@
 """pam_experiments: what couples the simulator and the controller, and the experiments.
 
-The offline closed-loop batch (offline, table2, closed_loop_targets), the
-open-loop report of the sim beside the paper, the offline calibration, the
-protocol runners, the bag analysis (bags of pam_recording), the main job,
-benchmarks.
+Rooms: ``protocols`` (the protocols as data and state machines), ``offline``
+(the compiled closed loops and the offline design), ``nodes`` (the protocol
+runners), ``cli`` (one entry point per make target), ``bench`` (benchmarks);
+the libraries they share sit here: analysis (bags -> Table 2), experiment_io,
+graph_run (a graph of processes), cli_common, schema (the runners' parameters).
 """
 
 from pam_common import kernel_cache as _kernel_cache

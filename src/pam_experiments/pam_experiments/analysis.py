@@ -316,7 +316,7 @@ def analyze_experiment(bags, out: Path | None, note: str = '', timing: dict | No
                 f'{bag}: no complete run (no run_start/run_end events on '
                 '/pam/experiment/events) in the bag. analyze judges runs that a protocol '
                 'runner marked: record with `ros2 run pam_recording recorder --ros-args -p '
-                'bag:=DIR` while `ros2 run pam_experiments positioning` (or `make '
+                'bag:=DIR` while `ros2 run pam_experiments positioning_runner` (or `make '
                 'positioning`) runs the experiment; a bag of hand-sent targets has no runs '
                 'to judge (tracking bags: `make tracking ARGS="--analyze BAG"`)'
             )

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 from pam_common import paper
 from pam_common.schema import Param, Schema
-
-from .tracking_protocol import CASES as TRACKING_CASES
-from .tracking_protocol import PRE_HOLD as TRACKING_PRE_HOLD
-from .tracking_protocol import STREAM_RATE as TRACKING_STREAM_RATE
+from pam_experiments.protocols.tracking import CASES as TRACKING_CASES
+from pam_experiments.protocols.tracking import PRE_HOLD as TRACKING_PRE_HOLD
+from pam_experiments.protocols.tracking import STREAM_RATE as TRACKING_STREAM_RATE
 
 # every experiment runner's handshake with the recorders (experiment_io)
 MIN_RECORDERS = Param(
@@ -43,7 +42,7 @@ def describe_nodes(default: list) -> Param:
 
 
 RUNNER_SCHEMA = Schema(
-    'positioning',
+    'positioning_runner',
     (
         Param(
             'targets',
@@ -110,7 +109,7 @@ TRACKING_RUNNER_SCHEMA = Schema(
             list,
             list(TRACKING_CASES),
             '',
-            'the tracking protocol\'s cases, in order (pam_experiments.tracking_protocol)',
+            'the tracking protocol\'s cases, in order (pam_experiments.protocols.tracking)',
             min_len=1,
             item=str,
         ),

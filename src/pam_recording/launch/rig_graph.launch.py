@@ -14,7 +14,7 @@ controller_file takes the installed design for the rate
 at another rate is refused, so the default follows the rate. The loop
 threads run SCHED_FIFO at thread_priority (0: normal scheduling), as
 ros2_control_node's update thread. Run the protocol with
-`ros2 run pam_experiments positioning --ros-args -p reset_service:=""`
+`ros2 run pam_experiments positioning_runner --ros-args -p reset_service:=""`
 where pam_experiments is installed (a rig has no plant reset: the runner
 waits settle_time at the start); this launch needs pam_driver,
 pam_controller, pam_recording and pam_common only.

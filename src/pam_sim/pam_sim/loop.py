@@ -4,7 +4,7 @@ Sample k of a run: the plant has held the command answering sample k-1 for
 one period; a reset scheduled for this sample time is applied; the sensors
 are read; a hosted controller (pam_common.hosting) answers at once and its
 command holds until the next sample. The same order as the offline batch
-(pam_experiments.offline), so hosted lockstep gives the library's numbers
+(pam_experiments.offline.closed_loop), so hosted lockstep gives the library's numbers
 sample for sample, and as the real-time loop, whose wall-clock stalls
 therefore never change the physics: it catches up sample by sample.
 """

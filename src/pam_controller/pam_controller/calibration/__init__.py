@@ -11,5 +11,5 @@
 - ``node``: ``ros2 run pam_controller calibrate``, the procedure through the
   topics of a rig or the sim.
 All but ``node`` are plain modules (no rclpy). The same plan on the library
-simulator, offline, is pam_experiments.calibrate_offline.
+simulator, offline, is pam_experiments.cli.calibrate.
 """

@@ -9,7 +9,7 @@ experiments (plan.py), inside the plan's voltage and position limits, with
 progress on the log. On a limit, a fault or an interrupt it stops, commands
 the safe valve state (0 V) and keeps what it measured: the complete
 experiments are saved (npz) and fitted if they suffice. The same plan on the
-library simulator: ``make calibrate`` (pam_experiments.calibrate_offline).
+library simulator: ``make calibrate`` (pam_experiments.cli.calibrate).
 """
 
 from __future__ import annotations
@@ -339,7 +339,7 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if '--offline' in argv:
         print(
-            'calibrate: the offline procedure is pam_experiments.calibrate_offline '
+            'calibrate: the offline procedure is pam_experiments.cli.calibrate '
             '(make calibrate ARGS="...")',
             file=sys.stderr,
         )

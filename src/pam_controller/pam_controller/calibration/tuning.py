@@ -25,7 +25,7 @@ and with the feedback part of the command raised by ``margin_gain``; if it
 does not, every feedback gain is multiplied by ``backoff`` until it does.
 
 The trials are run by a ``runner`` (offline on the library simulator:
-pam_experiments.calibrate_offline; on a rig or the sim graph: calibrate),
+pam_experiments.cli.calibrate; on a rig or the sim graph: calibrate),
 the same search either way. Every trial is recorded (``TuningResult``) and
 goes into the controller file's provenance, with the reason the gains won.
 """
@@ -427,7 +427,7 @@ def tuned_parameters(result: TuningResult) -> dict:
 
 TRACKING_KA_SCALES = (1.0, 0.5, 0.25, 0.0)
 # the tracking trials: moves, a ramp and a sine of the tracking protocol
-# (pam_experiments.tracking_protocol holds the same), name -> (spec, start):
+# (pam_experiments.protocols.tracking holds the same), name -> (spec, start):
 # each from home, approached slowly when its start is elsewhere. p2p_1mm
 # crosses home from +0.5 mm: the start's own hold decides what Ka a move takes
 TRACKING_TRIALS = {

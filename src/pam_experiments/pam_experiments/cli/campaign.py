@@ -1,7 +1,7 @@
 """The robustness campaign: the whole design procedure, untouched, on
 random plants around the default, at each design rate, then Table 2 there.
 
-    python -m pam_experiments.campaign --plants N --seed S [--rates 1000,10000]
+    python -m pam_experiments.cli.campaign --plants N --seed S [--rates 1000,10000]
         [--scheduler tcp://host:8786] [--workers 2] [--out results/campaign]
     (make campaign ARGS="--plants 200 --seed 1")
 
@@ -112,9 +112,8 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     from pam_controller.calibration.plan import QUICK, CalibrationPlan
     from pam_controller.calibration.tuning import TuningSettings, make_tuning_hook
     from pam_controller.config import load_config_dict
-
-    from .offline import run_positioning
-    from .offline_design import OfflineTrials, effective_plan, run_offline
+    from pam_experiments.offline.closed_loop import run_positioning
+    from pam_experiments.offline.design import OfflineTrials, effective_plan, run_offline
 
     t0 = time.perf_counter()
     plant, drawn = draw_plant(seed, index)

@@ -1,6 +1,6 @@
 """The paper's positioning protocol offline (section 4, Table 2), printed beside the paper.
 
-    python -m pam_experiments.table2 [--runs N] [--rates 10000,1000] [--variants proposed,pid]
+    python -m pam_experiments.cli.table2 [--runs N] [--rates 10000,1000] [--variants proposed,pid]
                                     [--set mass=2.0 --set static_friction=3.2] [--json F]
 
 5 s runs, the step at 1 s from 1 um, the figure per run is max |error| over
@@ -22,10 +22,9 @@ import numpy as np
 
 from pam_common import paper
 from pam_controller.config import default_config_file, load_config
+from pam_experiments.cli_common import parse_overrides
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
-
-from .cli_common import parse_overrides
-from .offline import run_positioning
 
 TARGETS_MM = paper.TABLE2_TARGETS_MM
 PAPER_MEAN_UM = paper.TABLE2_MEAN_UM

@@ -9,7 +9,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .analysis import analyze_experiment, format_table
+from pam_experiments.analysis import analyze_experiment, format_table
 
 
 def main(argv=None):

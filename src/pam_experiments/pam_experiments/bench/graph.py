@@ -1,6 +1,6 @@
 """Benchmark of the graph: sim_node and controller_node as processes.
 
-    python -m pam_experiments.bench_graph [--mode realtime|lockstep] [--seconds 60] [--rate 1000]
+    python -m pam_experiments.bench.graph [--mode realtime|lockstep] [--seconds 60] [--rate 1000]
 
 Starts both nodes in a domain of its own (localhost discovery), commands a
 target, runs for the given wall time and prints what sim_node measured at

@@ -1,6 +1,6 @@
 """The margin check of the design procedure, offline on the library sim.
 
-    python -m pam_experiments.margin [--config F] [--rates 1000,10000] [--extra-delay 1]
+    python -m pam_experiments.cli.margin [--config F] [--rates 1000,10000] [--extra-delay 1]
                                      [--gain-scale 1.5] [--runs 2] [--set k=v]   (make margin)
 
 A controller file passes at a rate when the Table 2 protocol stays stable
@@ -23,10 +23,9 @@ import numpy as np
 
 from pam_common import paper
 from pam_controller.config import default_config_file, load_config
+from pam_experiments.cli_common import parse_overrides
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
-
-from .cli_common import parse_overrides
-from .offline import run_positioning
 
 
 @dataclass

@@ -1,6 +1,6 @@
-"""positioning: run the paper's positioning protocol through the graph.
+"""positioning_runner: run the paper's positioning protocol through the graph.
 
-    ros2 run pam_experiments positioning --ros-args -p runs_per_target:=20
+    ros2 run pam_experiments positioning_runner --ros-args -p runs_per_target:=20
 
 For each run: command the start position, reset the simulated plant there
 with the run's seed (on a rig, with reset_service "", wait settle_time
@@ -23,12 +23,11 @@ from std_srvs.srv import Trigger
 
 from pam_common import topics
 from pam_common.node import TARGET_QOS, declare
+from pam_experiments.experiment_io import ExperimentRecord, run_runner
+from pam_experiments.protocols.positioning import Protocol, RunSequencer
+from pam_experiments.schema import RUNNER_SCHEMA
 from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget
 from pam_msgs.srv import ResetPlant
-
-from .experiment_io import ExperimentRecord, run_runner
-from .positioning_protocol import Protocol, RunSequencer
-from .schema import RUNNER_SCHEMA
 
 
 def _stamp(msg) -> float:
@@ -40,7 +39,7 @@ FRESH_QOS = TARGET_QOS  # reliable, keep last 10
 
 class PositioningRunner(Node):
     def __init__(self):
-        super().__init__('positioning')
+        super().__init__('positioning_runner')
         self.values = declare(self, RUNNER_SCHEMA)
         g = self.values.__getitem__
         self.protocol = Protocol(
@@ -264,7 +263,7 @@ def _until_done(node):
 
 
 def main(args=None):
-    return run_runner('positioning', RUNNER_SCHEMA, PositioningRunner, _until_done, args)
+    return run_runner('positioning_runner', RUNNER_SCHEMA, PositioningRunner, _until_done, args)
 
 
 if __name__ == '__main__':

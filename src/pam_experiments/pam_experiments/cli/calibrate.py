@@ -1,7 +1,7 @@
 """The design procedure offline: the calibration plan and the closed-loop tuning
 on the library simulator.
 
-    python -m pam_experiments.calibrate_offline [--set mass=2.0] [--rate R[,R2]]
+    python -m pam_experiments.cli.calibrate [--set mass=2.0] [--rate R[,R2]]
         [--max-trials N] [--no-tune] --output F --report DIR
     (make calibrate ARGS="...")
 
@@ -24,10 +24,14 @@ from pam_controller.calibration.tuning import (
     TuningSettings,
     make_tuning_hook,
 )
+from pam_experiments.cli_common import parse_overrides
+from pam_experiments.offline.design import (
+    OfflineTrackingTrials,
+    OfflineTrials,
+    effective_plan,
+    run_offline,
+)
 from pam_sim.params import PlantParams
-
-from .cli_common import parse_overrides
-from .offline_design import OfflineTrackingTrials, OfflineTrials, effective_plan, run_offline
 
 
 def parse_rates(text: str) -> list[float]:

@@ -3,7 +3,7 @@
     ros2 run pam_experiments tracking_runner --ros-args -p use_sim_time:=true \
         [-p cases:="['sine_100um_1Hz']"] [-p mode:=stream -p variant_label:=positioning]
 
-For every case (pam_experiments.tracking_protocol) and run, as offline: the
+For every case (pam_experiments.protocols.tracking) and run, as offline: the
 plant at rest at home (0) with the run's seed and the controller restarted
 there, at one given sample (on the sim; a rig has reset_service ""), the
 approach to the case's start (a slow point-to-point goal, held pre_hold),
@@ -36,13 +36,8 @@ from pam_common.stamps import ns_from_seconds, seconds_of, stamp_of
 from pam_common.topics import FOLLOW_TRAJECTORY
 from pam_controller.config import default_config_file, load_config
 from pam_controller.trajectory import Limits, build_reference
-from pam_msgs.action import FollowTrajectory
-from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, Trajectory
-from pam_msgs.srv import ResetPlant
-
-from .experiment_io import ExperimentRecord, run_runner
-from .schema import TRACKING_RUNNER_SCHEMA
-from .tracking_protocol import (
+from pam_experiments.experiment_io import ExperimentRecord, run_runner
+from pam_experiments.protocols.tracking import (
     CASES,
     HOME,
     approach_spec,
@@ -51,6 +46,10 @@ from .tracking_protocol import (
     spec_record,
     start_of,
 )
+from pam_experiments.schema import TRACKING_RUNNER_SCHEMA
+from pam_msgs.action import FollowTrajectory
+from pam_msgs.msg import ControllerState, EncoderSample, PositionTarget, Trajectory
+from pam_msgs.srv import ResetPlant
 
 REFERENCE_RATE = 1000.0  # [Hz] the stream mode's reference (targets are picked from it)
 ARM_DELAY = 0.5  # [s] of sample time between arming a reset and its sample (stalls included)

@@ -1,6 +1,6 @@
 """The resolution test of the paper (Fig. 18): 0.5 um staircases near 0, +/-0.5 and +/-1 mm.
 
-    python -m pam_experiments.resolution [--config F] [--rate HZ] [--variant proposed] [--out DIR]
+    python -m pam_experiments.cli.resolution [--config F] [--rate HZ] [--variant V] [--out DIR]
 
 Every shipped controller file is checked at the rate it was designed for
 (``design_rates``), unless ``--config`` names files. At each base position

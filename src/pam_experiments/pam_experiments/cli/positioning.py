@@ -1,7 +1,7 @@
 """The main job: a positioning experiment on the simulator graph, end to end.
 
-    python -m pam_experiments.main_job [--full] [--variants proposed,pid] [--runs N] ...
-    python -m pam_experiments.main_job --hosted --clock realtime --rate 10000
+    python -m pam_experiments.cli.positioning [--full] [--variants proposed,pid] [--runs N] ...
+    python -m pam_experiments.cli.positioning --hosted --clock realtime --rate 10000
 
 For each controller variant: starts sim_node (lockstep by default), controller_node
 (or, with --hosted, the controller inside sim_node's sample loop),
@@ -25,9 +25,8 @@ from pathlib import Path
 from pam_common.graph import executable
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
 from pam_common.realtime import floor_lines
-
-from .analysis import analyze_experiment, format_table
-from .graph_run import run_graph
+from pam_experiments.analysis import analyze_experiment, format_table
+from pam_experiments.graph_run import run_graph
 
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
 
@@ -37,7 +36,7 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
     sim_time = 'true' if args.clock == 'lockstep' else 'false'
     describe = "['sim_node']" if args.hosted else "['sim_node', 'controller_node']"
     runner = [
-        executable('pam_experiments', 'positioning'),
+        executable('pam_experiments', 'positioning_runner'),
         '--ros-args',
         '-p',
         f'use_sim_time:={sim_time}',

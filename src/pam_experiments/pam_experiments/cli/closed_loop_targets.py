@@ -1,6 +1,6 @@
 """The simulator's closed-loop calibration targets T4-T6 (design brief section 5) beside the paper.
 
-    python -m pam_experiments.closed_loop_targets [--runs 20]
+    python -m pam_experiments.cli.closed_loop_targets [--runs 20]
 
 T4  PID baseline, 1 mm step: residual vibration about 2.8 um
 T5  proposed, 1 mm step: about 0.8 um; Table 2 errors below 1 um
@@ -20,9 +20,8 @@ import numpy as np
 from pam_common.paper import TABLE2_MEAN_UM as PAPER_MEAN_UM
 from pam_common.paper import TABLE2_TARGETS_MM as TARGETS_MM
 from pam_controller.config import default_config_file, load_config
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
-
-from .offline import run_positioning
 
 
 def dominant_frequencies(res, window_start=3.0):

@@ -1,6 +1,6 @@
 """Benchmark: the driver's loop over the pty at 1 kHz (figures only, nothing asserted).
 
-    python -m pam_experiments.bench_driver [--seconds 30] [--rate 1000]
+    python -m pam_experiments.bench.driver [--seconds 30] [--rate 1000]
 
 Starts the board emulator, driver_node and an answering controller
 (controller_node, PID baseline) in a domain of their own, and prints what

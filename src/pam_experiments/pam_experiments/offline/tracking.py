@@ -1,7 +1,7 @@
 """The tracking protocol offline: the compiled sim and controller in one kernel,
 no clock (a library of the tracking CLI, the design procedure and the tests).
 
-``run_case`` plays one case (pam_experiments.tracking_protocol: the approach
+``run_case`` plays one case (pam_experiments.protocols.tracking: the approach
 from home, the hold at the start, the reference, the hold at the end) with
 the tracking controller ('track': pam_controller.core.track) or the
 positioning controller fed a stream of targets ('stream'); ``run_protocol``
@@ -16,10 +16,7 @@ import numpy as np
 from pam_controller import core
 from pam_controller.config import default_config_file, load_config
 from pam_controller.trajectory import Limits, TrajectorySpec, build_reference
-from pam_sim import model as plant_model
-from pam_sim.params import steps_per_period
-
-from .tracking_protocol import (
+from pam_experiments.protocols.tracking import (
     CASES,
     HOME,
     PRE_HOLD,
@@ -29,6 +26,8 @@ from .tracking_protocol import (
     judge,
     start_of,
 )
+from pam_sim import model as plant_model
+from pam_sim.params import steps_per_period
 
 
 @numba.njit(cache=True)

@@ -14,11 +14,10 @@ from pam_controller.calibration.tuning import (
     TuningSettings,
     dominant_frequency,
 )
+from pam_experiments.offline.closed_loop import run_positioning
+from pam_experiments.offline.tracking import run_case
 from pam_sim.openloop import run_open_loop
 from pam_sim.params import PlantParams
-
-from .offline import run_positioning
-from .tracking_offline import run_case
 
 
 def run_offline(plant, plan: CalibrationPlan, rate: float = 1000.0, seed: int = 0):

@@ -1,6 +1,6 @@
 """Benchmarks that print figures (never asserted): controller step, offline batch.
 
-python -m pam_experiments.bench
+python -m pam_experiments.bench.offline
 """
 
 from __future__ import annotations
@@ -12,10 +12,9 @@ import numpy as np
 from pam_common.paper import TABLE2_TARGETS_MM as TARGETS_MM
 from pam_controller.config import default_config_file, load_config
 from pam_controller.controller import Controller
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
 from pam_sim.plant import Plant
-
-from .offline import run_positioning
 
 
 def controller_step_times(n=20000):

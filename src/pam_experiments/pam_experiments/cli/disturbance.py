@@ -1,7 +1,7 @@
 """Disturbance rejection (the paper's claim that raised PD gains make the loop
 robust to disturbance forces, section 5), offline on the library sim.
 
-    python -m pam_experiments.disturbance [--force 2.0] [--target 0.5] [--rates 10000,1000]
+    python -m pam_experiments.cli.disturbance [--force 2.0] [--target 0.5] [--rates 10000,1000]
                                           [--runs 5] [--out DIR]          (make disturbance)
 
 Each run positions at the target as in Table 2 (step at 1 s), then a step of
@@ -29,10 +29,9 @@ from pathlib import Path
 import numpy as np
 
 from pam_controller.config import default_config_file, load_config
+from pam_experiments.cli_common import parse_overrides
+from pam_experiments.offline.closed_loop import run_positioning
 from pam_sim.params import PlantParams
-
-from .cli_common import parse_overrides
-from .offline import run_positioning
 
 STEP_AT, DURATION = 3.0, 6.0
 # (name, disturbance) while the loop holds: at 3 s, the run ends at 6 s

@@ -1,6 +1,6 @@
 """Benchmark: the floor of a loop over the topics (figures only, nothing asserted).
 
-    python -m pam_experiments.bench_transport [--seconds 10] [--rate 1000]
+    python -m pam_experiments.bench.transport [--seconds 10] [--rate 1000]
 
 An external loop (a driver or sim_node publishing a sample, controller_node
 answering it) crosses two rclpy hops per sample. Here two processes do only
@@ -88,7 +88,7 @@ def main(argv=None) -> int:
         print(line, flush=True)
     with Graph(env, tempfile.mkdtemp(prefix='pam_bench_transport_')) as graph:
         graph.start(
-            'responder', [sys.executable, '-m', 'pam_experiments.bench_transport', RESPONDER]
+            'responder', [sys.executable, '-m', 'pam_experiments.bench.transport', RESPONDER]
         )
         rclpy.init()
         node = rclpy.create_node('bench_transport')

@@ -1,7 +1,7 @@
 """The tracking protocol: point-to-point moves, ramps and sinusoids.
 
-    python -m pam_experiments.tracking [--rate 10000] [--json F] [--out DIR] [--cases a,b]
-    python -m pam_experiments.tracking --graph [--hosted] [--clock realtime] [--rate 10000]
+    python -m pam_experiments.cli.tracking [--rate 10000] [--json F] [--out DIR] [--cases a,b]
+    python -m pam_experiments.cli.tracking --graph [--hosted] [--clock realtime] [--rate 10000]
     (make tracking ARGS="--json F")
 
 Offline (the default) on the compiled sim and controller; with --graph
@@ -37,12 +37,10 @@ from pathlib import Path
 
 from pam_controller.config import default_config_file, load_config
 from pam_controller.trajectory import Limits, build_reference
-from pam_sim.params import PlantParams
-
-from .cli_common import parse_overrides
-from .graph_run import run_graph
-from .tracking_offline import run_protocol
-from .tracking_protocol import (
+from pam_experiments.cli_common import parse_overrides
+from pam_experiments.graph_run import run_graph
+from pam_experiments.offline.tracking import run_protocol
+from pam_experiments.protocols.tracking import (
     CASES,
     HOME,
     PRE_HOLD,
@@ -55,6 +53,7 @@ from .tracking_protocol import (
     start_of,
     table,
 )
+from pam_sim.params import PlantParams
 
 TABLE_UNITS = ' (x_ref - x; RMS and max over the reference, final after the hold) [um]'
 

@@ -1,6 +1,6 @@
 """Calibration of the simulator against the paper's open-loop observations.
 
-    python -m pam_experiments.openloop_report [--out DIR] [--plant FILE]   (make calibrate-sim)
+    python -m pam_experiments.cli.calibrate_sim [--out DIR] [--plant FILE]   (make calibrate-sim)
 
 Runs the open-loop experiments of section 2.3 on the model and prints each
 observation beside the paper's (design brief section 5):
@@ -294,7 +294,7 @@ def main(argv=None):
     print(f'{"":<4}{"slope by offset (position) [MPa/mm]":<46}{"independent":<28}{offs}')
     print(
         'T4-T6 are closed-loop targets (sim and controller together): next, from '
-        'python -m pam_experiments.closed_loop_targets'
+        'python -m pam_experiments.cli.closed_loop_targets'
     )
     print('figures: ' + ', '.join(str(f) for f in files))
 
