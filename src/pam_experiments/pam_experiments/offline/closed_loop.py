@@ -43,8 +43,15 @@ def _disturbance(probe, k):
     return probe[P_DIST_FORCE] * np.sin(probe[P_DIST_W] * (k - t0))
 
 
+# a program's operations on one sample (bits, applied in this order before the
+# sample is measured): the end of a reference, a reference sample, a target
+OP_END_TRACKING, OP_TRACK, OP_SET_TARGET = 1, 2, 4
+NO_PROGRAM = np.zeros(0, dtype=np.int64)
+NO_VALUES = np.zeros(0)
+
+
 @numba.njit(cache=True)
-def _run_one(
+def closed_loop(
     p,
     n_sub,
     cfg,
@@ -55,22 +62,37 @@ def _run_one(
     cpv_p,
     cpv_u,
     x0,
-    target,
     seed,
     n_samples,
+    target,
     step_sample,
+    ops,
+    ref_x,
+    ref_v,
+    ref_a,
+    probe,
     win_start,
     win_end,
     decimate,
     trace,
-    probe,
+    x_out,
+    u_out,
 ):
+    """The one closed loop offline: the plant from rest at ``x0`` holding x0, the
+    law on every encoder sample, the command held one period. What the loop is
+    told: ``target`` from ``step_sample`` on (positioning; -1: never) and the
+    program ``ops[k]`` with ``ref_*[k]`` (tracking: OP_* bits per sample; empty:
+    none). ``probe``: delay, gain scale and disturbance (make_probe). Judged:
+    max |target - x| and half its range over [win_start, win_end); every
+    ``decimate``-th sample into ``trace``; every sample's measured x and command
+    into ``x_out``/``u_out`` when they are not empty. Returns (max |e|, half
+    range, target - x_true at the end, the final phase)."""
     st = np.zeros(plant_model.N_STATE)
     rng = np.zeros(2, dtype=np.uint64)
     plant_model.reset(p, st, rng, x0, 0.0, seed)
     cs = np.zeros(core.N_STATE)
     res = p[plant_model.ENC_RES]
-    # hold the start position until the step (the paper's runs start at rest)
+    # hold the start position until told otherwise (the paper's runs start at rest)
     core.set_target(cfg, cs, x0, s_x, s_u)
     max_err = 0.0
     err_min = 1e9
@@ -85,9 +107,19 @@ def _run_one(
     scale = probe[P_GAIN_SCALE]
     held = np.zeros(delay + 1)  # the commands of the last delay samples
     u_applied = 0.0  # the command the valve holds from the last period
+    n_ops = ops.shape[0]
+    keep = x_out.shape[0] > 0
     for k in range(n_samples):
         if k == step_sample:
             core.set_target(cfg, cs, target, s_x, s_u)
+        if k < n_ops and ops[k] != 0:
+            op = ops[k]
+            if op & OP_END_TRACKING:
+                core.end_tracking(cfg, cs, s_x, s_u)
+            if op & OP_TRACK:
+                core.track(cfg, cs, ref_x[k], ref_v[k], ref_a[k], s_x, s_u)
+            if op & OP_SET_TARGET:
+                core.set_target(cfg, cs, ref_x[k], s_x, s_u)
         st[plant_model.S_F_EXT] = _disturbance(probe, k)
         x_meas = plant_model.encoder_counts(p, st) * res
         u = core.step(cfg, cs, x_meas, s_x, s_u, d_x, d_p, cpv_p, cpv_u)
@@ -114,6 +146,9 @@ def _run_one(
             trace[j, 2] = u
             trace[j, 3] = st[plant_model.S_P1] - st[plant_model.S_P2]
             trace[j, 4] = cs[core.K_PHASE]
+        if keep:
+            x_out[k] = x_meas
+            u_out[k] = u
         if late_steps > 0:
             plant_model.advance(p, st, rng, u_applied, late_steps)
             plant_model.advance(p, st, rng, u, n_sub - late_steps)
@@ -146,8 +181,10 @@ def _run_batch(
     out,
     probe,
 ):
+    no_ops = np.zeros(0, dtype=np.int64)
+    none = np.zeros(0)
     for r in numba.prange(targets.shape[0]):
-        a, b, c, phase = _run_one(
+        a, b, c, phase = closed_loop(
             p,
             n_sub,
             cfg,
@@ -158,15 +195,21 @@ def _run_batch(
             cpv_p,
             cpv_u,
             x0,
-            targets[r],
             seeds[r],
             n_samples,
+            targets[r],
             step_sample,
+            no_ops,
+            none,
+            none,
+            none,
+            probe,
             win_start,
             win_end,
             decimate,
             traces[r],
-            probe,
+            none,
+            none,
         )
         out[r, 0] = a
         out[r, 1] = b

@@ -1,5 +1,6 @@
 """The tracking protocol offline: the compiled sim and controller in one kernel,
-no clock (a library of the tracking CLI, the design procedure and the tests).
+no clock (a library of the tracking CLI, the design procedure and the tests);
+the kernel is positioning's (offline.closed_loop), told the case as a program.
 
 ``run_case`` plays one case (pam_experiments.protocols.tracking: the approach
 from home, the hold at the start, the reference, the hold at the end) with
@@ -10,12 +11,18 @@ every case with the tracking controller, the PID baseline and the stream.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
 from pam_controller import core
 from pam_controller.config import default_config_file, load_config
 from pam_controller.trajectory import Limits, TrajectorySpec, build_reference
+from pam_experiments.offline.closed_loop import (
+    OP_END_TRACKING,
+    OP_SET_TARGET,
+    OP_TRACK,
+    closed_loop,
+    make_probe,
+)
 from pam_experiments.protocols.tracking import (
     CASES,
     HOME,
@@ -26,45 +33,35 @@ from pam_experiments.protocols.tracking import (
     judge,
     start_of,
 )
-from pam_sim import model as plant_model
 from pam_sim.params import steps_per_period
 
 
-@numba.njit(cache=True)
-def _run(
-    p, n_sub, cfg, s_x, s_u, d_x, d_p, cpv_p, cpv_u, home, ap_x, ap_v, ap_a, ref_x, ref_v,
-    ref_a, n_pre, n_hold, mode, stream_every, seed, x_meas, u_out,
-):  # fmt: skip
-    st = np.zeros(plant_model.N_STATE)
-    rng = np.zeros(2, dtype=np.uint64)
-    plant_model.reset(p, st, rng, home, 0.0, seed)
-    cs = np.zeros(core.N_STATE)
-    core.set_target(cfg, cs, home, s_x, s_u)
-    n_ap = ap_x.shape[0]  # the approach from home to the start (tracked, not judged)
-    n_ref = ref_x.shape[0]
-    res = p[plant_model.ENC_RES]
-    for k in range(n_pre + n_ref + n_hold):
-        j = k - n_pre
-        if k < n_ap:
-            core.track(cfg, cs, ap_x[k], ap_v[k], ap_a[k], s_x, s_u)
-        elif k == n_ap and n_ap > 0:
-            core.end_tracking(cfg, cs, s_x, s_u)
-        if 0 <= j < n_ref:
-            if mode == 0:
-                core.track(cfg, cs, ref_x[j], ref_v[j], ref_a[j], s_x, s_u)
-            elif j % stream_every == 0:
-                core.set_target(cfg, cs, ref_x[j], s_x, s_u)
-        elif j == n_ref:
-            if mode == 0:
-                core.end_tracking(cfg, cs, s_x, s_u)
-            else:
-                core.set_target(cfg, cs, ref_x[n_ref - 1], s_x, s_u)
-        x = plant_model.encoder_counts(p, st) * res
-        u = core.step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u)
-        x_meas[k] = x
-        u_out[k] = u
-        plant_model.advance(p, st, rng, u, n_sub)
-    return cs[core.K_PHASE]
+def program(ap, ref, n_pre: int, mode: str, stream_every: int):
+    """The case as closed_loop's per-sample program: the approach tracked, its
+    end, the hold; then the reference tracked ('track') or sent as a target every
+    ``stream_every`` samples ('stream'); the end of it; the hold."""
+    n_ap, n_ref = ap[0].size, ref.x.size
+    n = n_pre + n_ref + ref.hold
+    ops = np.zeros(n, dtype=np.int64)
+    x, v, a = np.zeros(n), np.zeros(n), np.zeros(n)
+    ops[:n_ap] = OP_TRACK
+    x[:n_ap], v[:n_ap], a[:n_ap] = ap
+    if n_ap:
+        ops[n_ap] |= OP_END_TRACKING
+    body = slice(n_pre, n_pre + n_ref)
+    if mode == 'track':
+        ops[body] |= OP_TRACK
+        x[body], v[body], a[body] = ref.x, ref.v, ref.a
+        if n_pre + n_ref < n:
+            ops[n_pre + n_ref] |= OP_END_TRACKING
+    else:
+        streamed = np.arange(n_pre, n_pre + n_ref, stream_every)
+        ops[streamed] |= OP_SET_TARGET
+        x[streamed] = ref.x[streamed - n_pre]
+        if n_pre + n_ref < n:
+            ops[n_pre + n_ref] |= OP_SET_TARGET
+            x[n_pre + n_ref] = ref.x[-1]
+    return ops, x, v, a
 
 
 def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: str, seed=0):
@@ -78,11 +75,13 @@ def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: 
     n_pre = ap_x.size + int(round(PRE_HOLD * rate))
     n = n_pre + ref.x.size + ref.hold
     x_meas, u = np.zeros(n), np.zeros(n)
-    phase = _run(
+    ops, rx, rv, ra = program(
+        (ap_x, ap_v, ap_a), ref, n_pre, mode, max(1, int(round(rate / STREAM_RATE)))
+    )
+    *_, phase = closed_loop(
         plant.vector(), steps_per_period(plant, period), config.vector(period),
-        *config.tables(), HOME, ap_x, ap_v, ap_a, ref.x, ref.v, ref.a, n_pre, ref.hold,
-        0 if mode == 'track' else 1, max(1, int(round(rate / STREAM_RATE))), int(seed),
-        x_meas, u,
+        *config.tables(), HOME, int(seed), n, 0.0, -1, ops, rx, rv, ra,
+        make_probe(period), 0, 0, 0, np.zeros((1, 5)), x_meas, u,
     )  # fmt: skip
     before = np.concatenate([ap_x, np.full(n_pre - ap_x.size, start)])
     x_ref = np.concatenate([before, ref.x, np.full(ref.hold, ref.x[-1])])
