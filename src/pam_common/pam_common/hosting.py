@@ -16,17 +16,33 @@ the loop through a lock-free queue that ``on_sample`` drains.
 from __future__ import annotations
 
 import abc
+import threading
+import time
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 
+import numpy as np
+
 from . import realtime
-from .blocks import PARTS, BlockBuilder
+from .blocks import (
+    PARTS,
+    RF_P1,
+    RF_P2,
+    RF_PARTS,
+    RF_POSITION,
+    RF_VOLTAGE,
+    RI_COUNTS,
+    RI_SEQ,
+    RI_STAMP,
+    BlockBuilder,
+)
 from .schema import Param
 
 __all__ = [
     'GROUP',
     'PARTS',
     'CompiledLaw',
+    'HostedOutlet',
     'HostedController',
     'available',
     'host_params',
@@ -125,6 +141,79 @@ class HostedController(abc.ABC):
         """``raise_flag()`` is called (from any thread) when a user's request is queued,
         so that a compiled loop returns to apply it."""
         return None
+
+
+class HostedOutlet:
+    """What a host publishes of its hosted loop, one definition for sim_node and
+    driver_node: every sample into SampleBlocks on /pam/samples, and every
+    ``live_every``-th sample on the live topics (``publish_live(stamp_ns, seq,
+    counts, p1, p2)``, the host's, returns the EncoderSample it sent) with the
+    controller's state. Fed sample by sample from the loop thread (``sample``),
+    or in rows (``rows``: a SampleRing's, from a thread of its own that
+    ``start_ring`` runs, so that a compiled loop never waits for a publish)."""
+
+    def __init__(self, controller, block: BlockBuilder, live_every: int, pub_block, publish_live):
+        self.controller, self.block, self.live_every = controller, block, int(live_every)
+        self.pub_block, self.publish_live = pub_block, publish_live
+        self.thread = None
+
+    def sample(self, seq, stamp_ns, counts, position, p1, p2, voltage, latency) -> None:
+        block = self.block.record(
+            self.controller, seq, stamp_ns, counts, position, p1, p2, voltage, latency
+        )
+        if block is not None:
+            self.pub_block.publish(block)
+        if seq % self.live_every == 0:
+            msg = self.publish_live(stamp_ns, seq, counts, p1, p2)
+            self.controller.publish_state(msg.header, position)
+
+    def rows(self, ints, floats, latency) -> None:
+        """Consecutive samples as SampleRing rows, ``latency`` per row [s]."""
+        seq = ints[:, RI_SEQ]
+        for block in self.block.add_rows(
+            seq,
+            ints[:, RI_STAMP],
+            ints[:, RI_COUNTS],
+            floats[:, RF_POSITION],
+            floats[:, RF_P1],
+            floats[:, RF_P2],
+            floats[:, RF_VOLTAGE],
+            floats[:, RF_PARTS:],
+            latency,
+        ):
+            self.pub_block.publish(block)
+        for i in np.flatnonzero(seq % self.live_every == 0):
+            msg = self.publish_live(
+                int(ints[i, RI_STAMP]),
+                int(seq[i]),
+                int(ints[i, RI_COUNTS]),
+                float(floats[i, RF_P1]),
+                float(floats[i, RF_P2]),
+            )
+            self.controller.publish_state(msg.header, float(floats[i, RF_POSITION]))
+
+    def start_ring(self, take, period: float, running) -> None:
+        """Publish what ``take()`` hands out (it calls ``rows`` itself) every
+        block or live period, in a normal thread, while ``running()``."""
+
+        def loop():
+            while running():
+                time.sleep(min(self.block.size, self.live_every) * period)
+                try:
+                    take()
+                except Exception:  # the context went down under us at shutdown
+                    if running():
+                        raise
+                    return
+
+        self.thread = threading.Thread(target=loop, name='hosted_outlet', daemon=True)
+        self.thread.start()
+
+    def flush(self) -> None:
+        """The last, partly filled block (at shutdown)."""
+        tail = self.block.take()
+        if tail is not None:
+            self.pub_block.publish(tail)
 
 
 def available() -> list[str]:

@@ -44,6 +44,7 @@ from pam_common.node import (
 )
 from pam_common.realtime import ThreadConfig, ThreadReport
 from pam_common.sample_path import command_path, share_interpreter_quickly
+from pam_common.stamps import stamp_of
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
@@ -117,6 +118,10 @@ class DriverNode(LifecycleNode):
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
         self.pub_block = self.create_lifecycle_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
+        if self.controller is not None:
+            self.outlet = hosting.HostedOutlet(
+                self.controller, self.block, self.live_every, self.pub_block, self.publish_live
+            )
         self.create_timer(1.0, self.publish_diagnostics)
         self.lock = threading.Lock()  # the supervisor and the sample state
         self.write_lock = threading.Lock()  # the serial port, written by two threads
@@ -304,14 +309,18 @@ class DriverNode(LifecycleNode):
         if self.controller is not None:
             self.hosted_sample(seq, stamp, s, x, p1, p2, safe)
             return
-        self.publish_sample(stamp.to_msg(), seq, s.encoder, p1, p2)
+        self.publish_sample(stamp.to_msg(), seq, self.encoder.counts(s.encoder), p1, p2)
 
-    def publish_sample(self, stamp, seq, raw, p1, p2):
+    def publish_live(self, stamp_ns, seq, counts, p1, p2):
+        """Hosted: one sample on the live topics (pam_common.hosting.HostedOutlet)."""
+        return self.publish_sample(stamp_of(stamp_ns), seq, counts, p1, p2)
+
+    def publish_sample(self, stamp, seq, counts, p1, p2):
         msg = encoder_sample(
             stamp,
             self.frame_id,
             seq,
-            self.encoder.counts(raw),
+            counts,
             self.encoder.resolution,
             self.applied_sequence,
         )
@@ -335,8 +344,7 @@ class DriverNode(LifecycleNode):
                 except ConnectionError:
                     pass  # the I/O loop notices and reconnects
         self.compute.add(time.perf_counter() - t0)
-        block = self.block.record(
-            self.controller,
+        self.outlet.sample(
             seq,
             stamp_ns,
             self.encoder.counts(s.encoder),
@@ -346,11 +354,6 @@ class DriverNode(LifecycleNode):
             self.controller.safe_voltage if u is None or safe else u,
             time.perf_counter() - t0,
         )
-        if block is not None:
-            self.pub_block.publish(block)
-        if seq % self.live_every == 0:
-            msg = self.publish_sample(stamp.to_msg(), seq, s.encoder, p1, p2)
-            self.controller.publish_state(msg.header, x)
 
     # --- commands and safety ---
     def on_command(self, msg: ValveCommand):

@@ -29,14 +29,24 @@ import time
 import numba
 import numpy as np
 
+from pam_common.blocks import (
+    N_PARTS,
+    RF_P1,
+    RF_P2,
+    RF_PARTS,
+    RF_POSITION,
+    RF_VOLTAGE,
+    RI_COUNTS,
+    RI_DUE,
+    RI_READY,
+    RI_SEQ,
+    RI_STAMP,
+    RI_WAKE,
+    SampleRing,
+)
+
 from . import model
 
-# the ring's columns
-RI_SEQ, RI_STAMP, RI_COUNTS, RI_DUE, RI_WAKE, RI_READY = range(6)
-N_RI = 6
-RF_POSITION, RF_P1, RF_P2, RF_VOLTAGE, RF_PARTS = range(5)
-N_PARTS = 8  # pam_common.blocks.PARTS
-N_RF = RF_PARTS + N_PARTS
 # flags the other threads raise
 ATTENTION, STOP = 0, 1
 # what the kernel reports beside its count of samples
@@ -172,37 +182,6 @@ def run_samples(
         if ended != 0:
             break
     return n
-
-
-class SampleRing:
-    """The samples the kernel computed, for one reader thread: the kernel writes
-    row ``head % size`` then moves ``head``; ``take`` hands out the rows since
-    the last take (lost ones counted when the reader fell a whole ring behind)."""
-
-    def __init__(self, size: int):
-        self.ints = np.zeros((size, N_RI), dtype=np.int64)
-        self.floats = np.zeros((size, N_RF))
-        self.head = np.zeros(1, dtype=np.int64)
-        self.tail = 0
-        self.lost = 0
-
-    def write(self, ints, floats) -> None:
-        """One row from Python (a sample the interpreted path computed)."""
-        row = int(self.head[0]) % self.ints.shape[0]
-        self.ints[row] = ints
-        self.floats[row] = floats
-        self.head[0] += 1
-
-    def take(self):
-        """(ints, floats) of the rows written since the last take, copies in order."""
-        head = int(self.head[0])
-        size = self.ints.shape[0]
-        if head - self.tail > size:
-            self.lost += head - self.tail - size
-            self.tail = head - size
-        rows = np.arange(self.tail, head) % size
-        self.tail = head
-        return self.ints[rows], self.floats[rows]
 
 
 class CompiledHostedLoop:

@@ -149,6 +149,9 @@ class SimNode(Node):
         self.window_start = (time.monotonic(), 0)
         if self.hosted:
             self.pub_block = self.create_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
+            self.outlet = hosting.HostedOutlet(
+                self.controller, self.block, self.live_every, self.pub_block, self.publish_live
+            )
         self.compiled = None
         self.publisher_thread = None
         if self.hosted and mode == 'realtime' and p['hosted_loop'] == 'compiled':
@@ -166,10 +169,8 @@ class SimNode(Node):
             target = self.realtime_loop if mode == 'realtime' else self.hosted_lockstep_loop
             if self.compiled is not None:
                 target = self.compiled_realtime_loop
-                self.publisher_thread = threading.Thread(
-                    target=self.ring_publisher, name='sim_ring', daemon=True
-                )
-                self.publisher_thread.start()
+                self.outlet.start_ring(self.publish_ring, self.period, lambda: self.running)
+                self.publisher_thread = self.outlet.thread
             self.thread = threading.Thread(target=target, name='sim_loop', daemon=True)
             self.thread.start()
         if self.command_path is not None:
@@ -208,26 +209,16 @@ class SimNode(Node):
             self.lateness.add(max(0.0, late))
             if late > self.period:
                 self.stats['late_samples'] += 1
-        res = self.plant.params.encoder_resolution
-        block = self.block.record(
-            self.controller,
+        self.outlet.sample(
             seq,
             stamp_ns,
             sim.counts,
-            sim.counts * res,
+            sim.counts * self.plant.params.encoder_resolution,
             sim.p1,
             sim.p2,
             sim.command if u is None else u,
             late,
         )
-        if block is not None:
-            self.pub_block.publish(block)
-        if seq % self.live_every == 0:
-            stamp = stamp_of(stamp_ns)
-            msg = self.publish_sample(stamp, seq)
-            self.controller.publish_state(msg.header, msg.position)
-            if self.pub_clock is not None:
-                self.pub_clock.publish(Clock(clock=stamp))
 
     def publish_sample(self, stamp, seq: int) -> EncoderSample:
         sim = self.sim
@@ -365,23 +356,10 @@ class SimNode(Node):
             if self.running and rclpy.ok():
                 raise
 
-    def ring_publisher(self):
-        """The samples of the ring as blocks and live topics, in a normal thread."""
-        wait = min(self.block.size, self.live_every) * self.period
-        while self.running:
-            time.sleep(wait)
-            try:
-                self.publish_ring()
-            except Exception:  # the context went down under us at shutdown
-                if self.running and rclpy.ok():
-                    raise
-                return
-
     def publish_ring(self):
         ints, floats = self.compiled.ring.take()
         if len(ints) == 0:
             return
-        seq, stamp = ints[:, cl.RI_SEQ], ints[:, cl.RI_STAMP]
         due, wake, ready = ints[:, cl.RI_DUE], ints[:, cl.RI_WAKE], ints[:, cl.RI_READY]
         late = (ready - due) * 1e-9
         self.stats['samples'] += len(ints)
@@ -392,33 +370,11 @@ class SimNode(Node):
         waking = np.concatenate(([self.last_wake_ns], wake)) if self.last_wake_ns else wake
         self.intervals.add_many(np.diff(waking) * 1e-9)
         self.last_wake_ns = int(wake[-1])
-        for block in self.block.add_rows(
-            seq,
-            stamp,
-            ints[:, cl.RI_COUNTS],
-            floats[:, cl.RF_POSITION],
-            floats[:, cl.RF_P1],
-            floats[:, cl.RF_P2],
-            floats[:, cl.RF_VOLTAGE],
-            floats[:, cl.RF_PARTS :],
-            late,
-        ):
-            self.pub_block.publish(block)
-        live = np.flatnonzero(seq % self.live_every == 0)
-        for i in live:
-            row = floats[i]
-            msg = self.publish_live(
-                stamp_of(int(stamp[i])),
-                int(seq[i]),
-                int(ints[i, cl.RI_COUNTS]),
-                float(row[cl.RF_P1]),
-                float(row[cl.RF_P2]),
-            )
-            self.controller.publish_state(msg.header, msg.position)
-            if self.pub_clock is not None:
-                self.pub_clock.publish(Clock(clock=msg.header.stamp))
+        self.outlet.rows(ints, floats, late)
 
-    def publish_live(self, stamp, seq: int, counts: int, p1: float, p2: float):
+    def publish_live(self, stamp_ns: int, seq: int, counts: int, p1: float, p2: float):
+        """Hosted: one sample on the live topics (and /clock in lockstep)."""
+        stamp = stamp_of(stamp_ns)
         msg = encoder_sample(
             stamp, self.frame_id, seq, counts, self.plant.params.encoder_resolution, seq
         )
@@ -426,6 +382,9 @@ class SimNode(Node):
         variance = self.plant.params.pressure_noise**2
         self.pub_p1.publish(fluid_pressure(msg.header, p1, variance))
         self.pub_p2.publish(fluid_pressure(msg.header, p2, variance))
+        self.pacer.published(seq, time.monotonic())
+        if self.pub_clock is not None:
+            self.pub_clock.publish(Clock(clock=stamp))
         return msg
 
     # --- realtime ---
@@ -561,10 +520,8 @@ class SimNode(Node):
             self.publisher_thread.join(timeout=2.0)
             if rclpy.ok():
                 self.publish_ring()
-        if self.hosted:
-            tail = self.block.take()
-            if tail is not None and rclpy.ok():
-                self.pub_block.publish(tail)
+        if self.hosted and rclpy.ok():
+            self.outlet.flush()
 
 
 def main(args=None):
