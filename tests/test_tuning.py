@@ -333,7 +333,16 @@ def test_a_four_plant_campaign_on_a_local_cluster_resumes(tmp_path):
     lines = (tmp_path / 'seed3' / 'results.jsonl').read_text().splitlines()
     records = [json.loads(x) for x in lines]
     assert sorted(r['index'] for r in records) == [0, 1, 2, 3]
-    assert all('mean_um' in r['rates']['1000'] or 'error' in r['rates']['1000'] for r in records)
+    # every plant either gave its Table 2 means or was refused by the procedure
+    # itself, with the reason, and the report lists it; nothing else (a crash) passes
+    for r in records:
+        result = r['rates']['1000']
+        if 'error' in result:
+            assert result['error'].startswith('the procedure could not fit'), result['error']
+            assert f"plant {r['index']}: {result['error']}" in first.stdout
+        else:
+            assert len(result['mean_um']) == 7 and all(m > 0 for m in result['mean_um'])
+    assert sum('mean_um' in r['rates']['1000'] for r in records) >= 2
     assert (tmp_path / 'seed3' / 'campaign.png').stat().st_size > 1000
     again = subprocess.run(args, capture_output=True, text=True, timeout=300)
     assert again.returncode == 0
