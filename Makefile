@@ -14,7 +14,7 @@ help:
 	@echo "make positioning   the main job: a positioning experiment on the simulator graph, recorded, Table 2 and figures"
 	@echo "                   (ARGS=--full: the paper protocol, 7 targets x 20 runs; ARGS=--help for the options)"
 	@echo "make table2        the same protocol offline on the compiled sim and controller (ARGS=--runs 20 --rates 10000,1000 --set mass=2.0)"
-	@echo "make calibrate-sim the sim beside the paper: open-loop T1-T3 (Fig. 4-8 PNGs) and closed-loop T4-T6"
+	@echo "make calibrate-sim the sim beside the paper: open-loop T1-T3 (Fig. 4-8 PNGs) and closed-loop T4-T6, for both friction models"
 	@echo "make resolution    the resolution test of Fig. 18 (0.5 um stairs near 0, +/-0.5, +/-1 mm) on the sim"
 	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, tune Kp Ki f_d Kd Ka with a margin,"
 	@echo "                   write results/calibration/controller.yaml (ARGS=\"--rate 1000,10000\" designs for both rates)"
@@ -58,9 +58,13 @@ bench: build
 	  python -m pam_experiments.bench.driver --seconds 30 --hosted --rate 10000
 
 
+# T1-T6 for both friction models of the guide: the switch (shipped) and LuGre
 calibrate-sim: build
 	@$(IN_ENV) python -m pam_experiments.cli.calibrate_sim --out results/sim_calibration && \
-	  python -m pam_experiments.cli.closed_loop_targets
+	  python -m pam_experiments.cli.closed_loop_targets && \
+	  python -m pam_experiments.cli.calibrate_sim --out results/sim_calibration/lugre \
+	    --set friction_model=1 && \
+	  python -m pam_experiments.cli.closed_loop_targets --set friction_model=1
 
 calibrate: build
 	@$(IN_ENV) python -m pam_experiments.cli.calibrate $(ARGS)

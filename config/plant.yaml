@@ -52,6 +52,9 @@ sim_node:
       static_friction: 3.2        # [N] breakaway force while stuck
       stribeck_velocity: 2.0e-5   # [m/s] decay of friction from static to Coulomb
       stick_velocity: 1.0e-9      # [m/s] |v| below which the mover is at a stop (paper 2.2)
+      friction_model: 0           # 0 switch (stick / Stribeck slip, Fig. 3); 1 LuGre (docs/plant.md)
+      bristle_stiffness: 1.6e+6   # [N/m] LuGre sigma_0: 2 um of pre-sliding at static_friction
+      bristle_damping: 1.7e+3     # [N s/m] LuGre sigma_1 = sqrt(sigma_0 M): the bristle critically damped by half
       # --- sensors and noise (seeded) ---
       encoder_resolution: 1.0e-7  # [m] (paper 2.1: 100 nm)
       pressure_resolution: 1200.0 # [Pa] (paper 2.1: 0.0012 MPa)

@@ -22,7 +22,13 @@ Pieces and where they come from:
   to a 2-10 Hz sinusoid (eq. 3's 0.4 MPa/mm) than to a static change (the
   +/-1.5 mm stroke of Fig. 5a); motion: eq. (2);
 - friction: Fig. 3 -- at a stop the guide holds while |F_app| <= F_s; moving,
-  a Stribeck curve falls from F_s to the Coulomb level.
+  a Stribeck curve falls from F_s to the Coulomb level (``friction_model``
+  0, the switch); or (1) the LuGre model (Canudas de Wit, Olsson, Astrom,
+  Lischinsky 1995): the contact as bristles of stiffness sigma_0 and
+  damping sigma_1, dz/dt = v - sigma_0 |v| z / g(v), F = sigma_0 z +
+  sigma_1 dz/dt, with g the same Stribeck curve, so that below breakaway
+  the guide deflects elastically (pre-sliding, with hysteresis) instead of
+  holding rigidly.
 Integration: second-order Runge-Kutta (Heun) at the fixed internal step, with
 the friction regime frozen over a step and both friction events located
 inside the step: a stop where v crosses zero, a breakaway where |F1 - F2|
@@ -77,6 +83,10 @@ RIPPLE = INDEX['supply_ripple']
 RIPPLE_BW = INDEX['supply_ripple_bandwidth']
 NOISE_DT = INDEX['noise_interval']
 TIME_STEP = INDEX['time_step']
+FRICTION_MODEL = INDEX['friction_model']
+SIGMA_0 = INDEX['bristle_stiffness']
+SIGMA_1 = INDEX['bristle_damping']
+FRICTION_SWITCH, FRICTION_LUGRE = 0, 1
 
 # --- state vector layout ---
 S_X = 0  # position [m]
@@ -93,7 +103,8 @@ S_STEPS = 10  # internal steps since reset
 S_U_CLAMPED = 11  # commands clamped or replaced since reset
 S_CREEP = 12  # relaxed position z of the creep element [m]
 S_F_EXT = 13  # external force on the mover [N] (a disturbance; 0 unless set)
-N_STATE = 14
+S_BRISTLE = 14  # LuGre: mean bristle deflection z [m] (friction_model 1)
+N_STATE = 15
 
 RNG_PROCESS = 0
 RNG_MEASURE = 1
@@ -331,6 +342,62 @@ def _stop(p, st, u, supply, h, frac):
 
 
 @numba.njit(cache=True)
+def lugre_friction(p, v, z):
+    """LuGre: (the friction force on the guide [N], dz/dt [m/s]) at velocity v and
+    bristle deflection z; at steady sliding the force is g(v) sgn(v), the Stribeck
+    curve of the switch model, and a deflection below g / sigma_0 is elastic."""
+    g = friction_magnitude(p, abs(v))
+    dz = v - p[SIGMA_0] * abs(v) * z / g
+    return p[SIGMA_0] * z + p[SIGMA_1] * dz, dz
+
+
+@numba.njit(cache=True)
+def _lugre_rates(p, x, v, zb, p1, p2, zc, f_ext):
+    f_fric, dzb = lugre_friction(p, v, zb)
+    acc = (applied_force(p, x, p1, p2, zc, f_ext) - p[DAMPING] * v - f_fric) / p[MASS]
+    return acc, dzb
+
+
+@numba.njit(cache=True)
+def _lugre_part(p, st, u, supply, h):
+    """One Heun step of the mover, the bristles, the pressures and the creep under
+    LuGre friction (a smooth model: no event to locate)."""
+    x, v, zb, p1, p2 = st[S_X], st[S_V], st[S_BRISTLE], st[S_P1], st[S_P2]
+    zc, spool0, f_ext = st[S_CREEP], st[S_SPOOL], st[S_F_EXT]
+    spool1 = _spool_after(p, spool0, u, h)
+    tau = p[T_CREEP]
+    acc_a, dzb_a = _lugre_rates(p, x, v, zb, p1, p2, zc, f_ext)
+    d1a, d2a = pressure_rates(p, x, v, p1, p2, spool0, supply)
+    dzc_a = (x - zc) / tau
+    xb, vb, zbb = x + h * v, v + h * acc_a, zb + h * dzb_a
+    p1b, p2b, zcb = p1 + h * d1a, p2 + h * d2a, zc + h * dzc_a
+    acc_b, dzb_b = _lugre_rates(p, xb, vb, zbb, p1b, p2b, zcb, f_ext)
+    d1b, d2b = pressure_rates(p, xb, vb, p1b, p2b, spool1, supply)
+    v_new = v + 0.5 * h * (acc_a + acc_b)
+    x_new = x + 0.5 * h * (v + v_new)
+    end = p[END_STOP]
+    if x_new > end or x_new < -end:
+        x_new = end if x_new > 0.0 else -end
+        v_new = 0.0
+    st[S_X], st[S_V] = x_new, v_new
+    st[S_BRISTLE] = zb + 0.5 * h * (dzb_a + dzb_b)
+    st[S_P1], st[S_P2] = p1 + 0.5 * h * (d1a + d1b), p2 + 0.5 * h * (d2a + d2b)
+    st[S_SPOOL] = spool1
+    st[S_CREEP] = zc + 0.5 * h * (dzc_a + (xb - zcb) / tau)
+    st[S_STUCK] = 1.0 if abs(v_new) <= p[V_STICK] else 0.0
+
+
+@numba.njit(cache=True)
+def _lugre_step(p, st, u, supply, h):
+    """The bristle equation is stiff while sliding (its rate sigma_0 |v| / g):
+    sub-steps keep that rate times the step below 0.25, so Heun stays stable."""
+    rate = p[SIGMA_0] * abs(st[S_V]) / friction_magnitude(p, abs(st[S_V]))
+    n = max(1, int(math.ceil(rate * h / 0.25)))
+    for _ in range(n):
+        _lugre_part(p, st, u, supply, h / n)
+
+
+@numba.njit(cache=True)
 def step(p, st, rng, u_cmd):
     """Advance one internal step with valve command u_cmd [V] (already clamped).
 
@@ -345,6 +412,11 @@ def step(p, st, rng, u_cmd):
     st[S_NOISE_PHASE] -= 1.0
     u = u_cmd + st[S_U_NOISE]
     supply = p[P_SUPPLY] + st[S_RIPPLE]
+    if p[FRICTION_MODEL] == FRICTION_LUGRE:
+        _lugre_step(p, st, u, supply, h)
+        st[S_TIME] += h
+        st[S_STEPS] += 1.0
+        return
     fs = p[F_STATIC]
 
     if st[S_STUCK] > 0.5:

@@ -86,8 +86,28 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec('noise_interval', 's', 1.0e-6, 1.0e-2, 'period of the process-noise clock'),
     ParamSpec('time_step', 's', 1.0e-7, 1.0e-3, 'internal integration step'),
+    ParamSpec(
+        'friction_model',
+        '1',
+        0.0,
+        1.0,
+        'the guide\'s friction: 0 switch (stuck below static_friction, else the Stribeck '
+        'curve, Fig. 3); 1 LuGre (pre-sliding bristles, Canudas de Wit et al. 1995)',
+    ),
+    ParamSpec(
+        'bristle_stiffness',
+        'N/m',
+        1.0e3,
+        1.0e10,
+        'LuGre sigma_0: pre-sliding stiffness of the guide (static_friction / sigma_0 is '
+        'the pre-sliding distance)',
+    ),
+    ParamSpec(
+        'bristle_damping', 'N s/m', 0.0, 1.0e6, 'LuGre sigma_1: damping of the bristle deflection'
+    ),
 )
 NAMES = tuple(s.name for s in SPECS)
+FRICTION_NAMES = ('switch', 'LuGre')  # friction_model 0, 1
 INDEX = {s.name: i for i, s in enumerate(SPECS)}
 SPEC = {s.name: s for s in SPECS}
 
@@ -181,6 +201,10 @@ class PlantParams:
 
 
 def _check_consistency(v: Mapping[str, float]) -> None:
+    if v['friction_model'] not in (0.0, 1.0):
+        raise ParameterError(
+            f"friction_model {v['friction_model']!r} must be 0 (switch) or 1 (LuGre)"
+        )
     if v['static_friction'] < v['coulomb_friction']:
         raise ParameterError(
             f"static_friction ({v['static_friction']} N) must be at least "

@@ -31,8 +31,9 @@ from pam_controller.calibration.signals import (
     static_map,
     step_metrics,
 )
+from pam_experiments.cli_common import parse_overrides
 from pam_sim.openloop import run_open_loop
-from pam_sim.params import PlantParams, default_plant_file
+from pam_sim.params import FRICTION_NAMES, PlantParams, default_plant_file
 
 MM, MPA, UM = 1e-3, 1e6, 1e-6
 
@@ -245,8 +246,20 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--out', default='results/sim_calibration', help='folder for PNG and JSON')
     ap.add_argument('--plant', default=None, help='plant YAML (default: config/plant.yaml)')
+    ap.add_argument(
+        '--set',
+        action='append',
+        default=[],
+        metavar='KEY=VALUE',
+        help='a plant parameter over the file\'s (repeatable), e.g. friction_model=1 (LuGre)',
+    )
     args = ap.parse_args(argv)
-    params = PlantParams.from_yaml(args.plant or default_plant_file())
+    try:
+        params = PlantParams.from_yaml(args.plant or default_plant_file()).replace(
+            **parse_overrides(args.set)
+        )
+    except ValueError as exc:
+        ap.error(str(exc))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
@@ -257,7 +270,11 @@ def main(argv=None):
 
     fit = t3['fit']
     k = MPA / MM
-    print(f'Simulator calibration against the paper (plant: {args.plant or default_plant_file()})')
+    print(
+        f'Simulator calibration against the paper (plant: {args.plant or default_plant_file()}'
+        f'{", " + ", ".join(args.set) if args.set else ""}; friction model: '
+        f'{FRICTION_NAMES[int(params.friction_model)]})'
+    )
     print(f'{"id":<4}{"observation":<46}{"paper":<28}{"simulator"}')
     print(f'{"T1":<4}{"static x-u monotone":<46}{"yes":<28}{"yes" if t1["monotone"] else "NO"}')
     print(

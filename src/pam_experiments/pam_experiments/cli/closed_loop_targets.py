@@ -20,8 +20,9 @@ import numpy as np
 from pam_common.paper import TABLE2_MEAN_UM as PAPER_MEAN_UM
 from pam_common.paper import TABLE2_TARGETS_MM as TARGETS_MM
 from pam_controller.config import default_config_file, load_config
+from pam_experiments.cli_common import parse_overrides
 from pam_experiments.offline.closed_loop import run_positioning
-from pam_sim.params import PlantParams
+from pam_sim.params import FRICTION_NAMES, PlantParams
 
 
 def dominant_frequencies(res, window_start=3.0):
@@ -38,8 +39,18 @@ def dominant_frequencies(res, window_start=3.0):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--runs', type=int, default=20)
+    ap.add_argument(
+        '--set',
+        action='append',
+        default=[],
+        metavar='KEY=VALUE',
+        help='a plant parameter (repeatable), e.g. friction_model=1 (LuGre)',
+    )
     args = ap.parse_args(argv)
-    plant = PlantParams.default()
+    try:
+        plant = PlantParams.default().replace(**parse_overrides(args.set))
+    except ValueError as exc:
+        ap.error(str(exc))
     n = args.runs
     out = {}
     for v in ('pid', 'proposed'):
@@ -52,7 +63,11 @@ def main(argv=None):
     pid1, _, pid_half = out['pid']
     pro1, pro_t, pro_half = out['proposed']
     m = pro_t.max_abs_error.reshape(len(TARGETS_MM), n) * 1e6
-    print(f'Closed-loop calibration targets, {n} runs, 10 kHz, default plant')
+    changed = ', '.join(args.set) or 'none'
+    print(
+        f'Closed-loop calibration targets, {n} runs, 10 kHz, default plant, changed: {changed} '
+        f'(friction model: {FRICTION_NAMES[int(plant.friction_model)]})'
+    )
     print(f'{"id":<4}{"observation":<52}{"paper":<18}{"simulator"}')
     print(
         f'{"T4":<4}{"PID residual vibration at 1 mm [um]":<52}{"2.8":<18}'
