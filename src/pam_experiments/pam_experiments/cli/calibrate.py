@@ -84,7 +84,8 @@ def calibrate(
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(
-        prog='calibrate_offline', description='the procedure on the library sim'
+        prog='python -m pam_experiments.cli.calibrate',
+        description='the procedure on the library sim',
     )
     ap.add_argument('--offline', action='store_true', help='accepted for compatibility')
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')

@@ -7,7 +7,7 @@ random plants around the default, at each design rate, then Table 2 there.
 
 Each plant is one Dask task, deterministic from (seed, index): the plant is
 drawn from ``RANGES`` with numpy's generator seeded by both, the procedure
-(calibrate_offline: open-loop plan, fits, closed-loop tuning with its
+(cli.calibrate: open-loop plan, fits, closed-loop tuning with its
 margin) runs at each rate, then the Table 2 protocol at that rate. Tasks run
 on a dask.distributed LocalCluster (one single-threaded worker per core) by
 default, or on any scheduler by address, so a lab cluster runs it unchanged

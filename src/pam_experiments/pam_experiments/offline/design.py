@@ -1,5 +1,5 @@
 """The design procedure's experiments on the library simulator (a library of
-calibrate_offline and the campaign): the open-loop plan played on the
+cli.calibrate and cli.campaign): the open-loop plan played on the
 compiled model, and the closed-loop trials (TrialRunner) of the tuning.
 """
 

@@ -1,7 +1,7 @@
 """The tracking protocol: its cases, how a run is judged, the table.
 
 Pure numpy: the offline kernel (``tracking``), the graph runner
-(``tracking_node``) and the bag analysis (``runs_from_bag`` below) share it,
+(``nodes.tracking_runner``) and the bag analysis (``runs_from_bag`` below) share it,
 so that a case is the same case and a figure the same figure in every mode.
 
 A run: the plant at rest at ``HOME`` (0) with the run's seed, the mover
@@ -212,7 +212,7 @@ def table(results, title: str) -> str:
 
 
 def runs_from_bag(data) -> list[TrackingResult]:
-    """The runs of a tracking bag (``tracking_node``), judged from the loop's
+    """The runs of a tracking bag (``nodes.tracking_runner``), judged from the loop's
     per-sample record. The reference is rebuilt from the spec and the limits
     the runner recorded (``build_reference``, as the controller builds it).
     Followed as a trajectory, the loop's own x_r is the reference sample by
