@@ -129,7 +129,7 @@ def main(argv=None):
             'recorder',
             [executable('pam_recording', 'recorder'), '--ros-args', '-p', f'bag:={bag}'],
         )
-    rclpy.init()
+    rclpy.init(args=[sys.argv[0]])  # its own options are not ROS arguments (NAME:=VALUE)
     node = rclpy.create_node('bench_graph')
     last = {}
 
