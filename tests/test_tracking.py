@@ -255,3 +255,20 @@ def test_the_tracking_runner_refuses_an_unknown_case_at_start_up(processes):
     assert proc.wait(timeout=60) == 2
     out = processes.output('runner')
     assert 'refusing to start' in out and "'sine_1m'" in out and 'sine_100um_1Hz' in out
+
+
+def test_an_answer_delay_reaches_the_tracking_runs_offline():
+    """The tracking case runs through positioning's kernel, so its delay probe
+    applies: a 1 kHz loop whose answers come 0.75 sample late (the external graph
+    here) tracks the same sine worse than one answering at once."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_experiments.protocols.tracking import CASES
+
+    cfg = load_config(default_config_file(1000.0), 'proposed')
+    plant = PlantParams.default()
+    spec = CASES['sine_10um_2Hz']
+    at_once = tracking_offline.run_case(plant, cfg, 'sine_10um_2Hz', spec, 1000.0, 'track')
+    late = tracking_offline.run_case(
+        plant, cfg, 'sine_10um_2Hz', spec, 1000.0, 'track', extra_delay=0.75
+    )
+    assert at_once.rms_um < late.rms_um < 10 * at_once.rms_um

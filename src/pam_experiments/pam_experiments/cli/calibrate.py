@@ -68,7 +68,7 @@ def calibrate(
         rates,
         settings,
         progress,
-        tracking_runner=OfflineTrackingTrials(plant, seed),
+        tracking_runner=OfflineTrackingTrials(plant, seed, settings.loop_delay),
     )
     return write_controller_file(
         recs,

@@ -218,6 +218,14 @@ def main(argv=None) -> int:
     ap.add_argument('--cases', default=None, help=f'comma separated, of: {", ".join(CASES)}')
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
     ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument(
+        '--extra-delay',
+        type=float,
+        default=0.0,
+        metavar='SAMPLES',
+        help='offline: every answer this many samples late (a fraction: that part of a '
+        'period, as an answer over the topics is); 0.75 models the external graph at 1 kHz',
+    )
     ap.add_argument('--json', help='write one record per case and variant')
     ap.add_argument(
         '--out',
@@ -258,11 +266,12 @@ def main(argv=None) -> int:
     try:
         plant = PlantParams.default().replace(**parse_overrides(args.set))
         cases = check_cases(args.cases.split(',') if args.cases else CASES)
-        results = run_protocol(plant, args.rate, args.config, cases, args.seed)
+        results = run_protocol(plant, args.rate, args.config, cases, args.seed, args.extra_delay)
     except (ValueError, OSError) as exc:
         print(f'tracking: {exc}', file=sys.stderr)
         return 2
-    print(table(results, f'Tracking protocol offline at {args.rate:g} Hz' + TABLE_UNITS))
+    delayed = f', answers {args.extra_delay:g} sample late' if args.extra_delay else ''
+    print(table(results, f'Tracking protocol offline at {args.rate:g} Hz{delayed}' + TABLE_UNITS))
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps([r.record() for r in results], indent=1))

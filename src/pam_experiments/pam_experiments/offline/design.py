@@ -86,14 +86,16 @@ class OfflineTrials:
 
 class OfflineTrackingTrials:
     """Tracking trials on the library simulator: a move, a ramp and a sine of
-    the tracking protocol (TRACKING_TRIALS), with the tracking controller."""
+    the tracking protocol (TRACKING_TRIALS), with the tracking controller, at the
+    loop delay the design is made for (``loop_delay`` samples, as the positioning
+    trials: TuningSettings.loop_delay)."""
 
-    def __init__(self, plant, seed=0):
-        self.plant, self.seed = plant, seed
+    def __init__(self, plant, seed=0, loop_delay: float = 0.0):
+        self.plant, self.seed, self.loop_delay = plant, seed, float(loop_delay)
 
     def __call__(self, config, rate):
         out = []
         for case, (spec, _start) in TRACKING_TRIALS.items():  # run_case knows the start
-            r = run_case(self.plant, config, case, spec, rate, 'track', self.seed)
+            r = run_case(self.plant, config, case, spec, rate, 'track', self.seed, self.loop_delay)
             out.append((case, r.rms_um * 1e-6, r.faulted))
         return out

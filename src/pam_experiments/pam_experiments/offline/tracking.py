@@ -64,8 +64,19 @@ def program(ap, ref, n_pre: int, mode: str, stream_every: int):
     return ops, x, v, a
 
 
-def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: str, seed=0):
-    """One case with one controller: mode 'track' or 'stream'."""
+def run_case(
+    plant,
+    config,
+    case: str,
+    spec: TrajectorySpec,
+    rate: float,
+    mode: str,
+    seed=0,
+    extra_delay: float = 0.0,
+):
+    """One case with one controller: mode 'track' or 'stream'; ``extra_delay``: the
+    answer that many samples late (a fraction: that part of a period, as through
+    the topics; offline.closed_loop.make_probe)."""
     period = 1.0 / rate
     start, limits = start_of(case), Limits.of(config)
     ref = build_reference(spec, rate, start, limits)
@@ -81,7 +92,7 @@ def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: 
     *_, phase = closed_loop(
         plant.vector(), steps_per_period(plant, period), config.vector(period),
         *config.tables(), HOME, int(seed), n, 0.0, -1, ops, rx, rv, ra,
-        make_probe(period), 0, 0, 0, np.zeros((1, 5)), x_meas, u,
+        make_probe(period, extra_delay), 0, 0, 0, np.zeros((1, 5)), x_meas, u,
     )  # fmt: skip
     before = np.concatenate([ap_x, np.full(n_pre - ap_x.size, start)])
     x_ref = np.concatenate([before, ref.x, np.full(ref.hold, ref.x[-1])])
@@ -91,7 +102,9 @@ def run_case(plant, config, case: str, spec: TrajectorySpec, rate: float, mode: 
     )  # fmt: skip
 
 
-def run_protocol(plant, rate, config_file=None, cases=None, seed=0) -> list[TrackingResult]:
+def run_protocol(
+    plant, rate, config_file=None, cases=None, seed=0, extra_delay: float = 0.0
+) -> list[TrackingResult]:
     tracking_cfg = load_config(config_file or default_config_file(rate), 'proposed')
     pid_cfg = load_config(config_file or default_config_file(rate), 'pid')
     out = []
@@ -102,7 +115,7 @@ def run_protocol(plant, rate, config_file=None, cases=None, seed=0) -> list[Trac
             ('pid', pid_cfg, 'track'),
             ('positioning', tracking_cfg, 'stream'),
         ):
-            r = run_case(plant, cfg, case, spec, rate, mode, seed)
+            r = run_case(plant, cfg, case, spec, rate, mode, seed, extra_delay)
             r.variant = variant
             out.append(r)
     return out
