@@ -46,6 +46,8 @@ from pam_common.blocks import (
 )
 
 from . import model
+from .loop import SimLoop
+from .plant import Plant
 
 # flags the other threads raise
 ATTENTION, STOP = 0, 1
@@ -322,21 +324,8 @@ class CompiledHostedLoop:
 
 
 def warm_up(sim, law) -> None:
-    """Load the kernel now (numba's cache), not in somebody's real-time loop."""
-    scratch_plant = _Scratch(sim.plant)
-    scratch_law = law.copy()
-    loop = CompiledHostedLoop(_ScratchSim(sim, scratch_plant), SampleRing(4), False)
-    loop.run(scratch_law, 0, 0, time.monotonic_ns(), 2**62, 2)
-
-
-class _Scratch:
-    def __init__(self, plant):
-        self._p, self._n, self.params = plant._p, plant._n, plant.params
-        self.state, self.rng = plant.state.copy(), plant.rng.copy()
-
-
-class _ScratchSim:
-    def __init__(self, sim, plant):
-        self.plant, self.period_ns, self.sequence, self.command = plant, sim.period_ns, 0, 0.0
-        self.time_ns = self.counts = 0
-        self.p1 = self.p2 = 0.0
+    """Load the kernel now (numba's cache), not in somebody's real-time loop: two
+    samples on a scratch plant and a copy of the law."""
+    scratch = SimLoop(Plant(sim.plant.params, sim.plant.period), sim.period_ns)
+    loop = CompiledHostedLoop(scratch, SampleRing(4), realtime=False)
+    loop.run(law.copy(), 0, 0, time.monotonic_ns(), 2**62, 2)

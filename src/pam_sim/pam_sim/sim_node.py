@@ -221,6 +221,7 @@ class SimNode(Node):
         )
 
     def publish_sample(self, stamp, seq: int) -> EncoderSample:
+        """External: the sample on the topics, with the sequence the command in force answers."""
         sim = self.sim
         msg = encoder_sample(
             stamp,
@@ -228,7 +229,7 @@ class SimNode(Node):
             seq,
             sim.counts,
             self.plant.params.encoder_resolution,
-            seq if self.hosted else self.applied_sequence,
+            self.applied_sequence,
         )
         self.pub_encoder.publish(msg)
         variance = self.plant.params.pressure_noise**2
