@@ -1,6 +1,7 @@
 """sim_node and controller_node as separate processes, in lockstep."""
 
 import math
+import os
 import time
 
 import numpy as np
@@ -357,3 +358,48 @@ def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node
     assert int(values['answer_delay_p99_samples']) >= 0
     assert 'answer_delay_tolerance' in status.message and 'controller:=hosted' in status.message
     assert 'answers later' in processes.output('controller')
+
+
+def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ros_node):
+    """Real time: the sim's process stopped (SIGSTOP) for 60 ms while the loop
+    holds a target, as a loaded 2-core PC stalls a process now and then: the
+    controller reports the gap and goes on (no FAULT, the mover still at the
+    target); stopped for 1 s, longer than encoder_fault_time (0.2 s): FAULT
+    with the reason."""
+    import signal
+
+    sim = processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
+    )
+    processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    diag = collect_diagnostics(ros_node, 'pam_controller: loop')
+    states, pub = controller_probe(ros_node, 'the loop')
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(
+        ros_node,
+        lambda: (
+            states[-1].phase == ControllerState.PHASE_FOLLOWING and abs(states[-1].error) < 2e-6
+        ),
+        30,
+        'the settled target',
+    )
+
+    def stall(seconds):
+        os.killpg(sim.pid, signal.SIGSTOP)
+        try:
+            time.sleep(seconds)  # the stimulus: how long the host stands still
+        finally:
+            os.killpg(sim.pid, signal.SIGCONT)
+
+    stall(0.06)
+    spin_until(ros_node, lambda: int(diag.get('encoder_gaps', 0)) >= 1, 10, 'the gap counted')
+    after = len(states)
+    spin_until(ros_node, lambda: len(states) > after + 500, 10, '0.5 s of samples after the gap')
+    assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
+    assert abs(states[-1].error) < 20e-6, states[-1].error
+    assert 'ridden out' in processes.output('controller')
+
+    stall(1.0)
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 10, 'FAULT')
+    assert 'no encoder sample for' in states[-1].message
+    assert 'encoder_fault_time' in states[-1].message

@@ -9,8 +9,9 @@ adds the encoder subscription, the command and the encoder watchdog.
 
 Safety: a refused target (out of range, not finite) is logged, counted and
 shown; an encoder silent for ``encoder_timeout_periods`` periods (wall time)
-latches FAULT with the safe valve command until ``~/clear_fault``; a sample
-not newer than the last one is ignored and counted.
+is a gap, reported and counted; while moving, one that lasts
+``encoder_fault_time`` latches FAULT with the safe valve command until
+``~/clear_fault``; a sample not newer than the last one is ignored and counted.
 """
 
 from __future__ import annotations
@@ -72,8 +73,13 @@ class ControllerNode(Node):
         # at the pace of the graph, so only a long silence means the source died.
         if self.get_parameter('use_sim_time').value:
             self.encoder_timeout = values['lockstep_encoder_timeout']
+            self.encoder_fault_time = self.encoder_timeout
         else:
+            # a gap is reported at encoder_timeout_periods and latched only at
+            # encoder_fault_time: a 2-core PC stalls a process for tens of ms now and
+            # then, and a servo that drops its load on every stall is no servo
             self.encoder_timeout = config.encoder_timeout_periods * self.period
+            self.encoder_fault_time = max(self.encoder_timeout, values['encoder_fault_time'])
 
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.rt_report = ThreadReport(self.get_logger())
@@ -214,10 +220,25 @@ class ControllerNode(Node):
                     throttle_duration_sec=5.0,
                 )
             return
-        if silent > self.encoder_timeout:
+        if self.encoder_timeout < silent <= self.encoder_fault_time:
+            # moving: ridden out (the host holds the valve; its own watchdog makes it
+            # safe); the samples that follow are answered as usual, and a mover pushed
+            # off a settled target meanwhile is re-reached (the knock recovery)
+            if self.gap_at != self.last_sample_wall:
+                self.gap_at = self.last_sample_wall
+                self.encoder_gaps += 1
+                self.get_logger().warn(
+                    f'no encoder sample for {silent * 1e3:.1f} ms while moving: a gap, '
+                    f'ridden out (FAULT at {self.encoder_fault_time * 1e3:.0f} ms, '
+                    'encoder_fault_time)',
+                    throttle_duration_sec=5.0,
+                )
+            return
+        if silent > self.encoder_fault_time:
             self.loop.fault(
                 f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
-                f'(limit {self.encoder_timeout * 1e3:.1f} ms); safe valve command'
+                f'(limit {self.encoder_fault_time * 1e3:.1f} ms, encoder_fault_time); '
+                'safe valve command'
             )
             self.get_logger().error(self.loop.message)
             cmd = ValveCommand(voltage=self.loop.ctrl.config.safe_voltage, source=self.name)

@@ -21,6 +21,7 @@ NODE_ONLY = (
     'lockstep_encoder_timeout',
     'allow_other_rate',
     'command_ack_timeout',
+    'encoder_fault_time',
     'answer_delay_tolerance',
     *(p.name for p in realtime.params()),
 )
@@ -77,6 +78,18 @@ CONTROLLER_SCHEMA = Schema(
             'controller\'s commands for this long (EncoderSample.applied_sequence); 0: off',
             0.0,
             10.0,
+        ),
+        Param(
+            'encoder_fault_time',
+            float,
+            0.2,
+            's',
+            'real time, while moving: no encoder sample for this long latches FAULT; a '
+            'shorter gap beyond encoder_timeout_periods (a stall of the host or the '
+            'transport: tens of ms on a loaded 2-core PC) is reported and ridden out, '
+            "the valve held by the host (its own command watchdog makes it safe)",
+            0.001,
+            60.0,
         ),
         Param(
             'answer_delay_tolerance',
@@ -153,7 +166,8 @@ CONTROLLER_SCHEMA = Schema(
             int,
             20,
             'samples',
-            'no encoder sample for this many periods (wall time) -> FAULT',
+            'no encoder sample for this many periods (wall time): a gap, reported '
+            '(encoder_gaps); while moving it latches FAULT once it lasts encoder_fault_time',
             1,
             1000000,
         ),
