@@ -75,7 +75,7 @@ class ToyLoop:
 def test_the_tuner_climbs_to_the_best_gain_that_keeps_the_margin():
     base = load_config(default_config_file())
     toy = ToyLoop()
-    result = Tuner(base, toy, [1000.0], TuningSettings(max_trials=60)).run()
+    result = Tuner(base, toy, [1000.0], TuningSettings(max_trials=60, refine_trials=0)).run()
     kp = result.values['proposed.kp']
     # kp = 8 is best nominally and stable, but x1.5 must stay below a loop gain of 10
     # (kp <= 6.67): of the search's sqrt(2) steps from 4 (5.66, 8) only 5.66 keeps it.
@@ -93,12 +93,61 @@ def test_a_start_without_margin_is_backed_off_and_a_budget_is_kept():
     margin (x1.5 = 6): the tuner scales it down before searching; a budget of 8
     trials is never exceeded."""
     base = load_config(default_config_file())
-    result = Tuner(base, ToyLoop(limit=5.0), [1000.0], TuningSettings(max_trials=30)).run()
+    settings = TuningSettings(max_trials=30, refine_trials=0)
+    result = Tuner(base, ToyLoop(limit=5.0), [1000.0], settings).run()
     assert result.values['proposed.kp'] == pytest.approx(4.0 * 0.8 * 0.8)
     assert 'scaled by 0.8^2 before the search' in result.reason and result.margin_met
     small = Tuner(base, ToyLoop(limit=5.0), [1000.0], TuningSettings(max_trials=8)).run()
     assert len(small.trials) <= 8
     assert 'budget' in small.reason
+
+
+def test_the_refinement_goes_past_the_line_search_step_up_to_the_margin():
+    """The line searches stop at kp = 5.66 (their next sqrt(2) step, 8, lacks the
+    margin); CMA-ES over the gains together finds a better kp between the two,
+    never one beyond the margin (x1.5 within a loop gain of 10: kp <= 6.67), and
+    a budget that ends it keeps its best so far; the same settings give the same
+    result."""
+    base = load_config(default_config_file())
+    result = Tuner(base, ToyLoop(), [1000.0], TuningSettings(max_trials=100)).run()
+    kp = result.values['proposed.kp']
+    assert 4.0 * 2**0.5 * 1.02 < kp <= 10.0 / 1.5, kp
+    assert 'CMA-ES refinement took the mean from 0.775' in result.reason
+    assert result.margin_met
+    chosen = [t for t in result.trials if t.values == result.values]
+    assert {t.probe for t in chosen} == {
+        'nominal',
+        'validation',
+        'extra_delay=1',
+        'gain_scale=1.5',
+    }
+    assert all(t.stable for t in chosen)
+    assert any(t.stage == 'cma' and not t.stable for t in result.trials)  # it looked beyond
+    again = Tuner(base, ToyLoop(), [1000.0], TuningSettings(max_trials=100)).run()
+    assert again.values == result.values
+    short = Tuner(base, ToyLoop(), [1000.0], TuningSettings(max_trials=24)).run()
+    assert 'ended the refinement' in short.reason and short.margin_met
+    assert short.best_nominal().score_um <= 0.775
+
+
+class LuckyLoop(ToyLoop):
+    """ToyLoop, except that above kp = 6 the trials' own seeds are lucky (0.3 um)
+    and others are not (0.9 um): a set that only looks better."""
+
+    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
+        m = super().__call__(config, rate, targets, seeds, extra_delay, gain_scale)
+        if config.gains.kp <= 6.0 or m.faulted.any():
+            return m
+        err = np.where(np.asarray(seeds) < 1000, 0.3e-6, 0.9e-6)
+        return TrialMetrics(err, err, err * 0.1, m.faulted, m.residual_hz)
+
+
+def test_the_refinement_does_not_take_a_set_that_only_won_on_its_own_seeds():
+    base = load_config(default_config_file())
+    result = Tuner(base, LuckyLoop(), [1000.0], TuningSettings(max_trials=100)).run()
+    assert result.values['proposed.kp'] <= 6.0, result.values
+    lucky = [t for t in result.trials if t.probe == 'validation' and t.values['proposed.kp'] > 6]
+    assert lucky and all(t.score_um == pytest.approx(0.9) for t in lucky)
 
 
 def test_an_unstable_trial_is_stopped_safe_and_not_taken():

@@ -79,6 +79,16 @@ CALIBRATE_SCHEMA = Schema(
         ),
         Param('trial_runs', int, 1, '', 'runs per target in each trial', 1, 20),
         Param(
+            'refine_trials',
+            int,
+            12,
+            '',
+            'after the line searches: CMA-ES trials over the gains together (each ~31 s '
+            'of rig time per trial run; 0: none); within max_trials',
+            0,
+            1000,
+        ),
+        Param(
             'tracking_trials',
             bool,
             True,
@@ -289,6 +299,7 @@ def run(argv):
         settings = TuningSettings(
             max_trials=v['max_trials'],
             runs_per_target=v['trial_runs'],
+            refine_trials=v['refine_trials'],
             targets=tuple(float(t) for t in v['trial_targets']),
             margin_delay=v['margin_delay'],
             margin_gain=v['margin_gain'],

@@ -11,7 +11,15 @@ order, as a structured search:
 2. f_d (and the acceleration filter) = 10 x the highest residual vibration
    frequency of the best trial so far, below ``nyquist_fraction`` of the
    Nyquist frequency; then Kd;
-3. Ka, from 0 (none) through a reference value up and down.
+3. Ka, from 0 (none) through a reference value up and down;
+4. a refinement: CMA-ES (Hansen's covariance matrix adaptation, the ``cmaes``
+   library) over the log of the gains together, started at the line
+   searches' winner with their step as its spread, for ``refine_trials``
+   trials: the line searches move one gain at a time by a fixed factor and
+   stop at the first step that does not pay, where the gains interact
+   (Kp with Kd, Ki with Ka). A candidate replaces the winner only if it
+   scores better, scores better again on runs with other seeds (the best of
+   many noisy trials is partly luck) and holds the margin.
 
 Each step is a line search: from the best so far, multiply by
 ``step_factor`` while the score improves, the other way if the first
@@ -48,6 +56,9 @@ from ..trajectory import TrajectorySpec
 # the gains the search moves, and the filters it sets (step 2.1)
 TUNED = ('proposed.kp', 'proposed.ki', 'proposed.kd', 'proposed.ka')
 FILTERS = ('derivative_cutoff', 'acceleration_cutoff')
+# the refinement's validation runs: seeds this far from the trials' own
+VALIDATION_SEED = 1000
+VALIDATION = ('validation', 0, 1.0)
 
 
 @dataclass(frozen=True)
@@ -77,7 +88,7 @@ class TrialRunner(Protocol):
 class TuningSettings:
     targets: tuple = (-1.0e-3, -0.5e-3, 0.3e-3, 0.7e-3, 1.0e-3)  # [m] the trial's targets
     runs_per_target: int = 2  # seeds 0..n-1
-    max_trials: int = 60  # nominal trials (one per gain set, all rates); margin probes count too
+    max_trials: int = 100  # nominal trials (one per gain set, all rates); margin probes count too
     step_factor: float = math.sqrt(2.0)  # line-search step
     max_steps: int = 4  # per direction
     improvement: float = 0.02  # a step must lower the score by this fraction to count
@@ -96,6 +107,13 @@ class TuningSettings:
     cutoff_floor: float = 20.0  # [Hz] f_d at least this
     residual_factor: float = 10.0  # paper: f_d = 10 f_vmax
     ka_reference: float = 1.25e5  # [Pa/(m/s^2)] first Ka tried (the default plant's step 3)
+    # step 4: nominal trials of the CMA-ES refinement (0: the line searches alone), its
+    # population, its first spread in log gain (ln sqrt(2): the line searches' step)
+    # and how far from the line searches' winner it may go (a factor, each gain)
+    refine_trials: int = 30
+    refine_population: int = 6
+    refine_sigma: float = math.log(math.sqrt(2.0))
+    refine_range: float = 4.0
     # a trial run: Table 2's judgement (max |e| over 2-4 s after the step) with less rest
     # before the step (the runs start at rest), to spend less rig and CPU time
     duration: float = 4.2  # [s]
@@ -117,6 +135,10 @@ class TuningSettings:
             (self.margin_gain >= 1.0, 'margin_gain must be >= 1'),
             (0.0 < self.nyquist_fraction <= 1.0, 'nyquist_fraction must be in (0, 1]'),
             (self.stable_limit > 0.0, 'stable_limit must be > 0'),
+            (self.refine_trials >= 0, 'refine_trials must be >= 0 (0: no refinement)'),
+            (self.refine_population >= 2, 'refine_population must be >= 2'),
+            (self.refine_sigma > 0.0, 'refine_sigma must be > 0'),
+            (self.refine_range > 1.0, 'refine_range must be > 1'),
         )
         for ok, message in checks:
             if not ok:
@@ -130,9 +152,9 @@ class TuningSettings:
 @dataclass
 class Trial:
     index: int
-    stage: str  # 'start', 'kp', 'ki', 'kd', 'ka', 'margin', 'backoff'
+    stage: str  # 'start', 'kp', 'ki', 'kd', 'ka', 'margin', 'backoff', 'cma'
     values: dict  # the tuned gains and filters
-    probe: str  # 'nominal', 'extra_delay=1', 'gain_scale=1.5'
+    probe: str  # 'nominal', 'validation' (other seeds), 'extra_delay=1', 'gain_scale=1.5'
     score_um: float  # worst over the rates of the mean max |e|
     worst_um: float  # worst run
     vibration_um: float  # worst mean half-range (residual vibration)
@@ -233,6 +255,8 @@ class Tuner:
         self.progress = progress or (lambda line: None)
         self.trials: list[Trial] = []
         self.cache: dict = {}
+        self.refined: Trial | None = None  # the refinement's best so far
+        self.refine_note = ''
         n = self.s.runs_per_target
         # a rig with a shorter stroke than the trial's targets: the trials inside its range
         wanted = np.array(self.s.targets, dtype=float)
@@ -253,7 +277,12 @@ class Tuner:
         scores, worst, vib, steady, freq, trips, per_rate = [], 0.0, [], [], 0.0, 0, {}
         # the margin probes ask stable or not: every target, one run each (the outer
         # targets alone missed a 6 um vibration at 0.7 mm in the gain probe)
-        targets, seeds = (self.targets, self.seeds) if name == 'nominal' else self.probe_runs
+        if name == 'nominal':
+            targets, seeds = self.targets, self.seeds
+        elif name == 'validation':  # the same runs on other seeds: an unbiased second look
+            targets, seeds = self.targets, self.seeds + VALIDATION_SEED
+        else:
+            targets, seeds = self.probe_runs
         for rate in self.rates:
             m = self.runner(cfg, rate, targets, seeds, self.s.loop_delay + delay, scale)
             scores.append(float(np.mean(m.max_abs_error)))
@@ -317,6 +346,76 @@ class Tuner:
         ]
         out = [self.evaluate(values, stage, p) for p in probes]
         return all(t.stable for t in out), out
+
+    def refine(self, best: Trial) -> Trial:
+        """Step 4: CMA-ES over the log of the gains the line searches set (a gain at 0,
+        e.g. no Ka, stays 0), seeded with their winner; deterministic (seed 0). Each
+        generation's candidates run as nominal trials (an unstable one scores the
+        stable limit on top of its score, so the search moves away); the best of a
+        generation that beats the winner is run again with other seeds beside the
+        winner (VALIDATION_SEED), and replaces it if it wins there too and holds the
+        margin (if not, it is told the search as unstable)."""
+        from cmaes import CMA
+
+        keys = [k for k in TUNED if best.values[k] > 0.0]
+        if not keys or self.s.refine_trials <= 0:
+            return best
+        highs = np.array([CONTROLLER_SCHEMA[k].high for k in keys], dtype=float)
+        origin = np.array([best.values[k] for k in keys], dtype=float)
+        half = math.log(self.s.refine_range)
+        upper = np.minimum(half, np.log(highs / origin))
+        bounds = np.column_stack([np.full(len(keys), -half), upper])
+        optimizer = CMA(
+            mean=np.zeros(len(keys)),
+            sigma=self.s.refine_sigma,
+            bounds=bounds,
+            seed=0,
+            population_size=self.s.refine_population,
+        )
+        penalty = self.s.stable_limit * 1e6
+        self.refined = best
+        try:
+            self._refine_generations(optimizer, keys, origin, best, penalty)
+        except TuningBudget:
+            self.refine_note = f'the trial budget ({self.s.max_trials}) ended the refinement'
+        return self.refined
+
+    def _refine_generations(self, optimizer, keys, origin, best, penalty) -> None:
+        spent = 0
+        while spent < self.s.refine_trials:
+            told, candidates = [], []
+            for _ in range(optimizer.population_size):
+                z = optimizer.ask()
+                values = dict(best.values)
+                for k, v in zip(keys, origin * np.exp(z), strict=True):
+                    values[k] = float(f'{v:.4g}')  # as the file will hold it
+                trial = self.evaluate(values, 'cma')
+                spent += 1
+                candidates.append((trial, z))
+            ranked = sorted((c for c in candidates if c[0].stable), key=lambda c: c[0].score_um)
+            rejected = None
+            if ranked and self.better(ranked[0][0], best, self.s.improvement):
+                # the best of many noisy trials is partly luck (the winner's curse): it
+                # must also win on runs it was not chosen on, and keep the margin
+                challenger = ranked[0][0]
+                fresh = self.evaluate(challenger.values, 'cma', VALIDATION)
+                holder = self.evaluate(best.values, 'cma', VALIDATION)
+                if (
+                    fresh.stable
+                    and self.better(fresh, holder, self.s.improvement)
+                    and self.margin(challenger.values, 'margin')[0]
+                ):
+                    best = self.refined = challenger
+                else:
+                    rejected = challenger
+            for trial, z in candidates:
+                value = trial.score_um if math.isfinite(trial.score_um) else 1e6
+                if not trial.stable or trial is rejected:
+                    value = penalty + min(value, 1e6)
+                told.append((z, value))
+            optimizer.tell(told)
+            if optimizer.should_stop():
+                break
 
     # --- the procedure ---
     def run(self) -> TuningResult:
@@ -385,6 +484,16 @@ class Tuner:
                 ):
                     best = self.line_search(trial, 'ka', ('proposed.ka',))
                     break
+            # step 4: the gains together
+            before = best
+            best = self.refine(best)
+            if self.refine_note:
+                notes.append(self.refine_note)
+            if best is not before:
+                notes.append(
+                    f'the CMA-ES refinement took the mean from {before.score_um:.3f} to '
+                    f'{best.score_um:.3f} um'
+                )
         except TuningBudget:
             notes.append(f'the trial budget ({self.s.max_trials}) ran out; the best so far kept')
             # best is the last set accepted with its margin

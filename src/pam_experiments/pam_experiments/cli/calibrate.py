@@ -87,7 +87,6 @@ def main(argv=None) -> int:
         prog='python -m pam_experiments.cli.calibrate',
         description='the procedure on the library sim',
     )
-    ap.add_argument('--offline', action='store_true', help='accepted for compatibility')
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
     ap.add_argument('--output', default='results/calibration/controller.yaml')
     ap.add_argument('--report', default='results/calibration')
@@ -109,6 +108,13 @@ def main(argv=None) -> int:
         type=int,
         default=TuningSettings.runs_per_target,
         help='runs per target in each tuning trial (more: less noise, more time)',
+    )
+    ap.add_argument(
+        '--refine-trials',
+        type=int,
+        default=TuningSettings.refine_trials,
+        help='CMA-ES trials over the gains together after the line searches (0: none; '
+        'default %(default)s)',
     )
     ap.add_argument(
         '--margin-delay',
@@ -143,6 +149,7 @@ def main(argv=None) -> int:
         settings = TuningSettings(
             max_trials=args.max_trials,
             runs_per_target=args.trial_runs,
+            refine_trials=args.refine_trials,
             margin_delay=args.margin_delay,
             loop_delay=args.loop_delay,
             margin_gain=args.margin_gain,
