@@ -206,3 +206,57 @@ def test_amplitude_slope_is_independent_of_position(params):
         slopes.append(fit_amplitude_relation(xa, pa, 3e-7).slope)
     assert all(0.33e9 < s < 0.47e9 for s in slopes), slopes
     assert max(slopes) < 1.15 * min(slopes), slopes
+
+
+@pytest.mark.parametrize('late', [0.0, 0.25, 0.6])
+def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params, late):
+    """sim_node in real time applies an external controller's answer from the
+    moment it comes (SimLoop.take_command with its lateness in the period), the
+    previous command until then, as a valve does: the same physics as the
+    offline kernel's fractional answer delay, sample for sample."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.controller import Controller
+    from pam_experiments.offline.closed_loop import run_positioning
+    from pam_sim.loop import SimLoop
+
+    rate, target, x0, n, step = 1000.0, 0.3e-3, 1.0e-6, 1500, 200
+    config = load_config(default_config_file(rate))
+    offline = run_positioning(
+        params,
+        config,
+        np.array([target]),
+        np.array([5]),
+        sample_rate=rate,
+        duration=n / rate,
+        step_time=step / rate,
+        window=(1.0, n / rate),
+        start_position=x0,
+        trace_decimate=1,
+        extra_delay=late,
+    )
+    sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000)
+    law = Controller(config, 1.0 / rate)
+    law.set_target(x0)
+    measured = []
+    for k in range(n):
+        if k == step:
+            law.set_target(target)
+        sim.sample(k * 1_000_000)
+        x = sim.counts * params.encoder_resolution
+        measured.append(x)
+        sim.take_command(law.step(x), late)
+    assert np.array_equal(np.array(measured), offline.traces[0, :, 1])
+    if late:  # and it is not the answer within the sample
+        on_time = run_positioning(
+            params,
+            config,
+            np.array([target]),
+            np.array([5]),
+            sample_rate=rate,
+            duration=n / rate,
+            step_time=step / rate,
+            window=(1.0, n / rate),
+            start_position=x0,
+            trace_decimate=1,
+        )
+        assert not np.array_equal(on_time.traces[0, :, 1], offline.traces[0, :, 1])

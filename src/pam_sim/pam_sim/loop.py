@@ -1,9 +1,11 @@
 """The simulated rig one sample at a time, with or without a hosted controller (no rclpy).
 
 Sample k of a run: the plant has held the command answering sample k-1 for
-one period; a reset scheduled for this sample time is applied; the sensors
-are read; a hosted controller (pam_common.hosting) answers at once and its
-command holds until the next sample. The same order as the offline batch
+one period (an external command that came later in the period, in real
+time: the previous one until it came, as at a valve); a reset scheduled for
+this sample time is applied; the sensors are read; a hosted controller
+(pam_common.hosting) answers at once and its command holds until the next
+sample. The same order as the offline batch
 (pam_experiments.offline.closed_loop), so hosted lockstep gives the library's numbers
 sample for sample, and as the real-time loop, whose wall-clock stalls
 therefore never change the physics: it catches up sample by sample.
@@ -25,6 +27,8 @@ class SimLoop:
         self.sequence = 0  # of the last sample
         self.time_ns = 0  # sample time of the last sample
         self.command = 0.0  # held until the next sample [V]
+        self.period_command = 0.0  # the command in force at the start of this period
+        self.command_late = 0.0  # [periods] how far into this period ``command`` came
         self.pending_reset = None  # (stamp [ns], position, seed)
         self.counts = 0
         self.p1 = self.p2 = 0.0
@@ -37,13 +41,27 @@ class SimLoop:
     def reset_now(self, position: float, seed: int) -> None:
         """Back to rest at position [m]; seed < 0 keeps the noise stream going."""
         self.plant.reset(position=position, seed=None if seed < 0 else int(seed))
-        self.command = 0.0
+        self.command = self.period_command = 0.0
+        self.command_late = 0.0
+
+    def take_command(self, u: float, late: float = 0.0) -> None:
+        """A command from outside the loop (external), in force from ``late`` periods
+        into the current period: 0 (lockstep) the whole period, 1 or more (it came
+        after the period's end) from the next."""
+        self.command = u
+        self.command_late = min(max(late, 0.0), 1.0)
 
     def sample(self, stamp_ns: int) -> float | None:
         """Compute the sample stamped ``stamp_ns``; returns the hosted controller's
         command (None without one, or for a stale sample)."""
         if self.sequence > 0:
-            self.plant.step(self.command)  # the model clamps and counts bad commands
+            # the model clamps and counts bad commands
+            if self.command_late > 0.0:
+                self.plant.step_late(self.period_command, self.command, self.command_late)
+            else:
+                self.plant.step(self.command)
+        self.period_command = self.command
+        self.command_late = 0.0
         self.time_ns = stamp_ns
         if self.pending_reset is not None and stamp_ns >= self.pending_reset[0]:
             _, position, seed = self.pending_reset

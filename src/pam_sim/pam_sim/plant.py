@@ -69,6 +69,16 @@ class Plant:
         """Hold the valve command ``voltage`` [V] for one sample period."""
         model.advance(self._p, self.state, self.rng, float(voltage), self._n)
 
+    def step_late(self, held: float, voltage: float, late: float) -> None:
+        """One sample period in which ``voltage`` [V] came ``late`` periods (0-1)
+        into it: ``held`` until then (an answer that reaches the valve mid-period,
+        as through the topics; the offline kernel's fractional delay)."""
+        first = min(max(int(round(late * self._n)), 0), self._n)
+        if first:
+            model.advance(self._p, self.state, self.rng, float(held), first)
+        if first < self._n:
+            model.advance(self._p, self.state, self.rng, float(voltage), self._n - first)
+
     def set_external_force(self, newtons: float) -> None:
         """An external force on the mover [N] from now on (a disturbance; 0 removes it)."""
         if not math.isfinite(newtons) or abs(newtons) > 1.0e4:

@@ -129,6 +129,7 @@ class SimNode(Node):
         self.add_on_set_parameters_callback(self.on_set_parameters)
 
         self.lock = threading.Lock()  # external: the command, between two threads
+        self.period_start_wall = None  # external real time: when the current period began
         self.applied_sequence = 0  # the sample the last applied command answers
         self.stats = dict(
             samples=0,
@@ -196,13 +197,18 @@ class SimNode(Node):
         """Compute and publish the sample stamped stamp_ns (``due``: its wall time)."""
         t0 = time.perf_counter()
         sim = self.sim
+        if not self.hosted:
+            with self.lock:  # a command may come in from the executor's thread meanwhile
+                sim.sample(stamp_ns)
+                self.period_start_wall = due
+            self.compute.add(time.perf_counter() - t0)
+            self.stats['samples'] += 1
+            self.publish_sample(stamp_of(stamp_ns), sim.sequence)
+            return
         u = sim.sample(stamp_ns)
         self.compute.add(time.perf_counter() - t0)
         seq = sim.sequence
         self.stats['samples'] += 1
-        if not self.hosted:
-            self.publish_sample(stamp_of(stamp_ns), seq)
-            return
         now = time.monotonic()
         late = now - due if due is not None else 0.0
         if due is not None:
@@ -262,7 +268,11 @@ class SimNode(Node):
                 throttle_duration_sec=1.0,
             )
         with self.lock:
-            self.sim.command = u
+            # real time: in force from when it came, as at a valve (the previous command
+            # until then); lockstep: from the sample on (the answer within the sample)
+            start = self.period_start_wall
+            late = 0.0 if start is None else (time.monotonic() - start) / self.period
+            self.sim.take_command(u, late)
             self.applied_sequence = msg.answered_sequence
             self.stats['commands'] += 1
         seq, sent = self.sent_at[msg.answered_sequence % len(self.sent_at)]
