@@ -22,10 +22,10 @@ controller_node:
       ki: 30000.0
       kd: 5.0
     proposed:
-      kp: 4.0
-      ki: 56570000000.0
-      kd: 0.15
-      ka: 176800.0
+      kp: 6.261
+      ki: 48120000000.0
+      kd: 0.1805
+      ka: 164000.0
     tables:
       feedforward_position:
       - -0.001420298
@@ -81,42 +81,44 @@ controller_node:
     tracking:
       velocity_gain: 56.26
       acceleration_gain: -2.098
-      ka_scale: 0.25
+      ka_scale: 0.5
+    answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-15T04:55:43+00:00'
+      date: '2026-12-18T16:15:33+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 10000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
         \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
         \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
         \ 2.0}"
-      fits: "{compensator: {dead_zone_pa: 1407.2061723421982, dead_zone_stderr: 110.16951081762433,\n\
-        \    points: 28, residual_rms_pa: 392.02770793606663, slope_pa_per_m: 401630000.66518867,\n  \
-        \  slope_stderr: 7060936.573423637}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149198902308712e-06,\n\
-        \    points: 21, residual_rms_pa: 39632.10555694363, stderr: 7.179802190709976e-08},\n  feedforward:\
+      fits: "{compensator: {dead_zone_pa: 1407.206172342197, dead_zone_stderr: 110.16951081762437,\n \
+        \   points: 28, residual_rms_pa: 392.0277079360668, slope_pa_per_m: 401630000.6651887,\n    slope_stderr:\
+        \ 7060936.57342364}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149198902308716e-06,\n\
+        \    points: 21, residual_rms_pa: 39632.10555694362, stderr: 7.179802190709976e-08},\n  feedforward:\
         \ {hysteresis_m: 3.551334000000001e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
         \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0978315911527226,\n\
         \    points: 139100, r2: 0.9385403736002753, velocity_gain_v_per_m_s: 56.25684588334566}}"
       warnings: none
-      tuning: lowest mean max |e| (0.447 um over 15 runs at 10000 Hz) among 11 stable-checked gain sets;
-        margin met (+1 sample, x1.5)
+      tuning: lowest mean max |e| (0.420 um over 15 runs at 10000 Hz) among 41 stable-checked gain sets;
+        margin met (+1 sample, x1.5); the CMA-ES refinement took the mean from 0.447 to 0.420 um
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
-        \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
-        \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
-        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0005, 0.0003,\n    0.0007,\
-        \ 0.001], window: [2.2, 4.2]}"
+        \ 125000.0,\n  loop_delay: 0.0, margin_delay: 1.0, margin_gain: 1.5, max_backoffs: 5, max_steps:\
+        \ 4,\n  max_trials: 100, nyquist_fraction: 0.6, refine_population: 6, refine_range: 4.0,\n  refine_sigma:\
+        \ 0.3465735902799727, refine_trials: 30, residual_factor: 10.0, runs_per_target: 3,\n  stable_limit:\
+        \ 5.0e-06, step_factor: 1.4142135623730951, step_time: 0.2, targets: [\n    -0.001, -0.0005, 0.0003,\
+        \ 0.0007, 0.001], window: [2.2, 4.2]}"
       tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
         6.0, score_um: 0.7667, stable: true, stage: start, steady_um: 0.0177, trips: 0, vibration_um:
         0.6667, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe:
         extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0,
-        residual_hz: 5.0, score_um: 0.64, stable: true, stage: margin, steady_um: 0.0121, trips: 0, vibration_um:
-        0.58, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe:
-        gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp:
-        4.0, residual_hz: 11.0, score_um: 0.64, stable: true, stage: margin, steady_um: 0.0108, trips:
-        0, vibration_um: 0.58, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        residual_hz: 6.5, score_um: 0.7067, stable: true, stage: margin, steady_um: 0.0096, trips: 0,
+        vibration_um: 0.6267, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        3, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp:
+        4.0, residual_hz: 11.0, score_um: 0.6933, stable: true, stage: margin, steady_um: 0.008, trips:
+        0, vibration_um: 0.6067, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
         index: 4, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
         5.6569, residual_hz: 7.5, score_um: 0.78, stable: true, stage: kp, steady_um: 0.0067, trips: 0,
         vibration_um: 0.65, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
@@ -127,11 +129,11 @@ controller_node:
         4.0, residual_hz: 6.0, score_um: 0.7267, stable: true, stage: ki, steady_um: 0.009, trips: 0,
         vibration_um: 0.6233, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
         7, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
-        4.0, residual_hz: 6.5, score_um: 0.82, stable: true, stage: margin, steady_um: 0.0108, trips:
-        0, vibration_um: 0.67, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        4.0, residual_hz: 6.5, score_um: 0.78, stable: true, stage: margin, steady_um: 0.0114, trips:
+        0, vibration_um: 0.67, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
         index: 8, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0,
-        proposed.kp: 4.0, residual_hz: 11.0, score_um: 0.66, stable: true, stage: margin, steady_um: 0.0054,
-        trips: 0, vibration_um: 0.59, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 4.0, residual_hz: 12.0, score_um: 0.6533, stable: true, stage: margin, steady_um:
+        0.0057, trips: 0, vibration_um: 0.5967, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 9, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 80000000000.0,
         proposed.kp: 4.0, residual_hz: 7.0, score_um: 0.7733, stable: true, stage: ki, steady_um: 0.0079,
         trips: 0, vibration_um: 0.6933, worst_um: 1.0}, {acceleration_cutoff: 60.0, derivative_cutoff:
@@ -142,11 +144,11 @@ controller_node:
         proposed.kp: 4.0, residual_hz: 6.5, score_um: 0.6067, stable: true, stage: kd, steady_um: 0.0126,
         trips: 0, vibration_um: 0.53, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 12, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 56569000000.0,
-        proposed.kp: 4.0, residual_hz: 5.0, score_um: 0.44, stable: true, stage: margin, steady_um: 0.001,
-        trips: 0, vibration_um: 0.34, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 4.0, residual_hz: 6.5, score_um: 0.6333, stable: true, stage: margin, steady_um:
+        0.0068, trips: 0, vibration_um: 0.5367, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 13, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki:
-        56569000000.0, proposed.kp: 4.0, residual_hz: 0.5, score_um: 1047.88, stable: false, stage: margin,
-        steady_um: 1033.3578, trips: 5, vibration_um: 45.36, worst_um: 1510.5}, {acceleration_cutoff:
+        56569000000.0, proposed.kp: 4.0, residual_hz: 7.0, score_um: 846.14, stable: false, stage: margin,
+        steady_um: 830.5129, trips: 13, vibration_um: 76.17, worst_um: 1510.5}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 14, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.10607,
         proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 6.5, score_um: 0.76, stable: true,
         stage: kd, steady_um: 0.0128, trips: 0, vibration_um: 0.6767, worst_um: 1.0}, {acceleration_cutoff:
@@ -154,29 +156,149 @@ controller_node:
         0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.0, score_um: 0.5, stable: true,
         stage: ka, steady_um: 0.009, trips: 0, vibration_um: 0.3933, worst_um: 0.7}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 16, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
-        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.5, score_um: 0.6, stable: true,
-        stage: margin, steady_um: 0.0086, trips: 0, vibration_um: 0.53, worst_um: 0.8}, {acceleration_cutoff:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.5, score_um: 0.5133, stable:
+        true, stage: margin, steady_um: 0.0073, trips: 0, vibration_um: 0.4433, worst_um: 0.8}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 17, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
-        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 7.0, score_um: 0.32, stable:
-        true, stage: margin, steady_um: 0.0025, trips: 0, vibration_um: 0.24, worst_um: 0.6}, {acceleration_cutoff:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 8.5, score_um: 0.3467, stable:
+        true, stage: margin, steady_um: 0.0037, trips: 0, vibration_um: 0.2767, worst_um: 0.7}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 18, probe: nominal, proposed.ka: 176780.0, proposed.kd:
         0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.4467, stable:
         true, stage: ka, steady_um: 0.0079, trips: 0, vibration_um: 0.3567, worst_um: 0.7}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 19, probe: extra_delay=1, proposed.ka: 176780.0, proposed.kd:
-        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.38, stable:
-        true, stage: margin, steady_um: 0.0025, trips: 0, vibration_um: 0.32, worst_um: 0.6}, {acceleration_cutoff:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.0, score_um: 0.4467, stable:
+        true, stage: margin, steady_um: 0.0031, trips: 0, vibration_um: 0.38, worst_um: 0.9}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 20, probe: gain_scale=1.5, proposed.ka: 176780.0, proposed.kd:
-        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 8.0, score_um: 0.44, stable:
-        true, stage: margin, steady_um: 0.0023, trips: 0, vibration_um: 0.42, worst_um: 0.6}, {acceleration_cutoff:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 8.0, score_um: 0.4333, stable:
+        true, stage: margin, steady_um: 0.0058, trips: 0, vibration_um: 0.39, worst_um: 0.6}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 21, probe: nominal, proposed.ka: 250000.0, proposed.kd:
         0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.5, score_um: 0.4267, stable:
         true, stage: ka, steady_um: 0.0063, trips: 0, vibration_um: 0.3433, worst_um: 0.8}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 22, probe: extra_delay=1, proposed.ka: 250000.0, proposed.kd:
-        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.4, stable: true,
-        stage: margin, steady_um: 0.004, trips: 0, vibration_um: 0.39, worst_um: 0.7}, {acceleration_cutoff:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 3.5, score_um: 0.4467, stable:
+        true, stage: margin, steady_um: 0.0048, trips: 0, vibration_um: 0.4167, worst_um: 0.7}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 23, probe: gain_scale=1.5, proposed.ka: 250000.0, proposed.kd:
-        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 202.0, score_um: 16.84, stable:
-        false, stage: margin, steady_um: 0.8744, trips: 0, vibration_um: 15.71, worst_um: 34.0}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 7.90 um; tracking trial ka_scale=0.5: worst
-        RMS 3.41 um; tracking trial ka_scale=0.25: worst RMS 3.22 um; tracking trial ka_scale=0: worst
-        RMS 3.69 um'
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 202.0, score_um: 12.7533, stable:
+        false, stage: margin, steady_um: 0.6095, trips: 0, vibration_um: 11.5833, worst_um: 42.9}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 24, probe: nominal, proposed.ka: 384300.0, proposed.kd:
+        0.2106, proposed.ki: 64980000000.0, proposed.kp: 7.372, residual_hz: 203.5, score_um: 7.3, stable:
+        false, stage: cma, steady_um: 0.4996, trips: 0, vibration_um: 6.86, worst_um: 20.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 25, probe: nominal, proposed.ka: 167700.0, proposed.kd:
+        0.2085, proposed.ki: 40320000000.0, proposed.kp: 7.641, residual_hz: 6.0, score_um: 0.48, stable:
+        true, stage: cma, steady_um: 0.0069, trips: 0, vibration_um: 0.3567, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 26, probe: nominal, proposed.ka: 292600.0, proposed.kd:
+        0.1577, proposed.ki: 65220000000.0, proposed.kp: 3.859, residual_hz: 3.5, score_um: 0.3133, stable:
+        true, stage: cma, steady_um: 0.0059, trips: 0, vibration_um: 0.2567, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 27, probe: nominal, proposed.ka: 198400.0, proposed.kd:
+        0.1749, proposed.ki: 59010000000.0, proposed.kp: 5.207, residual_hz: 4.5, score_um: 0.3733, stable:
+        true, stage: cma, steady_um: 0.004, trips: 0, vibration_um: 0.3033, worst_um: 0.5}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 28, probe: nominal, proposed.ka: 131500.0, proposed.kd:
+        0.1672, proposed.ki: 52690000000.0, proposed.kp: 6.713, residual_hz: 6.0, score_um: 0.5467, stable:
+        true, stage: cma, steady_um: 0.0085, trips: 0, vibration_um: 0.4333, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 29, probe: nominal, proposed.ka: 136700.0, proposed.kd:
+        0.2024, proposed.ki: 70950000000.0, proposed.kp: 1.651, residual_hz: 4.0, score_um: 0.5667, stable:
+        true, stage: cma, steady_um: 0.0086, trips: 0, vibration_um: 0.4367, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 30, probe: validation, proposed.ka: 292600.0, proposed.kd:
+        0.1577, proposed.ki: 65220000000.0, proposed.kp: 3.859, residual_hz: 204.0, score_um: 0.7933,
+        stable: false, stage: cma, steady_um: 0.0228, trips: 0, vibration_um: 0.72, worst_um: 6.3}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 31, probe: validation, proposed.ka: 176780.0, proposed.kd:
+        0.15, proposed.ki: 56569000000.0, proposed.kp: 4.0, residual_hz: 4.0, score_um: 0.4533, stable:
+        true, stage: cma, steady_um: 0.006, trips: 0, vibration_um: 0.3967, worst_um: 0.9}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 32, probe: nominal, proposed.ka: 331000.0, proposed.kd:
+        0.3035, proposed.ki: 64900000000.0, proposed.kp: 5.56, residual_hz: 193.0, score_um: 15.58, stable:
+        false, stage: cma, steady_um: 1.7174, trips: 0, vibration_um: 14.1767, worst_um: 33.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 33, probe: nominal, proposed.ka: 297900.0, proposed.kd:
+        0.1217, proposed.ki: 53300000000.0, proposed.kp: 7.067, residual_hz: 4.5, score_um: 0.3467, stable:
+        true, stage: cma, steady_um: 0.006, trips: 0, vibration_um: 0.2867, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 34, probe: nominal, proposed.ka: 134200.0, proposed.kd:
+        0.2944, proposed.ki: 61770000000.0, proposed.kp: 4.146, residual_hz: 4.5, score_um: 0.4067, stable:
+        true, stage: cma, steady_um: 0.008, trips: 0, vibration_um: 0.3133, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 35, probe: nominal, proposed.ka: 251400.0, proposed.kd:
+        0.1443, proposed.ki: 58430000000.0, proposed.kp: 8.503, residual_hz: 5.0, score_um: 0.3867, stable:
+        true, stage: cma, steady_um: 0.007, trips: 0, vibration_um: 0.33, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 36, probe: nominal, proposed.ka: 125400.0, proposed.kd:
+        0.1801, proposed.ki: 103400000000.0, proposed.kp: 3.043, residual_hz: 5.0, score_um: 0.6133, stable:
+        true, stage: cma, steady_um: 0.0057, trips: 0, vibration_um: 0.5033, worst_um: 1.1}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 37, probe: nominal, proposed.ka: 146300.0, proposed.kd:
+        0.1735, proposed.ki: 80260000000.0, proposed.kp: 4.851, residual_hz: 5.0, score_um: 0.48, stable:
+        true, stage: cma, steady_um: 0.0061, trips: 0, vibration_um: 0.39, worst_um: 1.0}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 38, probe: validation, proposed.ka: 297900.0, proposed.kd:
+        0.1217, proposed.ki: 53300000000.0, proposed.kp: 7.067, residual_hz: 4.5, score_um: 0.3467, stable:
+        true, stage: cma, steady_um: 0.0092, trips: 0, vibration_um: 0.2833, worst_um: 0.5}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 39, probe: extra_delay=1, proposed.ka: 297900.0, proposed.kd:
+        0.1217, proposed.ki: 53300000000.0, proposed.kp: 7.067, residual_hz: 6.0, score_um: 0.4467, stable:
+        true, stage: margin, steady_um: 0.0096, trips: 0, vibration_um: 0.3733, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 40, probe: gain_scale=1.5, proposed.ka: 297900.0, proposed.kd:
+        0.1217, proposed.ki: 53300000000.0, proposed.kp: 7.067, residual_hz: 207.0, score_um: 9.02, stable:
+        false, stage: margin, steady_um: 0.374, trips: 0, vibration_um: 8.28, worst_um: 17.3}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 41, probe: nominal, proposed.ka: 135300.0, proposed.kd:
+        0.1404, proposed.ki: 73050000000.0, proposed.kp: 6.219, residual_hz: 6.0, score_um: 0.5467, stable:
+        true, stage: cma, steady_um: 0.009, trips: 0, vibration_um: 0.4833, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 42, probe: nominal, proposed.ka: 159200.0, proposed.kd:
+        0.2118, proposed.ki: 70150000000.0, proposed.kp: 5.345, residual_hz: 5.0, score_um: 0.4933, stable:
+        true, stage: cma, steady_um: 0.003, trips: 0, vibration_um: 0.4067, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 43, probe: nominal, proposed.ka: 210000.0, proposed.kd:
+        0.1607, proposed.ki: 68880000000.0, proposed.kp: 7.832, residual_hz: 6.0, score_um: 0.46, stable:
+        true, stage: cma, steady_um: 0.0079, trips: 0, vibration_um: 0.3833, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 44, probe: nominal, proposed.ka: 161600.0, proposed.kd:
+        0.1979, proposed.ki: 75900000000.0, proposed.kp: 11.51, residual_hz: 8.0, score_um: 0.4667, stable:
+        true, stage: cma, steady_um: 0.0072, trips: 0, vibration_um: 0.4067, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 45, probe: nominal, proposed.ka: 202600.0, proposed.kd:
+        0.1504, proposed.ki: 98220000000.0, proposed.kp: 6.035, residual_hz: 5.5, score_um: 0.4667, stable:
+        true, stage: cma, steady_um: 0.0056, trips: 0, vibration_um: 0.4, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 46, probe: nominal, proposed.ka: 164000.0, proposed.kd:
+        0.1805, proposed.ki: 48120000000.0, proposed.kp: 6.261, residual_hz: 5.0, score_um: 0.42, stable:
+        true, stage: cma, steady_um: 0.0074, trips: 0, vibration_um: 0.36, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 47, probe: validation, proposed.ka: 164000.0, proposed.kd:
+        0.1805, proposed.ki: 48120000000.0, proposed.kp: 6.261, residual_hz: 6.0, score_um: 0.4333, stable:
+        true, stage: cma, steady_um: 0.0093, trips: 0, vibration_um: 0.34, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 48, probe: extra_delay=1, proposed.ka: 164000.0, proposed.kd:
+        0.1805, proposed.ki: 48120000000.0, proposed.kp: 6.261, residual_hz: 5.0, score_um: 0.5067, stable:
+        true, stage: margin, steady_um: 0.0062, trips: 0, vibration_um: 0.41, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 49, probe: gain_scale=1.5, proposed.ka: 164000.0, proposed.kd:
+        0.1805, proposed.ki: 48120000000.0, proposed.kp: 6.261, residual_hz: 9.0, score_um: 0.3733, stable:
+        true, stage: margin, steady_um: 0.0055, trips: 0, vibration_um: 0.3167, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 50, probe: nominal, proposed.ka: 133000.0, proposed.kd:
+        0.2088, proposed.ki: 72940000000.0, proposed.kp: 7.672, residual_hz: 6.0, score_um: 0.3267, stable:
+        true, stage: cma, steady_um: 0.0028, trips: 0, vibration_um: 0.2767, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 51, probe: nominal, proposed.ka: 201700.0, proposed.kd:
+        0.2126, proposed.ki: 54960000000.0, proposed.kp: 6.599, residual_hz: 4.0, score_um: 0.44, stable:
+        true, stage: cma, steady_um: 0.0083, trips: 0, vibration_um: 0.3467, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 52, probe: nominal, proposed.ka: 221000.0, proposed.kd:
+        0.172, proposed.ki: 54780000000.0, proposed.kp: 11.66, residual_hz: 6.5, score_um: 0.4133, stable:
+        true, stage: cma, steady_um: 0.0065, trips: 0, vibration_um: 0.33, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 53, probe: nominal, proposed.ka: 148100.0, proposed.kd:
+        0.09998, proposed.ki: 56740000000.0, proposed.kp: 8.66, residual_hz: 6.5, score_um: 0.5467, stable:
+        true, stage: cma, steady_um: 0.0098, trips: 0, vibration_um: 0.4633, worst_um: 0.8}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 54, probe: nominal, proposed.ka: 232400.0, proposed.kd:
+        0.1454, proposed.ki: 42400000000.0, proposed.kp: 5.446, residual_hz: 3.5, score_um: 0.38, stable:
+        true, stage: cma, steady_um: 0.0073, trips: 0, vibration_um: 0.2933, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 55, probe: nominal, proposed.ka: 183100.0, proposed.kd:
+        0.1305, proposed.ki: 51820000000.0, proposed.kp: 6.286, residual_hz: 4.5, score_um: 0.46, stable:
+        true, stage: cma, steady_um: 0.0083, trips: 0, vibration_um: 0.37, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 56, probe: validation, proposed.ka: 133000.0, proposed.kd:
+        0.2088, proposed.ki: 72940000000.0, proposed.kp: 7.672, residual_hz: 6.5, score_um: 0.5333, stable:
+        true, stage: cma, steady_um: 0.0045, trips: 0, vibration_um: 0.4533, worst_um: 0.9}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 57, probe: nominal, proposed.ka: 182100.0, proposed.kd:
+        0.2107, proposed.ki: 48390000000.0, proposed.kp: 5.555, residual_hz: 3.5, score_um: 0.4, stable:
+        true, stage: cma, steady_um: 0.0079, trips: 0, vibration_um: 0.31, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 58, probe: nominal, proposed.ka: 375300.0, proposed.kd:
+        0.1446, proposed.ki: 34300000000.0, proposed.kp: 5.658, residual_hz: 3.5, score_um: 0.3333, stable:
+        true, stage: cma, steady_um: 0.0082, trips: 0, vibration_um: 0.2533, worst_um: 0.5}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 59, probe: nominal, proposed.ka: 143800.0, proposed.kd:
+        0.2077, proposed.ki: 42720000000.0, proposed.kp: 7.602, residual_hz: 6.5, score_um: 0.4667, stable:
+        true, stage: cma, steady_um: 0.0049, trips: 0, vibration_um: 0.3567, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 60, probe: nominal, proposed.ka: 258900.0, proposed.kd:
+        0.2315, proposed.ki: 73860000000.0, proposed.kp: 4.76, residual_hz: 4.5, score_um: 0.42, stable:
+        true, stage: cma, steady_um: 0.0056, trips: 0, vibration_um: 0.3667, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 61, probe: nominal, proposed.ka: 157500.0, proposed.kd:
+        0.1917, proposed.ki: 43530000000.0, proposed.kp: 5.041, residual_hz: 4.5, score_um: 0.5, stable:
+        true, stage: cma, steady_um: 0.0089, trips: 0, vibration_um: 0.4133, worst_um: 0.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 62, probe: nominal, proposed.ka: 274500.0, proposed.kd:
+        0.1577, proposed.ki: 53680000000.0, proposed.kp: 5.34, residual_hz: 4.0, score_um: 0.3733, stable:
+        true, stage: cma, steady_um: 0.0069, trips: 0, vibration_um: 0.3, worst_um: 0.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 63, probe: validation, proposed.ka: 375300.0, proposed.kd:
+        0.1446, proposed.ki: 34300000000.0, proposed.kp: 5.658, residual_hz: 208.0, score_um: 0.6867,
+        stable: false, stage: cma, steady_um: 0.0274, trips: 0, vibration_um: 0.5967, worst_um: 6.4}]'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 10.08 um; tracking trial ka_scale=0.5: worst
+        RMS 2.68 um; tracking trial ka_scale=0.25: worst RMS 2.85 um; tracking trial ka_scale=0: worst
+        RMS 17.31 um'

@@ -82,59 +82,61 @@ controller_node:
       velocity_gain: 56.39
       acceleration_gain: -2.092
       ka_scale: 0.25
+    answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-15T04:56:10+00:00'
+      date: '2026-12-18T16:19:11+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 2000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
         \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
         \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
         \ 2.0}"
-      fits: "{compensator: {dead_zone_pa: 1403.450036021588, dead_zone_stderr: 109.68359896019015,\n \
-        \   points: 28, residual_rms_pa: 390.33368119951194, slope_pa_per_m: 401514343.27913547,\n   \
+      fits: "{compensator: {dead_zone_pa: 1403.450036021588, dead_zone_stderr: 109.68359896019014,\n \
+        \   points: 28, residual_rms_pa: 390.33368119951183, slope_pa_per_m: 401514343.27913547,\n   \
         \ slope_stderr: 7030475.089867126}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149409538163987e-06,\n\
-        \    points: 21, residual_rms_pa: 39635.44663848072, stderr: 7.180544035289193e-08},\n  feedforward:\
+        \    points: 21, residual_rms_pa: 39635.44663848071, stderr: 7.180544035289193e-08},\n  feedforward:\
         \ {hysteresis_m: 3.552360000000005e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0924936381539525,\n\
-        \    points: 27820, r2: 0.9393703402896965, velocity_gain_v_per_m_s: 56.39152700254333}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0924936381539507,\n\
+        \    points: 27820, r2: 0.9393703402896965, velocity_gain_v_per_m_s: 56.39152700254334}}"
       warnings: none
-      tuning: lowest mean max |e| (0.527 um over 15 runs at 2000 Hz) among 12 stable-checked gain sets;
+      tuning: lowest mean max |e| (0.527 um over 15 runs at 2000 Hz) among 42 stable-checked gain sets;
         margin met (+1 sample, x1.5)
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
-        \ 125000.0,\n  margin_delay: 1, margin_gain: 1.5, max_backoffs: 5, max_steps: 4, max_trials: 60,\n\
-        \  nyquist_fraction: 0.6, residual_factor: 10.0, runs_per_target: 3, stable_limit: 5.0e-06,\n\
-        \  step_factor: 1.4142135623730951, step_time: 0.2, targets: [-0.001, -0.0005, 0.0003,\n    0.0007,\
-        \ 0.001], window: [2.2, 4.2]}"
+        \ 125000.0,\n  loop_delay: 0.0, margin_delay: 1.0, margin_gain: 1.5, max_backoffs: 5, max_steps:\
+        \ 4,\n  max_trials: 100, nyquist_fraction: 0.6, refine_population: 6, refine_range: 4.0,\n  refine_sigma:\
+        \ 0.3465735902799727, refine_trials: 30, residual_factor: 10.0, runs_per_target: 3,\n  stable_limit:\
+        \ 5.0e-06, step_factor: 1.4142135623730951, step_time: 0.2, targets: [\n    -0.001, -0.0005, 0.0003,\
+        \ 0.0007, 0.001], window: [2.2, 4.2]}"
       tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
         7.0, score_um: 0.8, stable: true, stage: start, steady_um: 0.0093, trips: 0, vibration_um: 0.6933,
         worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe: extra_delay=1,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        7.0, score_um: 1.02, stable: true, stage: margin, steady_um: 0.0177, trips: 0, vibration_um: 0.88,
+        8.5, score_um: 0.92, stable: true, stage: margin, steady_um: 0.0127, trips: 0, vibration_um: 0.7867,
         worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe: gain_scale=1.5,
         proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
-        13.0, score_um: 0.48, stable: true, stage: margin, steady_um: 0.0048, trips: 0, vibration_um:
-        0.45, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 4, probe:
+        14.0, score_um: 0.6667, stable: true, stage: margin, steady_um: 0.0067, trips: 0, vibration_um:
+        0.6067, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 4, probe:
         nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569,
         residual_hz: 8.0, score_um: 0.74, stable: true, stage: kp, steady_um: 0.0067, trips: 0, vibration_um:
         0.6533, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 5, probe:
         extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp: 5.6569,
-        residual_hz: 11.0, score_um: 1.04, stable: true, stage: margin, steady_um: 0.0085, trips: 0, vibration_um:
-        0.85, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 6, probe:
+        residual_hz: 11.0, score_um: 0.96, stable: true, stage: margin, steady_um: 0.0097, trips: 0, vibration_um:
+        0.8567, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 6, probe:
         gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 56569000000.0, proposed.kp:
-        5.6569, residual_hz: 18.0, score_um: 356.62, stable: false, stage: margin, steady_um: 354.1744,
-        trips: 2, vibration_um: 6.25, worst_um: 1041.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        5.6569, residual_hz: 18.0, score_um: 237.88, stable: false, stage: margin, steady_um: 236.1046,
+        trips: 4, vibration_um: 4.3433, worst_um: 1041.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 7, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
         proposed.kp: 2.8284, residual_hz: 4.0, score_um: 0.7267, stable: true, stage: kp, steady_um: 0.013,
         trips: 0, vibration_um: 0.64, worst_um: 1.0}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 8, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
-        proposed.kp: 2.8284, residual_hz: 6.0, score_um: 0.8, stable: true, stage: margin, steady_um:
-        0.0098, trips: 0, vibration_um: 0.71, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 2.8284, residual_hz: 6.0, score_um: 0.9, stable: true, stage: margin, steady_um:
+        0.0151, trips: 0, vibration_um: 0.7967, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 9, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 28284000000.0,
-        proposed.kp: 2.8284, residual_hz: 10.5, score_um: 0.7, stable: true, stage: margin, steady_um:
-        0.0076, trips: 0, vibration_um: 0.64, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 2.8284, residual_hz: 10.5, score_um: 0.64, stable: true, stage: margin, steady_um:
+        0.0059, trips: 0, vibration_um: 0.58, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 10, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 20000000000.0,
         proposed.kp: 2.0, residual_hz: 4.5, score_um: 0.8667, stable: true, stage: kp, steady_um: 0.0209,
         trips: 0, vibration_um: 0.59, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
@@ -151,11 +153,11 @@ controller_node:
         proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.66, stable: true, stage: kd, steady_um: 0.0126,
         trips: 0, vibration_um: 0.5, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
         index: 15, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki: 28284000000.0,
-        proposed.kp: 2.8284, residual_hz: 4.5, score_um: 236.34, stable: false, stage: margin, steady_um:
-        235.6891, trips: 2, vibration_um: 0.89, worst_um: 688.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        proposed.kp: 2.8284, residual_hz: 5.0, score_um: 255.7133, stable: false, stage: margin, steady_um:
+        255.0126, trips: 7, vibration_um: 0.9133, worst_um: 688.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
         300.0, index: 16, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.21213, proposed.ki:
-        28284000000.0, proposed.kp: 2.8284, residual_hz: 0.5, score_um: 1048.68, stable: false, stage:
-        margin, steady_um: 1046.8068, trips: 5, vibration_um: 3.64, worst_um: 1511.2}, {acceleration_cutoff:
+        28284000000.0, proposed.kp: 2.8284, residual_hz: 2.0, score_um: 1048.18, stable: false, stage:
+        margin, steady_um: 1046.7798, trips: 15, vibration_um: 3.4433, worst_um: 1511.2}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 17, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.10607,
         proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 4.5, score_um: 0.8533, stable: true,
         stage: kd, steady_um: 0.0132, trips: 0, vibration_um: 0.6567, worst_um: 1.3}, {acceleration_cutoff:
@@ -163,23 +165,166 @@ controller_node:
         0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.5267, stable:
         true, stage: ka, steady_um: 0.0128, trips: 0, vibration_um: 0.4167, worst_um: 0.8}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 19, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
-        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.76, stable:
-        true, stage: margin, steady_um: 0.0192, trips: 0, vibration_um: 0.63, worst_um: 0.9}, {acceleration_cutoff:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 4.0, score_um: 0.8, stable:
+        true, stage: margin, steady_um: 0.0155, trips: 0, vibration_um: 0.6267, worst_um: 0.9}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 20, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
-        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 5.0, score_um: 0.34, stable:
-        true, stage: margin, steady_um: 0.0052, trips: 0, vibration_um: 0.29, worst_um: 0.6}, {acceleration_cutoff:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 7.0, score_um: 0.4733, stable:
+        true, stage: margin, steady_um: 0.0064, trips: 0, vibration_um: 0.3933, worst_um: 0.8}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 21, probe: nominal, proposed.ka: 176780.0, proposed.kd:
         0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 4.5, score_um: 0.4733, stable:
         true, stage: ka, steady_um: 0.013, trips: 0, vibration_um: 0.3733, worst_um: 0.7}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 22, probe: extra_delay=1, proposed.ka: 176780.0, proposed.kd:
-        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 138.68, stable:
-        false, stage: margin, steady_um: 137.9672, trips: 1, vibration_um: 0.94, worst_um: 690.4}, {acceleration_cutoff:
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 92.4667, stable:
+        false, stage: margin, steady_um: 91.8889, trips: 2, vibration_um: 0.6733, worst_um: 690.4}, {acceleration_cutoff:
         300.0, derivative_cutoff: 300.0, index: 23, probe: gain_scale=1.5, proposed.ka: 176780.0, proposed.kd:
-        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 166.5, score_um: 814.78, stable:
-        false, stage: margin, steady_um: 811.1096, trips: 3, vibration_um: 5.1, worst_um: 1511.2}, {acceleration_cutoff:
-        300.0, derivative_cutoff: 300.0, index: 24, probe: nominal, proposed.ka: 88388.0, proposed.kd:
-        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5, score_um: 0.62, stable:
-        true, stage: ka, steady_um: 0.0095, trips: 0, vibration_um: 0.49, worst_um: 0.9}]'
+        0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 166.5, score_um: 814.66, stable:
+        false, stage: margin, steady_um: 811.1676, trips: 9, vibration_um: 5.2567, worst_um: 1511.2},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 24, probe: nominal, proposed.ka:
+        88388.0, proposed.kd: 0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 3.5,
+        score_um: 0.62, stable: true, stage: ka, steady_um: 0.0095, trips: 0, vibration_um: 0.49, worst_um:
+        0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 25, probe: nominal, proposed.ka:
+        271800.0, proposed.kd: 0.2106, proposed.ki: 32490000000.0, proposed.kp: 5.213, residual_hz: 4.5,
+        score_um: 46.2867, stable: false, stage: cma, steady_um: 45.9161, trips: 1, vibration_um: 0.3833,
+        worst_um: 688.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 26, probe: nominal,
+        proposed.ka: 118600.0, proposed.kd: 0.2085, proposed.ki: 20160000000.0, proposed.kp: 5.403, residual_hz:
+        4.5, score_um: 0.54, stable: true, stage: cma, steady_um: 0.0111, trips: 0, vibration_um: 0.4,
+        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 27, probe: nominal,
+        proposed.ka: 206900.0, proposed.kd: 0.1577, proposed.ki: 32610000000.0, proposed.kp: 2.729, residual_hz:
+        3.5, score_um: 0.4667, stable: true, stage: cma, steady_um: 0.0116, trips: 0, vibration_um: 0.36,
+        worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 28, probe: nominal,
+        proposed.ka: 140300.0, proposed.kd: 0.1749, proposed.ki: 29500000000.0, proposed.kp: 3.682, residual_hz:
+        3.5, score_um: 0.5267, stable: true, stage: cma, steady_um: 0.0138, trips: 0, vibration_um: 0.4367,
+        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 29, probe: nominal,
+        proposed.ka: 92970.0, proposed.kd: 0.1672, proposed.ki: 26340000000.0, proposed.kp: 4.747, residual_hz:
+        4.0, score_um: 0.5867, stable: true, stage: cma, steady_um: 0.0135, trips: 0, vibration_um: 0.42,
+        worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 30, probe: nominal,
+        proposed.ka: 96650.0, proposed.kd: 0.2024, proposed.ki: 35480000000.0, proposed.kp: 1.168, residual_hz:
+        3.5, score_um: 0.5467, stable: true, stage: cma, steady_um: 0.0144, trips: 0, vibration_um: 0.4133,
+        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 31, probe: validation,
+        proposed.ka: 206900.0, proposed.kd: 0.1577, proposed.ki: 32610000000.0, proposed.kp: 2.729, residual_hz:
+        4.5, score_um: 0.5, stable: true, stage: cma, steady_um: 0.012, trips: 0, vibration_um: 0.39,
+        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 32, probe: validation,
+        proposed.ka: 125000.0, proposed.kd: 0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz:
+        4.0, score_um: 0.5933, stable: true, stage: cma, steady_um: 0.0103, trips: 0, vibration_um: 0.4733,
+        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 33, probe: extra_delay=1,
+        proposed.ka: 206900.0, proposed.kd: 0.1577, proposed.ki: 32610000000.0, proposed.kp: 2.729, residual_hz:
+        1.5, score_um: 670.56, stable: false, stage: margin, steady_um: 670.0062, trips: 14, vibration_um:
+        1.2533, worst_um: 990.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 34, probe:
+        gain_scale=1.5, proposed.ka: 206900.0, proposed.kd: 0.1577, proposed.ki: 32610000000.0, proposed.kp:
+        2.729, residual_hz: 167.0, score_um: 966.1533, stable: false, stage: margin, steady_um: 958.9796,
+        trips: 12, vibration_um: 8.07, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 35, probe: nominal, proposed.ka: 261600.0, proposed.kd: 0.2353, proposed.ki: 21820000000.0,
+        proposed.kp: 3.293, residual_hz: 3.0, score_um: 0.4733, stable: true, stage: cma, steady_um: 0.0173,
+        trips: 0, vibration_um: 0.3633, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 36, probe: nominal, proposed.ka: 180600.0, proposed.kd: 0.1568, proposed.ki: 42790000000.0,
+        proposed.kp: 4.683, residual_hz: 4.5, score_um: 0.5333, stable: true, stage: cma, steady_um: 0.0115,
+        trips: 0, vibration_um: 0.4267, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 37, probe: nominal, proposed.ka: 114900.0, proposed.kd: 0.2236, proposed.ki: 17120000000.0,
+        proposed.kp: 2.421, residual_hz: 3.0, score_um: 0.5067, stable: true, stage: cma, steady_um: 0.0148,
+        trips: 0, vibration_um: 0.3767, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 38, probe: nominal, proposed.ka: 161400.0, proposed.kd: 0.2042, proposed.ki: 39650000000.0,
+        proposed.kp: 4.891, residual_hz: 5.5, score_um: 0.3933, stable: true, stage: cma, steady_um: 0.0057,
+        trips: 0, vibration_um: 0.33, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 39, probe: nominal, proposed.ka: 101900.0, proposed.kd: 0.208, proposed.ki: 29000000000.0,
+        proposed.kp: 1.476, residual_hz: 3.0, score_um: 0.5467, stable: true, stage: cma, steady_um: 0.0125,
+        trips: 0, vibration_um: 0.3833, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 40, probe: nominal, proposed.ka: 110200.0, proposed.kd: 0.2191, proposed.ki: 30940000000.0,
+        proposed.kp: 2.465, residual_hz: 3.5, score_um: 0.6267, stable: true, stage: cma, steady_um: 0.0174,
+        trips: 0, vibration_um: 0.4667, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 41, probe: validation, proposed.ka: 161400.0, proposed.kd: 0.2042, proposed.ki:
+        39650000000.0, proposed.kp: 4.891, residual_hz: 4.5, score_um: 0.5533, stable: true, stage: cma,
+        steady_um: 0.0077, trips: 0, vibration_um: 0.46, worst_um: 0.7}, {acceleration_cutoff: 300.0,
+        derivative_cutoff: 300.0, index: 42, probe: extra_delay=1, proposed.ka: 161400.0, proposed.kd:
+        0.2042, proposed.ki: 39650000000.0, proposed.kp: 4.891, residual_hz: 6.0, score_um: 585.6867,
+        stable: false, stage: margin, steady_um: 584.8664, trips: 12, vibration_um: 1.56, worst_um: 990.7},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 43, probe: gain_scale=1.5, proposed.ka:
+        161400.0, proposed.kd: 0.2042, proposed.ki: 39650000000.0, proposed.kp: 4.891, residual_hz: 0.5,
+        score_um: 1048.2133, stable: false, stage: margin, steady_um: 1046.4481, trips: 15, vibration_um:
+        4.4167, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 44, probe:
+        nominal, proposed.ka: 211200.0, proposed.kd: 0.2348, proposed.ki: 28290000000.0, proposed.kp:
+        5.104, residual_hz: 4.5, score_um: 0.3133, stable: true, stage: cma, steady_um: 0.0054, trips:
+        0, vibration_um: 0.2367, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 45, probe: nominal, proposed.ka: 201100.0, proposed.kd: 0.1669, proposed.ki: 20220000000.0,
+        proposed.kp: 4.181, residual_hz: 3.5, score_um: 0.4267, stable: true, stage: cma, steady_um: 0.0109,
+        trips: 0, vibration_um: 0.3067, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 46, probe: nominal, proposed.ka: 197100.0, proposed.kd: 0.291, proposed.ki: 20570000000.0,
+        proposed.kp: 3.278, residual_hz: 3.0, score_um: 0.4867, stable: true, stage: cma, steady_um: 0.0123,
+        trips: 0, vibration_um: 0.3467, worst_um: 0.6}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 47, probe: nominal, proposed.ka: 312400.0, proposed.kd: 0.3506, proposed.ki: 15560000000.0,
+        proposed.kp: 3.991, residual_hz: 2.5, score_um: 631.88, stable: false, stage: cma, steady_um:
+        631.2843, trips: 12, vibration_um: 1.59, worst_um: 990.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 48, probe: nominal, proposed.ka: 137300.0, proposed.kd: 0.2671, proposed.ki: 20110000000.0,
+        proposed.kp: 4.622, residual_hz: 4.0, score_um: 0.46, stable: true, stage: cma, steady_um: 0.0108,
+        trips: 0, vibration_um: 0.3533, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 49, probe: nominal, proposed.ka: 252900.0, proposed.kd: 0.1876, proposed.ki: 26440000000.0,
+        proposed.kp: 3.073, residual_hz: 3.5, score_um: 0.48, stable: true, stage: cma, steady_um: 0.014,
+        trips: 0, vibration_um: 0.37, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 50, probe: validation, proposed.ka: 211200.0, proposed.kd: 0.2348, proposed.ki:
+        28290000000.0, proposed.kp: 5.104, residual_hz: 5.0, score_um: 0.5467, stable: true, stage: cma,
+        steady_um: 0.012, trips: 0, vibration_um: 0.4267, worst_um: 0.7}, {acceleration_cutoff: 300.0,
+        derivative_cutoff: 300.0, index: 51, probe: extra_delay=1, proposed.ka: 211200.0, proposed.kd:
+        0.2348, proposed.ki: 28290000000.0, proposed.kp: 5.104, residual_hz: 0.5, score_um: 689.56, stable:
+        false, stage: margin, steady_um: 689.1183, trips: 15, vibration_um: 1.0767, worst_um: 990.7},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 52, probe: gain_scale=1.5, proposed.ka:
+        211200.0, proposed.kd: 0.2348, proposed.ki: 28290000000.0, proposed.kp: 5.104, residual_hz: 0.5,
+        score_um: 1048.1667, stable: false, stage: margin, steady_um: 1046.2847, trips: 15, vibration_um:
+        4.8533, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 53, probe:
+        nominal, proposed.ka: 206500.0, proposed.kd: 0.1509, proposed.ki: 12890000000.0, proposed.kp:
+        3.963, residual_hz: 4.5, score_um: 0.52, stable: true, stage: cma, steady_um: 0.0233, trips: 0,
+        vibration_um: 0.3967, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        54, probe: nominal, proposed.ka: 222400.0, proposed.kd: 0.1657, proposed.ki: 24180000000.0, proposed.kp:
+        4.559, residual_hz: 3.5, score_um: 0.4067, stable: true, stage: cma, steady_um: 0.012, trips:
+        0, vibration_um: 0.3333, worst_um: 0.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 55, probe: nominal, proposed.ka: 278400.0, proposed.kd: 0.3242, proposed.ki: 18980000000.0,
+        proposed.kp: 4.784, residual_hz: 3.5, score_um: 190.76, stable: false, stage: cma, steady_um:
+        190.3653, trips: 4, vibration_um: 0.5433, worst_um: 988.6}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 56, probe: nominal, proposed.ka: 116800.0, proposed.kd: 0.3328, proposed.ki: 14930000000.0,
+        proposed.kp: 4.067, residual_hz: 3.5, score_um: 0.5067, stable: true, stage: cma, steady_um: 0.0119,
+        trips: 0, vibration_um: 0.3967, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 57, probe: nominal, proposed.ka: 144000.0, proposed.kd: 0.2167, proposed.ki: 35320000000.0,
+        proposed.kp: 4.616, residual_hz: 4.0, score_um: 0.5, stable: true, stage: cma, steady_um: 0.0121,
+        trips: 0, vibration_um: 0.3933, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 58, probe: nominal, proposed.ka: 130900.0, proposed.kd: 0.229, proposed.ki: 22950000000.0,
+        proposed.kp: 4.461, residual_hz: 4.5, score_um: 0.42, stable: true, stage: cma, steady_um: 0.0105,
+        trips: 0, vibration_um: 0.3267, worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 59, probe: validation, proposed.ka: 222400.0, proposed.kd: 0.1657, proposed.ki:
+        24180000000.0, proposed.kp: 4.559, residual_hz: 4.5, score_um: 0.4467, stable: true, stage: cma,
+        steady_um: 0.0118, trips: 0, vibration_um: 0.3733, worst_um: 0.7}, {acceleration_cutoff: 300.0,
+        derivative_cutoff: 300.0, index: 60, probe: extra_delay=1, proposed.ka: 222400.0, proposed.kd:
+        0.1657, proposed.ki: 24180000000.0, proposed.kp: 4.559, residual_hz: 5.5, score_um: 269.42, stable:
+        false, stage: margin, steady_um: 268.9298, trips: 6, vibration_um: 0.6533, worst_um: 990.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 61, probe: gain_scale=1.5, proposed.ka: 222400.0, proposed.kd:
+        0.1657, proposed.ki: 24180000000.0, proposed.kp: 4.559, residual_hz: 167.0, score_um: 961.7267,
+        stable: false, stage: margin, steady_um: 958.8521, trips: 12, vibration_um: 4.41, worst_um: 1511.2},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 62, probe: nominal, proposed.ka:
+        153300.0, proposed.kd: 0.1506, proposed.ki: 21500000000.0, proposed.kp: 5.19, residual_hz: 4.5,
+        score_um: 0.5867, stable: true, stage: cma, steady_um: 0.0115, trips: 0, vibration_um: 0.4567,
+        worst_um: 0.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 63, probe: nominal,
+        proposed.ka: 217200.0, proposed.kd: 0.3031, proposed.ki: 37220000000.0, proposed.kp: 3.399, residual_hz:
+        3.5, score_um: 651.4867, stable: false, stage: cma, steady_um: 650.7201, trips: 13, vibration_um:
+        1.71, worst_um: 990.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 64, probe:
+        nominal, proposed.ka: 98190.0, proposed.kd: 0.132, proposed.ki: 23870000000.0, proposed.kp: 4.803,
+        residual_hz: 4.0, score_um: 0.66, stable: true, stage: cma, steady_um: 0.0169, trips: 0, vibration_um:
+        0.4867, worst_um: 0.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 65, probe:
+        nominal, proposed.ka: 221100.0, proposed.kd: 0.2078, proposed.ki: 18970000000.0, proposed.kp:
+        8.188, residual_hz: 6.5, score_um: 0.3933, stable: true, stage: cma, steady_um: 0.0161, trips:
+        0, vibration_um: 0.33, worst_um: 0.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 66, probe: nominal, proposed.ka: 151700.0, proposed.kd: 0.1357, proposed.ki: 19300000000.0,
+        proposed.kp: 4.185, residual_hz: 4.5, score_um: 0.4067, stable: true, stage: cma, steady_um: 0.0132,
+        trips: 0, vibration_um: 0.32, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 67, probe: nominal, proposed.ka: 190100.0, proposed.kd: 0.2647, proposed.ki: 22340000000.0,
+        proposed.kp: 4.908, residual_hz: 4.5, score_um: 0.3467, stable: true, stage: cma, steady_um: 0.0079,
+        trips: 0, vibration_um: 0.2667, worst_um: 0.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 68, probe: validation, proposed.ka: 190100.0, proposed.kd: 0.2647, proposed.ki:
+        22340000000.0, proposed.kp: 4.908, residual_hz: 6.0, score_um: 0.4, stable: true, stage: cma,
+        steady_um: 0.0089, trips: 0, vibration_um: 0.3467, worst_um: 0.6}, {acceleration_cutoff: 300.0,
+        derivative_cutoff: 300.0, index: 69, probe: extra_delay=1, proposed.ka: 190100.0, proposed.kd:
+        0.2647, proposed.ki: 22340000000.0, proposed.kp: 4.908, residual_hz: 3.5, score_um: 670.3333,
+        stable: false, stage: margin, steady_um: 669.911, trips: 14, vibration_um: 1.1133, worst_um: 990.7},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 70, probe: gain_scale=1.5, proposed.ka:
+        190100.0, proposed.kd: 0.2647, proposed.ki: 22340000000.0, proposed.kp: 4.908, residual_hz: 0.5,
+        score_um: 1048.1533, stable: false, stage: margin, steady_um: 1046.4275, trips: 15, vibration_um:
+        4.3833, worst_um: 1511.2}]'
       tuning_tracking: 'tracking trial ka_scale=1: worst RMS 26.63 um; tracking trial ka_scale=0.5: worst
         RMS 4.64 um; tracking trial ka_scale=0.25: worst RMS 4.50 um; tracking trial ka_scale=0: worst
         RMS 19.55 um'

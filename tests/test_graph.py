@@ -398,6 +398,8 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
     assert abs(states[-1].error) < 20e-6, states[-1].error
     assert 'ridden out' in processes.output('controller')
+    # in real time controller_node takes the 1 kHz design made for the topics' delay
+    assert 'controller_1000hz_external.yaml' in processes.output('controller')
 
     stall(1.0)
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 10, 'FAULT')

@@ -377,13 +377,21 @@ def config_dir() -> Path:
     return Path(__file__).resolve().parents[3] / 'config'
 
 
-def default_config_file(rate: float | None = None) -> Path:
+def default_config_file(rate: float | None = None, external: bool = False) -> Path:
     """The installed controller file for ``rate`` [Hz]: ``controller_<rate>hz.yaml``
     where the design procedure made one for that rate, else ``controller.yaml``
-    (the 1 kHz design: the graph's default rate). Gains depend on the rate."""
+    (the 1 kHz design: the graph's default rate). Gains depend on the rate, and
+    on the loop's answer delay: ``external`` (controller_node over the topics in
+    real time, the answer 0.3-0.5 ms after the sample) takes
+    ``controller_<rate>hz_external.yaml`` where one was made for that delay."""
     folder = config_dir()
-    if rate is not None and math.isfinite(rate) and rate > 0:
-        per_rate = folder / f'controller_{rate:.0f}hz.yaml'
-        if abs(rate - round(rate)) < 1e-6 and per_rate.is_file():
-            return per_rate
+    if rate is not None and math.isfinite(rate) and rate > 0 and abs(rate - round(rate)) < 1e-6:
+        names = [f'controller_{rate:.0f}hz.yaml']
+        if external:
+            names.insert(0, f'controller_{rate:.0f}hz_external.yaml')
+        for name in names:
+            if (folder / name).is_file():
+                return folder / name
+    elif external and (folder / 'controller_1000hz_external.yaml').is_file():
+        return folder / 'controller_1000hz_external.yaml'
     return folder / 'controller.yaml'

@@ -262,8 +262,6 @@ class Tuner:
         wanted = np.array(self.s.targets, dtype=float)
         self.targets = np.repeat(np.clip(wanted, base.position_min, base.position_max), n)
         self.seeds = np.tile(np.arange(n), len(self.s.targets))
-        once = np.unique(self.targets)
-        self.probe_runs = (once, np.zeros(once.size, dtype=int))
 
     # --- trials ---
     def evaluate(self, values: dict, stage: str, probe: tuple = ('nominal', 0, 1.0)) -> Trial:
@@ -275,14 +273,12 @@ class Tuner:
         name, delay, scale = probe
         cfg = with_values(self.base, values)
         scores, worst, vib, steady, freq, trips, per_rate = [], 0.0, [], [], 0.0, 0, {}
-        # the margin probes ask stable or not: every target, one run each (the outer
-        # targets alone missed a 6 um vibration at 0.7 mm in the gain probe)
-        if name == 'nominal':
-            targets, seeds = self.targets, self.seeds
-        elif name == 'validation':  # the same runs on other seeds: an unbiased second look
-            targets, seeds = self.targets, self.seeds + VALIDATION_SEED
-        else:
-            targets, seeds = self.probe_runs
+        # the margin probes ask stable or not, on every run of a nominal trial: one run
+        # per target let through sets that trip in 1 of 10 runs with the probe's delay
+        # (the outer targets alone missed a 6 um vibration at 0.7 mm in the gain probe)
+        targets, seeds = self.targets, self.seeds
+        if name == 'validation':  # the same runs on other seeds: an unbiased second look
+            seeds = self.seeds + VALIDATION_SEED
         for rate in self.rates:
             m = self.runner(cfg, rate, targets, seeds, self.s.loop_delay + delay, scale)
             scores.append(float(np.mean(m.max_abs_error)))

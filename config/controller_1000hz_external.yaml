@@ -1,0 +1,302 @@
+# Controller parameters measured by the design procedure of the paper
+# (section 3.2): S from the static x-u staircase (Fig. 5a), C_PV from P1-P2 vs u
+# (Fig. 5b, 13), Compensator D from the amplitude relation (Fig. 8, eq. 3-4).
+# Kp, Ki, Kd, f_d and Ka by its closed-loop trials (steps 2.1 and 3) where
+# provenance.tuning says so. Written by pam_controller calibrate; SI units.
+controller_node:
+  ros__parameters:
+    sample_rate: 1000.0
+    variant: proposed
+    position_min: -0.001
+    position_max: 0.001
+    voltage_limit: 2.0
+    safe_voltage: 0.0
+    encoder_timeout_periods: 20
+    reach_time: 0.6
+    switch_band: 2.0e-06
+    switch_count: 50
+    derivative_cutoff: 300.0
+    acceleration_cutoff: 300.0
+    pid:
+      kp: 1200.0
+      ki: 30000.0
+      kd: 5.0
+    proposed:
+      kp: 2.56
+      ki: 25600000000.0
+      kd: 0.096
+      ka: 44190.0
+    tables:
+      feedforward_position:
+      - -0.001420298
+      - -0.001389383
+      - -0.001342608
+      - -0.001277393
+      - -0.001179651
+      - -0.001041062
+      - -0.0008633754
+      - -0.0006502799
+      - -0.0004319232
+      - -0.0002146322
+      - 2.26e-08
+      - 0.0002143226
+      - 0.0004314661
+      - 0.0006507085
+      - 0.0008640394
+      - 0.001039558
+      - 0.001179489
+      - 0.001276914
+      - 0.001343163
+      - 0.001388272
+      - 0.001419335
+      feedforward_voltage:
+      - -1.0
+      - -0.9
+      - -0.8
+      - -0.7
+      - -0.6
+      - -0.5
+      - -0.4
+      - -0.3
+      - -0.2
+      - -0.1
+      - 0.0
+      - 0.1
+      - 0.2
+      - 0.3
+      - 0.4
+      - 0.5
+      - 0.6
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      cpv_gain: 2.2149e-06
+      compensator_band: 1.0e-07
+      compensator_slope: 401976000.0
+      compensator_step: 1396.3
+      compensator_span: 0.00142
+    design_rates:
+    - 1000.0
+    tracking:
+      velocity_gain: 56.49
+      acceleration_gain: -2.092
+      ka_scale: 1.0
+    answer_delay_tolerance: 1.5
+    provenance:
+      date: '2026-12-18T16:19:24+00:00'
+      source: library simulator (config/plant.yaml)
+      sample_rate_hz: 1000.0
+      plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
+        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
+        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
+        \ 2.0}"
+      fits: "{compensator: {dead_zone_pa: 1396.3413399976216, dead_zone_stderr: 109.01468570759786,\n\
+        \    points: 28, residual_rms_pa: 387.7721313680955, slope_pa_per_m: 401976449.7781887,\n    slope_stderr:\
+        \ 6988694.589383439}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149036436373067e-06,\n\
+        \    points: 21, residual_rms_pa: 39632.09434123066, stderr: 7.179694830562779e-08},\n  feedforward:\
+        \ {hysteresis_m: 3.553720000000002e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0919018548372965,\n\
+        \    points: 13910, r2: 0.939454082956739, velocity_gain_v_per_m_s: 56.488505768485474}}"
+      warnings: none
+      tuning: lowest mean max |e| (0.887 um over 15 runs at 1000 Hz) among 45 stable-checked gain sets;
+        margin met (+1 sample, x1.5) on a loop delay of 0.5 sample; Table 1's gains lacked the margin
+        here and were scaled by 0.8^2 before the search
+      tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
+        \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
+      tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
+        \ 125000.0,\n  loop_delay: 0.5, margin_delay: 1.0, margin_gain: 1.5, max_backoffs: 5, max_steps:\
+        \ 4,\n  max_trials: 100, nyquist_fraction: 0.6, refine_population: 6, refine_range: 4.0,\n  refine_sigma:\
+        \ 0.3465735902799727, refine_trials: 30, residual_factor: 10.0, runs_per_target: 3,\n  stable_limit:\
+        \ 5.0e-06, step_factor: 1.4142135623730951, step_time: 0.2, targets: [\n    -0.001, -0.0005, 0.0003,\
+        \ 0.0007, 0.001], window: [2.2, 4.2]}"
+      tuning_trials: '[{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 1, probe: nominal,
+        proposed.ka: 0.0, proposed.kd: 0.15, proposed.ki: 40000000000.0, proposed.kp: 4.0, residual_hz:
+        8.0, score_um: 33.5867, stable: false, stage: start, steady_um: 32.6667, trips: 1, vibration_um:
+        0.92, worst_um: 490.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 2, probe:
+        nominal, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0, proposed.kp: 3.2, residual_hz:
+        6.5, score_um: 1.1533, stable: true, stage: backoff, steady_um: 0.0135, trips: 0, vibration_um:
+        0.93, worst_um: 1.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 3, probe:
+        extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0, proposed.kp: 3.2,
+        residual_hz: 8.5, score_um: 177.4933, stable: false, stage: margin, steady_um: 176.4439, trips:
+        5, vibration_um: 1.2133, worst_um: 689.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 4, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.12, proposed.ki: 32000000000.0,
+        proposed.kp: 3.2, residual_hz: 4.5, score_um: 846.98, stable: false, stage: margin, steady_um:
+        845.6504, trips: 13, vibration_um: 3.0767, worst_um: 1511.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 5, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 5.0, score_um: 1.1, stable: true, stage: backoff, steady_um: 0.0176,
+        trips: 0, vibration_um: 0.9233, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 6, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 7.0, score_um: 1.3267, stable: true, stage: margin, steady_um:
+        0.0211, trips: 0, vibration_um: 1.1433, worst_um: 1.8}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 7, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 12.5, score_um: 1.1, stable: true, stage: margin, steady_um: 0.0118,
+        trips: 0, vibration_um: 1.0, worst_um: 1.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 8, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 36204000000.0, proposed.kp:
+        3.6204, residual_hz: 7.5, score_um: 1.0867, stable: true, stage: kp, steady_um: 0.0095, trips:
+        0, vibration_um: 0.9333, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 9, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 18102000000.0, proposed.kp:
+        1.8102, residual_hz: 4.5, score_um: 1.2133, stable: true, stage: kp, steady_um: 0.0245, trips:
+        0, vibration_um: 0.9167, worst_um: 1.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 10, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 36204000000.0, proposed.kp:
+        2.56, residual_hz: 6.0, score_um: 1.1533, stable: true, stage: ki, steady_um: 0.0125, trips: 0,
+        vibration_um: 0.97, worst_um: 2.0}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        11, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 18102000000.0, proposed.kp:
+        2.56, residual_hz: 4.5, score_um: 1.1533, stable: true, stage: ki, steady_um: 0.0176, trips: 0,
+        vibration_um: 0.9733, worst_um: 1.7}, {acceleration_cutoff: 50.0, derivative_cutoff: 50.0, index:
+        12, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.096, proposed.ki: 25600000000.0, proposed.kp:
+        2.56, residual_hz: 8.5, score_um: 1.38, stable: true, stage: f_d, steady_um: 0.0165, trips: 0,
+        vibration_um: 1.2167, worst_um: 1.8}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        13, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.13576, proposed.ki: 25600000000.0, proposed.kp:
+        2.56, residual_hz: 5.0, score_um: 1.0067, stable: true, stage: kd, steady_um: 0.0175, trips: 0,
+        vibration_um: 0.7733, worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        14, probe: extra_delay=1, proposed.ka: 0.0, proposed.kd: 0.13576, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 4.5, score_um: 492.0467, stable: false, stage: margin, steady_um:
+        491.349, trips: 12, vibration_um: 1.37, worst_um: 988.9}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 15, probe: gain_scale=1.5, proposed.ka: 0.0, proposed.kd: 0.13576, proposed.ki:
+        25600000000.0, proposed.kp: 2.56, residual_hz: 0.5, score_um: 1048.0667, stable: false, stage:
+        margin, steady_um: 1046.7162, trips: 15, vibration_um: 3.2, worst_um: 1511.1}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 16, probe: nominal, proposed.ka: 0.0, proposed.kd: 0.067882,
+        proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 6.5, score_um: 1.26, stable: true,
+        stage: kd, steady_um: 0.0172, trips: 0, vibration_um: 1.0733, worst_um: 1.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 17, probe: nominal, proposed.ka: 125000.0, proposed.kd:
+        0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 4.5, score_um: 0.8267, stable:
+        true, stage: ka, steady_um: 0.0187, trips: 0, vibration_um: 0.68, worst_um: 1.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 18, probe: extra_delay=1, proposed.ka: 125000.0, proposed.kd:
+        0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 5.5, score_um: 224.18, stable:
+        false, stage: margin, steady_um: 223.1234, trips: 5, vibration_um: 1.1833, worst_um: 990.7}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 19, probe: gain_scale=1.5, proposed.ka: 125000.0, proposed.kd:
+        0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 0.5, score_um: 1047.9467, stable:
+        false, stage: margin, steady_um: 1046.8066, trips: 15, vibration_um: 2.9633, worst_um: 1511.2},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 20, probe: nominal, proposed.ka:
+        62500.0, proposed.kd: 0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 4.5,
+        score_um: 0.9467, stable: true, stage: ka, steady_um: 0.017, trips: 0, vibration_um: 0.75, worst_um:
+        1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 21, probe: extra_delay=1,
+        proposed.ka: 62500.0, proposed.kd: 0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz:
+        6.0, score_um: 1.2867, stable: true, stage: margin, steady_um: 0.0168, trips: 0, vibration_um:
+        1.12, worst_um: 1.9}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 22, probe:
+        gain_scale=1.5, proposed.ka: 62500.0, proposed.kd: 0.096, proposed.ki: 25600000000.0, proposed.kp:
+        2.56, residual_hz: 11.0, score_um: 0.92, stable: true, stage: margin, steady_um: 0.0088, trips:
+        0, vibration_um: 0.8133, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 23, probe: nominal, proposed.ka: 88388.0, proposed.kd: 0.096, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 4.5, score_um: 0.9533, stable: true, stage: ka, steady_um: 0.0172,
+        trips: 0, vibration_um: 0.7733, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 24, probe: nominal, proposed.ka: 44194.0, proposed.kd: 0.096, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 6.5, score_um: 0.8867, stable: true, stage: ka, steady_um: 0.0128,
+        trips: 0, vibration_um: 0.75, worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 25, probe: extra_delay=1, proposed.ka: 44194.0, proposed.kd: 0.096, proposed.ki:
+        25600000000.0, proposed.kp: 2.56, residual_hz: 6.5, score_um: 1.18, stable: true, stage: margin,
+        steady_um: 0.0101, trips: 0, vibration_um: 1.0367, worst_um: 1.7}, {acceleration_cutoff: 300.0,
+        derivative_cutoff: 300.0, index: 26, probe: gain_scale=1.5, proposed.ka: 44194.0, proposed.kd:
+        0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 11.0, score_um: 0.8267, stable:
+        true, stage: margin, steady_um: 0.0066, trips: 0, vibration_um: 0.7233, worst_um: 1.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 27, probe: nominal, proposed.ka: 31250.0, proposed.kd:
+        0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56, residual_hz: 5.0, score_um: 1.12, stable:
+        true, stage: ka, steady_um: 0.0221, trips: 0, vibration_um: 0.8967, worst_um: 1.5}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 28, probe: nominal, proposed.ka: 96080.0, proposed.kd:
+        0.1348, proposed.ki: 29410000000.0, proposed.kp: 4.718, residual_hz: 8.5, score_um: 0.9267, stable:
+        true, stage: cma, steady_um: 0.0152, trips: 0, vibration_um: 0.78, worst_um: 1.1}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 29, probe: nominal, proposed.ka: 41940.0, proposed.kd:
+        0.1334, proposed.ki: 18250000000.0, proposed.kp: 4.89, residual_hz: 8.5, score_um: 0.9067, stable:
+        true, stage: cma, steady_um: 0.0128, trips: 0, vibration_um: 0.7967, worst_um: 1.3}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 30, probe: nominal, proposed.ka: 73160.0, proposed.kd:
+        0.1009, proposed.ki: 29510000000.0, proposed.kp: 2.47, residual_hz: 4.5, score_um: 0.9533, stable:
+        true, stage: cma, steady_um: 0.017, trips: 0, vibration_um: 0.7733, worst_um: 1.2}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 31, probe: nominal, proposed.ka: 49610.0, proposed.kd:
+        0.112, proposed.ki: 26700000000.0, proposed.kp: 3.333, residual_hz: 6.5, score_um: 1.04, stable:
+        true, stage: cma, steady_um: 0.0186, trips: 0, vibration_um: 0.87, worst_um: 1.4}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 32, probe: nominal, proposed.ka: 32870.0, proposed.kd:
+        0.107, proposed.ki: 23840000000.0, proposed.kp: 4.297, residual_hz: 8.5, score_um: 1.0267, stable:
+        true, stage: cma, steady_um: 0.0129, trips: 0, vibration_um: 0.89, worst_um: 1.4}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 33, probe: nominal, proposed.ka: 34170.0, proposed.kd:
+        0.1295, proposed.ki: 32110000000.0, proposed.kp: 1.057, residual_hz: 4.5, score_um: 0.9733, stable:
+        true, stage: cma, steady_um: 0.0206, trips: 0, vibration_um: 0.7267, worst_um: 1.3}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 34, probe: nominal, proposed.ka: 33170.0, proposed.kd:
+        0.1728, proposed.ki: 39690000000.0, proposed.kp: 7.277, residual_hz: 15.0, score_um: 33.6333,
+        stable: false, stage: cma, steady_um: 32.6651, trips: 1, vibration_um: 0.8833, worst_um: 490.7},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 35, probe: nominal, proposed.ka:
+        43170.0, proposed.kd: 0.0686, proposed.ki: 23320000000.0, proposed.kp: 6.416, residual_hz: 9.5,
+        score_um: 1.06, stable: true, stage: cma, steady_um: 0.0113, trips: 0, vibration_um: 0.9733, worst_um:
+        1.5}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 36, probe: nominal, proposed.ka:
+        52830.0, proposed.kd: 0.2526, proposed.ki: 25170000000.0, proposed.kp: 3.061, residual_hz: 0.5,
+        score_um: 690.1, stable: false, stage: cma, steady_um: 689.5557, trips: 15, vibration_um: 1.4367,
+        worst_um: 990.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 37, probe: nominal,
+        proposed.ka: 43990.0, proposed.kd: 0.0911, proposed.ki: 18600000000.0, proposed.kp: 7.183, residual_hz:
+        11.0, score_um: 0.9, stable: true, stage: cma, steady_um: 0.0081, trips: 0, vibration_um: 0.8367,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 38, probe: nominal,
+        proposed.ka: 29940.0, proposed.kd: 0.172, proposed.ki: 20450000000.0, proposed.kp: 1.668, residual_hz:
+        4.0, score_um: 0.9533, stable: true, stage: cma, steady_um: 0.0129, trips: 0, vibration_um: 0.79,
+        worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 39, probe: nominal,
+        proposed.ka: 38520.0, proposed.kd: 0.1489, proposed.ki: 17760000000.0, proposed.kp: 2.98, residual_hz:
+        4.5, score_um: 0.9133, stable: true, stage: cma, steady_um: 0.0183, trips: 0, vibration_um: 0.7333,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 40, probe: nominal,
+        proposed.ka: 24030.0, proposed.kd: 0.1485, proposed.ki: 21500000000.0, proposed.kp: 4.423, residual_hz:
+        7.0, score_um: 1.06, stable: true, stage: cma, steady_um: 0.0174, trips: 0, vibration_um: 0.8633,
+        worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 41, probe: nominal,
+        proposed.ka: 39300.0, proposed.kd: 0.1477, proposed.ki: 17800000000.0, proposed.kp: 3.49, residual_hz:
+        6.5, score_um: 1.0667, stable: true, stage: cma, steady_um: 0.0222, trips: 0, vibration_um: 0.86,
+        worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 42, probe: nominal,
+        proposed.ka: 34570.0, proposed.kd: 0.1042, proposed.ki: 15990000000.0, proposed.kp: 6.015, residual_hz:
+        9.5, score_um: 1.0, stable: true, stage: cma, steady_um: 0.0173, trips: 0, vibration_um: 0.8767,
+        worst_um: 1.5}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 43, probe: nominal,
+        proposed.ka: 34650.0, proposed.kd: 0.1715, proposed.ki: 12500000000.0, proposed.kp: 8.816, residual_hz:
+        17.0, score_um: 0.96, stable: true, stage: cma, steady_um: 0.0608, trips: 0, vibration_um: 0.8667,
+        worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 44, probe: nominal,
+        proposed.ka: 25150.0, proposed.kd: 0.09885, proposed.ki: 13250000000.0, proposed.kp: 3.949, residual_hz:
+        6.5, score_um: 1.06, stable: true, stage: cma, steady_um: 0.0236, trips: 0, vibration_um: 0.8867,
+        worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 45, probe: nominal,
+        proposed.ka: 44290.0, proposed.kd: 0.1356, proposed.ki: 25860000000.0, proposed.kp: 4.925, residual_hz:
+        7.0, score_um: 0.9, stable: true, stage: cma, steady_um: 0.0116, trips: 0, vibration_um: 0.75,
+        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 46, probe: nominal,
+        proposed.ka: 41010.0, proposed.kd: 0.1395, proposed.ki: 27520000000.0, proposed.kp: 10.01, residual_hz:
+        17.5, score_um: 0.8533, stable: true, stage: cma, steady_um: 0.007, trips: 0, vibration_um: 0.7933,
+        worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 47, probe: nominal,
+        proposed.ka: 32370.0, proposed.kd: 0.1764, proposed.ki: 21750000000.0, proposed.kp: 5.357, residual_hz:
+        10.0, score_um: 1.0133, stable: true, stage: cma, steady_um: 0.0134, trips: 0, vibration_um: 0.8733,
+        worst_um: 1.3}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 48, probe: nominal,
+        proposed.ka: 51810.0, proposed.kd: 0.246, proposed.ki: 12540000000.0, proposed.kp: 7.737, residual_hz:
+        21.5, score_um: 177.2, stable: false, stage: cma, steady_um: 176.4595, trips: 5, vibration_um:
+        0.8433, worst_um: 690.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 49, probe:
+        nominal, proposed.ka: 82280.0, proposed.kd: 0.09863, proposed.ki: 15390000000.0, proposed.kp:
+        6.59, residual_hz: 8.5, score_um: 0.92, stable: true, stage: cma, steady_um: 0.0175, trips: 0,
+        vibration_um: 0.7533, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index:
+        50, probe: nominal, proposed.ka: 38570.0, proposed.kd: 0.1301, proposed.ki: 17150000000.0, proposed.kp:
+        2.97, residual_hz: 4.0, score_um: 0.9333, stable: true, stage: cma, steady_um: 0.0246, trips:
+        0, vibration_um: 0.7233, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0,
+        index: 51, probe: nominal, proposed.ka: 51610.0, proposed.kd: 0.1133, proposed.ki: 18950000000.0,
+        proposed.kp: 4.349, residual_hz: 8.5, score_um: 0.98, stable: true, stage: cma, steady_um: 0.0192,
+        trips: 0, vibration_um: 0.78, worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 52, probe: validation, proposed.ka: 41010.0, proposed.kd: 0.1395, proposed.ki: 27520000000.0,
+        proposed.kp: 10.01, residual_hz: 17.0, score_um: 0.7933, stable: true, stage: cma, steady_um:
+        0.0054, trips: 0, vibration_um: 0.7367, worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 53, probe: validation, proposed.ka: 44194.0, proposed.kd: 0.096, proposed.ki: 25600000000.0,
+        proposed.kp: 2.56, residual_hz: 6.0, score_um: 1.0733, stable: true, stage: cma, steady_um: 0.0182,
+        trips: 0, vibration_um: 0.9067, worst_um: 1.7}, {acceleration_cutoff: 300.0, derivative_cutoff:
+        300.0, index: 54, probe: extra_delay=1, proposed.ka: 41010.0, proposed.kd: 0.1395, proposed.ki:
+        27520000000.0, proposed.kp: 10.01, residual_hz: 32.5, score_um: 112.3467, stable: false, stage:
+        margin, steady_um: 111.2305, trips: 3, vibration_um: 1.2267, worst_um: 690.6}, {acceleration_cutoff:
+        300.0, derivative_cutoff: 300.0, index: 55, probe: gain_scale=1.5, proposed.ka: 41010.0, proposed.kd:
+        0.1395, proposed.ki: 27520000000.0, proposed.kp: 10.01, residual_hz: 50.0, score_um: 316.6467,
+        stable: false, stage: margin, steady_um: 315.7539, trips: 6, vibration_um: 1.52, worst_um: 1041.2},
+        {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 56, probe: nominal, proposed.ka:
+        55540.0, proposed.kd: 0.0839, proposed.ki: 9664000000.0, proposed.kp: 5.45, residual_hz: 8.5,
+        score_um: 0.9533, stable: true, stage: cma, steady_um: 0.0151, trips: 0, vibration_um: 0.8, worst_um:
+        1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 57, probe: nominal, proposed.ka:
+        51100.0, proposed.kd: 0.2541, proposed.ki: 16910000000.0, proposed.kp: 5.826, residual_hz: 0.5,
+        score_um: 689.86, stable: false, stage: cma, steady_um: 689.3875, trips: 15, vibration_um: 1.5133,
+        worst_um: 990.6}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 58, probe: nominal,
+        proposed.ka: 43370.0, proposed.kd: 0.05756, proposed.ki: 13510000000.0, proposed.kp: 4.429, residual_hz:
+        8.0, score_um: 1.02, stable: true, stage: cma, steady_um: 0.015, trips: 0, vibration_um: 0.8433,
+        worst_um: 1.7}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 59, probe: nominal,
+        proposed.ka: 107000.0, proposed.kd: 0.1176, proposed.ki: 6608000000.0, proposed.kp: 4.723, residual_hz:
+        8.0, score_um: 0.88, stable: true, stage: cma, steady_um: 0.06, trips: 0, vibration_um: 0.6167,
+        worst_um: 1.2}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 60, probe: nominal,
+        proposed.ka: 48020.0, proposed.kd: 0.07624, proposed.ki: 10080000000.0, proposed.kp: 7.123, residual_hz:
+        10.5, score_um: 0.9733, stable: true, stage: cma, steady_um: 0.0733, trips: 0, vibration_um: 0.8533,
+        worst_um: 1.4}, {acceleration_cutoff: 300.0, derivative_cutoff: 300.0, index: 61, probe: nominal,
+        proposed.ka: 83070.0, proposed.kd: 0.1442, proposed.ki: 12240000000.0, proposed.kp: 5.985, residual_hz:
+        10.0, score_um: 0.9133, stable: true, stage: cma, steady_um: 0.0167, trips: 0, vibration_um: 0.7667,
+        worst_um: 1.3}]'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 5.56 um; tracking trial ka_scale=0.5: worst
+        RMS 5.52 um; tracking trial ka_scale=0.25: worst RMS 5.55 um; tracking trial ka_scale=0: worst
+        RMS 28.01 um'
