@@ -97,7 +97,8 @@ CONTROLLER_SCHEMA = Schema(
             1.0,
             'samples',
             'the constant answer delay this design was checked stable at (the design '
-            "procedure's loop delay plus its delay margin; the shipped designs: 0 + 1); "
+            "procedure's loop delay plus its delay margin: 0 + 1 for the hosted designs, "
+            '0.5 + 1 for controller_1000hz_external.yaml); '
             'real time: a warning and a WARN diagnostic when the p99 of the measured '
             'answer delay (EncoderSample.applied_sequence) reaches it',
             0.0,
