@@ -79,6 +79,16 @@ CALIBRATE_SCHEMA = Schema(
         ),
         Param('trial_runs', int, 1, '', 'runs per target in each trial', 1, 20),
         Param(
+            'max_rig_minutes',
+            float,
+            15.0,
+            'min',
+            'rig time of the closed-loop trials per rate (each trial: the targets x '
+            'trial_runs runs of ~6.2 s with the return home); caps max_trials; 0: no cap',
+            0.0,
+            1000.0,
+        ),
+        Param(
             'refine_trials',
             int,
             12,
@@ -296,8 +306,16 @@ def run(argv):
         )
     hook = None
     if v['tune'] and not stopped and rclpy.ok():
+        # the rig's time bounds the trials: max_rig_minutes per rate (0: max_trials only)
+        budget = v['max_trials']
+        if v['max_rig_minutes'] > 0:
+            one = TuningSettings(
+                runs_per_target=v['trial_runs'],
+                targets=tuple(float(t) for t in v['trial_targets']),
+            ).rig_seconds(1)
+            budget = max(3, min(budget, int(v['max_rig_minutes'] * 60.0 // one)))
         settings = TuningSettings(
-            max_trials=v['max_trials'],
+            max_trials=budget,
             runs_per_target=v['trial_runs'],
             refine_trials=v['refine_trials'],
             targets=tuple(float(t) for t in v['trial_targets']),

@@ -598,6 +598,8 @@ def make_tuning_hook(
             f'(on a rig ~{settings.rig_seconds(settings.max_trials) / 60:.0f} min per rate)'
         )
         result = Tuner(base, runner, rates, settings, progress).run()
+        rig_minutes = settings.rig_seconds(len(result.trials)) / 60.0
+        progress(f'tuning: {len(result.trials)} trials, on a rig ~{rig_minutes:.1f} min per rate')
         values = tuned_parameters(result)
         tracking_lines = []
         if tracking_runner is not None:
@@ -617,6 +619,7 @@ def make_tuning_hook(
         trials = [t.record() for t in result.trials]
         provenance = dict(
             tuning=result.reason,
+            tuning_rig_minutes=round(rig_minutes, 1),
             tuning_start=yaml.safe_dump(result.start, default_flow_style=True).strip(),
             tuning_settings=yaml.safe_dump(
                 {k: list(v) if isinstance(v, tuple) else v for k, v in vars(settings).items()},
