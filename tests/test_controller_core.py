@@ -287,3 +287,39 @@ def test_the_answer_delay_is_measured_against_what_the_design_tolerates():
     slow.add(5, 0)  # nothing of ours applied yet: not a lag
     slow.add(5, 7)  # a restarted source: not a lag
     assert slow.n == 0
+
+
+def test_samples_a_realtime_reader_missed_are_stepped_so_the_law_keeps_the_sources_clock():
+    """controller_node in real time reads the newest sample only; after a burst it
+    sees one sample in five. Told how many it missed, the loop steps them first
+    (position interpolated, not answered): its reference stays on the source's
+    clock and its velocity estimate on the mover's speed. Without that, the ramp's
+    reference falls behind the mover, a fifth of the source's pace, and the loop
+    trips on its following error, as every tracking case through the topics did."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.loop import ControllerLoop
+    from pam_controller.trajectory import TrajectorySpec
+
+    period, speed = 1e-3, 1e-3  # 1 kHz, a 1 mm/s ramp
+
+    def ramp(told):
+        loop = ControllerLoop(load_config(default_config_file(1000.0)), period)
+        spec = TrajectorySpec('ramp', end_position=0.8e-3, max_velocity=speed)
+        run = loop.make_run(spec, 0.0)
+        loop.start_trajectory(run)
+        for k in range(0, 400, 5):  # the reader sees every fifth sample
+            x = run.ref.x[min(k, run.ref.x.size - 1)]  # the mover on its reference
+            loop.on_sample(k * 1_000_000, x, 4 if (told and k) else 0)
+        return loop, run
+
+    loop, run = ramp(told=True)
+    assert run.k == 396  # every source sample from the first seen to the last
+    assert loop.stats['replayed_samples'] == 79 * 4
+    assert loop.stats['samples_answered'] == 80
+    v = loop.ctrl.state[core.K_V_FILT]
+    assert abs(v - speed) < 0.1 * speed, v
+    assert loop.ctrl.phase != core.PHASE_FAULT
+    # not told, its reference lags the mover by more and more: the following-error trip
+    blind, _ = ramp(told=False)
+    assert blind.ctrl.phase == core.PHASE_FAULT
+    assert 'following error' in blind.message, blind.message

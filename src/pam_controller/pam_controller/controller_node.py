@@ -114,6 +114,7 @@ class ControllerNode(Node):
         self.encoder_gaps = 0
         self.gap_at = None
         self.last_sample_wall = None
+        self.last_sequence = None  # of the last sample answered
         self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
         # real time: how late the answers act, against what the design tolerates
         self.answer_delay = AnswerDelay(values['answer_delay_tolerance'], round(self.sample_rate))
@@ -133,7 +134,12 @@ class ControllerNode(Node):
     def on_sample(self, msg: EncoderSample):
         if self.path is not None:
             self.ui.drain()  # what users sent since the last sample, in this thread
-        u = self.loop.on_sample(ns_of(msg.header.stamp), msg.position)
+        # real time reads the newest sample only: the ones it never saw since the last
+        # are stepped first (ControllerLoop.on_sample), so the law keeps the source's clock
+        missed = 0
+        if self.path is not None and self.last_sequence is not None:
+            missed = max(0, msg.sequence - self.last_sequence - 1)
+        u = self.loop.on_sample(ns_of(msg.header.stamp), msg.position, missed)
         if u is None:
             return
         if self.loop.ctrl.phase == core.PHASE_FAULT:
@@ -153,6 +159,7 @@ class ControllerNode(Node):
             self.get_logger().error(self.loop.message)
             u = self.loop.ctrl.config.safe_voltage
         self.last_sample_wall = time.monotonic()
+        self.last_sequence = msg.sequence
         cmd = ValveCommand(
             voltage=u,
             answered_stamp=msg.header.stamp,

@@ -18,6 +18,10 @@ from .goals import GoalResult, GoalTracker
 from .targets import TargetSchedule
 from .trajectory import Limits, TrajectoryError, TrajectoryRun, build_reference
 
+# at most this many missed samples are stepped before a sample (1 s at 1 kHz; longer
+# gaps are the encoder watchdog's)
+MAX_REPLAY = 1000
+
 
 class ControllerLoop:
     def __init__(self, config: ControllerConfig, sample_period: float):
@@ -37,6 +41,8 @@ class ControllerLoop:
             recoveries=0,
         )
         self.last_stamp_ns = -1
+        self.last_position: float | None = None
+        self.stats['replayed_samples'] = 0
         self.core_recoveries = 0.0  # the core's count of knock recoveries, as last seen
         # goal results not yet taken by the host (a deque: another thread takes them)
         self.finished: collections.deque[GoalResult] = collections.deque()
@@ -161,13 +167,34 @@ class ControllerLoop:
         self.message = ''
 
     # --- the sample ---
-    def on_sample(self, stamp_ns: int, position: float):
+    def on_sample(self, stamp_ns: int, position: float, missed: int = 0):
         """One encoder sample: the command [V], or None for a stale sample (not
-        newer than the last one), which is counted and not answered."""
+        newer than the last one), which is counted and not answered.
+
+        ``missed``: samples of the source that never reached this loop since the last
+        one (a real-time reader takes the newest only). They are stepped first, at
+        their own stamps, with the position interpolated, and not answered: the
+        filters then see the motion over the gap at its speed (not a jump in one
+        period, which the acceleration feedback turns into a kick), and a reference
+        or a reaching phase stays on the source's clock."""
         if stamp_ns <= self.last_stamp_ns:
             self.stats['stale_samples'] += 1
             return None
+        missed = min(int(missed), MAX_REPLAY) if self.last_position is not None else 0
+        if missed > 0:
+            x0, step_ns = self.last_position, int(round(self.period * 1e9))
+            for i in range(1, missed + 1):
+                self._step(
+                    stamp_ns - (missed + 1 - i) * step_ns,
+                    x0 + (position - x0) * i / (missed + 1),
+                )
+            self.stats['replayed_samples'] += missed
+            self.stats['samples_answered'] -= missed  # stepped, not answered
+        return self._step(stamp_ns, position)
+
+    def _step(self, stamp_ns: int, position: float):
         self.last_stamp_ns = stamp_ns
+        self.last_position = position
         for t in self.schedule.due(stamp_ns):
             self.apply_target(t.position, t.restart)
         run = self.trajectory
