@@ -147,7 +147,9 @@ def driver_diagnostics(ros_node):
     return collect_diagnostics(ros_node, 'pam_driver: board')
 
 
-def wait_board(board, predicate, timeout, what):
+def wait_board(board, predicate, timeout, what, node=None):
+    """Poll the emulated board until ``predicate`` holds; ``node``: spin it meanwhile,
+    so that its timers (a test's live host publishing commands) keep running."""
     deadline = time.monotonic() + timeout
     while True:
         status = board.ask('status')
@@ -155,7 +157,10 @@ def wait_board(board, predicate, timeout, what):
             return status, time.monotonic()
         if time.monotonic() > deadline:
             pytest.fail(f'timed out waiting for the board: {what}; status {status}')
-        time.sleep(0.01)
+        if node is None:
+            time.sleep(0.01)
+        else:
+            node.executor_for_test.spin_once(timeout_sec=0.01)
 
 
 def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
@@ -250,13 +255,17 @@ def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(
     ros_node.create_timer(0.005, lambda: pub.publish(ValveCommand(voltage=0.1)))  # a live host
     spin_until(ros_node, lambda: diag.get('safe') == 'False', 60, 'the driver to drive the valve')
     wait_board(
-        board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'commanded'
+        board,
+        lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3,
+        10,
+        'commanded',
+        node=ros_node,
     )
     before = int(diag[counter])
     t0 = time.monotonic()
     board.ask(f'{fault} 0.6')
     # safe within the watchdog time (0.1 s) plus the detection of the fault
-    status, t_safe = wait_board(board, lambda s: s['safe'], 2.0, 'the safe state')
+    status, t_safe = wait_board(board, lambda s: s['safe'], 2.0, 'the safe state', ros_node)
     assert status['valve_voltage'] == 0.0
     detected_after = t_safe - t0
     spin_until(
@@ -264,7 +273,11 @@ def test_each_fault_is_counted_puts_the_valve_safe_and_is_recovered(
     )
     # recovery: the fault ends after 0.6 s, the board is commanded again
     wait_board(
-        board, lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3, 10, 'recovery'
+        board,
+        lambda s: not s['safe'] and abs(s['valve_voltage'] - 0.1) < 1e-3,
+        10,
+        'recovery',
+        node=ros_node,  # the live host goes on publishing while the board recovers
     )
     print(
         f'fault table at {rate:g} Hz: {fault}: safe after {detected_after * 1e3:.0f} ms, '
