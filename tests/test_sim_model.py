@@ -221,19 +221,23 @@ def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params
 
     rate, target, x0, n, step = 1000.0, 0.3e-3, 1.0e-6, 1500, 200
     config = load_config(default_config_file(rate))
-    offline = run_positioning(
-        params,
-        config,
-        np.array([target]),
-        np.array([5]),
-        sample_rate=rate,
-        duration=n / rate,
-        step_time=step / rate,
-        window=(1.0, n / rate),
-        start_position=x0,
-        trace_decimate=1,
-        extra_delay=late,
-    )
+
+    def library(delay):
+        """The offline batch's measured positions of the same run, every sample."""
+        return run_positioning(
+            params,
+            config,
+            np.array([target]),
+            np.array([5]),
+            sample_rate=rate,
+            duration=n / rate,
+            step_time=step / rate,
+            window=(1.0, n / rate),
+            start_position=x0,
+            trace_decimate=1,
+            extra_delay=delay,
+        ).traces[0, :, 1]
+
     sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000)
     law = Controller(config, 1.0 / rate)
     law.set_target(x0)
@@ -245,18 +249,7 @@ def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params
         x = sim.counts * params.encoder_resolution
         measured.append(x)
         sim.take_command(law.step(x), late)
-    assert np.array_equal(np.array(measured), offline.traces[0, :, 1])
+    offline = library(late)
+    assert np.array_equal(np.array(measured), offline)
     if late:  # and it is not the answer within the sample
-        on_time = run_positioning(
-            params,
-            config,
-            np.array([target]),
-            np.array([5]),
-            sample_rate=rate,
-            duration=n / rate,
-            step_time=step / rate,
-            window=(1.0, n / rate),
-            start_position=x0,
-            trace_decimate=1,
-        )
-        assert not np.array_equal(on_time.traces[0, :, 1], offline.traces[0, :, 1])
+        assert not np.array_equal(library(0.0), offline)
