@@ -14,6 +14,7 @@ library simulator: ``make calibrate`` (pam_experiments.cli.calibrate).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 import threading
@@ -306,22 +307,17 @@ def run(argv):
         )
     hook = None
     if v['tune'] and not stopped and rclpy.ok():
-        # the rig's time bounds the trials: max_rig_minutes per rate (0: max_trials only)
-        budget = v['max_trials']
-        if v['max_rig_minutes'] > 0:
-            one = TuningSettings(
-                runs_per_target=v['trial_runs'],
-                targets=tuple(float(t) for t in v['trial_targets']),
-            ).rig_seconds(1)
-            budget = max(3, min(budget, int(v['max_rig_minutes'] * 60.0 // one)))
         settings = TuningSettings(
-            max_trials=budget,
+            max_trials=v['max_trials'],
             runs_per_target=v['trial_runs'],
             refine_trials=v['refine_trials'],
             targets=tuple(float(t) for t in v['trial_targets']),
             margin_delay=v['margin_delay'],
             margin_gain=v['margin_gain'],
         )
+        if v['max_rig_minutes'] > 0:  # the rig's time bounds the trials, per rate
+            fit = int(v['max_rig_minutes'] * 60.0 // settings.rig_seconds(1))
+            settings = dataclasses.replace(settings, max_trials=max(3, min(v['max_trials'], fit)))
         log = node.get_logger()
         trials = GraphTrials(node, settings)
         hook = make_tuning_hook(

@@ -255,8 +255,7 @@ class Tuner:
         self.progress = progress or (lambda line: None)
         self.trials: list[Trial] = []
         self.cache: dict = {}
-        self.refined: Trial | None = None  # the refinement's best so far
-        self.refine_note = ''
+        self.refine_note = ''  # why the refinement stopped early, if it did
         n = self.s.runs_per_target
         # a rig with a shorter stroke than the trial's targets: the trials inside its range
         wanted = np.array(self.s.targets, dtype=float)
@@ -369,49 +368,47 @@ class Tuner:
             population_size=self.s.refine_population,
         )
         penalty = self.s.stable_limit * 1e6
-        self.refined = best
+        spent = 0
         try:
-            self._refine_generations(optimizer, keys, origin, best, penalty)
+            while spent < self.s.refine_trials:
+                candidates = []
+                for _ in range(optimizer.population_size):
+                    z = optimizer.ask()
+                    values = dict(best.values)
+                    for k, v in zip(keys, origin * np.exp(z), strict=True):
+                        values[k] = float(f'{v:.4g}')  # as the file will hold it
+                    candidates.append((self.evaluate(values, 'cma'), z))
+                    spent += 1
+                ranked = sorted(
+                    (c for c in candidates if c[0].stable), key=lambda c: c[0].score_um
+                )
+                rejected = None
+                if ranked and self.better(ranked[0][0], best, self.s.improvement):
+                    # the best of many noisy trials is partly luck (the winner's curse): it
+                    # must also win on runs it was not chosen on, and keep the margin
+                    challenger = ranked[0][0]
+                    fresh = self.evaluate(challenger.values, 'cma', VALIDATION)
+                    holder = self.evaluate(best.values, 'cma', VALIDATION)
+                    if (
+                        fresh.stable
+                        and self.better(fresh, holder, self.s.improvement)
+                        and self.margin(challenger.values, 'margin')[0]
+                    ):
+                        best = challenger
+                    else:
+                        rejected = challenger
+                told = []
+                for trial, z in candidates:
+                    value = trial.score_um if math.isfinite(trial.score_um) else 1e6
+                    if not trial.stable or trial is rejected:
+                        value = penalty + min(value, 1e6)
+                    told.append((z, value))
+                optimizer.tell(told)
+                if optimizer.should_stop():
+                    break
         except TuningBudget:
             self.refine_note = f'the trial budget ({self.s.max_trials}) ended the refinement'
-        return self.refined
-
-    def _refine_generations(self, optimizer, keys, origin, best, penalty) -> None:
-        spent = 0
-        while spent < self.s.refine_trials:
-            told, candidates = [], []
-            for _ in range(optimizer.population_size):
-                z = optimizer.ask()
-                values = dict(best.values)
-                for k, v in zip(keys, origin * np.exp(z), strict=True):
-                    values[k] = float(f'{v:.4g}')  # as the file will hold it
-                trial = self.evaluate(values, 'cma')
-                spent += 1
-                candidates.append((trial, z))
-            ranked = sorted((c for c in candidates if c[0].stable), key=lambda c: c[0].score_um)
-            rejected = None
-            if ranked and self.better(ranked[0][0], best, self.s.improvement):
-                # the best of many noisy trials is partly luck (the winner's curse): it
-                # must also win on runs it was not chosen on, and keep the margin
-                challenger = ranked[0][0]
-                fresh = self.evaluate(challenger.values, 'cma', VALIDATION)
-                holder = self.evaluate(best.values, 'cma', VALIDATION)
-                if (
-                    fresh.stable
-                    and self.better(fresh, holder, self.s.improvement)
-                    and self.margin(challenger.values, 'margin')[0]
-                ):
-                    best = self.refined = challenger
-                else:
-                    rejected = challenger
-            for trial, z in candidates:
-                value = trial.score_um if math.isfinite(trial.score_um) else 1e6
-                if not trial.stable or trial is rejected:
-                    value = penalty + min(value, 1e6)
-                told.append((z, value))
-            optimizer.tell(told)
-            if optimizer.should_stop():
-                break
+        return best
 
     # --- the procedure ---
     def run(self) -> TuningResult:
