@@ -364,14 +364,22 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     """Real time: the sim's process stopped (SIGSTOP) for 60 ms while the loop
     holds a target, as a loaded 2-core PC stalls a process now and then: the
     controller reports the gap and goes on (no FAULT, the mover still at the
-    target); stopped for 1 s, longer than encoder_fault_time (0.2 s): FAULT
-    with the reason."""
+    target); stopped for longer than encoder_fault_time: FAULT with the reason.
+    encoder_fault_time is 1 s here, not the default 0.2 s, because the stimulus
+    is this test process's own sleep, which on a loaded CI machine once
+    overslept 60 ms by 250 ms: the behaviour under test is the threshold, not
+    its default."""
     import signal
 
     sim = processes.start(
         'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
     )
-    processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    processes.start(
+        'controller',
+        ros2run(
+            'pam_controller', 'controller_node', '--ros-args', '-p', 'encoder_fault_time:=1.0'
+        ),
+    )
     diag = collect_diagnostics(ros_node, 'pam_controller: loop')
     states, pub = controller_probe(ros_node, 'the loop')
     pub.publish(PositionTarget(position=0.3e-3))
@@ -384,24 +392,32 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
         'the settled target',
     )
 
-    def stall(seconds):
+    def stall(seconds) -> float:
+        """Stop the sim's process for about ``seconds``; the time it actually stood still."""
+        start = time.monotonic()
         os.killpg(sim.pid, signal.SIGSTOP)
         try:
             time.sleep(seconds)  # the stimulus: how long the host stands still
         finally:
             os.killpg(sim.pid, signal.SIGCONT)
+        return time.monotonic() - start
 
-    stall(0.06)
-    spin_until(ros_node, lambda: int(diag.get('encoder_gaps', 0)) >= 1, 10, 'the gap counted')
+    gaps_before = int(diag.get('encoder_gaps', 0))  # gaps while reaching count too
+    stood = stall(0.06)
+    spin_until(
+        ros_node, lambda: int(diag.get('encoder_gaps', 0)) > gaps_before, 10, 'the gap counted'
+    )
     after = len(states)
     spin_until(ros_node, lambda: len(states) > after + 500, 10, '0.5 s of samples after the gap')
-    assert states[-1].phase == ControllerState.PHASE_FOLLOWING, states[-1].message
+    assert states[-1].phase == ControllerState.PHASE_FOLLOWING, (
+        f'{states[-1].message} (the sim stood still {stood * 1e3:.0f} ms)'
+    )
     assert abs(states[-1].error) < 20e-6, states[-1].error
     assert 'ridden out' in processes.output('controller')
     # in real time controller_node takes the 1 kHz design made for the topics' delay
     assert 'controller_1000hz_external.yaml' in processes.output('controller')
 
-    stall(1.0)
+    stall(2.0)
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 10, 'FAULT')
     assert 'no encoder sample for' in states[-1].message
     assert 'encoder_fault_time' in states[-1].message
