@@ -36,6 +36,22 @@ def test_protocol_refuses_a_window_outside_the_run():
         Protocol(runs_per_target=0)
 
 
+def test_the_plant_sweep_refuses_a_bad_grid_naming_what_is_accepted(capsys):
+    from pam_experiments.cli import plant_sweep
+
+    assert plant_sweep.parse_vary(['damping=1000,2000']) == {'damping': [1000.0, 2000.0]}
+    for bad, says in (
+        (['--vary', 'damping'], 'must be KEY=V1,V2'),
+        (['--vary', 'damping=1e3,x'], 'must be numbers'),
+        (['--vary', 'dampin=1'], "accepted: ['mass'"),
+        (['--vary', 'damping=-5'], 'outside its physical range'),
+        (['--runs', '1'], 'at least 2'),
+    ):
+        with pytest.raises(SystemExit):
+            plant_sweep.main(bad)
+        assert says in capsys.readouterr().err, bad
+
+
 def test_sequencer_starts_steps_and_ends_each_run_on_sample_time():
     seq = RunSequencer(
         Protocol(

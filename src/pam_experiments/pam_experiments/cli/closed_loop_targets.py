@@ -21,19 +21,8 @@ from pam_common.paper import TABLE2_MEAN_UM as PAPER_MEAN_UM
 from pam_common.paper import TABLE2_TARGETS_MM as TARGETS_MM
 from pam_controller.config import default_config_file, load_config
 from pam_experiments.cli_common import parse_overrides
-from pam_experiments.offline.closed_loop import run_positioning
+from pam_experiments.offline.closed_loop import dominant_frequencies, run_positioning
 from pam_sim.params import FRICTION_NAMES, PlantParams
-
-
-def dominant_frequencies(res, window_start=3.0):
-    period = res.sample_period * res.decimate
-    k0 = int(window_start / period)
-    out = []
-    for tr in res.traces:
-        e = tr[k0:, 0] - tr[k0:, 0].mean()
-        spectrum = np.abs(np.fft.rfft(e))
-        out.append(np.fft.rfftfreq(e.size, period)[1 + int(np.argmax(spectrum[1:]))])
-    return np.array(out)
 
 
 def main(argv=None):

@@ -337,3 +337,16 @@ def make_probe(
                 'force, duration, frequency'
             )
     return probe
+
+
+def dominant_frequencies(res, window_start=3.0):
+    """[Hz] the strongest line of each run's true-position error after
+    ``window_start`` s (the residual vibration's frequency), from its traces."""
+    period = res.sample_period * res.decimate
+    k0 = int(window_start / period)
+    out = []
+    for tr in res.traces:
+        e = tr[k0:, 0] - tr[k0:, 0].mean()
+        spectrum = np.abs(np.fft.rfft(e))
+        out.append(np.fft.rfftfreq(e.size, period)[1 + int(np.argmax(spectrum[1:]))])
+    return np.array(out)
