@@ -79,28 +79,33 @@ controller_node:
     design_rates:
     - 10000.0
     tracking:
-      velocity_gain: 56.26
-      acceleration_gain: -2.098
+      velocity_gain: 28.75
+      acceleration_gain: 0.1494
       ka_scale: 0.5
+      creep_gain: 219.1
+      creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T16:15:33+00:00'
+      date: '2026-12-18T19:09:10+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 10000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
-        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
-        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
-        \ 2.0}"
+        \ 0.4], [2.0, 0.4], [3.0, 0.4], [5.0, 0.4], [8.0, 0.4], [12.0, 0.4], [20.0,\n      0.4]], position_limit:\
+        \ 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03, 0.05],\n  sine_duration: 2.0, sine_frequencies:\
+        \ [5.0, 10.0], sine_offsets: [-0.5, 0.0, 0.5],\n  step: 0.1, voltage_limit: 2.0}"
       fits: "{compensator: {dead_zone_pa: 1407.206172342197, dead_zone_stderr: 110.16951081762437,\n \
         \   points: 28, residual_rms_pa: 392.0277079360668, slope_pa_per_m: 401630000.6651887,\n    slope_stderr:\
         \ 7060936.57342364}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149198902308716e-06,\n\
         \    points: 21, residual_rms_pa: 39632.10555694362, stderr: 7.179802190709976e-08},\n  feedforward:\
         \ {hysteresis_m: 3.551334000000001e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0978315911527226,\n\
-        \    points: 139100, r2: 0.9385403736002753, velocity_gain_v_per_m_s: 56.25684588334566}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: 0.1493567951312187,\n\
+        \    creep_gain_v_per_m: 219.09122762483585, creep_time_s: 0.2, frequencies_hz: [0.25,\n     \
+        \ 0.5, 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0], points: 186459, r2: 0.994810591432481,\n    velocity_gain_v_per_m_s:\
+        \ 28.753050865842592}}"
       warnings: none
       tuning: lowest mean max |e| (0.420 um over 15 runs at 10000 Hz) among 41 stable-checked gain sets;
         margin met (+1 sample, x1.5); the CMA-ES refinement took the mean from 0.447 to 0.420 um
+      tuning_rig_minutes: '97.7'
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
@@ -299,6 +304,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 63, probe: validation, proposed.ka: 375300.0, proposed.kd:
         0.1446, proposed.ki: 34300000000.0, proposed.kp: 5.658, residual_hz: 208.0, score_um: 0.6867,
         stable: false, stage: cma, steady_um: 0.0274, trips: 0, vibration_um: 0.5967, worst_um: 6.4}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 10.08 um; tracking trial ka_scale=0.5: worst
-        RMS 2.68 um; tracking trial ka_scale=0.25: worst RMS 2.85 um; tracking trial ka_scale=0: worst
-        RMS 17.31 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 9.10 um; tracking trial ka_scale=0.5: worst
+        RMS 1.46 um; tracking trial ka_scale=0.25: worst RMS 1.67 um; tracking trial ka_scale=0: worst
+        RMS 16.03 um'

@@ -79,29 +79,34 @@ controller_node:
     design_rates:
     - 1000.0
     tracking:
-      velocity_gain: 56.49
-      acceleration_gain: -2.092
+      velocity_gain: 28.79
+      acceleration_gain: 0.1619
       ka_scale: 1.0
+      creep_gain: 220.4
+      creep_time: 0.2
     answer_delay_tolerance: 1.5
     provenance:
-      date: '2026-12-18T16:19:24+00:00'
+      date: '2026-12-18T19:13:07+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 1000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
-        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
-        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
-        \ 2.0}"
+        \ 0.4], [2.0, 0.4], [3.0, 0.4], [5.0, 0.4], [8.0, 0.4], [12.0, 0.4], [20.0,\n      0.4]], position_limit:\
+        \ 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03, 0.05],\n  sine_duration: 2.0, sine_frequencies:\
+        \ [5.0, 10.0], sine_offsets: [-0.5, 0.0, 0.5],\n  step: 0.1, voltage_limit: 2.0}"
       fits: "{compensator: {dead_zone_pa: 1396.3413399976216, dead_zone_stderr: 109.01468570759786,\n\
         \    points: 28, residual_rms_pa: 387.7721313680955, slope_pa_per_m: 401976449.7781887,\n    slope_stderr:\
         \ 6988694.589383439}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149036436373067e-06,\n\
         \    points: 21, residual_rms_pa: 39632.09434123066, stderr: 7.179694830562779e-08},\n  feedforward:\
         \ {hysteresis_m: 3.553720000000002e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0919018548372965,\n\
-        \    points: 13910, r2: 0.939454082956739, velocity_gain_v_per_m_s: 56.488505768485474}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: 0.1619134478736619,\n\
+        \    creep_gain_v_per_m: 220.41847374522612, creep_time_s: 0.2, frequencies_hz: [0.25,\n     \
+        \ 0.5, 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0], points: 18642, r2: 0.9943111626557947,\n    velocity_gain_v_per_m_s:\
+        \ 28.78664307437418}}"
       warnings: none
       tuning: lowest mean max |e| (0.887 um over 15 runs at 1000 Hz) among 45 stable-checked gain sets;
         margin met (+1 sample, x1.5) on a loop delay of 0.5 sample; Table 1's gains lacked the margin
         here and were scaled by 0.8^2 before the search
+      tuning_rig_minutes: '94.5'
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
@@ -297,6 +302,6 @@ controller_node:
         proposed.ka: 83070.0, proposed.kd: 0.1442, proposed.ki: 12240000000.0, proposed.kp: 5.985, residual_hz:
         10.0, score_um: 0.9133, stable: true, stage: cma, steady_um: 0.0167, trips: 0, vibration_um: 0.7667,
         worst_um: 1.3}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 5.56 um; tracking trial ka_scale=0.5: worst
-        RMS 5.52 um; tracking trial ka_scale=0.25: worst RMS 5.55 um; tracking trial ka_scale=0: worst
-        RMS 28.01 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 2.74 um; tracking trial ka_scale=0.5: worst
+        RMS 2.82 um; tracking trial ka_scale=0.25: worst RMS 3.00 um; tracking trial ka_scale=0: worst
+        RMS 3.44 um'

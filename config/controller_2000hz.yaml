@@ -79,28 +79,33 @@ controller_node:
     design_rates:
     - 2000.0
     tracking:
-      velocity_gain: 56.39
-      acceleration_gain: -2.092
-      ka_scale: 0.25
+      velocity_gain: 28.77
+      acceleration_gain: 0.1548
+      ka_scale: 0.5
+      creep_gain: 219.7
+      creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T16:19:11+00:00'
+      date: '2026-12-18T19:10:11+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 2000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
-        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
-        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
-        \ 2.0}"
+        \ 0.4], [2.0, 0.4], [3.0, 0.4], [5.0, 0.4], [8.0, 0.4], [12.0, 0.4], [20.0,\n      0.4]], position_limit:\
+        \ 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03, 0.05],\n  sine_duration: 2.0, sine_frequencies:\
+        \ [5.0, 10.0], sine_offsets: [-0.5, 0.0, 0.5],\n  step: 0.1, voltage_limit: 2.0}"
       fits: "{compensator: {dead_zone_pa: 1403.450036021588, dead_zone_stderr: 109.68359896019014,\n \
         \   points: 28, residual_rms_pa: 390.33368119951183, slope_pa_per_m: 401514343.27913547,\n   \
         \ slope_stderr: 7030475.089867126}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149409538163987e-06,\n\
         \    points: 21, residual_rms_pa: 39635.44663848071, stderr: 7.180544035289193e-08},\n  feedforward:\
         \ {hysteresis_m: 3.552360000000005e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.0924936381539507,\n\
-        \    points: 27820, r2: 0.9393703402896965, velocity_gain_v_per_m_s: 56.39152700254334}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: 0.1547731611038934,\n\
+        \    creep_gain_v_per_m: 219.68739556874414, creep_time_s: 0.2, frequencies_hz: [0.25,\n     \
+        \ 0.5, 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0], points: 37291, r2: 0.9945814390365098,\n    velocity_gain_v_per_m_s:\
+        \ 28.765399673262976}}"
       warnings: none
       tuning: lowest mean max |e| (0.527 um over 15 runs at 2000 Hz) among 42 stable-checked gain sets;
         margin met (+1 sample, x1.5)
+      tuning_rig_minutes: '108.5'
       tuning_start: "{acceleration_cutoff: 300.0, derivative_cutoff: 300.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
@@ -325,6 +330,6 @@ controller_node:
         190100.0, proposed.kd: 0.2647, proposed.ki: 22340000000.0, proposed.kp: 4.908, residual_hz: 0.5,
         score_um: 1048.1533, stable: false, stage: margin, steady_um: 1046.4275, trips: 15, vibration_um:
         4.3833, worst_um: 1511.2}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 26.63 um; tracking trial ka_scale=0.5: worst
-        RMS 4.64 um; tracking trial ka_scale=0.25: worst RMS 4.50 um; tracking trial ka_scale=0: worst
-        RMS 19.55 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 26.62 um; tracking trial ka_scale=0.5: worst
+        RMS 1.82 um; tracking trial ka_scale=0.25: worst RMS 2.02 um; tracking trial ka_scale=0: worst
+        RMS 3.06 um'

@@ -79,29 +79,34 @@ controller_node:
     design_rates:
     - 500.0
     tracking:
-      velocity_gain: 56.9
-      acceleration_gain: -2.15
-      ka_scale: 0.0
+      velocity_gain: 28.85
+      acceleration_gain: 0.1775
+      ka_scale: 0.5
+      creep_gain: 221.8
+      creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T16:19:10+00:00'
+      date: '2026-12-18T19:12:14+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 500.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
-        \ 0.4]], position_limit: 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03,\n    0.05], sine_duration:\
-        \ 2.0, sine_frequencies: [5.0, 10.0], sine_offsets: [-0.5,\n    0.0, 0.5], step: 0.1, voltage_limit:\
-        \ 2.0}"
+        \ 0.4], [2.0, 0.4], [3.0, 0.4], [5.0, 0.4], [8.0, 0.4], [12.0, 0.4], [20.0,\n      0.4]], position_limit:\
+        \ 0.002, sine_amplitudes: [0.005, 0.01, 0.02, 0.03, 0.05],\n  sine_duration: 2.0, sine_frequencies:\
+        \ [5.0, 10.0], sine_offsets: [-0.5, 0.0, 0.5],\n  step: 0.1, voltage_limit: 2.0}"
       fits: "{compensator: {dead_zone_pa: 1397.24753147694, dead_zone_stderr: 106.6290313804131,\n   \
         \ points: 28, residual_rms_pa: 379.42695419433466, slope_pa_per_m: 402218995.5424972,\n    slope_stderr:\
         \ 6838067.657302921}, cpv: {fit_range_v: [-1.0, 1.0], gain_v_per_pa: 2.2149807119479607e-06,\n\
         \    points: 21, residual_rms_pa: 39627.73329371381, stderr: 7.179404382750881e-08},\n  feedforward:\
         \ {hysteresis_m: 3.5563600000000027e-05, monotone_violation_m: 0.0, points: 21,\n    saturated_above_v:\
-        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: -2.1504479253609348,\n\
-        \    points: 6952, r2: 0.9439999268806221, velocity_gain_v_per_m_s: 56.90342459609069}}"
+        \ 1.1, saturated_below_v: -1.1}, motion: {acceleration_gain_v_per_m_s2: 0.17746566509492112,\n\
+        \    creep_gain_v_per_m: 221.8463793406518, creep_time_s: 0.2, frequencies_hz: [0.25,\n      0.5,\
+        \ 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0], points: 9316, r2: 0.9938142148918491,\n    velocity_gain_v_per_m_s:\
+        \ 28.847686472564213}}"
       warnings: none
       tuning: lowest mean max |e| (0.860 um over 15 runs at 500 Hz) among 46 stable-checked gain sets;
         margin met (+1 sample, x1.5); Table 1's gains lacked the margin here and were scaled by 0.8^3
         before the search
+      tuning_rig_minutes: '89.9'
       tuning_start: "{acceleration_cutoff: 150.0, derivative_cutoff: 150.0, proposed.ka: 0.0, proposed.kd:\
         \ 0.15,\n  proposed.ki: 40000000000.0, proposed.kp: 4.0}"
       tuning_settings: "{backoff: 0.8, cutoff_floor: 20.0, duration: 4.2, improvement: 0.02, ka_reference:\
@@ -286,6 +291,6 @@ controller_node:
         150.0, index: 58, probe: nominal, proposed.ka: 117700.0, proposed.kd: 0.04754, proposed.ki: 5672000000.0,
         proposed.kp: 1.627, residual_hz: 3.5, score_um: 0.9133, stable: true, stage: cma, steady_um: 0.0353,
         trips: 0, vibration_um: 0.7333, worst_um: 1.5}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 350.07 um, 3 trips; tracking trial ka_scale=0.5:
-        worst RMS 7.64 um; tracking trial ka_scale=0.25: worst RMS 7.61 um; tracking trial ka_scale=0:
-        worst RMS 7.45 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.85 um, 3 trips; tracking trial ka_scale=0.5:
+        worst RMS 3.18 um; tracking trial ka_scale=0.25: worst RMS 3.17 um; tracking trial ka_scale=0:
+        worst RMS 3.31 um'

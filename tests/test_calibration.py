@@ -11,6 +11,7 @@ from pam_controller.calibration.fitting import (
     fit_compensator,
     fit_cpv,
     fit_feedforward,
+    fit_motion_feedforward,
     isotonic_increasing,
 )
 from pam_controller.calibration.plan import QUICK, CalibrationPlan, PlanPlayer
@@ -63,6 +64,39 @@ def test_compensator_refuses_sinusoids_that_never_moved_the_mover():
     x = np.array([0.0, 5e-6, 10e-6, 20e-6, 40e-6])
     d = fit_compensator(x, 4e8 * x + 2000.0, 1e-7)
     assert d.slope == pytest.approx(4e8) and d.dead_zone == pytest.approx(2000.0)
+
+
+def test_the_motion_fit_recovers_a_known_valve_to_position_inverse():
+    """A rig whose voltage beyond S is 300 V/m of creep deflection (0.3 s), 30 V/(m/s)
+    and 0.15 V/(m/s^2), measured with a 0.1 um encoder at 10 kHz over the plan's
+    sinusoids: the fit gives those back, and the creep time from its grid."""
+    rate, kc, tau, kv, ka = 1e4, 300.0, 0.3, 30.0, 0.15
+    plan = CalibrationPlan()
+    pole = np.exp(-1.0 / (rate * tau))
+    recordings = []
+    for e in plan.experiments(rate):
+        if e.kind != 'motion':
+            continue
+        w = 2 * np.pi * e.frequency
+        t = np.arange(e.u.size) / rate
+        amp = 0.4 / abs(463.0 + kc * 1j * w * tau / (1 + 1j * w * tau) + kv * 1j * w - ka * w**2)
+        x = amp * np.sin(w * t)
+        slow = np.empty_like(x)
+        acc_slow = 0.0
+        for i, xi in enumerate(x):  # the controller's own low-pass, from rest at 0
+            acc_slow = pole * acc_slow + (1 - pole) * xi
+            slow[i] = acc_slow
+        u = 463.0 * x + kc * (x - slow) + kv * amp * w * np.cos(w * t) - ka * w**2 * x
+        recordings.append((rate, u, np.round(x / 1e-7) * 1e-7, e.frequency))
+    fit = fit_motion_feedforward(recordings, lambda x: 463.0 * x)
+    assert fit.creep_time == tau
+    assert fit.creep_gain == pytest.approx(kc, rel=0.05)
+    assert fit.velocity_gain == pytest.approx(kv, rel=0.05)
+    assert fit.acceleration_gain == pytest.approx(ka, rel=0.05)
+    assert fit.r2 > 0.99 and not fit.warnings
+    assert fit.frequencies == tuple(f for f, _ in plan.motion_sines)
+    with pytest.raises(FitError, match='no motion sinusoid'):
+        fit_motion_feedforward([], lambda x: x)
 
 
 def test_a_plan_beyond_its_voltage_limit_is_refused():

@@ -323,3 +323,41 @@ def test_samples_a_realtime_reader_missed_are_stepped_so_the_law_keeps_the_sourc
     blind, _ = ramp(told=False)
     assert blind.ctrl.phase == core.PHASE_FAULT
     assert 'following error' in blind.message, blind.message
+
+
+def test_the_creep_feed_forward_follows_the_reference_and_decays_after_it_without_a_knock():
+    """While tracking, the feed-forward carries Kc (x_ref - x_slow): a move asks the
+    valve for more than S while the rubber has not relaxed. At the end of the move
+    that share does not drop at once (it would knock the mover by Kc / S' times the
+    deflection); it decays with the creep time, to S(x_r) alone."""
+    import dataclasses
+
+    base = load_config(default_config_file())
+    cfg = dataclasses.replace(
+        base,
+        tracking=dataclasses.replace(
+            base.tracking, velocity_gain=0.0, acceleration_gain=0.0, creep_gain=200.0,
+            creep_time=0.2,
+        ),
+    )  # fmt: skip
+    ts = 1e-3
+    ctrl = Controller(cfg, ts)
+    ctrl.set_target(0.0)
+    ramp = np.linspace(0.0, 0.3e-3, 301)  # 0.3 mm in 0.3 s
+    ffs = []
+    for x_ref in ramp:
+        ctrl.track(x_ref, 1e-3, 0.0)
+        ctrl.step(x_ref)
+        ffs.append(ctrl.parts()['voltage_feedforward'] - cfg.feedforward(x_ref))
+    # x_slow lags a ramp by about its time constant: Kc v tau at the end
+    assert ffs[-1] == pytest.approx(200.0 * 1e-3 * 0.2 * (1 - np.exp(-0.3 / 0.2)), rel=0.05)
+    ctrl.end_tracking()
+    ctrl.step(0.3e-3)
+    after = ctrl.parts()['voltage_feedforward'] - cfg.feedforward(0.3e-3)
+    assert after == pytest.approx(ffs[-1], rel=0.02)  # no step at the end
+    for _ in range(int(5 * 0.2 / ts)):
+        ctrl.step(0.3e-3)
+    assert abs(ctrl.parts()['voltage_feedforward'] - cfg.feedforward(0.3e-3)) < 0.01 * after
+    # a positioning target takes S alone (the reaching phase and the integrator take the rest)
+    ctrl.set_target(0.1e-3)
+    assert ctrl.parts()['voltage_feedforward'] == pytest.approx(cfg.feedforward(0.1e-3))

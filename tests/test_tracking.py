@@ -20,6 +20,7 @@ from pam_controller.trajectory import (
 )
 from pam_experiments.cli import tracking
 from pam_experiments.offline import tracking as tracking_offline
+from pam_experiments.protocols.tracking import CASES, smooth_random
 from pam_msgs.action import FollowTrajectory
 from pam_msgs.msg import PositionTarget, Trajectory
 from pam_sim.params import PlantParams
@@ -67,12 +68,30 @@ def test_a_sine_away_from_the_mover_gets_a_lead_in():
         (TrajectorySpec('point_to_point', end_position=5e-4, max_velocity=1.0), 0.0,
          "max_velocity 1 m/s exceeds the controller's limit"),
         (TrajectorySpec('spiral'), 0.0, "kind 'spiral' is not one of"),
+        # a step sampled at the speed limit: the cubic between the samples is 1.5x faster
+        (TrajectorySpec('samples', times=(0.0, 1.0, 1.01, 2.0), positions=(0, 0, 1e-4, 1e-4)),
+         0.0, 'between the samples the interpolated velocity reaches 0.015 m/s'),
     ],
 )  # fmt: skip
 def test_bad_trajectories_are_refused_with_the_reason(spec, start, message):
     with pytest.raises(TrajectoryError) as info:
         build_reference(spec, 1000.0, start, LIMITS)
     assert message in str(info.value)
+
+
+def test_a_sampled_trajectory_is_smooth_between_its_samples():
+    """A sine given as samples at 50 Hz: the 10 kHz reference's velocity and
+    acceleration follow the sine's own (straight lines between the samples asked
+    the feed-forward for an acceleration spike at every sample)."""
+    t = np.arange(0.0, 2.0 + 1e-9, 0.02)
+    w, amp = 2 * np.pi * 2.0, 100e-6
+    spec = TrajectorySpec('samples', times=tuple(t), positions=tuple(amp * np.sin(w * t)))
+    ref = build_reference(spec, 10000.0, 0.0, LIMITS)
+    tt = np.arange(ref.x.size) / 10000.0
+    assert np.abs(ref.v - amp * w * np.cos(w * tt)).max() < 0.1 * amp * w
+    # straight lines: spikes of 100x the sine's peak acceleration; PCHIP: within 3x
+    assert np.abs(ref.a).max() < 3.0 * amp * w * w
+    assert np.abs(ref.x).max() <= amp * (1 + 1e-12)  # never beyond the samples
 
 
 def test_a_trajectory_preempts_a_target_and_a_target_preempts_a_trajectory():
@@ -97,7 +116,9 @@ def test_a_trajectory_preempts_a_target_and_a_target_preempts_a_trajectory():
 @pytest.fixture(scope='module')
 def protocol():
     return tracking_offline.run_protocol(
-        PlantParams.default(), 10000.0, cases=['ramp_1mm/s', 'sine_500um_0.5Hz', 'p2p_0.5mm']
+        PlantParams.default(),
+        10000.0,
+        cases=['ramp_1mm/s', 'sine_500um_0.5Hz', 'p2p_0.5mm', 'sine_100um_5Hz', 'multisine_4.7Hz'],
     )
 
 
@@ -184,6 +205,47 @@ def test_the_hosted_controller_follows_a_ramp_through_the_same_action(processes,
     assert r.rms_error < 10e-6 and abs(r.final_error) < 1e-6
 
 
+def test_a_5hz_sine_and_a_multisine_are_tracked_within_5_percent_by_the_dynamic_feed_forward(
+    protocol,
+):
+    """Beyond 1 Hz the valve and pressure dynamics decide: with the inverse
+    identified open loop (0.25-20 Hz) the 100 um 5 Hz sine is followed within 5 %
+    of its amplitude (RMS) at 10 kHz, the multisine to 4.7 Hz within 5 % of its
+    peak, both 3x or more below the PID."""
+    by = {(r.case, r.variant): r for r in protocol}
+    sine, multi = by['sine_100um_5Hz', 'tracking'], by['multisine_4.7Hz', 'tracking']
+    assert sine.rms_um < 0.05 * 100.0, sine.rms_um
+    peak = max(abs(p) for p in CASES['multisine_4.7Hz'].positions) * 1e6
+    assert multi.rms_um < 0.05 * peak, (multi.rms_um, peak)
+    for r in (sine, multi):
+        assert not r.faulted and r.final_um < 1.0
+        assert 3.0 * r.rms_um < by[r.case, 'pid'].rms_um, (r.case, r.rms_um)
+
+
+@pytest.mark.parametrize('seed', range(6))
+def test_random_smooth_trajectories_within_the_limits_are_tracked(seed):
+    """A property over drawn trajectories (seeded; 0.2-5 Hz content, up to 0.5 mm
+    and half the velocity and acceleration limits, from rest back to rest),
+    offline at 10 kHz: no trip, within 5 % of the path's reach (RMS), 3x below the
+    PID, and the hold ends below 1 um."""
+    spec = smooth_random(1000 + seed, reach=0.5e-3, top_frequency=5.0)
+    track, pid = (
+        tracking_offline.run_case(
+            PlantParams.default(),
+            load_config(default_config_file(1e4), variant),
+            f'random_{seed}',
+            spec,
+            1e4,
+            'track',
+        )
+        for variant in ('proposed', 'pid')
+    )
+    reach = max(abs(p) for p in spec.positions) * 1e6
+    assert not track.faulted and track.final_um < 1.0, track.record()
+    assert track.rms_um < 0.05 * reach, (track.rms_um, reach)
+    assert 3.0 * track.rms_um < pid.rms_um, (track.rms_um, pid.rms_um)
+
+
 def test_the_tracking_trials_pick_the_ka_scale_that_does_not_trip():
     from pam_controller.calibration.tuning import tune_tracking
 
@@ -266,9 +328,9 @@ def test_an_answer_delay_reaches_the_tracking_runs_offline():
 
     cfg = load_config(default_config_file(1000.0), 'proposed')
     plant = PlantParams.default()
-    spec = CASES['sine_10um_2Hz']
-    at_once = tracking_offline.run_case(plant, cfg, 'sine_10um_2Hz', spec, 1000.0, 'track')
+    spec = CASES['sine_100um_1Hz']
+    at_once = tracking_offline.run_case(plant, cfg, 'sine_100um_1Hz', spec, 1000.0, 'track')
     late = tracking_offline.run_case(
-        plant, cfg, 'sine_10um_2Hz', spec, 1000.0, 'track', extra_delay=0.75
+        plant, cfg, 'sine_100um_1Hz', spec, 1000.0, 'track', extra_delay=0.75
     )
     assert at_once.rms_um < late.rms_um < 10 * at_once.rms_um

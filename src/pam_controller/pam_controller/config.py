@@ -73,6 +73,8 @@ class Gains:
 class TrackingSettings:
     velocity_gain: float = 0.0  # [V/(m/s)]
     acceleration_gain: float = 0.0  # [V/(m/s^2)]
+    creep_gain: float = 0.0  # [V/m] on x_ref - x_ref low-passed at creep_time
+    creep_time: float = 0.2  # [s]
     max_velocity: float = 0.01  # [m/s]
     max_acceleration: float = 0.2  # [m/s^2]
     max_jerk: float = 10.0  # [m/s^3]
@@ -138,6 +140,8 @@ class ControllerConfig:
         tracking = self.tracking or TrackingSettings()
         c[core.C_KV_FF] = tracking.velocity_gain
         c[core.C_KACC_FF] = tracking.acceleration_gain
+        c[core.C_KC_FF] = tracking.creep_gain
+        c[core.C_CREEP_POLE] = math.exp(-sample_period / tracking.creep_time)
         c[core.C_KA_TRACK] = tracking.ka_scale
         return c
 

@@ -56,7 +56,9 @@ C_KV_FF = 18  # tracking feed-forward: voltage per reference velocity [V/(m/s)] 
 C_KACC_FF = 19  # tracking feed-forward: voltage per reference acceleration [V/(m/s^2)]
 C_KA_TRACK = 20  # factor on Ka while tracking: the sliding mover tolerates less than the stuck
 C_RECOVER_BAND = 21  # [m] a settled loop knocked beyond this re-enters reaching; <= 0: off
-N_CONFIG = 22
+C_KC_FF = 22  # tracking feed-forward: voltage per reference creep deflection x_ref - x_slow [V/m]
+C_CREEP_POLE = 23  # exp(-Ts / creep_time): x_slow, the reference low-passed as the rubber relaxes
+N_CONFIG = 24
 
 TRIP_NONE = 0
 TRIP_ERROR = 1  # |e| beyond C_TRIP_ERROR in the following phase
@@ -94,7 +96,10 @@ K_A_REF = 26  # the reference's acceleration while tracking [m/s^2] (0 when hold
 K_HOLD_SETTLE = 27  # >0 while the mover stops after a trajectory (1 + samples since its end)
 K_SETTLED = 28  # 1 once the following phase held |e| within switch_band for switch_count
 K_RECOVERIES = 29  # disturbances recovered from (the knock recovery), since the reset
-N_STATE = 30
+K_X_SLOW = 30  # the reference low-passed at the creep time [m] (the creep feed-forward)
+K_CREEP_ON = 31  # 1 while the creep feed-forward acts (tracking, and its decay after)
+K_U_S = 32  # S(x_r) [V], the static part of K_U_FF
+N_STATE = 33
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -147,6 +152,7 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_TRIP_GROWING] = 0.0
     cs[K_HOLD_SETTLE] = 0.0
     cs[K_SETTLED] = 0.0
+    cs[K_CREEP_ON] = 0.0  # positioning: the reaching phase and the integrator take the creep
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -158,16 +164,29 @@ def set_target(cfg, cs, target, s_x, s_u):
 @numba.njit(cache=True)
 def track(cfg, cs, x_ref, v_ref, a_ref, s_x, s_u):
     """Tracking (the paper's future work): x_r moves every sample along a
-    reference; the feed-forward is S(x_ref) plus what the valve needs for the
-    reference's velocity and acceleration (measured open loop), and the
-    following-phase law acts throughout, with no reaching phase. Call before
-    ``step`` on every sample of a trajectory; ``end_tracking`` at its end leaves
-    the loop holding the last x_ref as after a positioning move."""
+    reference; the feed-forward is the inverse of the valve-to-position
+    dynamics identified open loop (calibration.fitting.fit_motion_feedforward):
+    S(x_ref), the static map, plus Kc (x_ref - x_slow), the stiffer pair a
+    motion sees before the rubber relaxes (x_slow: the reference low-passed at
+    the creep time), plus Kv v_ref + Kacc a_ref; the following-phase law acts
+    throughout, with no reaching phase. Call before ``step`` on every sample of
+    a trajectory; ``end_tracking`` at its end leaves the loop holding the last
+    x_ref as after a positioning move."""
+    if cs[K_TRACKING] < 0.5 and cs[K_CREEP_ON] < 0.5:
+        cs[K_X_SLOW] = x_ref  # a trajectory starts where the mover has been held
+    cs[K_X_SLOW] = cfg[C_CREEP_POLE] * cs[K_X_SLOW] + (1.0 - cfg[C_CREEP_POLE]) * x_ref
     cs[K_TARGET] = x_ref
     cs[K_V_REF] = v_ref
     cs[K_A_REF] = a_ref
     if cfg[C_USE_FEEDFORWARD] > 0.5:
-        cs[K_U_FF] = pwl(s_x, s_u, x_ref) + cfg[C_KV_FF] * v_ref + cfg[C_KACC_FF] * a_ref
+        cs[K_U_S] = pwl(s_x, s_u, x_ref)
+        cs[K_U_FF] = (
+            cs[K_U_S]
+            + cfg[C_KC_FF] * (x_ref - cs[K_X_SLOW])
+            + cfg[C_KV_FF] * v_ref
+            + cfg[C_KACC_FF] * a_ref
+        )
+        cs[K_CREEP_ON] = 1.0
     else:
         cs[K_U_FF] = 0.0
     phase = int(cs[K_PHASE])
@@ -194,7 +213,8 @@ def end_tracking(cfg, cs, s_x, s_u):
     cs[K_V_REF] = 0.0
     cs[K_A_REF] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
-        cs[K_U_FF] = pwl(s_x, s_u, cs[K_TARGET])
+        cs[K_U_S] = pwl(s_x, s_u, cs[K_TARGET])
+        cs[K_U_FF] = cs[K_U_S] + cfg[C_KC_FF] * (cs[K_TARGET] - cs[K_X_SLOW])
     cs[K_TRIP_COUNT] = 0.0
     cs[K_TRIP_GROWING] = 0.0
     cs[K_TRIP_LAST_PEAK] = 0.0
@@ -323,6 +343,14 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
         cs[K_SATURATED] = 0.0
         return u
 
+    if cs[K_CREEP_ON] > 0.5 and cs[K_TRACKING] < 0.5:
+        # held after a trajectory: the rubber goes on relaxing towards x_r, so its
+        # share of the feed-forward decays with it (dropped at once, it would knock
+        # the mover by Kc (x_r - x_slow) / S' of a move's end)
+        cs[K_X_SLOW] = cfg[C_CREEP_POLE] * cs[K_X_SLOW] + (1.0 - cfg[C_CREEP_POLE]) * cs[K_TARGET]
+        cs[K_U_FF] = cs[K_U_S] + cfg[C_KC_FF] * (cs[K_TARGET] - cs[K_X_SLOW])
+        if abs(cs[K_TARGET] - cs[K_X_SLOW]) < 1e-10:
+            cs[K_CREEP_ON] = 0.0
     compensated = cfg[C_USE_COMPENSATOR] > 0.5
     u_ff = cs[K_U_FF]
     if phase == PHASE_REACHING:

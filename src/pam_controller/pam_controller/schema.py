@@ -294,8 +294,27 @@ CONTROLLER_SCHEMA = Schema(
             0.0,
             'V/(m/s)',
             1e6,
-            'tracking feed-forward: valve voltage per reference velocity, measured open loop '
-            'by calibrate (slow sinusoids); 0: none',
+            'tracking feed-forward: valve voltage per reference velocity, identified open loop '
+            'by calibrate (sinusoids of 0.25-20 Hz); 0: none',
+        ),
+        _gain(
+            'tracking.creep_gain',
+            0.0,
+            'V/m',
+            1e6,
+            'tracking feed-forward: valve voltage per metre of the reference beyond its '
+            'low-passed self (the muscles are stiffer to a motion than to a static offset: '
+            'rubber creep); identified with the velocity gain; 0: none',
+        ),
+        Param(
+            'tracking.creep_time',
+            float,
+            0.2,
+            's',
+            'time constant of that low-pass (the creep relaxation), identified with it',
+            1e-3,
+            100.0,
+            read_only=False,
         ),
         Param(
             'tracking.acceleration_gain',

@@ -5,7 +5,8 @@ A ``TrajectorySpec`` (the fields of pam_msgs/Trajectory) becomes a
 sample of the loop, built once and checked as a whole before anything
 moves. Forms:
 
-- ``samples``: given (time, position) pairs, linear between them;
+- ``samples``: given (time, position) pairs, a shape-preserving cubic
+  (PCHIP) between them, checked against the limits;
 - ``point_to_point``: a trapezoidal velocity profile (velocity and
   acceleration limited) smoothed by a moving average of a_max / j_max, which
   limits the jerk and keeps both limits and both end points;
@@ -26,6 +27,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.interpolate import PchipInterpolator
 
 KINDS = ('samples', 'point_to_point', 'ramp', 'sine')
 LEAD_IN_TOLERANCE = 1.0e-6  # [m] a start closer than this to the mover needs no lead-in
@@ -188,8 +190,9 @@ def build_reference(spec: TrajectorySpec, rate: float, start: float, limits: Lim
     j_max = _limit(spec.max_jerk, limits.max_jerk, 'max_jerk', 'm/s^3')
     hold = spec.hold_time if spec.hold_time > 0.0 else 1.0
 
+    exact = None  # the body's own (v, a) where the form gives them exactly
     if spec.kind == 'samples':
-        body = _from_samples(spec, rate, limits)
+        body, exact = _from_samples(spec, rate, limits)
     elif spec.kind in ('point_to_point', 'ramp'):
         if spec.kind == 'ramp' and spec.max_velocity <= 0.0:
             raise TrajectoryError('a ramp needs its speed: max_velocity > 0 [m/s]')
@@ -227,13 +230,15 @@ def build_reference(spec: TrajectorySpec, rate: float, start: float, limits: Lim
             f'the trajectory lasts {x.size / rate:.1f} s (lead-in included), more than '
             f'tracking.max_duration {limits.max_duration:g} s'
         )
-    # the sine's own derivatives are exact; the other forms' follow from x
+    # the sine's and the samples' interpolant's own derivatives are exact; the
+    # other forms' follow from x
     v = np.gradient(x, 1.0 / rate) if x.size > 1 else np.zeros(1)
     a = np.gradient(v, 1.0 / rate) if x.size > 1 else np.zeros(1)
     if spec.kind == 'sine':
         tb = np.arange(body.size) / rate
-        v[lead.size :] = spec.amplitude * w * np.cos(w * tb)
-        a[lead.size :] = -spec.amplitude * w * w * np.sin(w * tb)
+        exact = (spec.amplitude * w * np.cos(w * tb), -spec.amplitude * w * w * np.sin(w * tb))
+    if exact is not None:
+        v[lead.size :], a[lead.size :] = exact
     return Reference(rate, x, v, a, lead.size, max(1, int(round(hold * rate))), spec.kind)
 
 
@@ -300,7 +305,26 @@ def _from_samples(spec, rate, limits) -> np.ndarray:
                     f'tracking.max_acceleration {limits.max_acceleration:g} m/s^2'
                 )
     grid = t[0] + np.arange(int(math.floor((t[-1] - t[0]) * rate)) + 1) / rate
-    return np.interp(grid, t, x)
+    if t.size < 2:
+        return np.interp(grid, t, x), None
+    # between the samples a shape-preserving cubic (PCHIP): local, it never leaves
+    # the samples' range (a spline through sparse samples swung millimetres away
+    # between them), and its velocity is continuous and its acceleration bounded,
+    # where straight lines asked the feed-forward for an acceleration spike at
+    # every sample. It may be faster than the samples' secants (up to 3x at a
+    # sharp corner), so its velocity is checked too (2 % is given for a smooth
+    # curve sampled right at the limit); its acceleration, piecewise linear, is
+    # only as good as the samples' spacing, which the check above bounds
+    curve = PchipInterpolator(t, x)
+    x_grid, v, a = curve(grid), curve(grid, 1), curve(grid, 2)
+    i = int(np.argmax(np.abs(v)))
+    if abs(v[i]) > 1.02 * limits.max_velocity:
+        raise TrajectoryError(
+            f'between the samples the interpolated velocity reaches {v[i]:.4g} m/s at '
+            f't = {grid[i]:.4g} s, beyond tracking.max_velocity {limits.max_velocity:g} m/s '
+            '(a sharp corner in the positions: sample it more finely or more slowly)'
+        )
+    return x_grid, (v, a)
 
 
 @dataclass

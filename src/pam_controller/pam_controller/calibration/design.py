@@ -47,6 +47,8 @@ class CalibrationResult:
     static: dict = field(default_factory=dict)  # u, x_up, x_down, dp_up, dp_down
     velocity_gain: float | None = None  # [V/(m/s)] tracking feed-forward; None: not measured
     acceleration_gain: float | None = None  # [V/(m/s^2)]
+    creep_gain: float | None = None  # [V/m]
+    creep_time: float | None = None  # [s]
 
 
 def analyse(
@@ -123,6 +125,9 @@ def analyse(
         fits['motion'] = dict(
             velocity_gain_v_per_m_s=mf.velocity_gain,
             acceleration_gain_v_per_m_s2=mf.acceleration_gain,
+            creep_gain_v_per_m=mf.creep_gain,
+            creep_time_s=mf.creep_time,
+            frequencies_hz=list(mf.frequencies),
             r2=mf.r2,
             points=mf.points,
         )
@@ -144,6 +149,8 @@ def analyse(
         ),
         mf.velocity_gain if mf else None,
         mf.acceleration_gain if mf else None,
+        mf.creep_gain if mf else None,
+        mf.creep_time if mf else None,
     )
 
 
@@ -201,6 +208,8 @@ def controller_parameters(
             params.get('tracking', {}),
             velocity_gain=float(f'{result.velocity_gain:.4g}'),
             acceleration_gain=float(f'{result.acceleration_gain:.4g}'),
+            creep_gain=float(f'{result.creep_gain:.4g}'),
+            creep_time=float(f'{result.creep_time:.4g}'),
         )
     # the working range must lie inside the measured S
     lo, hi = result.feedforward_position[0], result.feedforward_position[-1]
@@ -431,8 +440,10 @@ def write_controller_file(
     )
     if result.velocity_gain is not None:
         print(
-            f'  motion feed-fwd   {result.velocity_gain:.1f} V/(m/s) + '
-            f"{result.acceleration_gain:.3g} V/(m/s^2)  (r2 {f['motion']['r2']:.2f}; tracking)"
+            f'  motion feed-fwd   {result.creep_gain:.1f} V/m creep ({result.creep_time:g} s) + '
+            f'{result.velocity_gain:.1f} V/(m/s) + {result.acceleration_gain:.3g} V/(m/s^2)  '
+            f"(r2 {f['motion']['r2']:.3f} over {f['motion']['frequencies_hz'][0]:g}-"
+            f"{f['motion']['frequencies_hz'][-1]:g} Hz; tracking)"
         )
     for w in result.warnings:
         print(f'  warning: {w}')

@@ -6,7 +6,9 @@
   unsaturated range;
 - Compensator D (Fig. 8, 12, eq. 3-4): the least-squares line of the
   amplitude of P1-P2 against the amplitude of x, whose intercept is the dead
-  zone.
+  zone;
+- the tracking feed-forward (the paper's future work): the inverse of the
+  valve-to-position dynamics beyond S, fitted on sinusoids of 0.25-20 Hz.
 Each fit says how well the data support it (residuals, standard errors) and
 refuses (FitError) when they cannot: too few points, saturated, or not
 monotone.
@@ -14,10 +16,12 @@ monotone.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import isotonic_regression
+from scipy.signal import butter, filtfilt, lfilter
 
 from .signals import fit_amplitude_relation
 
@@ -168,6 +172,10 @@ def fit_compensator(x_amp, dp_amp, resolution: float, min_points: int = 4) -> Co
     )
 
 
+# creep times tried by the motion fit [s]: the rubber's relaxation, from quick to slow
+CREEP_TIMES = (0.05, 0.1, 0.2, 0.3, 0.5, 1.0)
+
+
 @dataclass
 class MotionFit:
     velocity_gain: float  # [V/(m/s)]
@@ -175,36 +183,73 @@ class MotionFit:
     r2: float  # of u - S(x) explained
     points: int
     warnings: list
+    creep_gain: float = 0.0  # [V/m] on x - x low-passed at creep_time
+    creep_time: float = 0.2  # [s]
+    frequencies: tuple = ()  # [Hz] of the sinusoids it was fitted on
 
 
-def fit_motion_feedforward(recordings, feedforward, rate_of=None) -> MotionFit:
-    """What the valve needs beyond S while the mover moves (the tracking
-    feed-forward): least squares of u - S(x) on the velocity and acceleration
-    of x, over the later periods of each large slow sinusoid ([(rate, u, x,
-    frequency)]); ``feedforward`` is S, position -> voltage."""
-    cols_v, cols_a, ys = [], [], []
+def _low_pass(x, rate: float, tau: float) -> np.ndarray:
+    """x through the first-order low-pass the controller runs (core.track's x_slow)."""
+    pole = np.exp(-1.0 / (rate * tau))
+    return lfilter([1.0 - pole], [1.0, -pole], x, zi=[pole * x[0]])[0]
+
+
+def fit_motion_feedforward(recordings, feedforward) -> MotionFit:
+    """The inverse of the valve-to-position dynamics beyond S, for the tracking
+    feed-forward: least squares of u - S(x) on the creep deflection x - x_slow
+    (x low-passed at the creep time, the best of CREEP_TIMES), the velocity and
+    the acceleration of x, over every period but the first of each sinusoid
+    ([(rate, u, x, frequency)], 0.25-20 Hz by the plan). u and x go through the
+    same zero-phase low-pass (4 times the top frequency) before x is
+    differentiated, so the quantised encoder gives usable derivatives and the
+    relation between u and x is kept; each sinusoid is weighted by its spread,
+    so the fast ones, whose voltage is mostly dynamics, count as much as the slow.
+    ``feedforward`` is S, position -> voltage."""
+    top = max((f for *_, f in recordings), default=0.0)
+    prepared = []
     for rate, u, x, f in recordings:
-        k = max(3, int(round(0.015 * rate)))  # 15 ms smoothing of the encoder's steps
-        box = np.ones(k) / k
-        xs = np.convolve(x, box, mode='same')
-        v = np.gradient(xs, 1.0 / rate)
-        a = np.gradient(np.convolve(v, box, mode='same'), 1.0 / rate)
-        sl = slice(int(round(rate / f)), x.size - 2 * k)  # the first period is transient
-        cols_v.append(v[sl])
-        cols_a.append(a[sl])
-        ys.append(u[sl] - feedforward(x[sl]))
-    if not ys or sum(y.size for y in ys) < 100:
+        u, x = np.asarray(u, dtype=float), np.asarray(x, dtype=float)
+        cut = min(4.0 * max(top, 1.0), 0.4 * rate)
+        b, a = butter(2, cut / (0.5 * rate))
+        # the zero-phase filter's edges are not the signal's: five of its time
+        # constants are left out at the end (the first period is, as transient)
+        edge = int(math.ceil(5.0 * rate / cut))
+        if x.size <= int(round(rate / f)) + edge + 10:
+            continue  # nothing left to fit past the first period
+        xf, uf = filtfilt(b, a, x), filtfilt(b, a, u)
+        v = np.gradient(xf, 1.0 / rate)
+        acc = np.gradient(v, 1.0 / rate)
+        sl = slice(int(round(rate / f)), x.size - edge)
+        y = uf[sl] - feedforward(xf[sl])
+        weight = 1.0 / max(float(np.std(y)), 1e-12)
+        prepared.append((rate, xf, v[sl], acc[sl], y, sl, weight))
+    if not prepared or sum(p[4].size for p in prepared) < 100:
         raise FitError('no motion sinusoid was recorded: the tracking feed-forward needs one')
-    m = np.column_stack([np.concatenate(cols_v), np.concatenate(cols_a)])
-    y = np.concatenate(ys)
-    sol, *_ = np.linalg.lstsq(m, y, rcond=None)
-    r2 = 1.0 - float(np.var(y - m @ sol) / np.var(y)) if np.var(y) > 0 else 0.0
+    best = None
+    for tau in CREEP_TIMES:
+        m = np.vstack(
+            [
+                np.column_stack([(xf - _low_pass(xf, rate, tau))[sl], v, acc]) * w
+                for rate, xf, v, acc, _, sl, w in prepared
+            ]
+        )
+        y = np.concatenate([p[4] * p[6] for p in prepared])
+        sol, *_ = np.linalg.lstsq(m, y, rcond=None)
+        r2 = 1.0 - float(np.var(y - m @ sol) / np.var(y)) if np.var(y) > 0 else 0.0
+        if best is None or r2 > best[2]:
+            best = (tau, sol, r2, y.size)
+    tau, sol, r2, points = best
     warnings = []
     if r2 < 0.5:
         warnings.append(
             f'the motion feed-forward explains {100 * r2:.0f} % of u - S(x) only (r2 < 0.5)'
         )
-    if sol[0] < 0:
-        warnings.append(f'the velocity gain came out negative ({sol[0]:.3g} V/(m/s)); set to 0')
-        sol[0] = 0.0
-    return MotionFit(float(sol[0]), float(sol[1]), r2, int(y.size), warnings)
+    creep, kv, ka = (float(c) for c in sol)
+    if creep < 0:
+        warnings.append(f'the creep gain came out negative ({creep:.3g} V/m); set to 0')
+        creep = 0.0
+    if kv < 0:
+        warnings.append(f'the velocity gain came out negative ({kv:.3g} V/(m/s)); set to 0')
+        kv = 0.0
+    freqs = tuple(sorted({float(f) for *_, f in recordings}))
+    return MotionFit(kv, ka, r2, int(points), warnings, creep, tau, freqs)

@@ -27,8 +27,19 @@ QUICK = dict(
     sine_frequencies=(5.0,),
     sine_amplitudes=(0.01, 0.02, 0.03, 0.05),
     sine_duration=1.0,
-    motion_sines=((0.5, 0.4),),
+    motion_sines=((0.5, 0.4), (2.0, 0.4), (5.0, 0.4)),
 )
+
+
+MOTION_PERIODS = 3  # periods of each motion sinusoid; the first is not fitted
+MOTION_MIN_DURATION = 1.0  # [s] a fast one runs whole periods for at least this long
+
+
+def motion_duration(frequency: float) -> float:
+    """[s] of a motion sinusoid: whole periods, MOTION_PERIODS at least and
+    MOTION_MIN_DURATION at least (a 20 Hz one: 20 periods, not 3 of 50 ms)."""
+    periods = max(MOTION_PERIODS, math.ceil(MOTION_MIN_DURATION * frequency - 1e-9))
+    return periods / frequency
 
 
 @dataclass(frozen=True)
@@ -59,9 +70,21 @@ class CalibrationPlan:
     position_limit: float = (
         2.0e-3  # [m] a measured |x| beyond stops the procedure (stroke ~1.5 mm, stops 3 mm)
     )
-    # large slow sinusoids (frequency [Hz], amplitude [V]), three periods each: what the
-    # valve needs beyond S while the mover moves, for the tracking feed-forward
-    motion_sines: tuple = ((0.25, 0.4), (0.5, 0.4), (1.0, 0.4))
+    # large sinusoids (frequency [Hz], amplitude [V]) about the centre, MOTION_PERIODS
+    # periods each and at least MOTION_MIN_DURATION: the valve-to-position dynamics
+    # beyond S from 0.25 Hz (+/-0.8 mm on the default plant) to 20 Hz (+/-0.1 mm),
+    # for the tracking feed-forward
+    motion_sines: tuple = (
+        (0.25, 0.4),
+        (0.5, 0.4),
+        (1.0, 0.4),
+        (2.0, 0.4),
+        (3.0, 0.4),
+        (5.0, 0.4),
+        (8.0, 0.4),
+        (12.0, 0.4),
+        (20.0, 0.4),
+    )
 
     def __post_init__(self):
         if not 0.0 < self.step <= self.max_voltage:
@@ -117,7 +140,7 @@ class CalibrationPlan:
                 Experiment(
                     f'motion {a:g} V {f:g} Hz',
                     'motion',
-                    sinusoid(0.0, a, f, 3.0 / f, rate),
+                    sinusoid(0.0, a, f, motion_duration(f), rate),
                     amplitude=a,
                     frequency=f,
                 )
@@ -131,7 +154,7 @@ class CalibrationPlan:
             * len(self.sine_offsets)
             * len(self.sine_amplitudes)
             * self.sine_duration
-            + sum(3.0 / f for f, _ in self.motion_sines)
+            + sum(motion_duration(f) for f, _ in self.motion_sines)
         )
 
 

@@ -78,7 +78,7 @@ def run_case(
     answer that many samples late (a fraction: that part of a period, as through
     the topics; offline.closed_loop.make_probe)."""
     period = 1.0 / rate
-    start, limits = start_of(case), Limits.of(config)
+    start, limits = start_of(case, spec), Limits.of(config)
     ref = build_reference(spec, rate, start, limits)
     approach = approach_spec(start, limits)
     ap = build_reference(approach, rate, HOME, limits) if approach else None

@@ -39,7 +39,53 @@ STREAM_RATE = 20.0  # [Hz] targets per second for the positioning variant
 VARIANTS = ('tracking', 'pid', 'positioning')
 DEFAULT_HOLD = 1.0  # [s] the hold when a spec leaves hold_time 0 (as the controller does)
 
-# the issue's cases: moves of 0.1-1 mm, ramps at 0.5-2 mm/s, sines of 10-500 um at 0.1-2 Hz
+SAMPLED_RATE = 200.0  # [Hz] of the sampled cases' positions (the loop interpolates them)
+
+
+def multisine(components, duration: float, hold: float = 2.0) -> TrajectorySpec:
+    """A sampled sum of sines [(frequency [Hz], amplitude [m])], from 0 at t = 0."""
+    t = np.arange(int(round(duration * SAMPLED_RATE)) + 1) / SAMPLED_RATE
+    x = sum(a * np.sin(2.0 * math.pi * f * t) for f, a in components)
+    return TrajectorySpec(
+        'samples', times=tuple(t.tolist()), positions=tuple(x.tolist()), hold_time=hold
+    )
+
+
+def smooth_random(
+    seed: int,
+    duration: float = 4.0,
+    reach: float = 0.3e-3,
+    top_frequency: float = 3.0,
+    limits: Limits | None = None,
+    share: float = 0.5,
+) -> TrajectorySpec:
+    """A seeded random smooth trajectory from rest at 0 back to rest, sampled:
+    six sines of random frequency (0.2 Hz to ``top_frequency``), amplitude and
+    phase under a Hann window, scaled so that it reaches +/-``reach`` at most and
+    ``share`` of the velocity and acceleration limits (the controller's
+    tracking limits by default)."""
+    limits = limits or Limits(-1e-3, 1e-3, 0.01, 0.2, 10.0, 600.0)
+    rng = np.random.default_rng(seed)
+    t = np.arange(int(round(duration * SAMPLED_RATE)) + 1) / SAMPLED_RATE
+    f = rng.uniform(0.2, top_frequency, 6)
+    a = rng.uniform(0.2, 1.0, 6) / f  # falling with frequency, as a smooth path does
+    phase = rng.uniform(0.0, 2.0 * math.pi, 6)
+    window = np.sin(math.pi * t / duration) ** 2
+    x = window * np.sum(a[:, None] * np.sin(2.0 * math.pi * f[:, None] * t + phase[:, None]), 0)
+    dt = 1.0 / SAMPLED_RATE
+    v, acc = np.gradient(x, dt), np.gradient(np.gradient(x, dt), dt)
+    scale = min(
+        reach / np.abs(x).max(),
+        share * limits.max_velocity / np.abs(v).max(),
+        share * limits.max_acceleration / np.abs(acc).max(),
+    )
+    return TrajectorySpec(
+        'samples', times=tuple(t.tolist()), positions=tuple((scale * x).tolist()), hold_time=2.0
+    )
+
+
+# the issue's cases: moves of 0.1-1 mm, ramps at 0.5-2 mm/s, sines of 10-500 um at 0.1-5 Hz,
+# a multisine to 4.7 Hz and a random smooth path (sampled, as a user's own trajectory comes)
 CASES = {
     'p2p_0.1mm': TrajectorySpec(
         'point_to_point', end_position=0.1e-3, max_velocity=1e-3, max_acceleration=0.02
@@ -61,13 +107,26 @@ CASES = {
         'sine', amplitude=500e-6, frequency=0.1, cycles=1, hold_time=2
     ),
     'sine_500um_0.5Hz': TRACKING_TRIALS['sine_500um_0.5Hz'][0],
+    'sine_100um_3Hz': TrajectorySpec(
+        'sine', amplitude=100e-6, frequency=3.0, cycles=6, hold_time=2
+    ),
+    'sine_100um_5Hz': TrajectorySpec(
+        'sine', amplitude=100e-6, frequency=5.0, cycles=10, hold_time=2
+    ),
+    # peak 1.4 mm/s, 0.026 m/s^2
+    'multisine_4.7Hz': multisine(((0.7, 40e-6), (1.9, 30e-6), (3.1, 20e-6), (4.7, 15e-6)), 4.0),
+    'random_smooth': smooth_random(7),
 }
 # where each case starts (the mover's position; p2p_1mm goes from +0.5 to -0.5 mm)
 STARTS = {'p2p_1mm': TRACKING_TRIALS['p2p_1mm'][1], 'ramp_2mm/s': 0.8e-3}
 
 
-def start_of(case: str) -> float:
-    spec = CASES[case]
+def start_of(case: str, spec: TrajectorySpec | None = None) -> float:
+    """Where the case starts: its entry in STARTS, else its spec's own start
+    (``spec``: a case that is not in CASES, e.g. a drawn trajectory)."""
+    spec = spec or CASES[case]
+    if spec.kind == 'samples':
+        return STARTS.get(case, float(spec.positions[0]))
     return STARTS.get(case, spec.offset if spec.kind == 'sine' else 0.0)
 
 
