@@ -334,3 +334,35 @@ def test_an_answer_delay_reaches_the_tracking_runs_offline():
         plant, cfg, 'sine_100um_1Hz', spec, 1000.0, 'track', extra_delay=0.75
     )
     assert at_once.rms_um < late.rms_um < 10 * at_once.rms_um
+
+
+def test_a_run_that_tripped_at_the_end_of_the_bag_is_judged_not_dropped():
+    """The last case trips and the runner stops the bag with it, before the
+    reference's length: the analysis judges it (FAULT, what there is of the
+    reference, no final error, never settled) instead of leaving it out."""
+    from types import SimpleNamespace
+
+    from pam_experiments.protocols.tracking import runs_from_bag, spec_record
+
+    rate, start = 1000.0, 0.0
+    spec = TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=1e-3)
+    ref = build_reference(spec, rate, start, LIMITS)
+    n_pre, n_run = 1000, 300  # tripped 0.3 s into a 0.5 s reference
+    x_loop = np.concatenate([np.full(n_pre, start), ref.x[:n_run]])
+    t = np.arange(x_loop.size) / rate
+    label = dict(case='ramp_0.5mm', run=0, variant='tracking')
+    data = SimpleNamespace(
+        target_t=t,
+        target_x=x_loop,
+        encoder_t=t,
+        encoder_x=x_loop - 2e-6,  # 2 um behind throughout
+        events=[
+            dict(event='trajectory_start', t=t[n_pre], spec=spec_record(spec), start=start,
+                 limits=LIMITS.__dict__, mode='trajectory', **label),
+            dict(event='case_end', t=t[-1], message='fault: FAULT: following error', **label),
+        ],
+    )  # fmt: skip
+    (run,) = runs_from_bag(data)
+    assert run.faulted and run.settle_s == -1.0
+    assert run.rms_um == pytest.approx(2.0, abs=0.01)
+    assert math.isnan(run.final_um)

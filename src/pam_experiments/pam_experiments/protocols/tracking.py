@@ -213,8 +213,8 @@ def judge(
     hold_e = x_ref[-1] - x[n_pre + n_body :]
     above = np.nonzero(np.abs(hold_e) >= SETTLED)[0]
     settle = 0.0 if above.size == 0 else (above[-1] + 1) / rate
-    if above.size and above[-1] + 1 >= hold_e.size:
-        settle = -1.0
+    if hold_e.size == 0 or (above.size and above[-1] + 1 >= hold_e.size):
+        settle = -1.0  # never below SETTLED (or no hold recorded: a trip ended the bag)
     lag = None
     if spec.kind == 'sine' and spec.amplitude > 0.0:
         lag = phase_lag(x_ref[body][lead_in:], x[body][lead_in:], spec.frequency, rate)
@@ -303,8 +303,13 @@ def runs_from_bag(data) -> list[TrackingResult]:
         n_body, n_hold = ref.x.size, int(round(hold_of(spec) * rate))
         n_pre = min(int(round(PRE_HOLD * rate)), k0)
         lo, hi = k0 - n_pre, k0 + n_body + n_hold
+        faulted = 'fault' in end.get('message', '')
         if hi > t.size:
-            continue  # the bag ends inside the run
+            if not faulted or t.size <= k0 + 1:
+                continue  # the bag ends inside the run
+            # a trip on the last case ends the bag with it: judged on what there is
+            hi = t.size
+            n_body = min(n_body, hi - k0)
         if begin['mode'] == 'trajectory':
             x_ref = x_loop[lo:hi].copy()
         else:
@@ -318,7 +323,7 @@ def runs_from_bag(data) -> list[TrackingResult]:
             n_pre,
             n_body,
             ref.lead_in,
-            'fault' in end.get('message', ''),
+            faulted,
         )
         r.variant = begin['variant']
         r.run = int(begin['run'])
