@@ -86,7 +86,7 @@ controller_node:
       creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T19:11:14+00:00'
+      date: '2026-12-18T19:59:19+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 1000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -318,6 +318,6 @@ controller_node:
         proposed.ka: 158600.0, proposed.kd: 0.1206, proposed.ki: 15100000000.0, proposed.kp: 3.779, residual_hz:
         5.0, score_um: 0.66, stable: true, stage: cma, steady_um: 0.0146, trips: 0, vibration_um: 0.55,
         worst_um: 1.1}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.05 um, 3 trips; tracking trial ka_scale=0.5:
-        worst RMS 23.95 um; tracking trial ka_scale=0.25: worst RMS 2.38 um; tracking trial ka_scale=0:
-        worst RMS 2.98 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.05 um, 4 trips; tracking trial ka_scale=0.5:
+        worst RMS 41.98 um; tracking trial ka_scale=0.25: worst RMS 2.50 um; tracking trial ka_scale=0:
+        worst RMS 3.64 um'

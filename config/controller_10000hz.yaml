@@ -86,7 +86,7 @@ controller_node:
       creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T19:09:10+00:00'
+      date: '2026-12-18T19:57:08+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 10000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -304,6 +304,6 @@ controller_node:
         300.0, derivative_cutoff: 300.0, index: 63, probe: validation, proposed.ka: 375300.0, proposed.kd:
         0.1446, proposed.ki: 34300000000.0, proposed.kp: 5.658, residual_hz: 208.0, score_um: 0.6867,
         stable: false, stage: cma, steady_um: 0.0274, trips: 0, vibration_um: 0.5967, worst_um: 6.4}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 9.10 um; tracking trial ka_scale=0.5: worst
-        RMS 1.46 um; tracking trial ka_scale=0.25: worst RMS 1.67 um; tracking trial ka_scale=0: worst
-        RMS 16.03 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 14.19 um; tracking trial ka_scale=0.5: worst
+        RMS 1.56 um; tracking trial ka_scale=0.25: worst RMS 1.74 um; tracking trial ka_scale=0: worst
+        RMS 25.29 um'

@@ -81,12 +81,12 @@ controller_node:
     tracking:
       velocity_gain: 28.79
       acceleration_gain: 0.1619
-      ka_scale: 1.0
+      ka_scale: 0.5
       creep_gain: 220.4
       creep_time: 0.2
     answer_delay_tolerance: 1.5
     provenance:
-      date: '2026-12-18T19:13:07+00:00'
+      date: '2026-12-18T20:01:13+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 1000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -302,6 +302,6 @@ controller_node:
         proposed.ka: 83070.0, proposed.kd: 0.1442, proposed.ki: 12240000000.0, proposed.kp: 5.985, residual_hz:
         10.0, score_um: 0.9133, stable: true, stage: cma, steady_um: 0.0167, trips: 0, vibration_um: 0.7667,
         worst_um: 1.3}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 2.74 um; tracking trial ka_scale=0.5: worst
-        RMS 2.82 um; tracking trial ka_scale=0.25: worst RMS 3.00 um; tracking trial ka_scale=0: worst
-        RMS 3.44 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 37.63 um; tracking trial ka_scale=0.5: worst
+        RMS 2.99 um; tracking trial ka_scale=0.25: worst RMS 3.24 um; tracking trial ka_scale=0: worst
+        RMS 100.34 um, 1 trips'

@@ -86,7 +86,7 @@ controller_node:
       creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T19:10:11+00:00'
+      date: '2026-12-18T19:58:16+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 2000.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -330,6 +330,6 @@ controller_node:
         190100.0, proposed.kd: 0.2647, proposed.ki: 22340000000.0, proposed.kp: 4.908, residual_hz: 0.5,
         score_um: 1048.1533, stable: false, stage: margin, steady_um: 1046.4275, trips: 15, vibration_um:
         4.3833, worst_um: 1511.2}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 26.62 um; tracking trial ka_scale=0.5: worst
-        RMS 1.82 um; tracking trial ka_scale=0.25: worst RMS 2.02 um; tracking trial ka_scale=0: worst
-        RMS 3.06 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 38.32 um; tracking trial ka_scale=0.5: worst
+        RMS 1.94 um; tracking trial ka_scale=0.25: worst RMS 2.11 um; tracking trial ka_scale=0: worst
+        RMS 35.21 um'

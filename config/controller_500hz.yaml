@@ -86,7 +86,7 @@ controller_node:
       creep_time: 0.2
     answer_delay_tolerance: 1.0
     provenance:
-      date: '2026-12-18T19:12:14+00:00'
+      date: '2026-12-18T20:00:20+00:00'
       source: library simulator (config/plant.yaml)
       sample_rate_hz: 500.0
       plan: "{dwell: 1.0, lead_in: 2, max_voltage: 1.5, motion_sines: [[0.25, 0.4], [0.5, 0.4],\n    [1.0,\
@@ -291,6 +291,6 @@ controller_node:
         150.0, index: 58, probe: nominal, proposed.ka: 117700.0, proposed.kd: 0.04754, proposed.ki: 5672000000.0,
         proposed.kp: 1.627, residual_hz: 3.5, score_um: 0.9133, stable: true, stage: cma, steady_um: 0.0353,
         trips: 0, vibration_um: 0.7333, worst_um: 1.5}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.85 um, 3 trips; tracking trial ka_scale=0.5:
-        worst RMS 3.18 um; tracking trial ka_scale=0.25: worst RMS 3.17 um; tracking trial ka_scale=0:
-        worst RMS 3.31 um'
+      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.85 um, 4 trips; tracking trial ka_scale=0.5:
+        worst RMS 3.39 um; tracking trial ka_scale=0.25: worst RMS 3.41 um; tracking trial ka_scale=0:
+        worst RMS 3.41 um'

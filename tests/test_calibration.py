@@ -210,9 +210,16 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
     assert len(kept) == 2 and all(t['stable'] for t in kept)
     # then the tracking trials, through the topics too: one line per Ka share tried
     tracking_lines = cfg.provenance['tuning_tracking'].split('; ')
-    assert len(tracking_lines) == 4 and all('worst RMS' in line for line in tracking_lines)
-    chosen = next(x for x in tracking_lines if f'ka_scale={cfg.tracking.ka_scale:g}:' in x)
-    assert 'trips' not in chosen, tracking_lines  # a share that tripped is never kept
+    shares = [line for line in tracking_lines if line.startswith('tracking trial ka_scale=')]
+    assert len(shares) == 4 and all('worst RMS' in line for line in shares), tracking_lines
+    if all('trips' in line for line in shares):
+        # six trials leave a weak design: the 200 um 2 Hz sine trips at every share,
+        # and the tuner turns the tracking Ka off rather than keep a share that tripped
+        assert cfg.tracking.ka_scale == 0.0
+        assert tracking_lines[-1] == 'every tracking trial tripped: Ka off'
+    else:
+        chosen = next(x for x in shares if f'ka_scale={cfg.tracking.ka_scale:g}:' in x)
+        assert 'trips' not in chosen, tracking_lines  # a share that tripped is never kept
     assert 0.3e9 < cfg.compensator.y[-1] / cfg.compensator.x[-1] < 0.6e9
     assert (tmp_path / 'cal' / 'controller.measurements.npz').is_file()
     assert (tmp_path / 'cal' / 'fig8_amplitude.png').is_file()

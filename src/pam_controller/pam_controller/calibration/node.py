@@ -104,8 +104,8 @@ CALIBRATE_SCHEMA = Schema(
             bool,
             True,
             '',
-            'after the gains: the tracking trials (two moves, a ramp, a sine; 4 x ~25 s of rig '
-            'time) that choose tracking.ka_scale',
+            'after the gains: the tracking trials (two moves, a ramp, two sines; 4 x ~31 s of '
+            'rig time) that choose tracking.ka_scale',
         ),
         Param(
             'trial_targets',
@@ -163,7 +163,7 @@ class GraphTrials:
         return self._play(player).metrics()
 
     def tracking(self, config, rate):
-        """The tracking trials (tune_tracking's runner): a move, a ramp, a sine."""
+        """The tracking trials (tune_tracking's runner): moves, a ramp, sines."""
         player = TrackingTrialPlayer(config, rate, TRACKING_TRIALS, home=self.node.home)
         return self._play(player).results()
 

@@ -550,6 +550,12 @@ TRACKING_TRIALS = {
         TrajectorySpec('sine', amplitude=500e-6, frequency=0.5, cycles=2, hold_time=2),
         0.0,
     ),
+    # a faster one: at half a sample of delay the external 1 kHz design took the full
+    # Ka share on the four above (2.74 um worst) and then held this sine at 37 um RMS
+    'sine_200um_2Hz': (
+        TrajectorySpec('sine', amplitude=200e-6, frequency=2.0, cycles=4, hold_time=2),
+        0.0,
+    ),
 }
 
 

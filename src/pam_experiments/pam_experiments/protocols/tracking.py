@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pam_controller.calibration.tuning import TRACKING_TRIALS  # the same three, tuned on
+from pam_controller.calibration.tuning import TRACKING_TRIALS  # the same five, tuned on
 from pam_controller.trajectory import (
     SETTLED,
     Limits,
@@ -100,9 +100,7 @@ CASES = {
     'sine_100um_1Hz': TrajectorySpec(
         'sine', amplitude=100e-6, frequency=1.0, cycles=3, hold_time=2
     ),
-    'sine_200um_2Hz': TrajectorySpec(
-        'sine', amplitude=200e-6, frequency=2.0, cycles=4, hold_time=2
-    ),
+    'sine_200um_2Hz': TRACKING_TRIALS['sine_200um_2Hz'][0],
     'sine_500um_0.1Hz': TrajectorySpec(
         'sine', amplitude=500e-6, frequency=0.1, cycles=1, hold_time=2
     ),
