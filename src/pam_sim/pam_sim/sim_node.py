@@ -170,7 +170,11 @@ class SimNode(Node):
             target = self.realtime_loop if mode == 'realtime' else self.hosted_lockstep_loop
             if self.compiled is not None:
                 target = self.compiled_realtime_loop
-                self.outlet.start_ring(self.publish_ring, self.period, lambda: self.running)
+                # rclpy.ok() too: on Ctrl-C rclpy takes the context down before
+                # stop() clears running, and a publish in between must end quietly
+                self.outlet.start_ring(
+                    self.publish_ring, self.period, lambda: self.running and rclpy.ok()
+                )
                 self.publisher_thread = self.outlet.thread
             self.thread = threading.Thread(target=target, name='sim_loop', daemon=True)
             self.thread.start()
