@@ -368,7 +368,9 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     encoder_fault_time is 1 s here, not the default 0.2 s, because the stimulus
     is this test process's own sleep, which on a loaded CI machine once
     overslept 60 ms by 250 ms: the behaviour under test is the threshold, not
-    its default."""
+    its default. command_ack_timeout is 1 s for the same reason: a 120 ms stall
+    of the controller's own process on CI tripped that watchdog (tested on its
+    own elsewhere) before the stimulus."""
     import signal
 
     sim = processes.start(
@@ -377,7 +379,13 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     processes.start(
         'controller',
         ros2run(
-            'pam_controller', 'controller_node', '--ros-args', '-p', 'encoder_fault_time:=1.0'
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            'encoder_fault_time:=1.0',
+            '-p',
+            'command_ack_timeout:=1.0',
         ),
     )
     diag = collect_diagnostics(ros_node, 'pam_controller: loop')
