@@ -162,6 +162,14 @@ def set_target(cfg, cs, target, s_x, s_u):
 
 
 @numba.njit(cache=True)
+def _creep_share(cfg, cs, x_r):
+    """x_slow one sample further towards x_r (the rubber relaxing), and the creep
+    feed-forward Kc (x_r - x_slow) that it leaves."""
+    cs[K_X_SLOW] = cfg[C_CREEP_POLE] * cs[K_X_SLOW] + (1.0 - cfg[C_CREEP_POLE]) * x_r
+    return cfg[C_KC_FF] * (x_r - cs[K_X_SLOW])
+
+
+@numba.njit(cache=True)
 def track(cfg, cs, x_ref, v_ref, a_ref, s_x, s_u):
     """Tracking (the paper's future work): x_r moves every sample along a
     reference; the feed-forward is the inverse of the valve-to-position
@@ -174,18 +182,13 @@ def track(cfg, cs, x_ref, v_ref, a_ref, s_x, s_u):
     x_ref as after a positioning move."""
     if cs[K_TRACKING] < 0.5 and cs[K_CREEP_ON] < 0.5:
         cs[K_X_SLOW] = x_ref  # a trajectory starts where the mover has been held
-    cs[K_X_SLOW] = cfg[C_CREEP_POLE] * cs[K_X_SLOW] + (1.0 - cfg[C_CREEP_POLE]) * x_ref
+    creep = _creep_share(cfg, cs, x_ref)
     cs[K_TARGET] = x_ref
     cs[K_V_REF] = v_ref
     cs[K_A_REF] = a_ref
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_S] = pwl(s_x, s_u, x_ref)
-        cs[K_U_FF] = (
-            cs[K_U_S]
-            + cfg[C_KC_FF] * (x_ref - cs[K_X_SLOW])
-            + cfg[C_KV_FF] * v_ref
-            + cfg[C_KACC_FF] * a_ref
-        )
+        cs[K_U_FF] = cs[K_U_S] + creep + cfg[C_KV_FF] * v_ref + cfg[C_KACC_FF] * a_ref
         cs[K_CREEP_ON] = 1.0
     else:
         cs[K_U_FF] = 0.0
@@ -347,8 +350,7 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
         # held after a trajectory: the rubber goes on relaxing towards x_r, so its
         # share of the feed-forward decays with it (dropped at once, it would knock
         # the mover by Kc (x_r - x_slow) / S' of a move's end)
-        cs[K_X_SLOW] = cfg[C_CREEP_POLE] * cs[K_X_SLOW] + (1.0 - cfg[C_CREEP_POLE]) * cs[K_TARGET]
-        cs[K_U_FF] = cs[K_U_S] + cfg[C_KC_FF] * (cs[K_TARGET] - cs[K_X_SLOW])
+        cs[K_U_FF] = cs[K_U_S] + _creep_share(cfg, cs, cs[K_TARGET])
         if abs(cs[K_TARGET] - cs[K_X_SLOW]) < 1e-10:
             cs[K_CREEP_ON] = 0.0
     compensated = cfg[C_USE_COMPENSATOR] > 0.5
