@@ -210,8 +210,9 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
             out,
             tmp_path / 'cal',
             'source:=sim graph',
-            # Table 1, one back-off that lacks the delay margin, a second that has
-            # both probes: 7 trials
+            # from Table 1 (not the installed 500 Hz design): one back-off that lacks
+            # the delay margin, a second that has both probes: 7 trials
+            'start_from:=paper',
             'max_trials:=8',
             # the two outer targets of the five default ones, to spend less sim
             # time (the test's slowest part)
@@ -222,8 +223,11 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
         ),
     )
     assert cal.wait(timeout=600) == 0, processes.output('calibrate')
+    # the rig time of the whole procedure is said before the trials, within its cap
+    assert 'of the 15 min cap' in processes.output('calibrate')
     cfg = load_config(out)
     assert cfg.provenance['source'] == 'sim graph'
+    assert float(cfg.provenance['rig_minutes_per_rate']) <= 15.0
     # the closed-loop trials ran through the topics, within their budget: Table 1
     # at 500 Hz on these tables trips or lacks the margin, so the tuner backed off
     # first, and the gains it kept passed both probes
@@ -242,6 +246,18 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
     assert 0.3e9 < cfg.compensator.y[-1] / cfg.compensator.x[-1] < 0.6e9
     assert (tmp_path / 'cal' / 'controller.measurements.npz').is_file()
     assert (tmp_path / 'cal' / 'fig8_amplitude.png').is_file()
+
+
+def test_calibrate_refuses_a_start_it_cannot_load_before_the_plan(processes, tmp_path):
+    cal = processes.start(
+        'calibrate',
+        calibrate_command(
+            1000.0, tmp_path / 'c.yaml', tmp_path, f'start_from:={tmp_path / "none.yaml"}'
+        ),
+    )
+    assert cal.wait(timeout=60) == 2
+    out = processes.output('calibrate')
+    assert 'refusing to start' in out and "accepted: 'installed'" in out, out
 
 
 def test_calibrate_in_real_time_at_1khz_measures_through_the_valve(processes, tmp_path):

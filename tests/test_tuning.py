@@ -16,6 +16,10 @@ from pam_controller.calibration.tuning import (
     TuningSettings,
     derivative_cutoff_for,
     dominant_frequency,
+    make_tuning_hook,
+    rig_budget,
+    search_start,
+    tune_tracking,
     with_values,
 )
 from pam_controller.config import ConfigError, default_config_file, load_config
@@ -100,6 +104,87 @@ def test_a_start_without_margin_is_backed_off_and_a_budget_is_kept():
     small = Tuner(base, ToyLoop(limit=5.0), [1000.0], TuningSettings(max_trials=8)).run()
     assert len(small.trials) <= 8
     assert 'budget' in small.reason
+
+
+def test_the_trial_budget_is_the_rig_time_the_plan_and_the_tracking_trials_leave():
+    """15 min of rig time per rate: the plan (150 s) and four looks at the tracking
+    trials (130 s) leave 620 s, ten trials of 5 targets x 2 runs x 6.2 s; no cap
+    keeps max_trials; a cap that cannot hold three trials is refused with what to
+    change."""
+    s = TuningSettings()
+    budget = rig_budget(s, 150.0, 130.0)
+    assert budget.trial_s == pytest.approx(62.0) and budget.max_trials == 10
+    assert budget.total_s <= 15 * 60 and 'of the 15 min cap' in budget.line()
+    assert rig_budget(TuningSettings(max_rig_minutes=0.0), 150.0, 130.0).max_trials == 100
+    with pytest.raises(ValueError, match='raise max_rig_minutes'):
+        rig_budget(TuningSettings(max_rig_minutes=6.0), 150.0, 130.0)
+    with pytest.raises(ValueError, match='max_rig_minutes must be'):
+        TuningSettings(max_rig_minutes=-1.0)
+
+
+def test_the_tuning_hook_spends_no_more_rig_time_than_the_cap():
+    """Through the hook calibrate uses: a tuner that would take 60 trials gets what
+    fits in 5 min after a 60 s plan and 30 s of tracking trials (one trial of
+    5 x 1 runs: 31 s -> 6 trials); the file's provenance says the whole procedure's
+    rig time, within the cap."""
+    params = yaml.safe_load(default_config_file().read_text())['controller_node']
+    params = params['ros__parameters']
+    settings = TuningSettings(max_trials=60, runs_per_target=1, max_rig_minutes=5.0)
+    lines = []
+    hook = make_tuning_hook(
+        ToyLoop(),
+        [1000.0],
+        settings,
+        lines.append,
+        plan_seconds=60.0,
+        tracking_seconds=lambda config, rate: 7.5,
+    )
+    _values, provenance, _rates, _report, _margin = hook(params)
+    assert any('at most 6 trials x 31 s' in line for line in lines), lines
+    assert len(yaml.safe_load(provenance['tuning_trials'])) <= 6
+    assert provenance['rig_minutes_per_rate'] <= 5.0
+
+
+def test_a_warm_start_searches_from_the_installed_design_and_a_bad_one_is_refused():
+    """From the installed design for the rate (a rig's 15 minutes adapt it): the
+    first trial is that design's gains, band and filters, and the reason says where
+    the search began; a start the loop cannot hold is backed off as Table 1 is;
+    a file that does not load is refused before anything runs, with what is
+    accepted."""
+    start, name = search_start('installed', 1000.0)
+    installed = load_config(default_config_file(1000.0))
+    assert start['proposed.kp'] == installed.gains.kp and name.startswith('the gains of')
+    assert start['proposed.integral_band'] == installed.integral_band
+    base = load_config(default_config_file())
+    warm = {**start, 'proposed.kp': 5.0, 'proposed.ka': 0.0}
+    settings = TuningSettings(max_trials=30, refine_trials=0, start=warm, start_name=name)
+    result = Tuner(base, ToyLoop(), [1000.0], settings).run()
+    first = result.trials[0]
+    assert first.stage == 'start' and first.values['proposed.kp'] == 5.0
+    assert first.values['proposed.integral_band'] == installed.integral_band
+    assert f'the search started from {name}' in result.reason and result.margin_met
+    held = TuningSettings(max_trials=30, refine_trials=0, start={**warm, 'proposed.kp': 9.0})
+    backed = Tuner(base, ToyLoop(), [1000.0], held).run()
+    assert any(t.stage == 'backoff' for t in backed.trials)
+    assert 'lacked the margin here' in backed.reason
+    assert search_start('paper', 1000.0) == (None, "Table 1's gains")
+    with pytest.raises(ValueError, match="accepted: 'installed'"):
+        search_start('/no/such/controller.yaml', 1000.0)
+    with pytest.raises(ValueError, match='start must give'):
+        TuningSettings(start={'proposed.kq': 1.0})
+    assert calibrate.main(['--start-from', '/no/such/controller.yaml']) == 2
+
+
+def test_with_no_ka_the_tracking_trials_take_one_look():
+    base = with_values(load_config(default_config_file()), {'proposed.ka': 0.0})
+    looks = []
+
+    def runner(config, rate):
+        looks.append(config.tracking.ka_scale)
+        return [('ramp', 3e-6, False)]
+
+    _values, lines = tune_tracking(base, runner, [1000.0], progress=lambda _: None)
+    assert len(looks) == 1 and 'one look' in lines[0]
 
 
 def test_the_refinement_goes_past_the_line_search_step_up_to_the_margin():

@@ -22,7 +22,6 @@ gain is judged on a mover that was never controlled.
 
 from __future__ import annotations
 
-import dataclasses
 import gc
 import math
 import sys
@@ -43,8 +42,8 @@ from pam_msgs.msg import EncoderSample, ValveCommand
 from ..applied import AnswerDelay, AppliedWatch, LateAnswers, SampleStream
 from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
-from .trials import TrackingTrialPlayer, TrialPlayer
-from .tuning import TRACKING_TRIALS, TuningSettings, make_tuning_hook
+from .trials import TrackingTrialPlayer, TrialPlayer, tracking_trial_seconds
+from .tuning import TRACKING_TRIALS, TuningSettings, make_tuning_hook, search_start
 
 CALIBRATE_SCHEMA = Schema(
     'calibrate',
@@ -115,10 +114,21 @@ CALIBRATE_SCHEMA = Schema(
             float,
             15.0,
             'min',
-            'rig time of the closed-loop trials per rate (each trial: the targets x '
-            'trial_runs runs of ~6.2 s with the return home); caps max_trials; 0: no cap',
+            'rig time of the whole procedure per rate: the open-loop plan, the trials '
+            '(each: the targets x trial_runs runs of ~6.2 s with the return home) and '
+            'the tracking trials; caps max_trials (logged before the trials); 0: no cap',
             0.0,
             1000.0,
+        ),
+        Param(
+            'start_from',
+            str,
+            'installed',
+            '',
+            "where the gain search starts: 'installed' (the design installed for "
+            "sample_rate, as controller_node picks it), 'paper' (Table 1's gains: the "
+            'cold search, about 100 trials to reach the installed designs) or the path of '
+            'a controller file',
         ),
         Param(
             'refine_trials',
@@ -238,6 +248,11 @@ class CalibrateNode(Node):
             **kw,
         )
         self.rate = float(g('sample_rate'))
+        # where the gain search starts, checked before the plan: a bad file is refused at
+        # start-up, not after minutes of rig time (through the topics in real time the
+        # installed design is the one made for their delay, as controller_node picks it)
+        lockstep = bool(self.get_parameter('use_sim_time').value)
+        self.search_start = search_start(g('start_from'), self.rate, external=not lockstep)
         self.player = PlanPlayer(self.plan, self.rate)
         self.pressures = ({}, {})  # P1, P2 by sample stamp
         self.resolution = None
@@ -485,10 +500,10 @@ def run(argv):
             margin_gain=v['margin_gain'],
             hold_tolerance=v['hold_tolerance'],
             encoder_resolution=resolution,  # the integral band is tried in its counts
+            max_rig_minutes=v['max_rig_minutes'],  # the whole procedure's, per rate
+            start=node.search_start[0],
+            start_name=node.search_start[1],
         )
-        if v['max_rig_minutes'] > 0:  # the rig's time bounds the trials, per rate
-            fit = int(v['max_rig_minutes'] * 60.0 // settings.rig_seconds(1))
-            settings = dataclasses.replace(settings, max_trials=max(3, min(v['max_trials'], fit)))
         log = node.get_logger()
         trials = GraphTrials(node, settings)
         hook = make_tuning_hook(
@@ -498,6 +513,12 @@ def run(argv):
             log.info,
             tracking_runner=trials.tracking if v['tracking_trials'] else None,
             loop_delay=node.trials_delay,
+            plan_seconds=player.plan.duration(),
+            tracking_seconds=(
+                (lambda config, rate: tracking_trial_seconds(config, rate, node.home))
+                if v['tracking_trials']
+                else None
+            ),
         )
     result = {}
 

@@ -26,7 +26,7 @@ from .. import core
 from ..config import ControllerConfig
 from ..controller import Controller
 from ..trajectory import Limits, approach, build_reference
-from .tuning import TrialMetrics, TuningSettings, dominant_frequency
+from .tuning import TRACKING_TRIALS, TrialMetrics, TuningSettings, dominant_frequency
 
 
 class TrialPlayer:
@@ -259,3 +259,10 @@ class TrackingTrialPlayer:
         return [
             (name, self.rms[i], self.tripped[i]) for i, (name, *_rest) in enumerate(self.cases)
         ]
+
+
+def tracking_trial_seconds(config: ControllerConfig, rate: float, home: float = 0.0) -> float:
+    """[s] the rig time of one look at the tracking trials (``TRACKING_TRIALS``, each
+    case with its return home, approach and holds) at ``rate``: the rig budget's
+    share for them (``tuning.rig_budget``)."""
+    return TrackingTrialPlayer(config, rate, TRACKING_TRIALS, home=home).samples / float(rate)

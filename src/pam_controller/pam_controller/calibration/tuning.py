@@ -40,8 +40,10 @@ goes into the controller file's provenance, with the reason the gains won.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable, Protocol
 
 import numpy as np
@@ -49,13 +51,20 @@ import yaml
 
 from pam_common.schema import flatten
 
-from ..config import ControllerConfig, load_config_dict
+from ..config import (
+    ConfigError,
+    ControllerConfig,
+    default_config_file,
+    load_config,
+    load_config_dict,
+)
 from ..schema import CONTROLLER_SCHEMA
 from ..trajectory import TrajectorySpec
 
 # the gains the search moves, and the filters it sets (step 2.1)
 TUNED = ('proposed.kp', 'proposed.ki', 'proposed.kd', 'proposed.ka')
 FILTERS = ('derivative_cutoff', 'acceleration_cutoff')
+START_KEYS = (*TUNED, 'proposed.integral_band', *FILTERS)
 # the refinement's validation runs: seeds this far from the trials' own
 VALIDATION_SEED = 1000
 VALIDATION = ('validation', 0, 1.0)
@@ -129,6 +138,17 @@ class TuningSettings:
     duration: float = 4.2  # [s]
     step_time: float = 0.2  # [s]
     window: tuple = (2.2, 4.2)  # [s]
+    # [min] the rig time of the whole procedure per design rate -- the open-loop plan,
+    # the trials and the tracking trials -- that caps max_trials (0: no cap). A design
+    # made offline with more than a rig can spend is not the design a rig gets
+    max_rig_minutes: float = 15.0
+    # where the search starts: None, the paper's Table 1 (the schema's defaults, no Ka,
+    # no band); or a design's flat gains, band and filters (``start_values``: the
+    # installed design for the rate), so that a rig's minutes adapt a design made on
+    # the simulator instead of finding one from Table 1 (the cold search needs about
+    # 100 trials, 110 min of rig time, to reach the installed designs)
+    start: dict | None = None
+    start_name: str = "Table 1's gains"
 
     def __post_init__(self):
         checks = (
@@ -162,6 +182,18 @@ class TuningSettings:
                 math.isfinite(self.hold_tolerance) and 0.0 <= self.hold_tolerance <= 1e-5,
                 'hold_tolerance must be in [0, 1e-5] m (0: no integral band)',
             ),
+            (
+                math.isfinite(self.max_rig_minutes) and 0.0 <= self.max_rig_minutes <= 1000.0,
+                'max_rig_minutes must be in [0, 1000] min (0: no cap)',
+            ),
+            (
+                self.start is None
+                or (
+                    set(self.start) <= set(START_KEYS)
+                    and all(math.isfinite(v) and v >= 0.0 for v in self.start.values())
+                ),
+                f'start must give finite, non-negative values of {", ".join(START_KEYS)} only',
+            ),
         )
         for ok, message in checks:
             if not ok:
@@ -170,6 +202,51 @@ class TuningSettings:
     def rig_seconds(self, trials: int) -> float:
         """Rig time of ``trials`` trials: each run returns to the start, rests, steps."""
         return trials * len(self.targets) * self.runs_per_target * (2.0 + self.duration)
+
+
+@dataclass(frozen=True)
+class RigBudget:
+    """The rig time of the whole procedure at one design rate [s], and the trial
+    budget that fits in ``TuningSettings.max_rig_minutes`` with it."""
+
+    plan_s: float  # the open-loop plan (measured once, charged to the first rate)
+    trial_s: float  # one trial (its runs at one rate)
+    tracking_s: float  # the tracking trials at one rate, every Ka share
+    max_trials: int
+    cap_minutes: float  # 0: no cap
+
+    @property
+    def total_s(self) -> float:
+        return self.plan_s + self.max_trials * self.trial_s + self.tracking_s
+
+    def line(self) -> str:
+        cap = f' of the {self.cap_minutes:g} min cap' if self.cap_minutes > 0 else ' (no cap)'
+        return (
+            f'rig time per rate: the open-loop plan {self.plan_s / 60:.1f} min + at most '
+            f'{self.max_trials} trials x {self.trial_s:.0f} s = '
+            f'{self.max_trials * self.trial_s / 60:.1f} min + the tracking trials '
+            f'{self.tracking_s / 60:.1f} min = {self.total_s / 60:.1f} min{cap}'
+        )
+
+
+def rig_budget(settings: TuningSettings, plan_s: float, tracking_s: float) -> RigBudget:
+    """The trials that fit in the rig time left after the plan and the tracking trials
+    (per design rate); ValueError, with what to change, when not even a start, one
+    step and its margin (3 trials) fit."""
+    trial_s = settings.rig_seconds(1)
+    cap = settings.max_rig_minutes
+    trials = settings.max_trials
+    if cap > 0.0:
+        left = cap * 60.0 - plan_s - tracking_s
+        trials = min(trials, int(left // trial_s))
+        if trials < 3:
+            raise ValueError(
+                f'tuning: {cap:g} min of rig time per rate leave room for {max(trials, 0)} '
+                f'trials of {trial_s:.0f} s after the open-loop plan ({plan_s / 60:.1f} min) '
+                f'and the tracking trials ({tracking_s / 60:.1f} min); at least 3 are needed: '
+                'raise max_rig_minutes, take fewer trial runs or targets, or the quick plan'
+            )
+    return RigBudget(float(plan_s), trial_s, float(tracking_s), trials, cap)
 
 
 @dataclass
@@ -251,6 +328,44 @@ def dominant_frequency(e: np.ndarray, rate: float) -> float:
     spectrum[0] = 0.0
     k = int(np.argmax(spectrum))
     return float(k * rate / e.size)
+
+
+def start_values(config: ControllerConfig) -> dict:
+    """A design's gains, integral band and filters: a search's start (TuningSettings.start)."""
+    if config.variant != 'proposed':
+        config = load_config_dict(flatten(config.source), 'proposed')
+    g = config.gains
+    return {
+        'proposed.kp': g.kp,
+        'proposed.ki': g.ki,
+        'proposed.kd': g.kd,
+        'proposed.ka': g.ka,
+        'proposed.integral_band': config.integral_band,
+        'derivative_cutoff': config.derivative_cutoff,
+        'acceleration_cutoff': config.acceleration_cutoff,
+    }
+
+
+START_FROM = ('installed', 'paper')
+
+
+def search_start(start_from: str, rate: float, external: bool = False) -> tuple[dict | None, str]:
+    """``TuningSettings.start`` and ``start_name`` for a procedure's ``start_from``:
+    'installed' (the design installed for ``rate``, as controller_node picks it;
+    ``external``: through the topics in real time), 'paper' (Table 1) or the path of
+    a controller file. ValueError saying what is accepted."""
+    if start_from == 'paper':
+        return None, "Table 1's gains"
+    path = default_config_file(rate, external) if start_from == 'installed' else Path(start_from)
+    try:
+        config = load_config(path)
+    except ConfigError as exc:
+        raise ValueError(
+            f'start_from {start_from!r}: {exc}; accepted: '
+            f"'installed' (the design for the rate), 'paper' (Table 1) or a controller file"
+        ) from None
+    rates = '/'.join(f'{r:g}' for r in config.design_rates) or 'unrecorded'
+    return start_values(config), f'the gains of {path.name} (designed at {rates} Hz)'
 
 
 def with_values(base: ControllerConfig, values: dict) -> ControllerConfig:
@@ -497,7 +612,8 @@ class Tuner:
     def run(self) -> TuningResult:
         base = self.base
         # from the paper's Table 1 (the schema's defaults), whatever the base file holds,
-        # so that a re-run does not depend on what an earlier one chose
+        # so that a re-run does not depend on what an earlier one chose; or from the
+        # design the settings name (a warm start), filters within this rate's Nyquist
         start = {
             'proposed.kp': CONTROLLER_SCHEMA['proposed.kp'].default,
             'proposed.ki': CONTROLLER_SCHEMA['proposed.ki'].default,
@@ -511,7 +627,11 @@ class Tuner:
                 base.acceleration_cutoff, derivative_cutoff_for(0.0, min(self.rates), self.s)
             ),
         }
-        notes = []
+        if self.s.start:
+            start.update({k: float(v) for k, v in self.s.start.items()})
+            for k in FILTERS:
+                start[k] = min(start[k], derivative_cutoff_for(0.0, min(self.rates), self.s))
+        notes = [] if not self.s.start else [f'the search started from {self.s.start_name}']
         best = None
         try:
             best = self.evaluate(start, 'start')
@@ -528,7 +648,7 @@ class Tuner:
                 best = self.evaluate(values, 'backoff')
             if backoffs:
                 notes.append(
-                    f"Table 1's gains lacked the margin here and were scaled by "
+                    f'{self.s.start_name} lacked the margin here and were scaled by '
                     f'{self.s.backoff:g}^{backoffs} before the search'
                 )
             # step 2.1: Kp with Ki (integral time kept), then Ki alone
@@ -550,8 +670,11 @@ class Tuner:
                         f'({best.residual_hz:.0f} Hz measured)'
                     )
             best = self.line_search(best, 'kd', ('proposed.kd',))
-            # step 3: acceleration feedback, from none: the reference, then less of it
-            for fraction in (1.0, 0.5, 0.25):
+            # step 3: acceleration feedback, from none: the reference, then less of it;
+            # a start with Ka searches its own
+            if best.values['proposed.ka'] > 0.0:
+                best = self.line_search(best, 'ka', ('proposed.ka',))
+            for fraction in (1.0, 0.5, 0.25) if best.values['proposed.ka'] == 0.0 else ():
                 values = dict(best.values, **{'proposed.ka': self.s.ka_reference * fraction})
                 trial = self.evaluate(values, 'ka')
                 if (
@@ -653,7 +776,11 @@ def tune_tracking(config, tracking_runner, rates, progress=print):
     of a few tracking trials; the scale with the lowest worst RMS over the cases and
     rates, among those that never trip, wins. (values, [lines])."""
     best, lines = None, []
-    for scale in TRACKING_KA_SCALES:
+    # with no Ka every share is the same controller: one look, no choice to make
+    scales = TRACKING_KA_SCALES if config.gains.ka != 0.0 else (1.0,)
+    if len(scales) == 1:
+        lines.append('Ka is 0: every Ka share is the same controller, one look')
+    for scale in scales:
         cfg = with_values(config, {'tracking.ka_scale': scale})
         worst, trips = 0.0, 0
         for rate in rates:
@@ -677,23 +804,40 @@ class LoopTooSlow(ValueError):
 
 
 def make_tuning_hook(
-    runner, rates, settings, progress=print, tracking_runner=None, loop_delay=None
+    runner,
+    rates,
+    settings,
+    progress=print,
+    tracking_runner=None,
+    loop_delay=None,
+    plan_seconds=0.0,
+    tracking_seconds=None,
 ):
     """The ``tune`` hook of write_controller_file: tune on the measured tables.
 
     ``loop_delay``: () -> the answer delay [samples] the trials ran with, measured
     (through the topics); else the settings' loop_delay (offline). With the delay
-    margin, when met, it is the file's answer_delay_tolerance."""
+    margin, when met, it is the file's answer_delay_tolerance. ``plan_seconds``
+    (the open-loop plan) and ``tracking_seconds(config, rate)`` (one share of the
+    tracking trials; given, they are charged, whether run here or not) are the rig
+    time the trials' budget leaves room for (``rig_budget``): the trial budget is
+    what fits in ``max_rig_minutes``."""
 
     def tune(params: dict):
         base = load_config_dict(params, 'proposed')
+        tracking_s = 0.0
+        if tracking_seconds is not None:
+            one = max(tracking_seconds(base, r) for r in rates)
+            tracking_s = one * len(TRACKING_KA_SCALES)
+        budget = rig_budget(settings, plan_seconds, tracking_s)
+        s = dataclasses.replace(settings, max_trials=budget.max_trials)
         progress(
-            f'tuning: at most {settings.max_trials} trials of {len(settings.targets)} x '
-            f'{settings.runs_per_target} runs at {", ".join(f"{r:g}" for r in rates)} Hz '
-            f'(on a rig ~{settings.rig_seconds(settings.max_trials) / 60:.0f} min per rate)'
+            f'tuning: at most {s.max_trials} trials of {len(s.targets)} x '
+            f'{s.runs_per_target} runs at {", ".join(f"{r:g}" for r in rates)} Hz'
         )
-        result = Tuner(base, runner, rates, settings, progress).run()
-        rig_minutes = settings.rig_seconds(len(result.trials)) / 60.0
+        progress('tuning: ' + budget.line())
+        result = Tuner(base, runner, rates, s, progress).run()
+        rig_minutes = s.rig_seconds(len(result.trials)) / 60.0
         progress(f'tuning: {len(result.trials)} trials, on a rig ~{rig_minutes:.1f} min per rate')
         values = tuned_parameters(result)
         tracking_lines = []
@@ -722,9 +866,14 @@ def make_tuning_hook(
         provenance = dict(
             tuning=result.reason,
             tuning_rig_minutes=round(rig_minutes, 1),
+            rig_minutes_per_rate=round(
+                (plan_seconds + rig_minutes * 60.0 + (tracking_s if tracking_lines else 0.0))
+                / 60.0,
+                1,
+            ),
             tuning_start=yaml.safe_dump(result.start, default_flow_style=True).strip(),
             tuning_settings=yaml.safe_dump(
-                {k: list(v) if isinstance(v, tuple) else v for k, v in vars(settings).items()},
+                {k: list(v) if isinstance(v, tuple) else v for k, v in vars(s).items()},
                 default_flow_style=True,
             ).strip(),
             tuning_trials=yaml.safe_dump(trials, default_flow_style=True, width=10**6).strip(),

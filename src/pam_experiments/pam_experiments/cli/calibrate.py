@@ -21,9 +21,11 @@ import sys
 
 from pam_controller.calibration.design import write_controller_file
 from pam_controller.calibration.plan import QUICK, CalibrationPlan
+from pam_controller.calibration.trials import tracking_trial_seconds
 from pam_controller.calibration.tuning import (
     TuningSettings,
     make_tuning_hook,
+    search_start,
 )
 from pam_experiments.cli_common import parse_overrides
 from pam_experiments.offline.design import (
@@ -73,6 +75,8 @@ def calibrate(
         settings,
         progress,
         tracking_runner=OfflineTrackingTrials(plant, seed, settings.loop_delay),
+        plan_seconds=plan.duration(),
+        tracking_seconds=tracking_trial_seconds,
     )
     return write_controller_file(
         recs,
@@ -112,6 +116,19 @@ def main(argv=None) -> int:
         type=int,
         default=TuningSettings.runs_per_target,
         help='runs per target in each tuning trial (more: less noise, more time)',
+    )
+    ap.add_argument(
+        '--start-from',
+        default='installed',
+        help="where the gain search starts: installed (the design installed for the first "
+        "rate), paper (Table 1's gains) or a controller file (default %(default)s)",
+    )
+    ap.add_argument(
+        '--max-rig-minutes',
+        type=float,
+        default=TuningSettings.max_rig_minutes,
+        help='rig time of the whole procedure per rate (plan, trials, tracking trials) that '
+        'caps --max-trials, as on a rig (0: no cap; default %(default)s)',
     )
     ap.add_argument(
         '--refine-trials',
@@ -165,7 +182,10 @@ def main(argv=None) -> int:
             loop_delay=args.loop_delay,
             margin_gain=args.margin_gain,
             hold_tolerance=args.hold_tolerance,
+            max_rig_minutes=args.max_rig_minutes,
         )
+        start, start_name = search_start(args.start_from, rates[0], args.loop_delay > 0.0)
+        settings = dataclasses.replace(settings, start=start, start_name=start_name)
         CalibrationPlan(position_limit=args.position_limit)
     except ValueError as exc:
         print(f'calibrate: {exc}', file=sys.stderr)

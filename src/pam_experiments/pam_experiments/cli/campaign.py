@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from pam_common import paper
+from pam_controller.calibration.tuning import TuningSettings, search_start
 from pam_experiments.cluster import as_they_come, dask_client
 
 # What differs between real rigs, and by how much. kind: 'rel' a factor uniform
@@ -77,6 +78,10 @@ class CampaignSettings:
     max_trials: int = 70
     trial_runs: int = 1  # runs per tuning target
     quick_plan: bool = False  # the full open-loop plan by default
+    # what a rig gets: the search from the installed design for the rate, within the
+    # rig time of the whole procedure (plan, trials, tracking trials) per rate
+    start_from: str = 'installed'
+    max_rig_minutes: float = 15.0
 
 
 def draw_plant(seed: int, index: int):
@@ -118,12 +123,21 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     t0 = time.perf_counter()
     plant, drawn = draw_plant(seed, index)
     record = dict(seed=seed, index=index, plant=drawn, rates={})
-    tuning = TuningSettings(max_trials=settings.max_trials, runs_per_target=settings.trial_runs)
+    tuning = TuningSettings(
+        max_trials=settings.max_trials,
+        runs_per_target=settings.trial_runs,
+        max_rig_minutes=settings.max_rig_minutes,
+    )
     plant_seed = int(seed) * 100003 + int(index)
     # the open-loop relations (S, C_PV, D) do not depend on the loop's rate: measured
     # once per plant, at the first rate; the closed-loop design is per rate
     designs, error = design_plant(
-        plant, settings.rates, tuning, plant_seed, quick=settings.quick_plan
+        plant,
+        settings.rates,
+        tuning,
+        plant_seed,
+        quick=settings.quick_plan,
+        start_from=settings.start_from,
     )
     if error:
         record['error'] = error
@@ -257,7 +271,22 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
         '',
         'Each plant: the design procedure untouched (open-loop plan, fits, closed-loop tuning '
         f'with its margin) at each rate, then Table 2 ({settings.table2_runs} runs per target) '
-        'at that rate; offline (compiled sim).',
+        'at that rate; offline (compiled sim). The search starts from '
+        + (
+            'the installed design for the rate'
+            if settings.start_from == 'installed'
+            else "Table 1's gains"
+            if settings.start_from == 'paper'
+            else settings.start_from
+        )
+        + ', within '
+        + (
+            f'{settings.max_rig_minutes:g} min of rig time per rate (plan, trials, tracking '
+            'trials)'
+            if settings.max_rig_minutes > 0
+            else 'no rig-time cap'
+        )
+        + f', at most {settings.max_trials} trials of {settings.trial_runs} run(s) per target.',
         '',
         '| rate [Hz] | below 1 um (all 7 means) | stable (no run > 5 um, no trip) | '
         'margin met | not fitted | median worst mean [um] | 95th pct [um] |',
@@ -345,12 +374,35 @@ def main(argv=None) -> int:
     ap.add_argument('--table2-runs', type=int, default=CampaignSettings.table2_runs)
     ap.add_argument('--max-trials', type=int, default=CampaignSettings.max_trials)
     ap.add_argument('--quick-plan', action='store_true', help='the short open-loop plan')
+    ap.add_argument(
+        '--start-from',
+        default=CampaignSettings.start_from,
+        help="where each plant's search starts: installed (the design for the rate), paper "
+        '(Table 1) or a controller file (default %(default)s)',
+    )
+    ap.add_argument(
+        '--max-rig-minutes',
+        type=float,
+        default=CampaignSettings.max_rig_minutes,
+        help='rig time of the whole procedure per rate and plant (0: no cap; default %(default)s)',
+    )
     args = ap.parse_args(argv)
     try:
         if args.plants < 1:
             raise ValueError('--plants must be at least 1')
         rates = tuple(float(r) for r in args.rates.split(','))
-        settings = CampaignSettings(rates, args.table2_runs, args.max_trials, 1, args.quick_plan)
+        settings = CampaignSettings(
+            rates,
+            args.table2_runs,
+            args.max_trials,
+            1,
+            args.quick_plan,
+            args.start_from,
+            args.max_rig_minutes,
+        )
+        for rate in rates:  # a bad start or budget is refused before any plant runs
+            search_start(settings.start_from, rate)
+        TuningSettings(max_rig_minutes=settings.max_rig_minutes)
     except ValueError as exc:
         print(f'campaign: {exc}', file=sys.stderr)
         return 2

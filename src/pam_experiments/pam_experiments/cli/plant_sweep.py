@@ -103,7 +103,9 @@ def sweep_plant(over: dict, runs: int, redesign: bool, rate: float, max_trials: 
     pid = load_config(default_config_file(), 'pid')
     out['pid'] = closed_loop_targets(plant, pid, runs, 1.0e4)  # T4: the paper's 10 kHz loop
     if redesign:
-        designs, error = design_plant(plant, [rate], TuningSettings(max_trials=max_trials), 0)
+        # the plant's best design: the cold search, no rig-time cap (a fit, not a rig)
+        tuning = TuningSettings(max_trials=max_trials, max_rig_minutes=0.0)
+        designs, error = design_plant(plant, [rate], tuning, 0)
         if error:
             out['error'] = error
             out['seconds'] = round(time.perf_counter() - t0, 1)

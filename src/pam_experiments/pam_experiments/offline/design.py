@@ -103,14 +103,24 @@ class OfflineTrackingTrials:
         return out
 
 
-def design_plant(plant: PlantParams, rates, tuning: TuningSettings, seed: int, quick=False):
+def design_plant(
+    plant: PlantParams,
+    rates,
+    tuning: TuningSettings,
+    seed: int,
+    quick=False,
+    start_from: str = 'paper',
+):
     """The whole procedure on one plant, as calibrate runs it (the open-loop plan
-    once, at the first rate; the closed-loop tuning at each rate): (``{rate:
-    (params, margin_met)}``, '') or ({}, why the fits failed)."""
+    once, at the first rate; the closed-loop tuning at each rate, its search from
+    ``start_from``: 'paper', 'installed' -- the design installed for that rate --
+    or a controller file): (``{rate: (params, margin_met)}``, '') or ({}, why the
+    fits failed)."""
     from pam_controller.calibration.design import analyse, design_parameters
     from pam_controller.calibration.fitting import FitError
     from pam_controller.calibration.plan import QUICK
-    from pam_controller.calibration.tuning import make_tuning_hook
+    from pam_controller.calibration.trials import tracking_trial_seconds
+    from pam_controller.calibration.tuning import make_tuning_hook, search_start
 
     plan = CalibrationPlan(**(QUICK if quick else {}))
     try:
@@ -123,8 +133,17 @@ def design_plant(plant: PlantParams, rates, tuning: TuningSettings, seed: int, q
     tuning = dataclasses.replace(tuning, encoder_resolution=plant.encoder_resolution)
     designs = {}
     for rate in rates:
+        start, name = search_start(start_from, rate)
+        at_rate = dataclasses.replace(tuning, start=start, start_name=name)
+        # the rig budget as calibrate spends it: the plan and the tracking trials
+        # (not run here: the campaign judges positioning) are charged
         hook = make_tuning_hook(
-            OfflineTrials(plant, tuning, seed), [rate], tuning, progress=lambda _: None
+            OfflineTrials(plant, at_rate, seed),
+            [rate],
+            at_rate,
+            progress=lambda _: None,
+            plan_seconds=plan.duration(),
+            tracking_seconds=tracking_trial_seconds,
         )
         params, _lines, margin_met = design_parameters(result, plan, rate, 'sweep', '', hook)
         designs[rate] = (params, bool(margin_met))
