@@ -248,16 +248,23 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
     assert (tmp_path / 'cal' / 'fig8_amplitude.png').is_file()
 
 
-def test_calibrate_refuses_a_start_it_cannot_load_before_the_plan(processes, tmp_path):
+@pytest.mark.parametrize(
+    'parameter, said',
+    [
+        ('start_from:=NONE', "accepted: 'installed'"),  # a start file that does not load
+        ('max_rig_minutes:=1.0', 'raise max_rig_minutes'),  # the trials would get none
+    ],
+)
+def test_calibrate_refuses_what_would_fail_after_the_plan_before_it(
+    processes, tmp_path, parameter, said
+):
+    parameter = parameter.replace('NONE', str(tmp_path / 'none.yaml'))
     cal = processes.start(
-        'calibrate',
-        calibrate_command(
-            1000.0, tmp_path / 'c.yaml', tmp_path, f'start_from:={tmp_path / "none.yaml"}'
-        ),
+        'calibrate', calibrate_command(1000.0, tmp_path / 'c.yaml', tmp_path, parameter)
     )
     assert cal.wait(timeout=60) == 2
     out = processes.output('calibrate')
-    assert 'refusing to start' in out and "accepted: 'installed'" in out, out
+    assert 'refusing to start' in out and said in out, out
 
 
 def test_calibrate_in_real_time_at_1khz_measures_through_the_valve(processes, tmp_path):

@@ -22,6 +22,7 @@ gain is judged on a mover that was never controlled.
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import math
 import sys
@@ -40,10 +41,18 @@ from pam_common.schema import Param, Schema, SchemaError
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from ..applied import AnswerDelay, AppliedWatch, LateAnswers, SampleStream
+from ..config import default_config_file, load_config
 from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
 from .trials import TrackingTrialPlayer, TrialPlayer, tracking_trial_seconds
-from .tuning import TRACKING_TRIALS, TuningSettings, make_tuning_hook, search_start
+from .tuning import (
+    TRACKING_KA_SCALES,
+    TRACKING_TRIALS,
+    TuningSettings,
+    make_tuning_hook,
+    rig_budget,
+    search_start,
+)
 
 CALIBRATE_SCHEMA = Schema(
     'calibrate',
@@ -252,7 +261,27 @@ class CalibrateNode(Node):
         # start-up, not after minutes of rig time (through the topics in real time the
         # installed design is the one made for their delay, as controller_node picks it)
         lockstep = bool(self.get_parameter('use_sim_time').value)
-        self.search_start = search_start(g('start_from'), self.rate, external=not lockstep)
+        start, start_name = search_start(g('start_from'), self.rate, external=not lockstep)
+        self.tuning = TuningSettings(
+            max_trials=g('max_trials'),
+            runs_per_target=g('trial_runs'),
+            refine_trials=g('refine_trials'),
+            targets=tuple(float(t) for t in g('trial_targets')),
+            margin_delay=g('margin_delay'),
+            margin_gain=g('margin_gain'),
+            hold_tolerance=g('hold_tolerance'),
+            max_rig_minutes=g('max_rig_minutes'),  # the whole procedure's, per rate
+            start=start,
+            start_name=start_name,
+        )
+        if g('tune'):  # a rig-time cap that leaves no trials is refused now, not after the plan
+            installed = load_config(default_config_file(self.rate, external=not lockstep))
+            tracking = (
+                tracking_trial_seconds(installed, self.rate) * len(TRACKING_KA_SCALES)
+                if g('tracking_trials')
+                else 0.0
+            )
+            rig_budget(self.tuning, self.plan.duration(), tracking)
         self.player = PlanPlayer(self.plan, self.rate)
         self.pressures = ({}, {})  # P1, P2 by sample stamp
         self.resolution = None
@@ -491,19 +520,8 @@ def run(argv):
         )
     hook = None
     if v['tune'] and not stopped and rclpy.ok():
-        settings = TuningSettings(
-            max_trials=v['max_trials'],
-            runs_per_target=v['trial_runs'],
-            refine_trials=v['refine_trials'],
-            targets=tuple(float(t) for t in v['trial_targets']),
-            margin_delay=v['margin_delay'],
-            margin_gain=v['margin_gain'],
-            hold_tolerance=v['hold_tolerance'],
-            encoder_resolution=resolution,  # the integral band is tried in its counts
-            max_rig_minutes=v['max_rig_minutes'],  # the whole procedure's, per rate
-            start=node.search_start[0],
-            start_name=node.search_start[1],
-        )
+        # the integral band is tried in counts of the encoder the samples report
+        settings = dataclasses.replace(node.tuning, encoder_resolution=resolution)
         log = node.get_logger()
         trials = GraphTrials(node, settings)
         hook = make_tuning_hook(

@@ -209,7 +209,7 @@ class RigBudget:
     """The rig time of the whole procedure at one design rate [s], and the trial
     budget that fits in ``TuningSettings.max_rig_minutes`` with it."""
 
-    plan_s: float  # the open-loop plan (measured once, charged to the first rate)
+    plan_s: float  # the open-loop plan (measured once; every rate's budget pays for it)
     trial_s: float  # one trial (its runs at one rate)
     tracking_s: float  # the tracking trials at one rate, every Ka share
     max_trials: int
@@ -344,9 +344,6 @@ def start_values(config: ControllerConfig) -> dict:
         'derivative_cutoff': config.derivative_cutoff,
         'acceleration_cutoff': config.acceleration_cutoff,
     }
-
-
-START_FROM = ('installed', 'paper')
 
 
 def search_start(start_from: str, rate: float, external: bool = False) -> tuple[dict | None, str]:
