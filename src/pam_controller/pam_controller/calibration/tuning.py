@@ -837,12 +837,19 @@ def make_tuning_hook(
         rig_minutes = s.rig_seconds(len(result.trials)) / 60.0
         progress(f'tuning: {len(result.trials)} trials, on a rig ~{rig_minutes:.1f} min per rate')
         values = tuned_parameters(result)
-        tracking_lines = []
+        tracking_lines, tracking_spent = [], 0.0
         if tracking_runner is not None:
-            extra, tracking_lines = tune_tracking(
-                with_values(base, values), tracking_runner, rates, progress
-            )
+            chosen = with_values(base, values)
+            extra, tracking_lines = tune_tracking(chosen, tracking_runner, rates, progress)
             values.update(extra)
+            looks = len(TRACKING_KA_SCALES) if chosen.gains.ka != 0.0 else 1
+            tracking_spent = tracking_s * looks / len(TRACKING_KA_SCALES)
+        spent = (plan_seconds + rig_minutes * 60.0 + tracking_spent) / 60.0
+        progress(
+            f'tuning: the whole procedure, on a rig: ~{spent:.1f} min per rate (the plan '
+            f'{plan_seconds / 60:.1f}, the trials {rig_minutes:.1f}, the tracking trials '
+            f'{tracking_spent / 60:.1f})'
+        )
         delay = float(loop_delay()) if loop_delay is not None else settings.loop_delay
         tolerance = round(delay + (settings.margin_delay if result.margin_met else 0.0), 3)
         highest = CONTROLLER_SCHEMA['answer_delay_tolerance'].high
@@ -863,11 +870,7 @@ def make_tuning_hook(
         provenance = dict(
             tuning=result.reason,
             tuning_rig_minutes=round(rig_minutes, 1),
-            rig_minutes_per_rate=round(
-                (plan_seconds + rig_minutes * 60.0 + (tracking_s if tracking_lines else 0.0))
-                / 60.0,
-                1,
-            ),
+            rig_minutes_per_rate=round(spent, 1),
             tuning_start=yaml.safe_dump(result.start, default_flow_style=True).strip(),
             tuning_settings=yaml.safe_dump(
                 {k: list(v) if isinstance(v, tuple) else v for k, v in vars(s).items()},
