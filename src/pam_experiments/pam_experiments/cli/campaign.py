@@ -72,9 +72,10 @@ GOAL_UM = 1.0
 class CampaignSettings:
     rates: tuple = (1000.0, 10000.0)
     table2_runs: int = 3  # runs per Table 2 target
-    # tuning budget per plant and rate: the line searches take 20-30, the CMA-ES
-    # refinement the rest (20 plants, seed 3: 30 trials 25 % / 60 % below 1 um at
-    # 1 / 10 kHz, 70 trials 30 % / 65 %, at twice the CPU)
+    # tuning budget per plant and rate, within max_rig_minutes (which leaves about 20
+    # trials of one run per target): from Table 1 the line searches take 20-30, the
+    # CMA-ES refinement the rest (20 plants, seed 3, no rig-time cap: 30 trials 25 % /
+    # 60 % below 1 um at 1 / 10 kHz, 70 trials 30 % / 65 %, at twice the CPU)
     max_trials: int = 70
     trial_runs: int = 1  # runs per tuning target
     quick_plan: bool = False  # the full open-loop plan by default
