@@ -532,6 +532,41 @@ def test_the_trial_player_plays_the_trials_a_rig_would_run():
         TrialPlayer(base, 1000.0, [5e-3], s)
 
 
+def test_the_margin_probes_judge_the_move_home_on_a_rig_and_offline():
+    """The move home is where the paper's fixed switch tripped with one more sample
+    of delay (the 1 kHz design, `make margin`): a probe's delay acts on the trial's
+    return home too. Through the player (the rig's path) the run after the 1 mm
+    step, whose return is that move, trips; offline each run's move home from its
+    target is run with the probe. With the arrival rule neither trips; nominal
+    trials leave the return as it was."""
+    from pam_controller.calibration.trials import TrialPlayer
+    from pam_sim.plant import Plant
+
+    base = load_config(default_config_file(1000.0))
+    fixed = with_values(base, {'reach_arrival_speed': 0.0, 'chatter_reversals': 0})
+    rule = with_values(base, {'chatter_reversals': 0})
+    s = TuningSettings()
+
+    def played(config, delay):
+        player = TrialPlayer(config, 1000.0, [1e-3, 0.3e-3], s, extra_delay=delay)
+        _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
+        return player.metrics().faulted
+
+    assert played(fixed, 1).tolist() == [False, True]
+    assert not played(fixed, 0).any() and not played(rule, 1).any()
+
+    offline = OfflineTrials(PlantParams.default(), s, 0)
+    targets, seeds = np.full(4, 1e-3), np.arange(4)
+    out = run_positioning(
+        PlantParams.default(), fixed, targets, seeds, sample_rate=1000.0, duration=s.duration,
+        step_time=s.step_time, window=s.window, extra_delay=1,
+    )  # fmt: skip
+    assert not out.faulted.any()  # the step out holds with the probe: the move home trips
+    assert offline(fixed, 1000.0, targets, seeds, 1, 1.0).faulted.all()
+    assert not offline(fixed, 1000.0, targets, seeds, 0, 1.0).faulted.any()
+    assert not offline(rule, 1000.0, targets, seeds, 1, 1.0).faulted.any()
+
+
 def test_a_trial_on_a_mover_that_does_not_move_stops_and_says_why():
     """The commands do not act (the supply off, a sample stream that is not the
     valve's): the mover stands still where it rests. No gain may be judged on it:

@@ -39,7 +39,7 @@ class TrialPlayer:
         extra_delay: int = 0,
         gain_scale: float = 1.0,
         home: float = 0.0,
-        return_time: float = 2.0,
+        return_time: float | None = None,
         stall_time: float = 2.0,
     ):
         self.config = config
@@ -53,6 +53,8 @@ class TrialPlayer:
         self.delay = int(extra_delay)
         self.scale = float(gain_scale)
         self.home = float(home)
+        if return_time is None:
+            return_time = settings.return_time
         self.n_return = int(round(return_time * rate))
         self.n_step = int(round(settings.step_time * rate))
         self.n_run = int(round(settings.duration * rate))
@@ -101,7 +103,7 @@ class TrialPlayer:
         if self.ctrl.phase == core.PHASE_FAULT:
             self.faulted[self.run] = self.faulted[self.run] or k_run >= self.n_step
             u = self.config.safe_voltage
-        elif k_run >= 0:
+        else:  # a probe's delay and gain act on the return home too (the move home)
             if self.scale != 1.0:
                 ff = self.ctrl.state[core.K_U_FF]
                 lim = self.config.voltage_limit

@@ -138,6 +138,10 @@ class TuningSettings:
     duration: float = 4.2  # [s]
     step_time: float = 0.2  # [s]
     window: tuple = (2.2, 4.2)  # [s]
+    # [s] before each run the mover returns home and rests (a rig cannot be reset); a
+    # margin probe runs the return with its delay or gain as well: the move home is
+    # where the paper's fixed switch tripped with one more sample of delay
+    return_time: float = 2.0
     # [min] the rig time of the whole procedure per design rate -- the open-loop plan,
     # the trials and the tracking trials -- that caps max_trials (0: no cap). A design
     # made offline with more than a rig can spend is not the design a rig gets
@@ -201,7 +205,9 @@ class TuningSettings:
 
     def rig_seconds(self, trials: int) -> float:
         """Rig time of ``trials`` trials: each run returns to the start, rests, steps."""
-        return trials * len(self.targets) * self.runs_per_target * (2.0 + self.duration)
+        return (
+            trials * len(self.targets) * self.runs_per_target * (self.return_time + self.duration)
+        )
 
 
 @dataclass(frozen=True)

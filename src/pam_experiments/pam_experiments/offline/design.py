@@ -54,6 +54,9 @@ def effective_plan(plan: CalibrationPlan, recs) -> CalibrationPlan:
     return plan
 
 
+HOME = 0.0  # [m] where the rig's trials return before each run (TrialPlayer's home)
+
+
 class OfflineTrials:
     """Closed-loop trials on the library simulator (a TrialRunner): the Table 2
     protocol per target, run by the compiled batch kernel."""
@@ -83,7 +86,39 @@ class OfflineTrials:
         a, b = (int(round(w * trace_rate)) for w in s.window)
         e = targets[:, None] - r.traces[:, a:b, 1]
         freq = np.array([dominant_frequency(run, trace_rate) for run in e])
-        return TrialMetrics(r.max_abs_error, r.half_range, e.mean(axis=1), r.faulted, freq)
+        faulted = r.faulted
+        if extra_delay or gain_scale != 1.0:
+            # a margin probe: the rig's return home before each run runs with the probe
+            # too (TrialPlayer), so here each run's move home from its target does
+            faulted = faulted | self.moves_home(
+                config, rate, targets, seeds, extra_delay, gain_scale
+            )
+        return TrialMetrics(r.max_abs_error, r.half_range, e.mean(axis=1), faulted, freq)
+
+    def moves_home(self, config, rate, targets, seeds, extra_delay, gain_scale) -> np.ndarray:
+        """Did each run's move home from its target (``return_time``, the probe on) trip?"""
+        s = self.s
+        targets = np.asarray(targets, dtype=float)
+        tripped = np.zeros(targets.size, dtype=bool)
+        for start in np.unique(targets):
+            if start == HOME:
+                continue
+            runs = targets == start
+            r = run_positioning(
+                self.plant,
+                config,
+                np.full(int(runs.sum()), HOME),
+                np.asarray(seeds)[runs] + self.seed,
+                sample_rate=rate,
+                duration=s.step_time + s.return_time,
+                step_time=s.step_time,
+                window=(s.step_time, s.step_time + s.return_time),
+                start_position=float(start),
+                extra_delay=extra_delay,
+                gain_scale=gain_scale,
+            )
+            tripped[runs] = r.faulted
+        return tripped
 
 
 class OfflineTrackingTrials:
