@@ -19,6 +19,7 @@ help:
 	@echo "make calibrate     the paper's design procedure on the simulator: measure S, C_PV, D, tune Kp Ki f_d Kd Ka with a margin,"
 	@echo "                   write results/calibration/controller.yaml (ARGS=\"--rate 1000,10000\" designs for both rates)"
 	@echo "                   (ARGS=\"--set mass=2.5\" for a perturbed plant; on a rig: ros2 run pam_controller calibrate)"
+	@echo "                   from the installed design, within 15 min of rig time per rate (--start-from paper, --max-rig-minutes)"
 	@echo "make margin        the design's margin check offline: one more sample of delay, the loop gain x1.5"
 	@echo "make disturbance   disturbance rejection offline: a 2 N step on the mover, proposed against PID"
 	@echo "make campaign      the robustness campaign on Dask: the procedure on random plants (ARGS=\"--plants 200 --seed 1\")"
