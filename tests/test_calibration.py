@@ -210,10 +210,10 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
             out,
             tmp_path / 'cal',
             'source:=sim graph',
-            # from Table 1 (not the installed 500 Hz design): one back-off that lacks
-            # the delay margin, a second that has both probes: 7 trials
+            # from Table 1 (not the installed 500 Hz design): back-offs until both
+            # probes hold, the move home included (three of them here: 12 trials)
             'start_from:=paper',
-            'max_trials:=8',
+            'max_trials:=15',
             # the two outer targets of the five default ones, to spend less sim
             # time (the test's slowest part)
             'trial_targets:=[-0.001, 0.001]',
@@ -233,15 +233,20 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
     # first, and the gains it kept passed both probes
     assert cfg.design_rates == (500.0,)
     trials = yaml.safe_load(cfg.provenance['tuning_trials'])
-    assert len(trials) <= 8
+    assert len(trials) <= 15
     assert trials[0]['stage'] == 'start' and any(t['stage'] == 'backoff' for t in trials)
     assert 'margin met' in cfg.provenance['tuning']
+    chosen = (cfg.gains.kp, cfg.gains.ki, cfg.gains.kd)
     kept = [
         t
         for t in trials
-        if abs(t['proposed.kp'] / cfg.gains.kp - 1.0) < 1e-3 and t['probe'] != 'nominal'
+        if all(
+            abs(t[k] / v - 1.0) < 1e-3
+            for k, v in zip(('proposed.kp', 'proposed.ki', 'proposed.kd'), chosen, strict=True)
+        )
+        and t['probe'] in ('extra_delay=1', 'gain_scale=1.5')
     ]
-    assert len(kept) == 2 and all(t['stable'] for t in kept)
+    assert len(kept) == 2 and all(t['stable'] for t in kept), kept
     assert cfg.provenance['tuning_tracking'] == 'not tuned (the schema default)'
     assert 0.3e9 < cfg.compensator.y[-1] / cfg.compensator.x[-1] < 0.6e9
     assert (tmp_path / 'cal' / 'controller.measurements.npz').is_file()
