@@ -106,6 +106,51 @@ def test_a_start_without_margin_is_backed_off_and_a_budget_is_kept():
     assert 'budget' in small.reason
 
 
+class RippleLoop(ToyLoop):
+    """A plant that forces a residual on any loop (the supply ripple): 8 um at
+    kp = 4, less with more gain, beyond the 5 um stable limit with no trip; the
+    loop still goes unstable beyond a loop gain of 10."""
+
+    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
+        kp = config.gains.kp
+        n = len(targets)
+        if kp * gain_scale + 2.0 * extra_delay > self.limit:
+            err = np.full(n, 500e-6)
+            return TrialMetrics(err, err, err, np.ones(n, bool), np.zeros(n))
+        err = np.full(n, 32e-6 / (kp * gain_scale))
+        return TrialMetrics(err, err, err * 0.1, np.zeros(n, bool), np.full(n, 4.0))
+
+
+class CreepingLoop(ToyLoop):
+    """A loop that loses stability with gain without tripping: 2 um per unit of
+    loop gain, beyond 5 um at kp = 4."""
+
+    def __call__(self, config, rate, targets, seeds, extra_delay=0, gain_scale=1.0):
+        n = len(targets)
+        err = np.full(n, 2e-6 * config.gains.kp * gain_scale)
+        return TrialMetrics(err, err, err * 0.1, np.zeros(n, bool), np.full(n, 40.0))
+
+
+def test_a_residual_the_plant_forces_is_not_backed_off_and_instability_still_is():
+    """A start beyond the stable limit with no trip: where lower gains make it worse
+    (a residual the plant forces) the search judges against 1.5 x the start's worst
+    and climbs to the gain that keeps the margin (kp 4 -> 5.66; 8 trips with the gain
+    probe), margin met, the reason saying so; where lower gains calm it (a loop
+    losing stability) the gains are backed off as before, until x1.5 holds."""
+    base = load_config(default_config_file())
+    settings = TuningSettings(max_trials=40, refine_trials=0)
+    forced = Tuner(base, RippleLoop(), [1000.0], settings).run()
+    assert forced.values['proposed.kp'] == pytest.approx(4.0 * 2**0.5)
+    assert forced.margin_met and 'forced by the plant' in forced.reason
+    assert 'judged against 12 um' in forced.reason
+    assert 'scaled by' not in forced.reason
+    creeping = Tuner(base, CreepingLoop(), [1000.0], settings).run()
+    assert 'forced by the plant' not in creeping.reason
+    assert 'scaled by 0.8^4 before the search' in creeping.reason and creeping.margin_met
+    # (then the search goes lower still: this loop's error only falls with the gain)
+    assert creeping.values['proposed.kp'] <= 4.0 * 0.8**4 + 1e-9
+
+
 def test_the_trial_budget_is_the_rig_time_the_plan_and_the_tracking_trials_leave():
     """15 min of rig time per rate: the plan (150 s) and four looks at the tracking
     trials (130 s) leave 620 s, ten trials of 5 targets x 2 runs x 6.2 s; no cap

@@ -102,6 +102,11 @@ class TuningSettings:
     max_steps: int = 4  # per direction
     improvement: float = 0.02  # a step must lower the score by this fraction to count
     stable_limit: float = 5.0e-6  # [m] any run beyond: unstable (the campaign's "stable")
+    # a start beyond stable_limit that trips in no run and gets worse with lower gains
+    # holds a residual the plant forces (the supply ripple), not a loop losing
+    # stability: the search then judges against this factor on the start's worst run
+    # (a loop losing stability with a probe's delay or gain grows by more than that)
+    forced_residual_factor: float = 1.5
     # [samples] the answer delay of the loop the design is for, in every trial: the
     # valve takes the answer to a sample this long after it (0: within the sample, as
     # a hosted loop does; a fraction: mid-period, as through the topics). Offline it
@@ -169,6 +174,7 @@ class TuningSettings:
             (self.margin_gain >= 1.0, 'margin_gain must be >= 1'),
             (0.0 < self.nyquist_fraction <= 1.0, 'nyquist_fraction must be in (0, 1]'),
             (self.stable_limit > 0.0, 'stable_limit must be > 0'),
+            (self.forced_residual_factor > 1.0, 'forced_residual_factor must be > 1'),
             (self.refine_trials >= 0, 'refine_trials must be >= 0 (0: no refinement)'),
             (self.refine_population >= 2, 'refine_population must be >= 2'),
             (self.refine_sigma > 0.0, 'refine_sigma must be > 0'),
@@ -400,6 +406,7 @@ class Tuner:
         self.cache: dict = {}
         self.refine_note = ''  # why the refinement stopped early, if it did
         self.band_note = ''  # the integral band chosen, if one was
+        self.limit = self.s.stable_limit  # [m] a run beyond: unstable (forced_residual)
         n = self.s.runs_per_target
         # a rig with a shorter stroke than the trial's targets: the trials inside its range
         wanted = np.array(self.s.targets, dtype=float)
@@ -435,7 +442,7 @@ class Tuner:
             offset = max(offset, float(np.max(np.abs(m.steady_error))))
             freq = max(freq, float(np.max(m.residual_hz)))
             trips += int(np.count_nonzero(m.faulted))
-        stable = trips == 0 and worst < self.s.stable_limit and math.isfinite(worst)
+        stable = trips == 0 and worst < self.limit and math.isfinite(worst)
         t = Trial(
             len(self.trials) + 1,
             stage,
@@ -524,6 +531,31 @@ class Tuner:
                 return trial
         return best
 
+    def forced_residual(self, start: Trial) -> str:
+        """A start that trips in no run but has a run beyond stable_limit is either a
+        loop losing stability or a residual the plant forces on any loop (the supply
+        ripple through the muscles); lower gains tell them apart: a loop losing
+        stability calms, a forced residual grows. For a forced one the search judges
+        against ``forced_residual_factor`` x the start's worst run from here on (the
+        trials so far judged again), instead of backing the gains off: backing off
+        made such starts worse in every trial and left the file MARGIN NOT MET.
+        Returns the note for the file ('' when the limit stays)."""
+        values = {k: (v * self.s.backoff if k in TUNED else v) for k, v in start.values.items()}
+        lower = self.evaluate(values, 'backoff')
+        if lower.trips or lower.score_um < start.score_um * (1.0 - self.s.improvement):
+            return ''
+        self.limit = float(f'{self.s.forced_residual_factor * start.worst_um:.3g}') * 1e-6
+        for t in self.trials:
+            t.stable = t.trips == 0 and t.worst_um * 1e-6 < self.limit
+        note = (
+            f'the start\'s residual (worst run {start.worst_um:.2f} um, beyond the '
+            f'{self.s.stable_limit * 1e6:g} um limit with no trip) grew with the gains '
+            f'x{self.s.backoff:g} ({lower.worst_um:.2f} um): forced by the plant, not a loss '
+            f'of stability; the trials judged against {self.limit * 1e6:.3g} um'
+        )
+        self.progress(f'tuning: {note}')
+        return note
+
     def margin(self, values: dict, stage: str) -> tuple[bool, list]:
         probes = [
             (f'extra_delay={self.s.margin_delay:g}', self.s.margin_delay, 1.0),
@@ -557,7 +589,7 @@ class Tuner:
             seed=0,
             population_size=self.s.refine_population,
         )
-        penalty = self.s.stable_limit * 1e6
+        penalty = self.limit * 1e6
         spent = 0
         try:
             # the integral band step after it keeps its trials
@@ -638,6 +670,10 @@ class Tuner:
         best = None
         try:
             best = self.evaluate(start, 'start')
+            if best.trips == 0 and not best.stable:
+                note = self.forced_residual(best)
+                if note:
+                    notes.append(note)
             backoffs = 0
             while backoffs < self.s.max_backoffs and not (
                 best.stable and self.margin(best.values, 'margin')[0]

@@ -252,6 +252,9 @@ def summarize(records: list[dict], rates) -> dict:
             below_goal=float(np.mean([x.get('below_goal', False) for x in rs])),
             stable=float(np.mean([x.get('stable', False) for x in rs])),
             margin_met=float(np.mean([x.get('margin_met', False) for x in rs])),
+            no_trip=float(np.mean([x.get('trips', 1) == 0 for x in rs])),
+            # the goal's other half: a design neither stable nor marked MARGIN NOT MET
+            unmarked=sum(x.get('margin_met', False) and not x.get('stable', False) for x in rs),
             median_worst_mean_um=float(np.median(worst)),
             p95_worst_mean_um=float(np.percentile(worst, 95)),
         )
@@ -290,13 +293,15 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
         + f', at most {settings.max_trials} trials of {settings.trial_runs} run(s) per target.',
         '',
         '| rate [Hz] | below 1 um (all 7 means) | stable (no run > 5 um, no trip) | '
-        'margin met | not fitted | median worst mean [um] | 95th pct [um] |',
-        '|---|---|---|---|---|---|---|',
+        'no trip | margin met | neither stable nor marked | not fitted | '
+        'median worst mean [um] | 95th pct [um] |',
+        '|---|---|---|---|---|---|---|---|---|',
     ]
     for key, s in summary.items():
         lines.append(
             f'| {key} | {100 * s["below_goal"]:.1f} % | {100 * s["stable"]:.1f} % | '
-            f'{100 * s["margin_met"]:.1f} % | {s["not_fitted"]} | '
+            f'{100 * s["no_trip"]:.1f} % | {100 * s["margin_met"]:.1f} % | {s["unmarked"]} | '
+            f'{s["not_fitted"]} | '
             f'{s["median_worst_mean_um"]:.3f} | {s["p95_worst_mean_um"]:.3f} |'
         )
     seconds = [r.get('seconds', 0.0) for r in records]
@@ -306,7 +311,8 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
         f'{np.max(seconds):.1f} s' + (f'; wall {wall:.0f} s for this run' if wall else ''),
         '',
         'Goals (printed, not asserted): below 1 um on >= 90 % of plants at 10 kHz and >= 75 % at '
-        '1 kHz; 100 % stable at every rate.',
+        '1 kHz; 100 % stable at every rate, or the file marked MARGIN NOT MET (the '
+        'designs that are neither are counted above).',
     ]
     for rate in settings.rates:
         lines += ['', f'Worst plants at {rate:g} Hz (their draws, relative to config/plant.yaml):']
