@@ -21,7 +21,7 @@ help:
 	@echo "                   (ARGS=\"--set mass=2.5\" for a perturbed plant; on a rig: ros2 run pam_controller calibrate)"
 	@echo "                   from the installed design, within 15 min of rig time per rate (--start-from paper, --max-rig-minutes)"
 	@echo "make margin        the design's margin check offline: one more sample of delay, the loop gain x1.5"
-	@echo "make disturbance   disturbance rejection offline: a 2 N step on the mover, proposed against PID"
+	@echo "make disturbance   disturbance rejection offline: a 2 N step, knocks and a 6 N load at 10, 2, 1 kHz, proposed against PID"
 	@echo "make campaign      the robustness campaign on Dask: the procedure on random plants (ARGS=\"--plants 200 --seed 1\")"
 	@echo "make tracking      the tracking protocol offline: moves, ramps, sines; tracking vs PID vs positioning (ARGS=\"--json F\")"
 	@echo "make bench         benchmarks (print figures; never asserted)"

@@ -163,3 +163,22 @@ def test_the_plant_refuses_an_absurd_force(plant):
         p.set_external_force(float('nan'))
     p.set_external_force(2.0)
     assert p.external_force == 2.0
+
+
+def test_a_knock_and_a_load_are_recovered_within_a_second_and_runaway_still_trips(plant):
+    """The 1 kHz design holding 0.5 mm: a 10 N, 20 ms knock (35 um off) and a 6 N
+    load left on are back within 1 um (or the run's own residual) within 1 s, no
+    trip; the same loop with its feedback x4 trips (the trip is kept for
+    instability: the knock recovery is for a settled loop pushed off)."""
+    from pam_experiments.cli.disturbance import KNOCKS, UNSTABLE_GAIN, knocks
+
+    cfg = load_config(default_config_file(1000.0))
+    cases = [c for c in KNOCKS if c[0] in ('pulse 10 N 20 ms', 'step 6 N')]
+    assert len(cases) == 2
+    for name, recovered, trips, peak, seconds in knocks(plant, cfg, 1000.0, 0.5e-3, 2, cases):
+        assert trips == 0 and recovered == 2, (name, recovered, trips, seconds)
+        assert peak > 1e-6 and seconds <= 1.0, (name, peak, seconds)  # it was pushed off
+    ((_, recovered, trips, _, seconds),) = knocks(
+        plant, cfg, 1000.0, 0.5e-3, 2, cases[:1], gain_scale=UNSTABLE_GAIN
+    )
+    assert trips == 2 and recovered == 0 and seconds == float('inf')

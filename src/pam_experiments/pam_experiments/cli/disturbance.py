@@ -1,8 +1,8 @@
 """Disturbance rejection (the paper's claim that raised PD gains make the loop
 robust to disturbance forces, section 5), offline on the library sim.
 
-    python -m pam_experiments.cli.disturbance [--force 2.0] [--target 0.5] [--rates 10000,1000]
-                                          [--runs 5] [--out DIR]          (make disturbance)
+    python -m pam_experiments.cli.disturbance [--force 2.0] [--target 0.5]
+        [--rates 10000,2000,1000] [--runs 5] [--out DIR]          (make disturbance)
 
 Each run positions at the target as in Table 2 (step at 1 s), then a step of
 ``force`` [N] acts on the mover at 3 s, in the following phase, to the end
@@ -11,18 +11,20 @@ recovery time: from the step until |error| stays below 1 um (the encoder
 reading). Proposed against the PID baseline, printed, and plotted (Fig.
 disturbance.png).
 
-Then the knocks (KNOCKS: pulses of 2-20 N for 20 ms and sines of 0.5-2 N at 5
-Hz for 0.4 s, while the loop holds the target): per rate and variant, the
-runs that recovered (no trip, max |error| over the last second below 1 um
-or within 0.2 um of what the run held before),
-the trips, and the peak. A settled loop pushed beyond recovery_band re-enters
-the reaching phase instead of tripping (pam_controller.core). Every figure is
-offline (compiled sim, seeded).
+Then the knocks (KNOCKS: pulses of 2-20 N for 20 ms, sines of 0.5-2 N at 5
+Hz for 0.4 s and a 6 N load left on, while the loop holds the target): per
+rate and variant, the runs that recovered (no trip, and |error| back below 1
+um, or within 0.2 um of what the run held before, within RECOVERY_S = 1 s),
+the trips, the peak and the median recovery time. A settled loop pushed
+beyond recovery_band re-enters the reaching phase instead of tripping
+(pam_controller.core); last, the trip kept for instability: the loop with
+its feedback x UNSTABLE_GAIN. Every figure is offline (compiled sim, seeded).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -42,13 +44,37 @@ KNOCKS = (
     ('pulse -10 N 20 ms', dict(kind='pulse', force=-10.0, duration=0.02)),
     ('sine 0.5 N 5 Hz 0.4 s', dict(kind='sine', force=0.5, frequency=5.0, duration=0.4)),
     ('sine 2 N 5 Hz 0.4 s', dict(kind='sine', force=2.0, frequency=5.0, duration=0.4)),
+    # a load put on the mover and left there (above the guide's 3.2 N breakaway)
+    ('step 6 N', dict(kind='step', force=6.0)),
 )
+RECOVERY_S = 1.0  # [s] a knock is recovered when the error is back within this, no trip
+# the feedback part of the command x this: a loop far beyond its margin, which the
+# trip must still stop (the knock recovery is for a settled loop pushed off, not this)
+UNSTABLE_GAIN = 4.0
 
 
-def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0):
-    """[(name, recovered runs, trips, median peak |e| [m])] for each knock: recovered
-    = no trip, and max |e| over the last second (5-6 s) below 1 um or within 0.2 um
-    of the run's own before the knock (2-3 s; the PID holds a few um)."""
+def recovery_times(res, target, rate, at=STEP_AT) -> np.ndarray:
+    """[s] per run, from ``at`` until |e| stays within max(1 um, the run's own max |e|
+    over the second before + 0.2 um; the PID holds a few um); inf when it is still out
+    in the last 0.2 s of the run, or the run tripped."""
+    per_s = rate / res.decimate
+    k0, k_before = int(round(at * per_s)), int(round((at - 1.0) * per_s))
+    out = []
+    for tr, tripped in zip(res.traces, res.faulted, strict=True):
+        e = np.abs(target - tr[:, 1])
+        threshold = max(1e-6, float(e[k_before:k0].max()) + 0.2e-6)
+        above = np.nonzero(e[k0:] > threshold)[0]
+        if tripped or (above.size and above[-1] >= e.size - k0 - int(0.2 * per_s)):
+            out.append(math.inf)
+        else:
+            out.append(0.0 if above.size == 0 else (above[-1] + 1) / per_s)
+    return np.array(out)
+
+
+def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0, gain_scale=1.0):
+    """[(name, recovered runs, trips, median peak |e| [m], median recovery [s])] for
+    each knock at STEP_AT while holding ``target``: recovered = no trip and back
+    within RECOVERY_S (recovery_times)."""
     out = []
     for name, d in cases:
         res = run_positioning(
@@ -61,15 +87,14 @@ def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0):
             window=(DURATION - 1.0, DURATION),
             trace_decimate=max(1, int(rate // 1000)),
             disturbance=dict(d, time=STEP_AT),
+            gain_scale=gain_scale,
         )
         per_s = rate / res.decimate
-        k0, k2 = int(round(STEP_AT * per_s)), int(round(2.0 * per_s))
+        k0 = int(round(STEP_AT * per_s))
         peak = np.median([np.abs(target - tr[k0:, 1]).max() for tr in res.traces])
-        before = np.array([np.abs(target - tr[k2:k0, 1]).max() for tr in res.traces])
-        # back where it was: below 1 um, or within 0.2 um of its residual before
-        back = res.max_abs_error <= np.maximum(before, 1e-6) + 0.2e-6
-        recovered = int(np.sum(~res.faulted & back))
-        out.append((name, recovered, int(res.faulted.sum()), float(peak)))
+        times = recovery_times(res, target, rate)
+        recovered = int(np.sum(times <= RECOVERY_S))
+        out.append((name, recovered, int(res.faulted.sum()), float(peak), float(np.median(times))))
     return out
 
 
@@ -106,7 +131,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--force', type=float, default=2.0, help='step force on the mover [N]')
     ap.add_argument('--target', type=float, default=0.5, help='target [mm]')
-    ap.add_argument('--rates', default='10000,1000', help='sample rates [Hz]')
+    ap.add_argument('--rates', default='10000,2000,1000', help='sample rates [Hz]')
     ap.add_argument('--runs', type=int, default=5)
     ap.add_argument('--variants', default='proposed,pid')
     ap.add_argument('--config', default=None, help='controller YAML')
@@ -155,19 +180,47 @@ def main(argv=None):
     )
     print(
         f'\nknocks at {STEP_AT:g} s while holding {args.target:g} mm, {args.runs} runs each: '
-        'recovered (no trip, max |e| over 5-6 s below 1 um or within 0.2 um of the run\'s '
-        'before) / trips / median peak |e| [um]'
+        f'recovered (no trip, |e| back below 1 um, or within 0.2 um of the run\'s residual '
+        f'before, within {RECOVERY_S:g} s) / trips / median peak |e| [um] / median recovery [s]'
     )
-    print(f'{"variant":<10}{"rate [Hz]":>10}  ' + ''.join(f'{n:>24}' for n, _ in KNOCKS))
+    print(f'{"variant":<10}{"rate [Hz]":>10}  ' + ''.join(f'{n:>26}' for n, _ in KNOCKS))
     for v, rate, *_ in rows:
         cfg = load_config(args.config or default_config_file(rate), v)
         cells = knocks(plant, cfg, rate, args.target * 1e-3, args.runs)
         print(
             f'{v:<10}{rate:>10g}  '
-            + ''.join(f'{f"{r}/{args.runs} {k} {p * 1e6:.0f}":>24}' for _, r, k, p in cells)
+            + ''.join(
+                f'{f"{r}/{args.runs} {k} {p * 1e6:.0f} {_seconds(t)}":>26}'
+                for _, r, k, p, t in cells
+            )
         )
+    print(
+        f'\nthe trip kept for instability: the proposed loop with its feedback x'
+        f'{UNSTABLE_GAIN:g}, holding {args.target:g} mm, no knock, {args.runs} runs: trips, '
+        'and the largest max |e| over 3-6 s of a run that did not trip (a limit cycle below '
+        'oscillation_floor is left running: hunting of a few um is no fault)'
+    )
+    for rate in rates:
+        cfg = load_config(args.config or default_config_file(rate), 'proposed')
+        res = run_positioning(
+            plant,
+            cfg,
+            np.full(args.runs, args.target * 1e-3),
+            np.arange(args.runs),
+            sample_rate=rate,
+            duration=DURATION,
+            window=(STEP_AT, DURATION),
+            gain_scale=UNSTABLE_GAIN,
+        )
+        held = res.max_abs_error[~res.faulted]
+        bounded = f', {held.max() * 1e6:.1f} um' if held.size else ''
+        print(f'{"proposed":<10}{rate:>10g}  {int(res.faulted.sum())}/{args.runs}{bounded}')
     plot(args.out, rows, args.target * 1e-3)
     return 0
+
+
+def _seconds(t: float) -> str:
+    return 'not' if not math.isfinite(t) else f'{t:.2f}'
 
 
 def plot(out: Path, rows, target):
