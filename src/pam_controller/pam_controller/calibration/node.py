@@ -46,12 +46,12 @@ from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
 from .trials import TrackingTrialPlayer, TrialPlayer, tracking_trial_seconds
 from .tuning import (
-    TRACKING_KA_SCALES,
     TRACKING_TRIALS,
     TuningSettings,
     make_tuning_hook,
     rig_budget,
     search_start,
+    tracking_rig_seconds,
 )
 
 CALIBRATE_SCHEMA = Schema(
@@ -277,7 +277,7 @@ class CalibrateNode(Node):
         if g('tune'):  # a rig-time cap that leaves no trials is refused now, not after the plan
             installed = load_config(default_config_file(self.rate, external=not lockstep))
             tracking = (
-                tracking_trial_seconds(installed, self.rate) * len(TRACKING_KA_SCALES)
+                tracking_rig_seconds(tracking_trial_seconds, installed, [self.rate])
                 if g('tracking_trials')
                 else 0.0
             )

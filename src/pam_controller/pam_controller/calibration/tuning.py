@@ -838,6 +838,13 @@ def tune_tracking(config, tracking_runner, rates, progress=print):
     return {'tracking.ka_scale': best[0]}, lines
 
 
+def tracking_rig_seconds(tracking_seconds, config, rates) -> float:
+    """[s] the rig time the tracking trials may take: every Ka share
+    (TRACKING_KA_SCALES) at the rate whose share takes longest;
+    ``tracking_seconds(config, rate)`` is one share's (trials.tracking_trial_seconds)."""
+    return max(tracking_seconds(config, r) for r in rates) * len(TRACKING_KA_SCALES)
+
+
 class LoopTooSlow(ValueError):
     """The loop the trials ran on answered too late for any design."""
 
@@ -866,8 +873,7 @@ def make_tuning_hook(
         base = load_config_dict(params, 'proposed')
         tracking_s = 0.0
         if tracking_seconds is not None:
-            one = max(tracking_seconds(base, r) for r in rates)
-            tracking_s = one * len(TRACKING_KA_SCALES)
+            tracking_s = tracking_rig_seconds(tracking_seconds, base, rates)
         budget = rig_budget(settings, plan_seconds, tracking_s)
         s = dataclasses.replace(settings, max_trials=budget.max_trials)
         progress(
@@ -956,6 +962,7 @@ __all__ = [
     'tune',
     'tuned_parameters',
     'make_tuning_hook',
+    'tracking_rig_seconds',
     'dominant_frequency',
     'derivative_cutoff_for',
     'with_values',
