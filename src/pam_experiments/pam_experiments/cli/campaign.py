@@ -321,7 +321,9 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
             lines.append(
                 f'- plant {r["index"]}: worst mean {x.get("worst_mean_um", math.nan):.3f} um, '
                 f'worst run {x.get("worst_run_um", math.nan):.3f} um, trips '
-                f'{x.get("trips", "-")}, gains {x.get("gains", x.get("error", ""))}; '
+                f'{x.get("trips", "-")}, '
+                + ('margin met' if x.get('margin_met') else 'MARGIN NOT MET')
+                + f', gains {x.get("gains", x.get("error", ""))}; '
                 + ', '.join(f'{k}={v:g}' for k, v in _relative(r['plant']).items())
             )
     failed = [r for r in records if r.get('error')]
