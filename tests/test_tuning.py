@@ -151,6 +151,17 @@ def test_a_residual_the_plant_forces_is_not_backed_off_and_instability_still_is(
     assert creeping.values['proposed.kp'] <= 4.0 * 0.8**4 + 1e-9
 
 
+def test_the_last_back_off_is_probed_before_the_budget_goes_to_the_search():
+    """A loop that holds the margin only at Table 1's kp x 0.8^5 (the fifth and last
+    back-off), on a budget that the search would use up: the fifth back-off's margin
+    is probed first, so the file says margin met, at the gains that have it."""
+    base = load_config(default_config_file())
+    settings = TuningSettings(max_trials=16, refine_trials=0)
+    result = Tuner(base, ToyLoop(limit=3.5), [1000.0], settings).run()
+    assert result.values['proposed.kp'] == pytest.approx(4.0 * 0.8**5)
+    assert result.margin_met and 'scaled by 0.8^5' in result.reason
+
+
 def test_the_trial_budget_is_the_rig_time_the_plan_and_the_tracking_trials_leave():
     """15 min of rig time per rate: the plan (150 s) and four looks at the tracking
     trials (130 s) leave 620 s, ten trials of 5 targets x 2 runs x 6.2 s; no cap

@@ -675,11 +675,13 @@ class Tuner:
                 if note:
                     notes.append(note)
             backoffs = 0
-            while backoffs < self.s.max_backoffs and not (
-                best.stable and self.margin(best.values, 'margin')[0]
-            ):
-                # back off until the starting point holds with its margin: a search from
-                # an unstable point learns nothing (and on a rig, every trial would trip)
+            # back off until the starting point holds with its margin: a search from
+            # an unstable point learns nothing (and on a rig, every trial would trip);
+            # the last back-off's margin is checked too (it was left unchecked, and a
+            # 10 kHz set of 0.02 um on a random plant ended MARGIN NOT MET unprobed)
+            while not (best.stable and self.margin(best.values, 'margin')[0]):
+                if backoffs >= self.s.max_backoffs:
+                    break
                 backoffs += 1
                 values = {
                     k: (v * self.s.backoff if k in TUNED else v) for k, v in best.values.items()

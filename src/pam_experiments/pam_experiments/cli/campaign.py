@@ -181,6 +181,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
             gains={k: params['proposed'][k] for k in ('kp', 'ki', 'kd', 'ka', 'integral_band')},
             derivative_cutoff=params['derivative_cutoff'],
             trials=trials.count('index:'),
+            reason=params['provenance']['tuning'],  # the search's own account
         )
     record['seconds'] = round(time.perf_counter() - t0, 2)
     return record
