@@ -168,9 +168,9 @@ def test_the_plant_refuses_an_absurd_force(plant):
 def test_a_knock_and_a_load_are_recovered_within_a_second_and_runaway_still_trips(plant):
     """The 1 kHz design holding 0.5 mm: a 10 N, 20 ms knock (35 um off) and a 6 N
     load left on are back within 1 um (or the run's own residual) within 1 s, no
-    trip; the same loop with its feedback x4 trips (the trip is kept for
+    trip; the same loop with every feedback gain x4 trips (the trip is kept for
     instability: the knock recovery is for a settled loop pushed off)."""
-    from pam_experiments.cli.disturbance import KNOCKS, UNSTABLE_GAIN, knocks
+    from pam_experiments.cli.disturbance import KNOCKS, UNSTABLE_GAIN, knocks, with_gains_scaled
 
     cfg = load_config(default_config_file(1000.0))
     cases = [c for c in KNOCKS if c[0] in ('pulse 10 N 20 ms', 'step 6 N')]
@@ -178,7 +178,30 @@ def test_a_knock_and_a_load_are_recovered_within_a_second_and_runaway_still_trip
     for name, recovered, trips, peak, seconds in knocks(plant, cfg, 1000.0, 0.5e-3, 2, cases):
         assert trips == 0 and recovered == 2, (name, recovered, trips, seconds)
         assert peak > 1e-6 and seconds <= 1.0, (name, peak, seconds)  # it was pushed off
-    ((_, recovered, trips, _, seconds),) = knocks(
-        plant, cfg, 1000.0, 0.5e-3, 2, cases[:1], gain_scale=UNSTABLE_GAIN
-    )
+    unstable = with_gains_scaled(cfg, UNSTABLE_GAIN)
+    assert unstable.gains.kp == pytest.approx(UNSTABLE_GAIN * cfg.gains.kp)
+    ((_, recovered, trips, _, seconds),) = knocks(plant, unstable, 1000.0, 0.5e-3, 2, cases[:1])
     assert trips == 2 and recovered == 0 and seconds == float('inf')
+
+
+def test_a_loop_chattering_between_the_valve_limits_trips_though_its_error_stays_small(plant):
+    """The 10 kHz design with every feedback gain x4 chatters at about 190 Hz between
+    the valve's limits; the mass filters that to an error below the oscillation
+    trip's 10 um floor, so without the chatter trip it ran on for good (8-9 um, no
+    trip, recovery on or off). With the recovery off every run trips now; with it
+    on, every run trips or, re-reached, holds below 1 um: none chatters on. The
+    design as shipped trips in none."""
+    import dataclasses
+
+    from pam_experiments.cli.disturbance import with_gains_scaled
+
+    cfg = load_config(default_config_file(10000.0))
+    targets, seeds = np.full(3, 0.5e-3), np.arange(3)
+    kw = dict(sample_rate=10000.0, duration=6.0, window=(3.0, 6.0), trace_decimate=1)
+    assert not run_positioning(plant, cfg, targets, seeds, **kw).faulted.any()
+    x4 = with_gains_scaled(cfg, 4.0)
+    no_recovery = dataclasses.replace(x4, chatter_reversals=0)
+    off = run_positioning(plant, no_recovery, targets, seeds, **kw)
+    assert off.faulted.all()
+    on = run_positioning(plant, x4, targets, seeds, **kw)
+    assert np.all(on.faulted | (on.max_abs_error < 1e-6)), on.max_abs_error

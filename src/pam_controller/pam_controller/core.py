@@ -79,6 +79,11 @@ ARRIVAL_SPEED_TIME = 0.02  # [s] the speed the switch reads is the encoder's, av
 TRIP_NONE = 0
 TRIP_ERROR = 1  # |e| beyond C_TRIP_ERROR in the following phase
 TRIP_GROWING = 2  # the error oscillated above the floor, not decaying, C_TRIP_WINDOWS windows
+# the command kept reversing between the valve's limits (chatter) for C_TRIP_WINDOWS
+# windows after its one chatter recovery (or with the recovery off): an unstable loop
+# whose error the mass filters below the floor (x4 feedback at 10 kHz: 187 Hz, 7.8 um)
+TRIP_CHATTER = 3
+CHATTER_TRIP_REVERSALS = 2  # reversals (the decaying count) that chatter, the recovery off
 TRIP_DECAY = 0.9  # a window peak below this fraction of the last one counts as decaying
 
 # --- state vector layout ---
@@ -120,7 +125,8 @@ K_CHATTER = 34  # reversals of the saturated command, decaying over chatter_wind
 K_LAST_SAT_SIGN = 35  # sign of the last saturated command (0: none since the reset)
 K_CHATTERS = 36  # chatter recoveries (of K_RECOVERIES), since the reset
 K_CHATTER_SPENT = 37  # 1 after a chatter recovery, until the loop settles (or a new target)
-N_STATE = 38
+K_CHATTER_RUN = 38  # samples the command has chattered since its recovery was spent (the trip's)
+N_STATE = 39
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -177,6 +183,7 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_CHATTER] = 0.0
     cs[K_LAST_SAT_SIGN] = 0.0
     cs[K_CHATTER_SPENT] = 0.0
+    cs[K_CHATTER_RUN] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -347,14 +354,17 @@ def _knocked(cfg, cs, e):
 
 @numba.njit(cache=True)
 def _chattered(cfg, cs):
-    """True when the command has reversed between the valve's limits
+    """1 when the command has reversed between the valve's limits
     C_CHATTER_REVERSALS times within about chatter_window (a decaying count, fed by
     the last command): the following phase oscillating at a few hundred Hz, as it
     does when a stall of the host or its link holds the answers back by several
     samples (the derivative and acceleration feedback then push in phase with the
     motion). Slow bang-bang (a saturated limit cycle of a few Hz) never counts. One
     recovery per settling (or per target): a loop that chatters again before it
-    settled is unstable, not stalled, and is left to the trips."""
+    settled is unstable, not stalled: 2 (trip, TRIP_CHATTER) once it has chattered
+    for the oscillation trip's time (C_TRIP_WINDOWS x C_TRIP_WINDOW), which its
+    error may never show (the mass filters a 187 Hz chatter to a few um). With the
+    recovery off, CHATTER_TRIP_REVERSALS chatter. 0 otherwise."""
     cs[K_CHATTER] *= cfg[C_CHATTER_POLE]
     if cs[K_SATURATED] > 0.5:
         sign = 1.0 if cs[K_U] > 0.0 else -1.0
@@ -363,13 +373,26 @@ def _chattered(cfg, cs):
         cs[K_LAST_SAT_SIGN] = sign
     if cs[K_SETTLED] > 0.5:
         cs[K_CHATTER_SPENT] = 0.0
+    if cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0:
+        cs[K_CHATTER_RUN] = 0.0
+        return 0
     n = cfg[C_CHATTER_REVERSALS]
-    if n <= 0.0 or cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0:
-        return False
-    if cs[K_CHATTER_SPENT] > 0.5 or cs[K_CHATTER] < n - 0.5:
-        return False
-    cs[K_CHATTER_SPENT] = 1.0
-    return True
+    if n > 0.0 and cs[K_CHATTER_SPENT] < 0.5:
+        cs[K_CHATTER_RUN] = 0.0
+        if cs[K_CHATTER] < n - 0.5:
+            return 0
+        cs[K_CHATTER_SPENT] = 1.0
+        return 1
+    threshold = n if n > 0.0 else CHATTER_TRIP_REVERSALS
+    if cs[K_CHATTER] >= threshold - 0.5:
+        cs[K_CHATTER_RUN] += 1.0
+    else:
+        cs[K_CHATTER_RUN] = 0.0
+    run = cfg[C_TRIP_WINDOW] * cfg[C_TRIP_WINDOWS]
+    if run > 0.0 and cs[K_CHATTER_RUN] >= run:
+        cs[K_TRIP] = TRIP_CHATTER
+        return 2
+    return 0
 
 
 @numba.njit(cache=True)
@@ -393,6 +416,7 @@ def _reach_again(cfg, cs, u_ff):
     _count_recovery(cs)
     cs[K_CHATTER] = 0.0
     cs[K_LAST_SAT_SIGN] = 0.0
+    cs[K_CHATTER_RUN] = 0.0
     cs[K_PHASE] = PHASE_REACHING
     cs[K_SAMPLES_IN_PHASE] = 0.0
     cs[K_U_FB] = 0.0
@@ -484,16 +508,18 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
 
     # following phase (Fig. 11)
     cs[K_SAMPLES_IN_PHASE] += 1.0
+    chatter = 0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         if _knocked(cfg, cs, e):
             return _reach_again(cfg, cs, u_ff)
-        if _chattered(cfg, cs):
+        chatter = _chattered(cfg, cs)
+        if chatter == 1:
             cs[K_CHATTERS] += 1.0
             return _reach_again(cfg, cs, u_ff)
     elif _knocked(cfg, cs, e):
         # the PID baseline has no reaching phase: it rides the knock out
         _count_recovery(cs)
-    if _following_error_trips(cfg, cs, e):
+    if chatter == 2 or _following_error_trips(cfg, cs, e):
         # an industrial servo's following-error trip: latch FAULT, safe command
         cs[K_PHASE] = PHASE_FAULT
         u = cfg[C_SAFE_VOLTAGE]

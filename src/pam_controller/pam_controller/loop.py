@@ -153,6 +153,13 @@ class ControllerLoop:
                 f'following error {error * 1e6:+.1f} um beyond the limit '
                 f'{cfg.following_error_limit * 1e6:g} um'
             )
+        elif why == core.TRIP_CHATTER:
+            reason = (
+                'the command kept reversing between the valve limits (chatter) for '
+                f'{cfg.oscillation_windows * cfg.oscillation_window * 1e3:g} ms'
+                + (' after its chatter recovery' if cfg.chatter_reversals > 0 else '')
+                + f': the loop is unstable (error {error * 1e6:+.1f} um)'
+            )
         else:
             reason = (
                 f'oscillation above {cfg.oscillation_floor * 1e6:g} um (half peak-to-peak), not '

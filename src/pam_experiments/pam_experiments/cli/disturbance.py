@@ -18,7 +18,7 @@ um, or within 0.2 um of what the run held before, within RECOVERY_S = 1 s),
 the trips, the peak and the median recovery time. A settled loop pushed
 beyond recovery_band re-enters the reaching phase instead of tripping
 (pam_controller.core); last, the trip kept for instability: the loop with
-its feedback x UNSTABLE_GAIN. Every figure is offline (compiled sim, seeded).
+every feedback gain x UNSTABLE_GAIN. Every figure is offline (compiled sim, seeded).
 """
 
 from __future__ import annotations
@@ -48,9 +48,19 @@ KNOCKS = (
     ('step 6 N', dict(kind='step', force=6.0)),
 )
 RECOVERY_S = 1.0  # [s] a knock is recovered when the error is back within this, no trip
-# the feedback part of the command x this: a loop far beyond its margin, which the
-# trip must still stop (the knock recovery is for a settled loop pushed off, not this)
+# every feedback gain x this (Kp, Ki, Kd, Ka in the file, as a user could set them):
+# a loop far beyond its margin, which the trips must still stop (the knock recovery
+# is for a settled loop pushed off, not this)
 UNSTABLE_GAIN = 4.0
+
+
+def with_gains_scaled(cfg, factor: float):
+    """``cfg`` with every feedback gain of its variant multiplied by ``factor``."""
+    from pam_controller.calibration.tuning import with_values
+
+    variant = 'pid' if cfg.variant == 'pid' else 'proposed'
+    names = ('kp', 'ki', 'kd') + (('ka',) if variant == 'proposed' else ())
+    return with_values(cfg, {f'{variant}.{k}': getattr(cfg.gains, k) * factor for k in names})
 
 
 def recovery_times(res, target, rate, at=STEP_AT) -> np.ndarray:
@@ -71,7 +81,7 @@ def recovery_times(res, target, rate, at=STEP_AT) -> np.ndarray:
     return np.array(out)
 
 
-def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0, gain_scale=1.0):
+def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0):
     """[(name, recovered runs, trips, median peak |e| [m], median recovery [s])] for
     each knock at STEP_AT while holding ``target``: recovered = no trip and back
     within RECOVERY_S (recovery_times)."""
@@ -87,7 +97,6 @@ def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0, gain_scale=1.0)
             window=(DURATION - 1.0, DURATION),
             trace_decimate=max(1, int(rate // 1000)),
             disturbance=dict(d, time=STEP_AT),
-            gain_scale=gain_scale,
         )
         per_s = rate / res.decimate
         k0 = int(round(STEP_AT * per_s))
@@ -195,22 +204,20 @@ def main(argv=None):
             )
         )
     print(
-        f'\nthe trip kept for instability: the proposed loop with its feedback x'
+        f'\nthe trips kept for instability: the proposed loop with every feedback gain x'
         f'{UNSTABLE_GAIN:g}, holding {args.target:g} mm, no knock, {args.runs} runs: trips, '
-        'and the largest max |e| over 3-6 s of a run that did not trip (a limit cycle below '
-        'oscillation_floor is left running: hunting of a few um is no fault)'
+        'and the largest max |e| over 3-6 s of a run that did not trip'
     )
     for rate in rates:
         cfg = load_config(args.config or default_config_file(rate), 'proposed')
         res = run_positioning(
             plant,
-            cfg,
+            with_gains_scaled(cfg, UNSTABLE_GAIN),
             np.full(args.runs, args.target * 1e-3),
             np.arange(args.runs),
             sample_rate=rate,
             duration=DURATION,
             window=(STEP_AT, DURATION),
-            gain_scale=UNSTABLE_GAIN,
         )
         held = res.max_abs_error[~res.faulted]
         bounded = f', {held.max() * 1e6:.1f} um' if held.size else ''
