@@ -298,7 +298,8 @@ CONTROLLER_SCHEMA = Schema(
             'times within about chatter_window (an oscillation of a few hundred Hz, as a '
             'stall of the host or its link of several samples sets off) re-enters the '
             'reaching phase from where the mover is, instead of oscillating to the trip '
-            '(the PID rides it out; 0 disables)',
+            '(the PID rides it out; 0 disables it); chatter again before the loop settled '
+            'latches FAULT after oscillation_windows x oscillation_window (with 0: 2 reversals)',
             0,
             1000,
         ),
