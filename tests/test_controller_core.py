@@ -511,3 +511,20 @@ def test_the_shipped_integral_band_quiets_the_hunting_at_1khz(plant):
     assert banded.max_abs_error.mean() < 0.7e-6, banded.max_abs_error  # the 1 kHz goal
     error = banded.targets[:, None] - banded.traces[:, 3000:, 1]  # measured, 3-5 s
     assert np.abs(error.mean(axis=1)).max() <= cfg.integral_band + 0.1e-6
+
+
+def test_a_loop_that_chatters_on_after_its_recovery_trips_and_says_why():
+    """The 10 kHz design with every feedback gain x4 chatters between the valve
+    limits at about 190 Hz with an error below the oscillation floor: after its
+    one chatter recovery it chatters again and the chatter trip latches FAULT,
+    the safe command from then on, with the reason in the message."""
+    from pam_experiments.cli.disturbance import with_gains_scaled
+
+    cfg = with_gains_scaled(load_config(default_config_file(10000.0)), 4.0)
+    trace, loop = run_library_loop(cfg, 10000.0, seconds=3.0, seed=2)
+    fault = np.nonzero(trace[:, 2] == core.PHASE_FAULT)[0]
+    assert fault.size and loop.stats['trips'] == 1, loop.stats
+    assert loop.ctrl.state[core.K_TRIP] == core.TRIP_CHATTER
+    assert 'kept reversing between the valve limits' in loop.message
+    assert 'after its chatter recovery' in loop.message and loop.message.startswith('FAULT:')
+    assert np.all(trace[fault[0] :, 1] == cfg.safe_voltage)
