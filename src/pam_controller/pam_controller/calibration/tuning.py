@@ -531,6 +531,10 @@ class Tuner:
                 return trial
         return best
 
+    def backed_off(self, values: dict) -> dict:
+        """``values`` with every tuned gain x backoff (the filters and band kept)."""
+        return {k: (v * self.s.backoff if k in TUNED else v) for k, v in values.items()}
+
     def forced_residual(self, start: Trial) -> str:
         """A start that trips in no run but has a run beyond stable_limit is either a
         loop losing stability or a residual the plant forces on any loop (the supply
@@ -540,8 +544,7 @@ class Tuner:
         trials so far judged again), instead of backing the gains off: backing off
         made such starts worse in every trial and left the file MARGIN NOT MET.
         Returns the note for the file ('' when the limit stays)."""
-        values = {k: (v * self.s.backoff if k in TUNED else v) for k, v in start.values.items()}
-        lower = self.evaluate(values, 'backoff')
+        lower = self.evaluate(self.backed_off(start.values), 'backoff')
         if lower.trips or lower.score_um < start.score_um * (1.0 - self.s.improvement):
             return ''
         self.limit = float(f'{self.s.forced_residual_factor * start.worst_um:.3g}') * 1e-6
@@ -683,10 +686,7 @@ class Tuner:
                 if backoffs >= self.s.max_backoffs:
                     break
                 backoffs += 1
-                values = {
-                    k: (v * self.s.backoff if k in TUNED else v) for k, v in best.values.items()
-                }
-                best = self.evaluate(values, 'backoff')
+                best = self.evaluate(self.backed_off(best.values), 'backoff')
             if backoffs:
                 notes.append(
                     f'{self.s.start_name} lacked the margin here and were scaled by '
