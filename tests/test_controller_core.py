@@ -518,7 +518,7 @@ def test_a_loop_that_chatters_on_after_its_recovery_trips_and_says_why():
     limits at about 190 Hz with an error below the oscillation floor: after its
     one chatter recovery it chatters again and the chatter trip latches FAULT,
     the safe command from then on, with the reason in the message."""
-    from pam_experiments.cli.disturbance import with_gains_scaled
+    from pam_controller.calibration.tuning import with_gains_scaled
 
     cfg = with_gains_scaled(load_config(default_config_file(10000.0)), 4.0)
     trace, loop = run_library_loop(cfg, 10000.0, seconds=3.0, seed=2)

@@ -170,7 +170,8 @@ def test_a_knock_and_a_load_are_recovered_within_a_second_and_runaway_still_trip
     load left on are back within 1 um (or the run's own residual) within 1 s, no
     trip; the same loop with every feedback gain x4 trips (the trip is kept for
     instability: the knock recovery is for a settled loop pushed off)."""
-    from pam_experiments.cli.disturbance import KNOCKS, UNSTABLE_GAIN, knocks, with_gains_scaled
+    from pam_controller.calibration.tuning import with_gains_scaled
+    from pam_experiments.cli.disturbance import KNOCKS, UNSTABLE_GAIN, knocks
 
     cfg = load_config(default_config_file(1000.0))
     cases = [c for c in KNOCKS if c[0] in ('pulse 10 N 20 ms', 'step 6 N')]
@@ -193,7 +194,7 @@ def test_a_loop_chattering_between_the_valve_limits_trips_though_its_error_stays
     design as shipped trips in none."""
     import dataclasses
 
-    from pam_experiments.cli.disturbance import with_gains_scaled
+    from pam_controller.calibration.tuning import with_gains_scaled
 
     cfg = load_config(default_config_file(10000.0))
     targets, seeds = np.full(3, 0.5e-3), np.arange(3)

@@ -384,6 +384,14 @@ def with_values(base: ControllerConfig, values: dict) -> ControllerConfig:
     return load_config_dict(flat)
 
 
+def with_gains_scaled(base: ControllerConfig, factor: float) -> ControllerConfig:
+    """``base`` with every feedback gain of its variant multiplied by ``factor`` (the
+    unstable loops the trips must catch are the shipped ones with their gains raised)."""
+    variant = 'pid' if base.variant == 'pid' else 'proposed'
+    names = ('kp', 'ki', 'kd') + (('ka',) if variant == 'proposed' else ())
+    return with_values(base, {f'{variant}.{k}': getattr(base.gains, k) * factor for k in names})
+
+
 class Tuner:
     def __init__(
         self,

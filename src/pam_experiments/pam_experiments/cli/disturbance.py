@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pam_controller.calibration.tuning import with_gains_scaled
 from pam_controller.config import default_config_file, load_config
 from pam_experiments.cli_common import parse_overrides
 from pam_experiments.offline.closed_loop import run_positioning
@@ -52,15 +53,6 @@ RECOVERY_S = 1.0  # [s] a knock is recovered when the error is back within this,
 # a loop far beyond its margin, which the trips must still stop (the knock recovery
 # is for a settled loop pushed off, not this)
 UNSTABLE_GAIN = 4.0
-
-
-def with_gains_scaled(cfg, factor: float):
-    """``cfg`` with every feedback gain of its variant multiplied by ``factor``."""
-    from pam_controller.calibration.tuning import with_values
-
-    variant = 'pid' if cfg.variant == 'pid' else 'proposed'
-    names = ('kp', 'ki', 'kd') + (('ka',) if variant == 'proposed' else ())
-    return with_values(cfg, {f'{variant}.{k}': getattr(cfg.gains, k) * factor for k in names})
 
 
 def recovery_times(res, target, rate, at=STEP_AT) -> np.ndarray:
