@@ -28,6 +28,8 @@ sim_node:
       # --- creep of the rubber: a stiffness that relaxes (standard linear solid) ---
       creep_stiffness: 1.40e+5    # [N/m] pair stiffness seen by fast motion only (140 N/mm: 2-10 Hz sees 420 N/mm = 0.4 MPa/mm x a1)
       creep_time: 0.2             # [s] its relaxation time (static map: 280 N/mm, stroke +/-1.46 mm)
+      slow_creep_stiffness: 0.0   # [N/m] a second creep element that relaxes over seconds; 0 = none (docs/plant.md)
+      slow_creep_time: 5.0        # [s] its relaxation time
       # --- muscle volume V = V0 + V_tube + dV/deps * eps ---
       muscle_volume: 7.9e-6       # [m^3] V0, 10 mm bore x 100 mm (paper 2.1)
       tube_volume: 3.0e-6         # [m^3] dead volume of tube and fittings

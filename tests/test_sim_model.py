@@ -305,3 +305,28 @@ def test_the_valves_stiction_sticks_where_the_command_stops_and_breaks_away_by_i
     assert spool_after(0.270) == pytest.approx(0.270 + lag, abs=1e-6)  # back by more
     with pytest.raises(ParameterError, match='must not exceed valve_hysteresis'):
         params.replace(valve_hysteresis=0.01, valve_stiction_jump=0.02)
+
+
+def test_the_slow_creep_drifts_the_mover_for_seconds_and_leaves_the_static_map(params):
+    """Rubber creeps over a spectrum of times: with the slow element the mover still
+    drifts seconds after a valve step, where the fast element alone has stopped within
+    2 s; in the end both rest at the same static position (the element relaxes)."""
+    from pam_sim import model
+
+    def positions(slow_stiffness):
+        plant = Plant(
+            params.replace(
+                slow_creep_stiffness=slow_stiffness, slow_creep_time=2.0, supply_ripple=0.0
+            ),
+            1.0e-3,
+        )
+        out = []
+        for seconds in (2.0, 2.0, 8.0):  # to t = 2, 4, 12 s
+            settle(plant, 0.6, seconds)
+            out.append(plant.state[model.S_X])
+        return np.array(out)
+
+    fast_only, both = positions(0.0), positions(3.0e4)
+    assert abs(fast_only[1] - fast_only[0]) < 1e-6  # at rest from 2 s on
+    assert both[1] - both[0] > 10e-6  # still creeping towards the static position
+    assert abs(both[2] - fast_only[2]) < 5e-6  # the same static map in the end

@@ -20,7 +20,9 @@ Pieces and where they come from:
   rubber (introduction, [11]): a stiffness creep_stiffness that relaxes with
   creep_time (a standard linear solid, state z), so that the pair is stiffer
   to a 2-10 Hz sinusoid (eq. 3's 0.4 MPa/mm) than to a static change (the
-  +/-1.5 mm stroke of Fig. 5a); motion: eq. (2);
+  +/-1.5 mm stroke of Fig. 5a), and optionally a second, slow element
+  (slow_creep_stiffness, slow_creep_time; a two-term Prony series) whose force
+  still drifts seconds after a move; motion: eq. (2);
 - friction: Fig. 3 -- at a stop the guide holds while |F_app| <= F_s; moving,
   a Stribeck curve falls from F_s to the Coulomb level (``friction_model``
   0, the switch); or (1) the LuGre model (Canudas de Wit, Olsson, Astrom,
@@ -55,6 +57,8 @@ B1 = INDEX['b1']
 B2 = INDEX['b2']
 K_CREEP = INDEX['creep_stiffness']
 T_CREEP = INDEX['creep_time']
+K_CREEP_SLOW = INDEX['slow_creep_stiffness']
+T_CREEP_SLOW = INDEX['slow_creep_time']
 V_MUSCLE = INDEX['muscle_volume']
 V_TUBE = INDEX['tube_volume']
 DV_DEPS = INDEX['volume_per_contraction']
@@ -111,7 +115,9 @@ S_VALVE_IN = 16  # valve_stiction_jump: the last input [V],
 S_VALVE_REF = 17  # the input where the spool stuck [V],
 S_VALVE_DIR = 18  # the direction it last slipped (+1, -1; 0 none yet),
 S_VALVE_STUCK = 19  # 1 while the spool sticks
-N_STATE = 20
+S_CREEP_SLOW = 20  # relaxed position of the slow creep element [m] (slow_creep_stiffness)
+S_F_CREEP_SLOW = 21  # its force on the mover over the current internal step [N]
+N_STATE = 22
 
 RNG_PROCESS = 0
 RNG_MEASURE = 1
@@ -219,6 +225,13 @@ def muscle_force(p, eps, pressure):
 
 
 @numba.njit(cache=True)
+def held_force(st):
+    """The forces held constant over an internal step [N]: the external force and the
+    slow creep's (its relaxation time is seconds, the step tens of us)."""
+    return st[S_F_EXT] + st[S_F_CREEP_SLOW]
+
+
+@numba.njit(cache=True)
 def applied_force(p, x, p1, p2, z, f_ext):
     """F1(eps1, P1) - F2(eps2, P2) with eps1 = x, eps2 = -x [N], eq. (2), the
     creep force of the pair, -K_c (x - z), and an external force on the mover
@@ -295,7 +308,7 @@ def _slip_part(p, st, u, supply, h, to_stop):
     stop with to_stop=True, which ends the part at v = 0.
     """
     x, v, p1, p2, spool0, z = st[S_X], st[S_V], st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
-    f_ext = st[S_F_EXT]
+    f_ext = held_force(st)
     spool1 = _spool_after(p, spool0, u, h)
     # friction opposes v, or, breaking away from rest, the applied force
     if v != 0.0:
@@ -338,7 +351,8 @@ def _stop(p, st, u, supply, h, frac):
     if frac > 1e-6:
         _slip_part(p, st, u, supply, frac * h, True)
     st[S_V] = 0.0
-    if abs(applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], st[S_F_EXT])) <= p[F_STATIC]:
+    f = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], held_force(st))
+    if abs(f) <= p[F_STATIC]:
         st[S_STUCK] = 1.0
         _stuck_part(p, st, u, supply, (1.0 - frac) * h)
     elif _slip_part(p, st, u, supply, (1.0 - frac) * h, False) < 1.0:
@@ -370,7 +384,7 @@ def _lugre_part(p, st, u, supply, h):
     """One Heun step of the mover, the bristles, the pressures and the creep under
     LuGre friction (a smooth model: no event to locate)."""
     x, v, zb, p1, p2 = st[S_X], st[S_V], st[S_BRISTLE], st[S_P1], st[S_P2]
-    zc, spool0, f_ext = st[S_CREEP], st[S_SPOOL], st[S_F_EXT]
+    zc, spool0, f_ext = st[S_CREEP], st[S_SPOOL], held_force(st)
     spool1 = _spool_after(p, spool0, u, h)
     tau = p[T_CREEP]
     acc_a, dzb_a = _lugre_rates(p, x, v, zb, p1, p2, zc, f_ext)
@@ -469,6 +483,12 @@ def step(p, st, rng, u_cmd):
     st[S_NOISE_PHASE] -= 1.0
     u = valve_play(p, st, u_cmd + st[S_U_NOISE])
     supply = p[P_SUPPLY] + st[S_RIPPLE]
+    if p[K_CREEP_SLOW] > 0.0:
+        # the slow creep relaxes towards x, exactly for x held over the step; its
+        # force is held over the step (an error of K v h, micro-newtons)
+        zs = st[S_X] + (st[S_CREEP_SLOW] - st[S_X]) * math.exp(-h / p[T_CREEP_SLOW])
+        st[S_CREEP_SLOW] = zs
+        st[S_F_CREEP_SLOW] = -p[K_CREEP_SLOW] * (st[S_X] - zs)
     if p[FRICTION_MODEL] == FRICTION_LUGRE:
         _lugre_step(p, st, u, supply, h)
         st[S_TIME] += h
@@ -477,10 +497,10 @@ def step(p, st, rng, u_cmd):
     fs = p[F_STATIC]
 
     if st[S_STUCK] > 0.5:
-        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], st[S_F_EXT])
+        f0 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], held_force(st))
         p1, p2, spool, z = st[S_P1], st[S_P2], st[S_SPOOL], st[S_CREEP]
         _stuck_part(p, st, u, supply, h)
-        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], st[S_F_EXT])
+        f1 = applied_force(p, st[S_X], st[S_P1], st[S_P2], st[S_CREEP], held_force(st))
         if abs(f1) > fs:
             # breakaway inside the step: hold until |F| reaches F_s, then slip
             target = fs if f1 > 0.0 else -fs
@@ -579,6 +599,7 @@ def reset(p, st, rng, x0, u0, seed):
     pr = equilibrium_pressures(p, u0, p[P_SUPPLY])
     st[S_X] = x0
     st[S_CREEP] = x0  # relaxed
+    st[S_CREEP_SLOW] = x0
     st[S_P1] = pr[0]
     st[S_P2] = pr[1]
     st[S_SPOOL] = u0

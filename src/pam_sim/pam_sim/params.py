@@ -121,6 +121,15 @@ SPECS: tuple[ParamSpec, ...] = (
         'the spool sticks where the command stops or turns, and breaks away by this jump '
         '(within valve_hysteresis; Choudhury, Thornhill, Shah 2005); 0 = play alone',
     ),
+    ParamSpec(
+        'slow_creep_stiffness',
+        'N/m',
+        0.0,
+        1.0e8,
+        'a second, slow creep element of the rubber (a two-term Prony series with '
+        'creep_stiffness): pair stiffness that relaxes over slow_creep_time; 0 = none',
+    ),
+    ParamSpec('slow_creep_time', 's', 1.0e-1, 1.0e4, 'relaxation time of slow_creep_stiffness'),
 )
 NAMES = tuple(s.name for s in SPECS)
 FRICTION_NAMES = ('switch', 'LuGre')  # friction_model 0, 1

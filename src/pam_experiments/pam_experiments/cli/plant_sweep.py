@@ -2,7 +2,8 @@
 
     python -m pam_experiments.cli.plant_sweep --set friction_model=1 \\
         --vary static_friction=4,5,6 --vary damping=1000,2000 [--runs 10] [--json F]
-        [--redesign [--rate 10000] [--max-trials 70]] [--scheduler ADDR] [--workers N]
+        [--redesign [--rate 10000] [--max-trials 70] [--no-integral-band]]
+        [--scheduler ADDR] [--workers N]
 
 For each plant of the grid (the product of the --vary lists over the default
 plant with --set): the open-loop targets T1 (stroke at +/-1.2 V, centre gain,
@@ -12,10 +13,13 @@ paper's Table 1 gains) and the proposed design run the positioning protocol
 at 1 mm and at the 7 targets of Table 2 (offline, the compiled batch, no
 clock): T4/T5 residual at 1 mm, the Table 2 means and their run-to-run
 standard deviation (T6) and the dominant frequency of the residual per
-target (3-5 s). The proposed design is the shipped 10 kHz one, or with
-``--redesign`` the one the design procedure makes on that plant at
-``--rate`` (as calibrate and the campaign run it): a candidate plant is only
-judged with the controller the procedure would give it.
+target (3-5 s), and per target the runs that hold (within half an encoder
+count over the window: the error reads 0 and nothing moves). The proposed
+design is the shipped 10 kHz one, or with ``--redesign`` the one the design
+procedure makes on that plant at ``--rate`` (as calibrate and the campaign
+run it; ``--no-integral-band`` keeps it to the paper's structure, no
+integral dead band): a candidate plant is only judged with the controller
+the procedure would give it.
 
 A deterministic residual (a limit cycle) shows as a small standard deviation
 and one frequency line per target; a noise-driven one as a large standard
@@ -27,6 +31,7 @@ holds what it printed.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import itertools
 import json
 import sys
@@ -63,12 +68,14 @@ def closed_loop_targets(plant, cfg, runs: int, rate: float = 1.0e4) -> dict:
     one = run_positioning(plant, cfg, np.full(n, 1e-3), np.arange(n), sample_rate=rate)
     table = run_positioning(plant, cfg, targets, seeds, sample_rate=rate, trace_decimate=10)
     worst = table.max_abs_error.reshape(len(TARGETS_MM), n) * 1e6
+    half_count_um = 0.5 * plant.encoder_resolution * 1e6
     freq = dominant_frequencies(table).reshape(len(TARGETS_MM), n)
     return {
         'residual_1mm': round(float(one.half_range.mean() * 1e6), 3),
         'mean': worst.mean(axis=1).round(3).tolist(),
         'std': worst.std(axis=1, ddof=1).round(3).tolist(),
         'frequency': np.median(freq, axis=1).round(1).tolist(),
+        'held': (worst < half_count_um).sum(axis=1).tolist(),
         'trips': int(table.faulted.sum()),
     }
 
@@ -87,7 +94,9 @@ def open_loop_targets(plant) -> dict:
     }
 
 
-def sweep_plant(over: dict, runs: int, redesign: bool, rate: float, max_trials: int) -> dict:
+def sweep_plant(
+    over: dict, runs: int, redesign: bool, rate: float, max_trials: int, band: bool = True
+) -> dict:
     """One task: T1-T6 of the default plant with ``over`` applied."""
     import numba
 
@@ -105,6 +114,8 @@ def sweep_plant(over: dict, runs: int, redesign: bool, rate: float, max_trials: 
     if redesign:
         # the plant's best design: the cold search, no rig-time cap (a fit, not a rig)
         tuning = TuningSettings(max_trials=max_trials, max_rig_minutes=0.0)
+        if not band:
+            tuning = dataclasses.replace(tuning, integral_band_counts=(0.0,))
         designs, error = design_plant(plant, [rate], tuning, 0)
         if error:
             out['error'] = error
@@ -149,7 +160,7 @@ def describe(r: dict, varied) -> str:
         lines.append(
             f'  prop T5 {pro["residual_1mm"]:.2f}  means {min(pro["mean"]):.2f}-'
             f'{max(pro["mean"]):.2f}  T6 std {min(pro["std"]):.2f}-{max(pro["std"]):.2f}  '
-            f'f {pro["frequency"]}  trips {pro["trips"]}{made}'
+            f'f {pro["frequency"]}  held {pro.get("held")}  trips {pro["trips"]}{made}'
         )
     return '\n'.join(lines)
 
@@ -169,6 +180,11 @@ def main(argv=None):
     )
     ap.add_argument('--rate', type=float, default=1.0e4, help='the proposed loop rate [Hz]')
     ap.add_argument('--max-trials', type=int, default=70, help='the tuning budget (70)')
+    ap.add_argument(
+        '--no-integral-band',
+        action='store_true',
+        help='with --redesign: the paper\'s structure, no integral dead band',
+    )
     ap.add_argument('--scheduler', default=None, help='a Dask scheduler address')
     ap.add_argument('--workers', type=int, default=None, help='LocalCluster workers (cores)')
     ap.add_argument('--json', help='append one JSON line per plant to this file')
@@ -198,7 +214,10 @@ def main(argv=None):
         flush=True,
     )
     t0 = time.perf_counter()
-    tasks = [(over, args.runs, args.redesign, args.rate, args.max_trials) for over in plants]
+    if args.no_integral_band and not args.redesign:
+        ap.error('--no-integral-band needs --redesign (the shipped designs are what they are)')
+    band = not args.no_integral_band
+    tasks = [(over, args.runs, args.redesign, args.rate, args.max_trials, band) for over in plants]
     with dask_client(args.scheduler, args.workers) as client:
         for r in as_they_come(client, sweep_plant, tasks):
             print(describe(r, grid), flush=True)
