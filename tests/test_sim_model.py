@@ -330,3 +330,26 @@ def test_the_slow_creep_drifts_the_mover_for_seconds_and_leaves_the_static_map(p
     assert abs(fast_only[1] - fast_only[0]) < 1e-6  # at rest from 2 s on
     assert both[1] - both[0] > 10e-6  # still creeping towards the static position
     assert abs(both[2] - fast_only[2]) < 5e-6  # the same static map in the end
+
+
+@pytest.mark.graph  # a fresh interpreter: the order of imports is the point
+def test_a_script_that_imports_numba_first_still_gets_the_source_keyed_kernel_cache():
+    """numba keys a cache on one file: a script that imports numba before pam_sim must
+    still use the cache keyed on every kernel source, or the closed loop keeps a stale
+    plant after pam_sim changes (this happened to a sweep script)."""
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != 'NUMBA_CACHE_DIR'}
+    probe = (
+        'import numba\n'
+        'import pam_sim\n'
+        'from numba.core import config\n'
+        'from pam_common.kernel_cache import cache_dir\n'
+        'print(config.CACHE_DIR == cache_dir(), config.CACHE_DIR)\n'
+    )
+    out = subprocess.run(
+        [sys.executable, '-c', probe], env=env, capture_output=True, text=True, check=True
+    ).stdout
+    assert out.startswith('True'), out

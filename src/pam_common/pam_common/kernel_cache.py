@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import os
+import sys
 from pathlib import Path
 
 KERNEL_PACKAGES = (
@@ -40,6 +41,13 @@ def cache_dir() -> str:
 
 
 def configure() -> None:
-    """Set NUMBA_CACHE_DIR before numba is first imported (a user's own setting wins)."""
+    """Set NUMBA_CACHE_DIR (a user's own setting wins). numba reads it when it is first
+    imported, so a script that imported numba before a PAM package would otherwise
+    keep numba's per-file cache, and with it stale plant kernels in the closed loop:
+    then numba's configuration is read again (the kernels are compiled after this)."""
     if 'NUMBA_CACHE_DIR' not in os.environ:
         os.environ['NUMBA_CACHE_DIR'] = cache_dir()
+        if 'numba' in sys.modules:
+            from numba.core import config
+
+            config.reload_config()
