@@ -74,8 +74,9 @@ def test_sequencer_starts_steps_and_ends_each_run_on_sample_time():
     assert actions[1][1] == pytest.approx(0.501) and actions[2][1] == pytest.approx(2.001)
 
 
-def synthetic_bag(path, store, error_of_run):
-    """A bag like the runner's: events and encoder samples with a known error."""
+def synthetic_bag(path, store, error_of_run, faults=None):
+    """A bag like the runner's: events and encoder samples with a known error;
+    ``faults``: per run, the FAULT reason its run_end event carries ('' for none)."""
     from rosbags.typesys.stores.ros2_jazzy import builtin_interfaces__msg__Time as Time
     from rosbags.typesys.stores.ros2_jazzy import std_msgs__msg__Header as Header
     from rosbags.typesys.stores.ros2_jazzy import std_msgs__msg__String as String
@@ -121,7 +122,18 @@ def synthetic_bag(path, store, error_of_run):
         w.write_message(
             '/pam/experiment/events',
             int(t * 1e9),
-            String(json.dumps(dict(event='run_end', t=t, run=run, target=0.5e-3, seed=run))),
+            String(
+                json.dumps(
+                    dict(
+                        event='run_end',
+                        t=t,
+                        run=run,
+                        target=0.5e-3,
+                        seed=run,
+                        fault=(faults or [''] * len(error_of_run))[run],
+                    )
+                )
+            ),
         )
     w.close()
 
@@ -140,6 +152,19 @@ def test_analysis_of_a_bag_with_known_errors_gives_those_errors(tmp_path, store)
     row = summarize(runs)[0]
     assert row.runs == 2 and row.mean == pytest.approx(1.3e-6, rel=1e-3)
     assert row.paper_mean == pytest.approx(0.640e-6)
+
+
+def test_the_report_counts_the_runs_below_1um_and_names_the_runs_that_faulted(tmp_path, store):
+    from pam_experiments.analysis import fault_lines, format_table
+
+    errors = [lambda t: 0.4e-6, lambda t: 0.999e-6, lambda t: 1e-6, lambda t: 150e-6]
+    reason = 'FAULT: following error +150.0 um beyond the limit 100 um'
+    synthetic_bag(tmp_path / 'bag', store, errors, faults=['', '', '', reason])
+    runs = runs_from_bag(read_bag(tmp_path / 'bag', store))
+    row = summarize(runs)[0]
+    assert (row.below_1um, row.faults) == (2, 1)  # 1.0 um is not below 1 um
+    assert format_table([row]).splitlines()[1].split()[-2:] == ['2', '1']
+    assert fault_lines(runs) == [f'{runs[3].variant} run 3 (+0.50 mm): {reason}']
 
 
 def test_a_bag_can_be_written_only_once(tmp_path, store):

@@ -114,6 +114,13 @@ def test_an_unstable_hosted_gain_trips_and_holds_the_valve_safe(processes, ros_n
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the trip')
     assert 'following error' in states[-1].message or 'not decaying' in states[-1].message
     assert states[-1].voltage == 0.0
+    # and the node's terminal says so, with the reason
+    spin_until(
+        ros_node,
+        lambda: states[-1].message in processes.output('sim'),
+        10,
+        'the trip in the node\'s log',
+    )
     # a target is refused until the fault is cleared
     pub.publish(PositionTarget(position=0.1e-3))
     spin_until(

@@ -84,6 +84,10 @@ TRIP_GROWING = 2  # the error oscillated above the floor, not decaying, C_TRIP_W
 # whose error the mass filters below the floor (x4 feedback at 10 kHz: 187 Hz, 7.8 um)
 TRIP_CHATTER = 3
 CHATTER_TRIP_REVERSALS = 2  # reversals (the decaying count) that chatter, the recovery off
+# what _chattered asks of the following phase
+CHATTER_NONE = 0  # carry on
+CHATTER_RECOVER = 1  # re-enter reaching from where the mover is (the one recovery)
+CHATTER_TRIP = 2  # latch FAULT (TRIP_CHATTER)
 TRIP_DECAY = 0.9  # a window peak below this fraction of the last one counts as decaying
 
 # --- state vector layout ---
@@ -354,17 +358,17 @@ def _knocked(cfg, cs, e):
 
 @numba.njit(cache=True)
 def _chattered(cfg, cs):
-    """1 when the command has reversed between the valve's limits
+    """CHATTER_RECOVER when the command has reversed between the valve's limits
     C_CHATTER_REVERSALS times within about chatter_window (a decaying count, fed by
     the last command): the following phase oscillating at a few hundred Hz, as it
     does when a stall of the host or its link holds the answers back by several
     samples (the derivative and acceleration feedback then push in phase with the
     motion). Slow bang-bang (a saturated limit cycle of a few Hz) never counts. One
     recovery per settling (or per target): a loop that chatters again before it
-    settled is unstable, not stalled: 2 (trip, TRIP_CHATTER) once it has chattered
+    settled is unstable, not stalled: CHATTER_TRIP (TRIP_CHATTER) once it has chattered
     for the oscillation trip's time (C_TRIP_WINDOWS x C_TRIP_WINDOW), which its
     error may never show (the mass filters a 187 Hz chatter to a few um). With the
-    recovery off, CHATTER_TRIP_REVERSALS chatter. 0 otherwise."""
+    recovery off, CHATTER_TRIP_REVERSALS chatter. CHATTER_NONE otherwise."""
     cs[K_CHATTER] *= cfg[C_CHATTER_POLE]
     if cs[K_SATURATED] > 0.5:
         sign = 1.0 if cs[K_U] > 0.0 else -1.0
@@ -375,14 +379,14 @@ def _chattered(cfg, cs):
         cs[K_CHATTER_SPENT] = 0.0
     if cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0:
         cs[K_CHATTER_RUN] = 0.0
-        return 0
+        return CHATTER_NONE
     n = cfg[C_CHATTER_REVERSALS]
     if n > 0.0 and cs[K_CHATTER_SPENT] < 0.5:
         cs[K_CHATTER_RUN] = 0.0
         if cs[K_CHATTER] < n - 0.5:
-            return 0
+            return CHATTER_NONE
         cs[K_CHATTER_SPENT] = 1.0
-        return 1
+        return CHATTER_RECOVER
     threshold = n if n > 0.0 else CHATTER_TRIP_REVERSALS
     if cs[K_CHATTER] >= threshold - 0.5:
         cs[K_CHATTER_RUN] += 1.0
@@ -391,8 +395,8 @@ def _chattered(cfg, cs):
     run = cfg[C_TRIP_WINDOW] * cfg[C_TRIP_WINDOWS]
     if run > 0.0 and cs[K_CHATTER_RUN] >= run:
         cs[K_TRIP] = TRIP_CHATTER
-        return 2
-    return 0
+        return CHATTER_TRIP
+    return CHATTER_NONE
 
 
 @numba.njit(cache=True)
@@ -508,18 +512,18 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
 
     # following phase (Fig. 11)
     cs[K_SAMPLES_IN_PHASE] += 1.0
-    chatter = 0
+    chatter = CHATTER_NONE
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         if _knocked(cfg, cs, e):
             return _reach_again(cfg, cs, u_ff)
         chatter = _chattered(cfg, cs)
-        if chatter == 1:
+        if chatter == CHATTER_RECOVER:
             cs[K_CHATTERS] += 1.0
             return _reach_again(cfg, cs, u_ff)
     elif _knocked(cfg, cs, e):
         # the PID baseline has no reaching phase: it rides the knock out
         _count_recovery(cs)
-    if chatter == 2 or _following_error_trips(cfg, cs, e):
+    if chatter == CHATTER_TRIP or _following_error_trips(cfg, cs, e):
         # an industrial servo's following-error trip: latch FAULT, safe command
         cs[K_PHASE] = PHASE_FAULT
         u = cfg[C_SAFE_VOLTAGE]

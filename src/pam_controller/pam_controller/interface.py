@@ -89,6 +89,9 @@ class ControllerInterface:
         self.goal_timer = node.create_timer(0.01, self.resolve_goals) if hosted else None
         if self.goal_timer is not None:
             self.goal_timer.cancel()
+        # the loop's trips and recoveries already in the node's log (logged from the
+        # diagnostics timer, never from the sample path)
+        self.logged_trips = self.logged_recoveries = 0
 
     def _do(self, fn) -> None:
         """Run fn in the loop's thread: now, or at the hosted loop's next sample."""
@@ -351,8 +354,28 @@ class ControllerInterface:
         response.message += 'fault cleared; idle, waiting for a target'
         return response
 
+    def log_events(self) -> None:
+        """Put the loop's trips and recoveries since the last call into the node's log:
+        a user watching the terminal sees why the valve went safe (the state topic and
+        /diagnostics carry it too). A FAULT the host latched itself (a lost port, an
+        unacknowledged command) is logged where it is raised."""
+        st, log = self.loop.stats, self.node.get_logger()
+        trips, recoveries = st['trips'], st['recoveries']
+        if trips > self.logged_trips:
+            message = self.loop.message if self.loop.message.startswith('FAULT') else ''
+            log.error(message or f'FAULT: the loop tripped ({trips - self.logged_trips} trip(s))')
+        if recoveries > self.logged_recoveries:
+            n = recoveries - self.logged_recoveries
+            last = self.loop.message if self.loop.message.startswith('recovered') else ''
+            log.warn(
+                (last or 'recovered')
+                + (f' ({n} recoveries since the last report)' if n > 1 else '')
+            )
+        self.logged_trips, self.logged_recoveries = trips, recoveries
+
     def diagnostics(self, extra: dict | None = None, warning: str = ''):
         """The loop's DiagnosticStatus; ``warning``: the host's, WARN unless worse."""
+        self.log_events()
         ctrl = self.loop.ctrl
         values = dict(
             self.loop.stats,

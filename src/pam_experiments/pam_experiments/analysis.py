@@ -38,6 +38,7 @@ class RunResult:
     samples: int  # encoder samples in the window
     t: np.ndarray  # [s] since the run start, whole run
     error: np.ndarray  # [m] x_r - x over the whole run (before the step: to the start)
+    fault: str = ''  # the controller's reason when it fell into FAULT during the run
 
 
 def dominant_frequency(t: np.ndarray, e: np.ndarray) -> float:
@@ -57,7 +58,7 @@ def runs_from_bag(data: BagData, window: tuple | None = None) -> list[RunResult]
     start_position = float(proto.get('start_position', 1e-6))
     step_time = float(proto.get('step_time', 1.0))
     starts = [e for e in data.events if e['event'] == 'run_start']
-    ends = {e['run'] for e in data.events if e['event'] == 'run_end'}
+    ends = {e['run']: e for e in data.events if e['event'] == 'run_end'}
     out = []
     for ev in starts:
         if ev['run'] not in ends:
@@ -92,6 +93,7 @@ def runs_from_bag(data: BagData, window: tuple | None = None) -> list[RunResult]
                 int(win.sum()),
                 t,
                 err,
+                ends[ev['run']].get('fault', ''),
             )
         )
     return out
@@ -108,6 +110,8 @@ class TargetRow:
     frequency: float  # [Hz] median dominant frequency
     paper_mean: float  # [m] or nan
     paper_std: float
+    below_1um: int = 0  # runs whose figure is below 1 um (the paper's claim)
+    faults: int = 0  # runs in which the controller fell into FAULT
 
 
 def summarize(results: list[RunResult]) -> list[TargetRow]:
@@ -129,6 +133,8 @@ def summarize(results: list[RunResult]) -> list[TargetRow]:
                 float(np.nanmedian(freqs)) if np.isfinite(freqs).any() else float('nan'),
                 PAPER_MEAN_UM[paper[0]] * UM if paper else float('nan'),
                 PAPER_STD_UM[paper[0]] * UM if paper else float('nan'),
+                int(np.sum(m < 1e-6 - 1e-12)),
+                sum(1 for r in rs if r.fault),
             )
         )
     return rows
@@ -137,15 +143,25 @@ def summarize(results: list[RunResult]) -> list[TargetRow]:
 def format_table(rows: list[TargetRow]) -> str:
     lines = [
         f'{"variant":<18}{"target mm":>10}{"runs":>6}{"mean um":>10}{"std um":>9}'
-        f'{"resid um":>10}{"f Hz":>7}{"paper um":>10}{"paper std":>10}'
+        f'{"resid um":>10}{"f Hz":>7}{"paper um":>10}{"paper std":>10}{"<1 um":>7}{"FAULT":>6}'
     ]
     for r in rows:
         lines.append(
             f'{r.variant:<18}{r.target / MM:>10.2f}{r.runs:>6}{r.mean / UM:>10.3f}'
             f'{r.std / UM:>9.3f}{r.residual / UM:>10.3f}{r.frequency:>7.1f}'
             f'{r.paper_mean / UM:>10.3f}{r.paper_std / UM:>10.3f}'
+            f'{r.below_1um:>7}{r.faults:>6}'
         )
     return '\n'.join(lines)
+
+
+def fault_lines(results: list[RunResult]) -> list[str]:
+    """One line per run in which the controller fell into FAULT, with its reason."""
+    return [
+        f'{r.variant} run {r.index} ({r.target / MM:+.2f} mm): {r.fault}'
+        for r in results
+        if r.fault
+    ]
 
 
 def write_report(
@@ -167,6 +183,8 @@ def write_report(
                 'dominant_frequency_hz',
                 'paper_mean_m',
                 'paper_std_m',
+                'runs_below_1um',
+                'runs_in_fault',
             ]
         )
         for r in rows:
@@ -181,6 +199,8 @@ def write_report(
                     r.frequency,
                     r.paper_mean,
                     r.paper_std,
+                    r.below_1um,
+                    r.faults,
                 ]
             )
     with open(out / 'runs.csv', 'w', newline='') as f:
@@ -195,6 +215,7 @@ def write_report(
                 'half_range_m',
                 'dominant_frequency_hz',
                 'window_samples',
+                'fault',
             ]
         )
         for r in results:
@@ -208,6 +229,7 @@ def write_report(
                     r.half_range,
                     r.frequency,
                     r.samples,
+                    r.fault,
                 ]
             )
     files += [out / 'table2.csv', out / 'runs.csv']
@@ -219,10 +241,12 @@ def write_report(
         rate_note,
         '',
         'Figure per run: max |x_r - x| over 3-5 s (Table 2); residual: half the peak-to-peak '
-        'error over the same window; f: its dominant frequency.',
+        'error over the same window; f: its dominant frequency; <1 um: the runs below 1 um; '
+        'FAULT: the runs in which the controller latched FAULT (the reasons: runs.csv).',
         '',
         '```',
         format_table(rows),
+        *fault_lines(results),
         '```',
         '',
     ]

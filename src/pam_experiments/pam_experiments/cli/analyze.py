@@ -9,7 +9,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from pam_experiments.analysis import analyze_experiment, format_table
+from pam_experiments.analysis import analyze_experiment, fault_lines, format_table
 
 
 def main(argv=None):
@@ -18,11 +18,13 @@ def main(argv=None):
     ap.add_argument('--out', type=Path, default=None, help='folder for report.md, CSV and PNG')
     args = ap.parse_args(argv)
     try:
-        _, rows, files = analyze_experiment(args.bags, args.out)
+        results, rows, files = analyze_experiment(args.bags, args.out)
     except (ValueError, FileNotFoundError) as exc:
         print(f'analyze: {exc}', file=sys.stderr)
         return 2
     print(format_table(rows))
+    for line in fault_lines(results):
+        print(f'  {line}')
     for f in files:
         print(f'wrote {f}')
     return 0

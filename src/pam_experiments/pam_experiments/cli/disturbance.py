@@ -55,16 +55,19 @@ RECOVERY_S = 1.0  # [s] a knock is recovered when the error is back within this,
 UNSTABLE_GAIN = 4.0
 
 
-def recovery_times(res, target, rate, at=STEP_AT) -> np.ndarray:
+def recovery_times(res, target, rate, at=STEP_AT, slack=0.2e-6) -> np.ndarray:
     """[s] per run, from ``at`` until |e| stays within max(1 um, the run's own max |e|
-    over the second before + 0.2 um; the PID holds a few um); inf when it is still out
-    in the last 0.2 s of the run, or the run tripped."""
+    over the second before + ``slack``; the PID holds a few um; ``slack`` None: 1 um
+    whatever the run held before); inf when it is still out in the last 0.2 s of the
+    run, or the run tripped."""
     per_s = rate / res.decimate
     k0, k_before = int(round(at * per_s)), int(round((at - 1.0) * per_s))
     out = []
     for tr, tripped in zip(res.traces, res.faulted, strict=True):
         e = np.abs(target - tr[:, 1])
-        threshold = max(1e-6, float(e[k_before:k0].max()) + 0.2e-6)
+        threshold = 1e-6
+        if slack is not None:
+            threshold = max(threshold, float(e[k_before:k0].max()) + slack)
         above = np.nonzero(e[k0:] > threshold)[0]
         if tripped or (above.size and above[-1] >= e.size - k0 - int(0.2 * per_s)):
             out.append(math.inf)
@@ -100,7 +103,8 @@ def knocks(plant, cfg, rate, target, runs, cases=KNOCKS, seed=0):
 
 
 def rejection(plant, cfg, rate, target, force, runs, seed=0):
-    """(peak |e| [m], recovery [s] (inf: not within the run)) per run, and the traces."""
+    """(peak |e| [m], recovery [s] (inf: not within the run, or tripped)) per run, the
+    result and each run's max |e| over the second before the step."""
     res = run_positioning(
         plant,
         cfg,
@@ -113,19 +117,11 @@ def rejection(plant, cfg, rate, target, force, runs, seed=0):
         disturbance=dict(kind='step', time=STEP_AT, force=force),
     )
     k0 = int(round(STEP_AT * rate))
-    peaks, recoveries = [], []
     before = np.array([np.abs(target - tr[int(2.0 * rate) : k0, 1]).max() for tr in res.traces])
-    for tr in res.traces:
-        e = target - tr[k0:, 1]
-        peaks.append(float(np.abs(e).max()))
-        above = np.nonzero(np.abs(e) >= 1e-6)[0]
-        if above.size == 0:
-            recoveries.append(0.0)
-        elif above[-1] >= e.size - int(0.2 * rate):  # still out in the last 0.2 s
-            recoveries.append(float('inf'))
-        else:
-            recoveries.append((above[-1] + 1) / rate)
-    return np.array(peaks), np.array(recoveries), res, before
+    peaks = [float(np.abs(target - tr[k0:, 1]).max()) for tr in res.traces]
+    # "back below 1 um": the step's table counts from 1 um, whatever the run held before
+    recoveries = recovery_times(res, target, rate, slack=None)
+    return np.array(peaks), recoveries, res, before
 
 
 def main(argv=None):

@@ -32,7 +32,7 @@ from pathlib import Path
 from pam_common.graph import claim_domain, executable, release_domain
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
 from pam_common.realtime import floor_lines
-from pam_experiments.analysis import analyze_experiment, format_table
+from pam_experiments.analysis import analyze_experiment, fault_lines, format_table
 from pam_experiments.graph_run import HOSTS, host_node, run_graph
 
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
@@ -169,10 +169,12 @@ def run_all(args, variants, out, domain, mode) -> int:
                 release_domain(claimed)
         print(f'  {variant}: {time.monotonic() - t:.0f} s', flush=True)
     timing = {}
-    _, rows, files = analyze_experiment(
+    results, rows, files = analyze_experiment(
         bags, out, f'Graph at {args.rate:g} Hz, {mode}, recorded as bags.', timing
     )
     print(format_table(rows))
+    for line in fault_lines(results):
+        print(f'  {line}')
     if args.clock == 'realtime':
         for bag, line in timing.items():
             print(f'  loop of {Path(bag).name}: {line}')

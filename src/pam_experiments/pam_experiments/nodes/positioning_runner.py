@@ -72,6 +72,9 @@ class PositioningRunner(Node):
         )
         self.controller_target = None
         self.controller_phase, self.controller_message = None, ''
+        # (sample time, reason) of the controller's last fall into FAULT: a run that
+        # saw one says so in its run_end event (the report counts it)
+        self.fault_since = None
         name = g('clear_fault_service')
         self.clear = self.create_client(Trigger, name) if name else None
         self.clearing = None  # the clear_fault call in flight
@@ -106,6 +109,11 @@ class PositioningRunner(Node):
     # --- the schedule, clocked by the samples ---
     def on_state(self, msg: ControllerState):
         self.controller_target = msg.target
+        if (
+            msg.phase == ControllerState.PHASE_FAULT
+            and self.controller_phase != ControllerState.PHASE_FAULT
+        ):
+            self.fault_since = (_stamp(msg), msg.message)
         self.controller_phase, self.controller_message = msg.phase, msg.message
         if self.step_check is not None and _stamp(msg) >= self.step_check[0]:
             due, run = self.step_check
@@ -208,13 +216,17 @@ class PositioningRunner(Node):
         elif kind == 'step':
             self.event('step', t, run)  # the target itself went out stamped at the start
         elif kind == 'end':
-            self.event('run_end', t, run)
+            since = self.fault_since
+            fault = since[1] if since and since[0] >= self.sequencer.t_start - 1e-9 else ''
+            self.event('run_end', t, run, fault=fault)
             n = len(self.sequencer.runs)
             done = run.index + 1
             wall = time.monotonic() - self.wall_start
-            self.get_logger().info(
-                f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm); '
-                f'{wall:.0f} s so far, about {wall / done * (n - done):.0f} s left'
+            log = self.get_logger().warn if fault else self.get_logger().info
+            log(
+                f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm)'
+                + (f', in FAULT: {fault}' if fault else '')
+                + f'; {wall:.0f} s so far, about {wall / done * (n - done):.0f} s left'
             )
         elif kind == 'done' and not self.done.done():
             self.event('done', t)  # once: samples keep coming until the runner exits
