@@ -66,3 +66,51 @@ def test_a_refused_configuration_warns_how_to_grant_it_and_runs_normally():
     fifo = [w for w in r['warnings'] if w.startswith('SCHED_FIFO priority 50 refused')]
     assert fifo and 'rtprio' in fifo[0] and 'limits.conf' in fifo[0]
     assert r['applied']['timer_slack_ns'] == 1  # slack needs no privilege
+
+
+DDS_THREADS = """
+import json, os, re, time
+import rclpy
+from std_msgs.msg import String
+rclpy.init()
+node = rclpy.create_node('dds_profile_probe')
+node.create_subscription(String, '/pam_probe', lambda _: None, 10)
+node.create_publisher(String, '/pam_probe', 10)
+out = {}
+for _ in range(50):  # the transports' receiving threads start with the participant
+    for task in os.listdir('/proc/self/task'):
+        name = open(f'/proc/self/task/{task}/comm').read().strip()
+        if re.fullmatch(r'dds\\.(shm|udp)\\.\\d+', name):
+            # /proc/<tid>/stat after the command (field 3 on): rt_priority is field 40,
+            # policy 41
+            fields = open(f'/proc/self/task/{task}/stat').read().rsplit(')', 1)[1].split()
+            out[f'{name}/{task}'] = (int(fields[41 - 3]), int(fields[40 - 3]))
+    if out:
+        break
+    time.sleep(0.1)
+print(json.dumps(out))
+"""
+
+
+def dds_threads(env) -> dict:
+    out = subprocess.run(
+        [sys.executable, '-c', DDS_THREADS], capture_output=True, text=True, env=env, timeout=60
+    )
+    assert out.returncode == 0, out.stderr
+    return {k: tuple(v) for k, v in json.loads(out.stdout.splitlines()[-1]).items()}
+
+
+@pytest.mark.graph
+@pytest.mark.skipif(not PERMITTED, reason='SCHED_FIFO is not permitted to this user')
+def test_the_fastdds_profile_puts_the_receiving_threads_under_fifo_49(ros_env):
+    from ament_index_python.packages import get_package_share_directory
+
+    profile = os.path.join(
+        get_package_share_directory('pam_common'), 'config', 'fastdds_realtime.xml'
+    )
+    plain = dds_threads(ros_env)
+    assert plain and all(v == (0, 0) for v in plain.values()), plain  # OTHER without it
+    tuned = dds_threads({**ros_env, 'FASTRTPS_DEFAULT_PROFILES_FILE': profile})
+    names = {k.split('/')[0].rsplit('.', 1)[0] for k in tuned}
+    assert names == {'dds.shm', 'dds.udp'}, tuned  # both transports still there
+    assert all(v == (1, 49) for v in tuned.values()), tuned  # (policy, rt_priority)

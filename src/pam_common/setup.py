@@ -9,6 +9,8 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
+        # the opt-in Fast DDS profile of a real-time graph (docs/realtime.md)
+        ('share/' + package_name + '/config', ['../../config/fastdds_realtime.xml']),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
