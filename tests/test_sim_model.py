@@ -129,7 +129,8 @@ def test_reset_refuses_a_position_beyond_the_end_stops(params):
 
 
 def test_period_must_be_a_multiple_of_the_internal_step(params):
-    with pytest.raises(ParameterError, match='whole multiple'):
+    # and the refusal names the accepted rates nearest the request (40 kHz / k)
+    with pytest.raises(ParameterError, match=r'whole multiple.*nearest: 8000 Hz and 10000 Hz'):
         Plant(params, 1.1e-4)
 
 

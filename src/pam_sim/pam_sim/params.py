@@ -274,10 +274,16 @@ def default_plant_file() -> Path:
 
 def steps_per_period(params: PlantParams, period: float) -> int:
     """Internal steps in one sample period; the period must be a whole multiple."""
-    n = period / params.time_step
+    h = params.time_step
+    n = period / h
     if n < 0.5 or abs(n - round(n)) > 1e-6:
+        # the accepted rates nearest the request: 1 / (k h) for the whole k around n
+        near = sorted({1.0 / (k * h) for k in (math.floor(n), math.ceil(n)) if k >= 1})
         raise ParameterError(
-            f'sample period {period} s must be a whole multiple of the plant '
-            f'time_step {params.time_step} s'
+            f'sample rate {1.0 / period:g} Hz (period {period * 1e6:g} us) is not a whole '
+            f'multiple of the plant time_step ({h * 1e6:g} us): a rate must be '
+            f'{1.0 / h:g} Hz / k for a whole k (nearest: '
+            + ' and '.join(f'{r:g} Hz' for r in near)
+            + '), or set plant.time_step to a divisor of the period'
         )
     return int(round(n))
