@@ -299,6 +299,54 @@ def test_main_job_runs_the_graph_records_and_reports(tmp_path):
         assert (out / f).is_file(), f
 
 
+@pytest.mark.graph
+def test_a_run_that_trips_is_counted_and_named_and_the_protocol_goes_on(tmp_path):
+    """A design unstable on a move (Kd x3.3: it holds the start, it trips on the 0.3 mm
+    step) through the main job: the trip is in its run's run_end event, the table
+    counts it, the reason is printed, and the runner logs it after a run that did not
+    trip (a logger call that changed severity at one call site once crashed it)."""
+    from conftest import without_chatter_recovery
+
+    config = without_chatter_recovery(tmp_path)
+    text = config.read_text()
+    assert text.count('\n      kd: 0.12\n') == 1
+    config.write_text(text.replace('\n      kd: 0.12\n', '\n      kd: 0.4\n'))
+    out = tmp_path / 'result'
+    proc = subprocess.run(
+        [
+            sys.executable,
+            '-m',
+            'pam_experiments.cli.positioning',
+            '--variants',
+            'proposed',
+            '--targets',
+            '0,0.3',
+            '--runs',
+            '1',
+            '--config',
+            str(config),
+            '--out',
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': '198'},
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    rows = {
+        ln.split()[1]: ln.split() for ln in proc.stdout.splitlines() if ln.startswith('proposed ')
+    }
+    assert rows['0.00'][-2:] == ['1', '0'], rows  # held the start: below 1 um, no FAULT
+    assert rows['0.30'][-2:] == ['0', '1'], rows
+    named = [ln for ln in proc.stdout.splitlines() if 'proposed run 1 (+0.30 mm): FAULT: ' in ln]
+    assert len(named) == 1, proc.stdout
+    assert (
+        'run 2/2 done (target +0.30 mm), in FAULT: FAULT: '
+        in (out / 'logs' / 'proposed' / 'runner.log').read_text()
+    )
+
+
 def launched(tree):
     """The constant keywords of every Node(...) of a launch file."""
     import ast

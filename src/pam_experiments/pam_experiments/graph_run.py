@@ -26,6 +26,9 @@ def host_node(host: str) -> str:
 def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> list:
     """sim_node, or the board emulator and driver_node; the processes to watch."""
     hosted = ['-p', 'controller:=hosted', '-p', f'variant:={variant}'] if args.hosted else []
+    config = getattr(args, 'config', None)
+    if args.hosted and config:
+        hosted += ['-p', f'controller_config:={Path(config).resolve()}']
     if host == 'sim':
         sim = [executable('pam_sim', 'sim_node'), '--ros-args', '-p', f'rate:={args.rate}']
         sim += ['-p', f'clock_mode:={args.clock}', *hosted]
@@ -37,6 +40,12 @@ def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> lis
     wait_for_log(graph, 'board', 'loop thread', board, 60)
     driver = graph.start('driver', driver_node(link, args.rate, *hosted))
     return [board, driver]
+
+
+def config_file_args(args) -> list[str]:
+    """controller_node's controller file, when the run names one (``args.config``)."""
+    config = getattr(args, 'config', None)
+    return ['-p', f'config_file:={Path(config).resolve()}'] if config else []
 
 
 def board_emulator(link, rate: float, *extra) -> list[str]:
@@ -94,6 +103,7 @@ def run_graph(
                         f'sample_rate:={args.rate}',
                         '-p',
                         f'variant:={variant}',
+                        *config_file_args(args),
                     ],
                 )
             )

@@ -109,6 +109,13 @@ def main(argv=None):
         help='real time: N other processes busy on a core each for the whole run (a rig '
         'PC\'s recorder, GUI or build); the floors are measured under it too',
     )
+    ap.add_argument(
+        '--config',
+        type=Path,
+        default=None,
+        help='the controller file for every variant (default: the one installed for the '
+        'rate and the loop, e.g. controller_1000hz_external.yaml over the topics in real time)',
+    )
     ap.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
     ap.add_argument('--seed', type=int, default=0, help='seed of the first run')
     ap.add_argument(

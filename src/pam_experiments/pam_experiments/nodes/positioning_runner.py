@@ -222,12 +222,16 @@ class PositioningRunner(Node):
             n = len(self.sequencer.runs)
             done = run.index + 1
             wall = time.monotonic() - self.wall_start
-            log = self.get_logger().warn if fault else self.get_logger().info
-            log(
+            line = (
                 f'run {done}/{n} done (target {run.target * 1e3:+.2f} mm)'
                 + (f', in FAULT: {fault}' if fault else '')
                 + f'; {wall:.0f} s so far, about {wall / done * (n - done):.0f} s left'
             )
+            # one severity per call site: rclpy refuses a logger call that changes it
+            if fault:
+                self.get_logger().warn(line)
+            else:
+                self.get_logger().info(line)
         elif kind == 'done' and not self.done.done():
             self.event('done', t)  # once: samples keep coming until the runner exits
             self.done.set_result(True)
