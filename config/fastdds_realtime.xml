@@ -4,9 +4,11 @@
   receiving threads of both transports (dds.shm.<port>, dds.udp.<port>) under
   SCHED_FIFO priority 49, one below the loop threads' 50 (pam_common.realtime),
   so that a sample or a command is taken off the transport before the recorder
-  or a GUI runs. Opt in per process:
+  or a GUI runs. Opt in per process, for the loop's processes only (sim_node or
+  driver_node, controller_node; not the recorder, whose intake thread would then
+  fall behind its own receiving threads):
 
-    export FASTRTPS_DEFAULT_PROFILES_FILE=$(pwd)/config/fastdds_realtime.xml
+    FASTRTPS_DEFAULT_PROFILES_FILE=$(pwd)/config/fastdds_realtime.xml ros2 run ...
 
   Needs the rtprio limit the loop threads need (docs/realtime.md); where the OS
   refuses, Fast DDS logs it and the threads run with normal scheduling.
