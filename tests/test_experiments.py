@@ -262,28 +262,31 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     assert ev.reliability == QosReliability.RELIABLE
 
 
-@pytest.mark.graph
-def test_main_job_runs_the_graph_records_and_reports(tmp_path):
-    out = tmp_path / 'result'
-    proc = subprocess.run(
+def main_job(out, domain: int, *args) -> subprocess.CompletedProcess:
+    """`make positioning` (the CLI) for the proposed variant into ``out``, in a domain
+    of its own; ``args``: its further options."""
+    return subprocess.run(
         [
             sys.executable,
             '-m',
             'pam_experiments.cli.positioning',
             '--variants',
             'proposed',
-            '--targets',
-            '0.3',
-            '--runs',
-            '1',
             '--out',
             str(out),
+            *args,
         ],
         capture_output=True,
         text=True,
         timeout=300,
-        env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': '199'},
+        env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': str(domain)},
     )
+
+
+@pytest.mark.graph
+def test_main_job_runs_the_graph_records_and_reports(tmp_path):
+    out = tmp_path / 'result'
+    proc = main_job(out, 199, '--targets', '0.3', '--runs', '1')
     assert proc.returncode == 0, proc.stdout + proc.stderr
     line = next(ln for ln in proc.stdout.splitlines() if ln.startswith('proposed '))
     assert float(line.split()[3]) < 1.0  # mean max |error| [um] through the graph (design goal)
@@ -312,27 +315,7 @@ def test_a_run_that_trips_is_counted_and_named_and_the_protocol_goes_on(tmp_path
     assert text.count('\n      kd: 0.12\n') == 1
     config.write_text(text.replace('\n      kd: 0.12\n', '\n      kd: 0.4\n'))
     out = tmp_path / 'result'
-    proc = subprocess.run(
-        [
-            sys.executable,
-            '-m',
-            'pam_experiments.cli.positioning',
-            '--variants',
-            'proposed',
-            '--targets',
-            '0,0.3',
-            '--runs',
-            '1',
-            '--config',
-            str(config),
-            '--out',
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env={**__import__('os').environ, 'PAM_EXPERIMENT_DOMAIN': '198'},
-    )
+    proc = main_job(out, 198, '--targets', '0,0.3', '--runs', '1', '--config', str(config))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     rows = {
         ln.split()[1]: ln.split() for ln in proc.stdout.splitlines() if ln.startswith('proposed ')
