@@ -262,6 +262,15 @@ def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, 
     assert ev.reliability == QosReliability.RELIABLE
 
 
+def test_the_main_job_refuses_a_controller_file_that_is_not_there(tmp_path, capsys):
+    from pam_experiments.cli import positioning
+
+    with pytest.raises(SystemExit) as exc:
+        positioning.main(['--config', str(tmp_path / 'mine.yaml'), '--out', str(tmp_path)])
+    assert exc.value.code == 2
+    assert 'mine.yaml: no such file' in capsys.readouterr().err
+
+
 def main_job(out, domain: int, *args) -> subprocess.CompletedProcess:
     """`make positioning` (the CLI) for the proposed variant into ``out``, in a domain
     of its own; ``args``: its further options."""

@@ -139,6 +139,8 @@ def main(argv=None):
         ap.error('--load is for real time (lockstep waits for the graph whatever the load)')
     if args.load < 0:
         ap.error('--load must be 0 or more')
+    if args.config is not None and not args.config.is_file():
+        ap.error(f'--config {args.config}: no such file (a controller YAML, e.g. config/*.yaml)')
     out = args.out or Path('results/positioning') / datetime.now().strftime('%Y%m%d-%H%M%S')
     out.mkdir(parents=True, exist_ok=True)
     variants = [v.strip() for v in args.variants.split(',') if v.strip()]
