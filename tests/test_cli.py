@@ -117,3 +117,42 @@ def test_two_simulated_rigs_run_side_by_side_under_namespaces(processes, ros_env
     }
     assert state['/rig1'].startswith('/rig1/sim_node') and 'target +0.300000 mm' in state['/rig1']
     assert state['/rig2'].startswith('/rig2/sim_node') and 'target -0.200000 mm' in state['/rig2']
+
+
+@pytest.mark.parametrize(
+    'words, said',
+    [
+        (['move-to', '0.1mm', '--tolerance', '-1um'], "length '-1um' must be > 0"),
+        (['move-to', '0.1mm', '--timeout', '0'], "duration '0' must be > 0"),
+        (['--wait', '-2s', 'state'], "duration '-2s' must be > 0"),
+        (['follow', 'sine', '--amplitude', '1um', '--frequency', '0'], "'0' must be > 0"),
+        (['follow', 'ramp', '--to', '1um', '--velocity', '-1mm/s'], 'must be >= 0'),
+        (['target', '0.1mm', '--watch', '-1'], "duration '-1' must be >= 0"),
+    ],
+)
+def test_a_negative_tolerance_or_duration_is_refused_before_any_waiting(words, said, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        build_parser().parse_args(words)
+    assert exit_.value.code == 2 and said in capsys.readouterr().err
+
+
+@pytest.mark.graph
+def test_pam_says_it_waits_and_ends_quietly_on_sigterm(ros_env):
+    """`timeout 5 pam target ...` with no graph: it says what it waits for, and a
+    SIGTERM while it waits ends it with 143, not a traceback of rclpy's shutdown."""
+    proc = subprocess.Popen(
+        ros2run('pam_cli', 'pam', '--wait', '60s', 'target', '0.1mm'),
+        stderr=subprocess.PIPE,
+        text=True,
+        env=ros_env,
+    )
+    try:
+        first = proc.stderr.readline()  # blocks until pam has waited a second
+        assert 'pam: waiting for the controller (up to 60 s, --wait)' in first
+        proc.terminate()
+        rest = proc.stderr.read()
+        assert proc.wait(timeout=30) == 143, rest
+        assert 'Traceback' not in rest, rest
+    finally:
+        proc.kill()
+        proc.wait()

@@ -90,11 +90,18 @@ class Graph:
         self.node.destroy_node()
         self.rclpy.try_shutdown()
 
-    def spin_until(self, predicate, timeout: float, what: str):
-        deadline = time.monotonic() + timeout
+    def spin_until(self, predicate, timeout: float, what: str, waiting: str = ''):
+        """Spin until ``predicate``; NoGraph after ``timeout``. ``waiting``: said on
+        stderr once the wait passes a second (a terminal silent for 20 s looks hung)."""
+        start = time.monotonic()
+        deadline = start + timeout
         while not predicate():
-            if time.monotonic() > deadline:
+            now = time.monotonic()
+            if now > deadline:
                 raise NoGraph(f'no {what} within {timeout:g} s')
+            if waiting and now - start > 1.0:
+                print(f'pam: waiting for {waiting} (up to {timeout:g} s, --wait)', file=sys.stderr)
+                waiting = ''
             self.executor.spin_once(timeout_sec=0.02)
 
     def spin_for(self, seconds: float):
@@ -110,6 +117,7 @@ class Graph:
             self.wait,
             'controller (nothing publishes /pam/controller_state: is controller_node, or '
             'sim_node/driver_node with controller:=hosted, running in this ROS_DOMAIN_ID?)',
+            waiting='the controller',
         )
         return self._controller_names()[0]
 
@@ -427,12 +435,36 @@ def _unit(parse, name):
     return f
 
 
+def _bounded(parse, name, strict):
+    """``parse``, refusing a negative value (and 0 when ``strict``): a tolerance,
+    a timeout or a wait of -1 s is a typing slip, said before any waiting."""
+
+    def f(text):
+        value = parse(text)
+        if value < 0 or (strict and value == 0):
+            raise argparse.ArgumentTypeError(
+                f'{name} {text!r} must be {"> 0" if strict else ">= 0"}'
+            )
+        return value
+
+    f.__name__ = name
+    return f
+
+
 LENGTH = _unit(units.length, 'length')
 VELOCITY = _unit(units.velocity, 'velocity')
 ACCELERATION = _unit(units.acceleration, 'acceleration')
 JERK = _unit(units.jerk, 'jerk')
 DURATION = _unit(units.duration, 'duration')
 FREQUENCY = _unit(units.frequency, 'frequency')
+POSITIVE_LENGTH = _bounded(LENGTH, 'length', strict=True)
+POSITIVE_DURATION = _bounded(DURATION, 'duration', strict=True)
+POSITIVE_FREQUENCY = _bounded(FREQUENCY, 'frequency', strict=True)
+NONNEGATIVE_DURATION = _bounded(DURATION, 'duration', strict=False)
+NONNEGATIVE_VELOCITY = _bounded(VELOCITY, 'velocity', strict=False)
+NONNEGATIVE_ACCELERATION = _bounded(ACCELERATION, 'acceleration', strict=False)
+NONNEGATIVE_JERK = _bounded(JERK, 'jerk', strict=False)
+POSITIVE_NUMBER = _bounded(float, 'number', strict=True)
 
 
 class Parser(argparse.ArgumentParser):
@@ -452,7 +484,10 @@ def build_parser() -> argparse.ArgumentParser:
         '4 nothing answered.',
     )
     ap.add_argument(
-        '--wait', type=DURATION, default=20.0, help='how long to wait for the graph (20 s)'
+        '--wait',
+        type=POSITIVE_DURATION,
+        default=20.0,
+        help='how long to wait for the graph (20 s)',
     )
     ap.add_argument(
         '--namespace',
@@ -466,33 +501,36 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('position', type=LENGTH, help='e.g. 0.3mm, -500um, 3e-4 (m)')
     p.add_argument('--restart', action='store_true', help='a new run: filters start afresh')
     p.add_argument(
-        '--watch', type=DURATION, default=3.0, help='print the error this long after (3 s; 0: no)'
+        '--watch',
+        type=NONNEGATIVE_DURATION,
+        default=3.0,
+        help='print the error this long after (3 s; 0: no)',
     )
     p.set_defaults(func=cmd_target)
 
     p = sub.add_parser('move-to', help='the move_to action: move, settle, report')
     p.add_argument('position', type=LENGTH)
-    p.add_argument('--tolerance', type=LENGTH, default=1e-6, help='(1um)')
-    p.add_argument('--settle', type=DURATION, default=2.0, help='settle window (2 s)')
-    p.add_argument('--timeout', type=DURATION, default=10.0, help='(10 s)')
+    p.add_argument('--tolerance', type=POSITIVE_LENGTH, default=1e-6, help='(1um)')
+    p.add_argument('--settle', type=POSITIVE_DURATION, default=2.0, help='settle window (2 s)')
+    p.add_argument('--timeout', type=POSITIVE_DURATION, default=10.0, help='(10 s)')
     p.set_defaults(func=cmd_move_to)
 
     p = sub.add_parser('follow', help='the follow_trajectory action')
     kinds = p.add_subparsers(dest='kind', required=True, metavar='KIND', parser_class=Parser)
-    hold = dict(type=DURATION, default=0.0, help='hold the end this long (0: 1 s)')
+    hold = dict(type=NONNEGATIVE_DURATION, default=0.0, help='hold the end this long (0: 1 s)')
     k = kinds.add_parser('sine', help='offset + amplitude sin(2 pi f t)')
     k.add_argument('--amplitude', type=LENGTH, required=True)
-    k.add_argument('--frequency', type=FREQUENCY, required=True, help='e.g. 1, 2Hz')
-    k.add_argument('--cycles', type=float, default=1.0)
+    k.add_argument('--frequency', type=POSITIVE_FREQUENCY, required=True, help='e.g. 1, 2Hz')
+    k.add_argument('--cycles', type=POSITIVE_NUMBER, default=1.0)
     k.add_argument('--offset', type=LENGTH, default=0.0)
     k.add_argument('--hold', **hold)
     for name in ('ramp', 'point-to-point'):
         k = kinds.add_parser(name, help=f'{name} to --to')
         k.add_argument('--to', type=LENGTH, required=True)
-        k.add_argument('--velocity', type=VELOCITY, default=0.0, help='0: the limit')
+        k.add_argument('--velocity', type=NONNEGATIVE_VELOCITY, default=0.0, help='0: the limit')
         if name == 'point-to-point':
-            k.add_argument('--acceleration', type=ACCELERATION, default=0.0)
-            k.add_argument('--jerk', type=JERK, default=0.0)
+            k.add_argument('--acceleration', type=NONNEGATIVE_ACCELERATION, default=0.0)
+            k.add_argument('--jerk', type=NONNEGATIVE_JERK, default=0.0)
         k.add_argument('--hold', **hold)
     k = kinds.add_parser('samples', help='(time, position) rows from a CSV file')
     k.add_argument('file')
@@ -502,7 +540,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser('state', help='the controller\'s live state')
     p.add_argument('--once', action='store_true')
-    p.add_argument('--every', type=DURATION, default=0.5)
+    p.add_argument('--every', type=POSITIVE_DURATION, default=0.5)
     p.set_defaults(func=cmd_state)
 
     p = sub.add_parser('clear-fault', help='~/clear_fault of the controller (or --node)')
@@ -514,7 +552,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser('board', help='the emulated board\'s fault injection and status')
     p.add_argument('action', choices=(*BOARD_FAULTS, 'status'))
-    p.add_argument('seconds', nargs='?', type=DURATION, default=None)
+    p.add_argument('seconds', nargs='?', type=POSITIVE_DURATION, default=None)
     p.add_argument('--control', default='/tmp/pam_board.ctl', help='(/tmp/pam_board.ctl)')
     p.set_defaults(func=None)
     return ap
@@ -538,6 +576,8 @@ def main(argv=None) -> int:
         return EXIT_NO_GRAPH
     except KeyboardInterrupt:
         return 130
+    except g.rclpy.executors.ExternalShutdownException:
+        return 143  # SIGTERM (a `timeout`, a service manager): rclpy took the context down
     finally:
         g.close()
 

@@ -25,10 +25,10 @@ def host_node(host: str) -> str:
 
 def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> list:
     """sim_node, or the board emulator and driver_node; the processes to watch."""
-    hosted = ['-p', 'controller:=hosted', '-p', f'variant:={variant}'] if args.hosted else []
-    config = getattr(args, 'config', None)
-    if args.hosted and config:
-        hosted += ['-p', f'controller_config:={Path(config).resolve()}']
+    hosted = []
+    if args.hosted:
+        hosted = ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
+        hosted += controller_file_args(args, 'controller_config')
     if host == 'sim':
         sim = [executable('pam_sim', 'sim_node'), '--ros-args', '-p', f'rate:={args.rate}']
         sim += ['-p', f'clock_mode:={args.clock}', *hosted]
@@ -42,10 +42,11 @@ def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> lis
     return [board, driver]
 
 
-def config_file_args(args) -> list[str]:
-    """controller_node's controller file, when the run names one (``args.config``)."""
+def controller_file_args(args, parameter: str = 'config_file') -> list[str]:
+    """The controller file the run names (``args.config``) as the node's parameter:
+    controller_node's ``config_file``, or a host's ``controller_config``."""
     config = getattr(args, 'config', None)
-    return ['-p', f'config_file:={Path(config).resolve()}'] if config else []
+    return ['-p', f'{parameter}:={Path(config).resolve()}'] if config else []
 
 
 def board_emulator(link, rate: float, *extra) -> list[str]:
@@ -103,7 +104,7 @@ def run_graph(
                         f'sample_rate:={args.rate}',
                         '-p',
                         f'variant:={variant}',
-                        *config_file_args(args),
+                        *controller_file_args(args),
                     ],
                 )
             )
