@@ -185,6 +185,28 @@ def test_a_force_just_above_static_friction_never_freezes_the_physics(params):
     assert np.abs(r.traces[0, -10000:, 2]).max() < 1.0  # the command never ran away
 
 
+def test_a_mover_coming_to_rest_inside_a_step_never_freezes_the_physics(params):
+    """Regression: a mover that ends a step slower than the stick velocity but not
+    yet reversed (here v0 = 1.05 mm/s, stick_velocity 1 mm/s to make the window
+    wide; on the default plant 3.5 nm/s -> 0.7 nm/s, a calibrate trial at 500 Hz)
+    once left the whole state as it was, every step from then on: the valve's
+    commands never acted again (a silent stall of the sim graph)."""
+    from pam_sim import model
+
+    wide = params.replace(stick_velocity=1e-3)
+    plant = Plant(wide, 1e-3, seed=3, position=0.0)
+    plant.state[model.S_STUCK] = 0.0
+    plant.state[model.S_V] = 1.05e-3
+    p1, p2 = plant.pressures
+    plant.step(2.0)
+    assert plant.velocity == 0.0 or plant.velocity < 1.05e-3  # it came to rest
+    settle(plant, 2.0, 0.2)
+    q1, q2 = plant.pressures
+    assert plant.state[model.S_SPOOL] > 1.5  # the spool follows the command
+    assert (q1 - q2) - (p1 - p2) > 50e3  # and fills muscle 1
+    assert plant.position > 100e-6  # which pulls the mover
+
+
 def test_amplitude_slope_is_independent_of_position(params):
     """T3: eq. (3)'s slope holds at every offset (the paper measured it at 0.5 V),
     although the static stroke is +/-1.5 mm: the pair is stiffer to a 5 Hz

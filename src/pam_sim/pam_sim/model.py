@@ -328,8 +328,17 @@ def _slip_part(p, st, u, supply, h, to_stop):
     if to_stop:
         v_new = 0.0
     elif v_new * direction <= p[V_STICK]:
-        v0 = v * direction
-        return v0 / (v0 - v_new * direction) if v0 > 0.0 else 0.0
+        v0, v1 = v * direction, v_new * direction
+        if v0 <= 0.0:
+            return 0.0
+        if v1 <= 0.0:
+            return v0 / (v0 - v1)  # the velocity crosses zero inside the step
+        # it ends the step slower than the stick velocity but still moving: the stop
+        # is where it passes the stick velocity (interpolating to zero would put the
+        # stop beyond the step, a fraction > 1 that no caller stops at, and the
+        # step would leave the whole state as it was: a mover, its pressures and
+        # its spool frozen for good while the time goes on)
+        return max(0.0, (v0 - p[V_STICK]) / (v0 - v1))
     x_new = x + 0.5 * h * (v + v_new)
     end = p[END_STOP]
     if x_new > end or x_new < -end:
