@@ -299,6 +299,9 @@ def _stuck_part(p, st, u, supply, h):
     st[S_V] = 0.0
 
 
+_LAST_FRACTION = 1.0 - 1e-9  # of a step: a stop found at its very end
+
+
 @numba.njit(cache=True)
 def _slip_part(p, st, u, supply, h, to_stop):
     """Integrate a moving mover for h (Heun, friction direction frozen).
@@ -328,17 +331,19 @@ def _slip_part(p, st, u, supply, h, to_stop):
     if to_stop:
         v_new = 0.0
     elif v_new * direction <= p[V_STICK]:
+        # the stop lies inside the step, always: a fraction of 1 or more is no stop
+        # to the callers, and this part leaves the state as it was, so the mover,
+        # its pressures and its spool would stay frozen for good while the time
+        # went on (a mover that ends the step slower than the stick velocity but
+        # not yet reversed, interpolated to zero, once gave fractions > 1)
         v0, v1 = v * direction, v_new * direction
         if v0 <= 0.0:
             return 0.0
         if v1 <= 0.0:
-            return v0 / (v0 - v1)  # the velocity crosses zero inside the step
-        # it ends the step slower than the stick velocity but still moving: the stop
-        # is where it passes the stick velocity (interpolating to zero would put the
-        # stop beyond the step, a fraction > 1 that no caller stops at, and the
-        # step would leave the whole state as it was: a mover, its pressures and
-        # its spool frozen for good while the time goes on)
-        return max(0.0, (v0 - p[V_STICK]) / (v0 - v1))
+            frac = v0 / (v0 - v1)  # the velocity crosses zero inside the step
+        else:
+            frac = max(0.0, (v0 - p[V_STICK]) / (v0 - v1))  # it passes the stick velocity
+        return min(frac, _LAST_FRACTION)
     x_new = x + 0.5 * h * (v + v_new)
     end = p[END_STOP]
     if x_new > end or x_new < -end:
