@@ -75,7 +75,8 @@ def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
     assert out.returncode == 1 and 'outside the working range' in out.stderr, out.stderr
     # the action's refusal reaches the client, with the reason
     out = pam('move-to', '5mm', env=ros_env)
-    assert out.returncode == 1 and out.stderr.startswith('refused: target 0.005 m is outside')
+    last = out.stderr.splitlines()[-1]
+    assert out.returncode == 1 and last.startswith('refused: target 0.005 m is outside'), last
     out = pam('follow', 'ramp', '--to', '0.5mm', '--velocity', '50mm/s', env=ros_env)
     assert out.returncode == 1 and 'exceeds the controller\'s limit' in out.stderr, out.stderr
     out = pam('move-to', '-0.2mm', '--settle', '0.5s', env=ros_env)
@@ -147,7 +148,7 @@ def test_pam_says_it_waits_and_ends_quietly_on_sigterm(ros_env):
         env=ros_env,
     )
     try:
-        first = proc.stderr.readline()  # blocks until pam has waited a second
+        first = proc.stderr.readline()  # blocks until pam has waited 3 s
         assert 'pam: waiting for the controller (up to 60 s, --wait)' in first
         proc.terminate()
         rest = proc.stderr.read()

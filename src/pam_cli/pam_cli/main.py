@@ -92,14 +92,15 @@ class Graph:
 
     def spin_until(self, predicate, timeout: float, what: str, waiting: str = ''):
         """Spin until ``predicate``; NoGraph after ``timeout``. ``waiting``: said on
-        stderr once the wait passes a second (a terminal silent for 20 s looks hung)."""
+        stderr once the wait passes 3 s (discovery alone takes 1-2 s here; a terminal
+        silent for 20 s looks hung)."""
         start = time.monotonic()
         deadline = start + timeout
         while not predicate():
             now = time.monotonic()
             if now > deadline:
                 raise NoGraph(f'no {what} within {timeout:g} s')
-            if waiting and now - start > 1.0:
+            if waiting and now - start > 3.0:
                 print(f'pam: waiting for {waiting} (up to {timeout:g} s, --wait)', file=sys.stderr)
                 waiting = ''
             self.executor.spin_once(timeout_sec=0.02)
