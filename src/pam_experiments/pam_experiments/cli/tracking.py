@@ -69,7 +69,8 @@ def figures(results, out: Path) -> list[Path]:
     for case in dict.fromkeys(r.case for r in results):
         rs = [r for r in results if r.case == case]
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
-        ax1.plot(rs[0].t, rs[0].x_ref * 1e3, 'k--', lw=1, label='reference')
+        shown = next((r for r in rs if r.t.size), rs[0])  # not a run tripped before it
+        ax1.plot(shown.t, shown.x_ref * 1e3, 'k--', lw=1, label='reference')
         for r in rs:
             ax1.plot(r.t, r.x * 1e3, lw=0.8, label=r.variant)
             ax2.plot(r.t, (r.x_ref - r.x) * 1e6, lw=0.8, label=r.variant)

@@ -10,8 +10,9 @@ approach to the case's start (a slow point-to-point goal, held pre_hold),
 then the reference: a follow_trajectory goal
 (mode trajectory: the tracking controller, or the PID of a pid graph,
 following it), or the same reference as a stream of targets on /pam/target
-(mode stream: the positioning controller). A case that trips is cleared
-through clear_fault_service before the next. Events (case_start,
+(mode stream: the positioning controller). A case that trips, in the
+approach or in the reference, is recorded as faulted and cleared through
+clear_fault_service before the next. Events (case_start,
 trajectory_start with the spec and limits, case_end with the action's
 result) and the parameters go to the recorder, which the bag analysis
 (tracking_protocol.runs_from_bag) reads; the schedule is clocked by the
@@ -203,7 +204,11 @@ class TrackingRunner(Node):
         if approach is not None:
             result = self.follow(approach)  # held there pre_hold by its hold_time
             if not result['success']:
-                raise RuntimeError(f'the approach to the start failed: {result["message"]}')
+                # a trip on the way to the start is a faulted run (no reference
+                # was followed): recorded, cleared by run(), and the protocol goes on
+                result = dict(result, message=f'{result["message"]} (in the approach)')
+                self.record.event('case_end', self.t, approach=True, **label, **result)
+                return result
             t0 = self.t + (STREAM_LEAD if v['mode'] == 'stream' else 0.0)
         elif v['mode'] == 'stream' and t_home is not None and t_home + hold > self.t + 0.5:
             # stamped from the restart: the stream begins pre_hold after it, at

@@ -178,13 +178,17 @@ class TrackingResult:
         extra = {}
         if self.action_rms_um is not None:
             extra['action_rms_um'] = round(self.action_rms_um, 4)
+
+        def figure(value):  # None where there is none (a trip before the reference)
+            return round(value, 4) if math.isfinite(value) else None
+
         return dict(
             case=self.case,
             variant=self.variant,
             run=self.run,
-            rms_um=round(self.rms_um, 4),
-            max_um=round(self.max_um, 4),
-            final_um=round(self.final_um, 4),
+            rms_um=figure(self.rms_um),
+            max_um=figure(self.max_um),
+            final_um=figure(self.final_um),
             settle_s=round(self.settle_s, 4),
             phase_lag_deg=None if self.phase_lag_deg is None else round(self.phase_lag_deg, 2),
             faulted=self.faulted,
@@ -250,7 +254,9 @@ def table(results, title: str) -> str:
         lag = '' if r.phase_lag_deg is None else f'{r.phase_lag_deg:.1f}'
         settle = 'never' if r.settle_s < 0 else f'{r.settle_s:.2f}'
         vs = ''
-        if r.variant != 'pid' and r.case in pid:
+        if math.isnan(r.rms_um):
+            vs = 'tripped before the reference'
+        elif r.variant != 'pid' and r.case in pid and not math.isnan(pid[r.case]):
             vs = f'{pid[r.case] / r.rms_um:.1f}x' if r.rms_um > 0 else 'inf'
         lines.append(
             f'{r.case:<18}{r.variant:<13}{r.rms_um:9.2f}{r.max_um:9.2f}{r.final_um:8.2f}'
@@ -328,4 +334,14 @@ def runs_from_bag(data) -> list[TrackingResult]:
         if end.get('rms_error') is not None:
             r.action_rms_um = float(end['rms_error']) * 1e6
         out.append(r)
+    for end in ends.values():
+        if end.get('approach'):  # tripped on the way to the start: no reference followed
+            out.append(approach_fault(end['case'], end['variant'], int(end['run'])))
     return out
+
+
+def approach_fault(case: str, variant: str, run: int) -> TrackingResult:
+    """A run that tripped before its reference began: faulted, no figures."""
+    empty = np.zeros(0)
+    nan = math.nan
+    return TrackingResult(case, variant, nan, nan, nan, -1.0, None, True, empty, empty, empty, run)
