@@ -2,6 +2,7 @@
 follow_trajectory action on the sim graph, pre-emption."""
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -9,6 +10,8 @@ from action_msgs.msg import GoalStatus
 from conftest import controller_probe, ros2run, spin_until
 from rclpy.action import ActionClient
 
+from pam_controller import core
+from pam_controller.calibration.tuning import with_values
 from pam_controller.config import default_config_file, load_config
 from pam_controller.loop import ControllerLoop
 from pam_controller.trajectory import (
@@ -246,18 +249,30 @@ def test_random_smooth_trajectories_within_the_limits_are_tracked(seed):
     assert 3.0 * track.rms_um < pid.rms_um, (track.rms_um, pid.rms_um)
 
 
-def test_the_tracking_trials_pick_the_ka_scale_that_does_not_trip():
-    from pam_controller.calibration.tuning import tune_tracking
+def test_the_tracking_trials_pick_the_shares_that_do_not_trip_with_the_delay_margin():
+    """The look with the lowest worst RMS among those that never trip wins, if it
+    also holds one sample more of delay; a winner that trips there gives the
+    fallback (no Ka, half Kd), and the lines say so."""
+    from pam_controller.calibration.tuning import TRACKING_LOOKS, tune_tracking
 
     base = load_config(default_config_file())
 
-    def runner(config, rate):  # full Ka trips; less of it tracks, 0.25 best
-        scale = config.tracking.ka_scale
-        return [('ramp', 1e-6 * (3.0 + abs(scale - 0.25) * 4), scale > 0.75)]
+    def runner(margin_trips):
+        def run(config, rate, extra_delay=0.0):  # full Kd trips; half of it, less Ka best
+            ka, kd = config.tracking.ka_scale, config.tracking.kd_scale
+            tripped = kd > 0.75 or (extra_delay > 0 and margin_trips)
+            return [('ramp', 1e-6 * (3.0 + abs(ka - 0.25) * 4), tripped)]
 
-    values, lines = tune_tracking(base, runner, [1000.0], progress=lambda _: None)
-    assert values == {'tracking.ka_scale': 0.25}
-    assert 'trips' in lines[0] and len(lines) == 4
+        return run
+
+    quiet = dict(progress=lambda _: None, margin_delay=1.0)
+    values, lines = tune_tracking(base, runner(False), [1000.0], **quiet)
+    assert values == {'tracking.ka_scale': 0.25, 'tracking.kd_scale': 0.5}
+    assert 'trips' in lines[0] and len(lines) == len(TRACKING_LOOKS) + 1
+    assert 'tracking margin (+1 sample of delay)' in lines[-1]
+    values, lines = tune_tracking(base, runner(True), [1000.0], **quiet)
+    assert values == {'tracking.ka_scale': 0.0, 'tracking.kd_scale': 0.5}
+    assert 'the fallback' in lines[-1]
 
 
 @pytest.mark.graph
@@ -366,3 +381,58 @@ def test_a_run_that_tripped_at_the_end_of_the_bag_is_judged_not_dropped():
     assert run.faulted and run.settle_s == -1.0
     assert run.rms_um == pytest.approx(2.0, abs=0.01)
     assert math.isnan(run.final_um)
+
+
+def test_a_run_that_tripped_in_the_approach_is_counted_as_faulted():
+    """A trip on the way to a case's start: no reference was followed, but the
+    run stays in the table as FAULT (not dropped, not a figure) and its JSON
+    record has no figures, while the other runs are judged as usual."""
+    from types import SimpleNamespace
+
+    from pam_experiments.protocols.tracking import runs_from_bag, spec_record, table
+
+    rate, start = 1000.0, 0.0
+    spec = TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=1e-3)
+    ref = build_reference(spec, rate, start, LIMITS)
+    x_loop = np.concatenate([np.full(1000, start), ref.x, np.full(1000, ref.x[-1])])
+    t = np.arange(x_loop.size) / rate
+    ok = dict(case='ramp_0.5mm', run=0, variant='tracking')
+    tripped = dict(case='p2p_1mm', run=0, variant='tracking')
+    data = SimpleNamespace(
+        target_t=t,
+        target_x=x_loop,
+        encoder_t=t,
+        encoder_x=x_loop,
+        events=[
+            dict(event='trajectory_start', t=t[1000], spec=spec_record(spec), start=start,
+                 limits=LIMITS.__dict__, mode='trajectory', **ok),
+            dict(event='case_end', t=t[-1], message='done', **ok),
+            dict(event='case_end', t=t[-1], approach=True,
+                 message='fault: FAULT: following error (in the approach)', **tripped),
+        ],
+    )  # fmt: skip
+    runs = {r.case: r for r in runs_from_bag(data)}
+    assert not runs['ramp_0.5mm'].faulted and runs['ramp_0.5mm'].rms_um < 0.01
+    assert runs['p2p_1mm'].faulted and runs['p2p_1mm'].record()['rms_um'] is None
+    text = table(list(runs.values()), 'tracking')
+    assert 'tripped before the reference' in text and 'FAULT' in text
+
+
+def test_half_kd_while_tracking_keeps_a_delayed_loop_from_oscillating():
+    """The external 1 kHz design, its answers 1.5 samples late (its own half
+    sample and the delay margin's one): with full Kd while the mover slides the
+    move oscillates and trips; with the Kd share calibrate chooses it tracks to
+    a few um. Holding (no trajectory), the share does not act."""
+    base = load_config(
+        os.path.join(os.path.dirname(default_config_file()), 'controller_1000hz_external.yaml')
+    )
+    plant, spec = PlantParams.default(), CASES['p2p_0.5mm']
+    results = {}
+    for kd_scale in (1.0, 0.5):
+        cfg = with_values(base, {'tracking.kd_scale': kd_scale})
+        results[kd_scale] = tracking_offline.run_case(
+            plant, cfg, 'p2p_0.5mm', spec, 1000.0, 'track', extra_delay=1.5
+        )
+        assert cfg.vector(1e-3)[core.C_KD_TRACK] == kd_scale
+    assert results[1.0].faulted
+    assert not results[0.5].faulted and results[0.5].rms_um < 5.0

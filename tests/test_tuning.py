@@ -19,6 +19,7 @@ from pam_controller.calibration.tuning import (
     make_tuning_hook,
     rig_budget,
     search_start,
+    tracking_looks,
     tune_tracking,
     with_values,
 )
@@ -231,16 +232,18 @@ def test_a_warm_start_searches_from_the_installed_design_and_a_bad_one_is_refuse
     assert calibrate.main(['--start-from', '/no/such/controller.yaml']) == 2
 
 
-def test_with_no_ka_the_tracking_trials_take_one_look():
+def test_with_no_ka_the_tracking_trials_look_only_at_the_kd_shares():
     base = with_values(load_config(default_config_file()), {'proposed.ka': 0.0})
     looks = []
 
-    def runner(config, rate):
-        looks.append(config.tracking.ka_scale)
+    def runner(config, rate, extra_delay=0.0):
+        looks.append((config.tracking.ka_scale, config.tracking.kd_scale, extra_delay))
         return [('ramp', 3e-6, False)]
 
-    _values, lines = tune_tracking(base, runner, [1000.0], progress=lambda _: None)
-    assert len(looks) == 1 and 'one look' in lines[0]
+    _values, lines = tune_tracking(base, runner, [1000.0], lambda _: None, margin_delay=1.0)
+    assert looks == [(1.0, 1.0, 0.0), (1.0, 0.5, 0.0), (1.0, 1.0, 1.0)]
+    assert 'Kd shares' in lines[0]
+    assert tracking_looks(base) == len(looks)
 
 
 def test_the_refinement_goes_past_the_line_search_step_up_to_the_margin():

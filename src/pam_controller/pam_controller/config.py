@@ -80,6 +80,7 @@ class TrackingSettings:
     max_jerk: float = 10.0  # [m/s^3]
     max_duration: float = 600.0  # [s]
     ka_scale: float = 0.5  # factor on proposed.ka while tracking
+    kd_scale: float = 1.0  # factor on proposed.kd while tracking
 
 
 @dataclass(frozen=True)
@@ -156,6 +157,7 @@ class ControllerConfig:
         c[core.C_KC_FF] = tracking.creep_gain
         c[core.C_CREEP_POLE] = math.exp(-sample_period / tracking.creep_time)
         c[core.C_KA_TRACK] = tracking.ka_scale
+        c[core.C_KD_TRACK] = tracking.kd_scale
         return c
 
     def tables(self):

@@ -72,7 +72,8 @@ C_REACH_MAX_SAMPLES = 26  # samples of reaching at most, however the mover appro
 C_SLOW_POLE = 27  # exp(-Ts / ARRIVAL_SPEED_TIME): the mover's speed averaged for the switch
 C_CHATTER_REVERSALS = 28  # saturated-command reversals (decaying count) that recover; 0: off
 C_CHATTER_POLE = 29  # exp(-Ts / chatter_window): the reversal count's decay
-N_CONFIG = 30
+C_KD_TRACK = 30  # factor on Kd while tracking: a sliding mover has little damping of its own
+N_CONFIG = 31
 
 ARRIVAL_SPEED_TIME = 0.02  # [s] the speed the switch reads is the encoder's, averaged over this
 
@@ -264,13 +265,17 @@ def _pressure_node(cfg, cs, e, d_x, d_p):
     # the derivative acts on the measurement (no kick at a target step); while
     # tracking, on the velocity error: on the measurement alone it would brake the
     # motion the reference asks for (Kd v_ref / Kp of steady lag)
-    y = cfg[C_KP] * e - cfg[C_KD] * (cs[K_V_FILT] - cs[K_V_REF])
-    if cfg[C_USE_COMPENSATOR] > 0.5:
+    # while tracking the mover slides (Coulomb, little damping of its own) and takes
+    # less derivative and acceleration feedback than when stuck, with a command
+    # delay most of all (and while it stops after the trajectory's end): the
+    # proposed controller's shares of Kd and Ka there are calibrate's tracking trials'
+    sliding = cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0
+    proposed = cfg[C_USE_COMPENSATOR] > 0.5
+    kd = cfg[C_KD] * (cfg[C_KD_TRACK] if sliding and proposed else 1.0)
+    y = cfg[C_KP] * e - kd * (cs[K_V_FILT] - cs[K_V_REF])
+    if proposed:
         p_pd = odd_pwl(d_x, d_p, y)
-        # likewise the intended acceleration is spared; while tracking the mover slides
-        # (Coulomb, little damping) and takes less acceleration feedback than when stuck
-        # (and while it stops after the trajectory's end)
-        sliding = cs[K_TRACKING] > 0.5 or cs[K_HOLD_SETTLE] > 0.0
+        # likewise the intended acceleration is spared
         ka = cfg[C_KA] * (cfg[C_KA_TRACK] if sliding else 1.0)
         p_a = ka * (cs[K_A_FILT] - cs[K_A_REF])
     else:

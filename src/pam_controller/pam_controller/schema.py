@@ -413,6 +413,17 @@ CONTROLLER_SCHEMA = Schema(
             1.0,
             read_only=False,
         ),
+        Param(
+            'tracking.kd_scale',
+            float,
+            1.0,
+            '',
+            'factor on proposed.kd while tracking (chosen by calibrate\'s tracking trials: '
+            'with a command delay the sliding mover may take less derivative feedback)',
+            0.0,
+            1.0,
+            read_only=False,
+        ),
         # --- the measured relations (section 3.2) ---
         Param(
             'tables.feedforward_position',

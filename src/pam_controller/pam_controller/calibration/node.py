@@ -155,7 +155,7 @@ CALIBRATE_SCHEMA = Schema(
             True,
             '',
             'after the gains: the tracking trials (two moves, a ramp, two sines; 4 x ~31 s of '
-            'rig time) that choose tracking.ka_scale',
+            'rig time) that choose tracking.ka_scale and tracking.kd_scale',
         ),
         Param(
             'trial_targets',
@@ -222,9 +222,11 @@ class GraphTrials:
         )
         return self._play(player).metrics()
 
-    def tracking(self, config, rate):
+    def tracking(self, config, rate, extra_delay=0.0):
         """The tracking trials (tune_tracking's runner): moves, a ramp, sines."""
-        player = TrackingTrialPlayer(config, rate, TRACKING_TRIALS, home=self.node.home)
+        player = TrackingTrialPlayer(
+            config, rate, TRACKING_TRIALS, home=self.node.home, extra_delay=extra_delay
+        )
         return self._play(player).results()
 
     def _play(self, player):

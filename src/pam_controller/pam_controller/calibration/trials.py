@@ -167,7 +167,8 @@ class TrackingTrialPlayer:
     tracking controller follows the case's reference and holds its end. Judged
     as the tracking protocol judges it: RMS of x_ref - x over the reference; a
     trip on the way (approach, reference or hold) counts, and the rest of that
-    case gets the safe command."""
+    case gets the safe command. ``extra_delay``: that many whole samples of
+    command delay added to the loop's own (the delay margin's look)."""
 
     def __init__(
         self,
@@ -177,10 +178,13 @@ class TrackingTrialPlayer:
         home: float = 0.0,
         return_time: float = 2.0,
         pre_hold: float = 1.0,
+        extra_delay: float = 0.0,
     ):
         self.config = config
         self.rate = float(rate)
         self.home = float(home)
+        self.delay = int(round(extra_delay))
+        self.held = np.zeros(self.delay + 1)
         limits = Limits.of(config)
         reason = config.check_target(self.home)
         if reason:
@@ -227,6 +231,7 @@ class TrackingTrialPlayer:
             self.ctrl = Controller(self.config, 1.0 / self.rate)
             self.ctrl.set_target(self.home)
             self.errors = []
+            self.held[:] = 0.0
         elif ap is not None and a <= k < a + ap.x.size:
             j = k - a
             self.ctrl.track(ap.x[j], ap.v[j], ap.a[j])
@@ -242,6 +247,9 @@ class TrackingTrialPlayer:
         if self.ctrl.phase == core.PHASE_FAULT:
             self.tripped[self.case] = self.tripped[self.case] or k >= a
             u = self.config.safe_voltage
+        elif self.delay > 0:
+            self.held[self.k % (self.delay + 1)] = u
+            u = self.held[(self.k + 1) % (self.delay + 1)]
         self.k += 1
         if self.k >= end:
             if self.errors and not self.tripped[self.case]:

@@ -787,7 +787,14 @@ def tuned_parameters(result: TuningResult) -> dict:
     return out
 
 
-TRACKING_KA_SCALES = (1.0, 0.5, 0.25, 0.0)
+# the tracking controller's looks, (ka_scale, kd_scale): its shares of Ka and Kd
+# while the mover slides. A sliding mover has little damping of its own, and with
+# a command delay the following law's full Kd drives it into a high-frequency
+# oscillation (the shipped designs at one sample more of delay: every trial tripped
+# at kd_scale 1, none at 0.5; at their own delay 0.5 also took the worst RMS 2-3x
+# lower). Full Ka on a sliding mover sustains a limit cycle (37-350 um).
+TRACKING_LOOKS = ((0.5, 1.0), (0.5, 0.5), (0.25, 0.5))
+TRACKING_FALLBACK = (0.0, 0.5)  # every look tripped, or the winner lacked the margin: safest
 # the tracking trials: moves, a ramp and a sine of the tracking protocol
 # (pam_experiments.protocols.tracking holds the same), name -> (spec, start):
 # each from home, approached slowly when its start is elsewhere. p2p_1mm
@@ -819,40 +826,73 @@ TRACKING_TRIALS = {
 }
 
 
-def tune_tracking(config, tracking_runner, rates, progress=print):
-    """The tracking controller's one tuned gain: the factor on Ka while
-    the mover slides. ``tracking_runner(config, rate)`` -> [(case, rms [m], tripped)]
-    of a few tracking trials; the scale with the lowest worst RMS over the cases and
-    rates, among those that never trip, wins. (values, [lines])."""
+def tune_tracking(config, tracking_runner, rates, progress=print, margin_delay=0.0):
+    """The tracking controller's tuned shares of Ka and Kd while the mover slides
+    (TRACKING_LOOKS). ``tracking_runner(config, rate, extra_delay=0)`` ->
+    [(case, rms [m], tripped)] of the tracking trials; the look with the lowest
+    worst RMS over the cases and rates, among those that never trip, wins, and
+    must not trip with ``margin_delay`` more samples of command delay either (the
+    positioning design's delay margin, one more look). Where it trips there, or
+    every look tripped, the fallback (no Ka, half Kd) is taken and the lines say
+    so. (values, [lines])."""
     best, lines = None, []
-    # with no Ka every share is the same controller: one look, no choice to make
-    scales = TRACKING_KA_SCALES if config.gains.ka != 0.0 else (1.0,)
-    if len(scales) == 1:
-        lines.append('Ka is 0: every Ka share is the same controller, one look')
-    for scale in scales:
-        cfg = with_values(config, {'tracking.ka_scale': scale})
+    looks = TRACKING_LOOKS
+    if config.gains.ka == 0.0:  # with no Ka every Ka share is the same controller
+        looks = tuple(dict.fromkeys((1.0, kd) for _ka, kd in TRACKING_LOOKS))
+        lines.append('Ka is 0: only the Kd shares are looked at')
+
+    def look(ka_scale, kd_scale, extra_delay=0.0):
+        cfg = with_values(config, {'tracking.ka_scale': ka_scale, 'tracking.kd_scale': kd_scale})
         worst, trips = 0.0, 0
         for rate in rates:
-            for _case, rms, tripped in tracking_runner(cfg, rate):
+            for _case, rms, tripped in tracking_runner(cfg, rate, extra_delay=extra_delay):
                 worst = max(worst, rms)
                 trips += int(tripped)
-        line = f'tracking trial ka_scale={scale:g}: worst RMS {worst * 1e6:.2f} um' + (
-            f', {trips} trips' if trips else ''
-        )
+        return worst, trips
+
+    def say(line):
         progress(line)
         lines.append(line)
-        if trips == 0 and (best is None or worst < best[1] * 0.98):
-            best = (scale, worst)
+
+    for ka_scale, kd_scale in looks:
+        worst, trips = look(ka_scale, kd_scale)
+        say(
+            f'tracking trial ka_scale={ka_scale:g} kd_scale={kd_scale:g}: worst RMS '
+            f'{worst * 1e6:.2f} um' + (f', {trips} trips' if trips else '')
+        )
+        if trips == 0 and (best is None or worst < best[2] * 0.98):
+            best = (ka_scale, kd_scale, worst)
+    ka_fallback, kd_fallback = TRACKING_FALLBACK
+    fallback = {'tracking.ka_scale': ka_fallback, 'tracking.kd_scale': kd_fallback}
     if best is None:
-        return {'tracking.ka_scale': 0.0}, lines + ['every tracking trial tripped: Ka off']
-    return {'tracking.ka_scale': best[0]}, lines
+        say('every tracking trial tripped: the fallback, no Ka and half Kd while tracking')
+        return fallback, lines
+    values = {'tracking.ka_scale': best[0], 'tracking.kd_scale': best[1]}
+    if margin_delay > 0.0:
+        worst, trips = look(best[0], best[1], margin_delay)
+        say(
+            f'tracking margin (+{margin_delay:g} sample of delay) ka_scale={best[0]:g} '
+            f'kd_scale={best[1]:g}: worst RMS {worst * 1e6:.2f} um'
+            + (f', {trips} trips: the fallback, no Ka and half Kd while tracking' if trips else '')
+        )
+        if trips:
+            return fallback, lines
+    return values, lines
+
+
+def tracking_looks(config) -> int:
+    """How many looks at the tracking trials tune_tracking takes (the margin's too)."""
+    looks = TRACKING_LOOKS
+    if config.gains.ka == 0.0:
+        looks = tuple(dict.fromkeys(kd for _ka, kd in TRACKING_LOOKS))
+    return len(looks) + 1
 
 
 def tracking_rig_seconds(tracking_seconds, config, rates) -> float:
-    """[s] the rig time the tracking trials may take: every Ka share
-    (TRACKING_KA_SCALES) at the rate whose share takes longest;
-    ``tracking_seconds(config, rate)`` is one share's (trials.tracking_trial_seconds)."""
-    return max(tracking_seconds(config, r) for r in rates) * len(TRACKING_KA_SCALES)
+    """[s] the rig time the tracking trials may take: every look of tune_tracking
+    (TRACKING_LOOKS and the margin's) at the rate whose look takes longest;
+    ``tracking_seconds(config, rate)`` is one look's (trials.tracking_trial_seconds)."""
+    return max(tracking_seconds(config, r) for r in rates) * (len(TRACKING_LOOKS) + 1)
 
 
 class LoopTooSlow(ValueError):
@@ -898,10 +938,11 @@ def make_tuning_hook(
         tracking_lines, tracking_spent = [], 0.0
         if tracking_runner is not None:
             chosen = with_values(base, values)
-            extra, tracking_lines = tune_tracking(chosen, tracking_runner, rates, progress)
+            extra, tracking_lines = tune_tracking(
+                chosen, tracking_runner, rates, progress, settings.margin_delay
+            )
             values.update(extra)
-            looks = len(TRACKING_KA_SCALES) if chosen.gains.ka != 0.0 else 1
-            tracking_spent = tracking_s * looks / len(TRACKING_KA_SCALES)
+            tracking_spent = tracking_s * tracking_looks(chosen) / (len(TRACKING_LOOKS) + 1)
         spent = (plan_seconds + rig_minutes * 60.0 + tracking_spent) / 60.0
         progress(
             f'tuning: the whole procedure, on a rig: ~{spent:.1f} min per rate (the plan '
@@ -972,6 +1013,7 @@ __all__ = [
     'tune',
     'tuned_parameters',
     'make_tuning_hook',
+    'tracking_looks',
     'tracking_rig_seconds',
     'dominant_frequency',
     'derivative_cutoff_for',

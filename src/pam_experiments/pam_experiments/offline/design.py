@@ -130,10 +130,11 @@ class OfflineTrackingTrials:
     def __init__(self, plant, seed=0, loop_delay: float = 0.0):
         self.plant, self.seed, self.loop_delay = plant, seed, float(loop_delay)
 
-    def __call__(self, config, rate):
+    def __call__(self, config, rate, extra_delay=0.0):
         out = []
+        delay = self.loop_delay + extra_delay  # the margin's look: that much more
         for case, (spec, _start) in TRACKING_TRIALS.items():  # run_case knows the start
-            r = run_case(self.plant, config, case, spec, rate, 'track', self.seed, self.loop_delay)
+            r = run_case(self.plant, config, case, spec, rate, 'track', self.seed, delay)
             out.append((case, r.rms_um * 1e-6, r.faulted))
         return out
 
