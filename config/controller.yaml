@@ -87,6 +87,7 @@ controller_node:
       ka_scale: 0.25
       creep_gain: 220.4
       creep_time: 0.2
+      kd_scale: 0.5
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:08:34+00:00'
@@ -381,6 +382,6 @@ controller_node:
         proposed.kd: 0.12, proposed.ki: 11314000000.0, proposed.kp: 2.2627, residual_hz: 8.0, score_um:
         0.36, stable: true, stage: margin, steady_um: 0.0513, trips: 0, vibration_um: 0.2933, worst_um:
         0.7}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.05 um, 4 trips; tracking trial ka_scale=0.5:
-        worst RMS 41.98 um; tracking trial ka_scale=0.25: worst RMS 2.50 um; tracking trial ka_scale=0:
-        worst RMS 3.64 um'
+      tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 41.98 um; tracking trial ka_scale=0.5
+        kd_scale=0.5: worst RMS 1.62 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.37 um;
+        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 2.38 um'

@@ -84,9 +84,10 @@ controller_node:
     tracking:
       velocity_gain: 28.75
       acceleration_gain: 0.1494
-      ka_scale: 0.5
+      ka_scale: 0.25
       creep_gain: 219.1
       creep_time: 0.2
+      kd_scale: 0.5
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:11:43+00:00'
@@ -367,6 +368,6 @@ controller_node:
         1.5e-07, proposed.ka: 164000.0, proposed.kd: 0.1805, proposed.ki: 48120000000.0, proposed.kp:
         6.261, residual_hz: 8.5, score_um: 0.3067, stable: true, stage: margin, steady_um: 0.05, trips:
         0, vibration_um: 0.2267, worst_um: 0.5}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 14.19 um; tracking trial ka_scale=0.5: worst
-        RMS 1.56 um; tracking trial ka_scale=0.25: worst RMS 1.74 um; tracking trial ka_scale=0: worst
-        RMS 25.29 um'
+      tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 1.56 um; tracking trial ka_scale=0.5
+        kd_scale=0.5: worst RMS 0.72 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 0.64 um;
+        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 0.66 um'

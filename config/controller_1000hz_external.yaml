@@ -87,6 +87,7 @@ controller_node:
       ka_scale: 0.5
       creep_gain: 220.4
       creep_time: 0.2
+      kd_scale: 0.5
     answer_delay_tolerance: 1.5
     provenance:
       date: '2026-12-20T10:10:30+00:00'
@@ -361,6 +362,6 @@ controller_node:
         1.5e-07, proposed.ka: 44194.0, proposed.kd: 0.096, proposed.ki: 25600000000.0, proposed.kp: 2.56,
         residual_hz: 11.0, score_um: 0.8867, stable: true, stage: margin, steady_um: 0.009, trips: 0,
         vibration_um: 0.7633, worst_um: 1.3}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 37.63 um; tracking trial ka_scale=0.5: worst
-        RMS 2.99 um; tracking trial ka_scale=0.25: worst RMS 3.24 um; tracking trial ka_scale=0: worst
-        RMS 100.34 um, 1 trips'
+      tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 2.99 um; tracking trial ka_scale=0.5
+        kd_scale=0.5: worst RMS 1.35 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.32 um;
+        tracking margin (+1 sample of delay) ka_scale=0.5 kd_scale=0.5: worst RMS 1.79 um'

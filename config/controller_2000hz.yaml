@@ -84,9 +84,10 @@ controller_node:
     tracking:
       velocity_gain: 28.77
       acceleration_gain: 0.1548
-      ka_scale: 0.5
+      ka_scale: 0.25
       creep_gain: 219.7
       creep_time: 0.2
+      kd_scale: 0.5
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:11:42+00:00'
@@ -393,6 +394,6 @@ controller_node:
         0.1, probe: gain_scale=1.5, proposed.integral_band: 1.5e-07, proposed.ka: 125000.0, proposed.kd:
         0.15, proposed.ki: 28284000000.0, proposed.kp: 2.8284, residual_hz: 7.5, score_um: 0.3467, stable:
         true, stage: margin, steady_um: 0.0369, trips: 0, vibration_um: 0.29, worst_um: 0.7}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 38.32 um; tracking trial ka_scale=0.5: worst
-        RMS 1.94 um; tracking trial ka_scale=0.25: worst RMS 2.11 um; tracking trial ka_scale=0: worst
-        RMS 35.21 um'
+      tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 1.94 um; tracking trial ka_scale=0.5
+        kd_scale=0.5: worst RMS 1.14 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.04 um;
+        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 1.22 um'

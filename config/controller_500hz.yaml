@@ -84,9 +84,10 @@ controller_node:
     tracking:
       velocity_gain: 28.85
       acceleration_gain: 0.1775
-      ka_scale: 0.5
+      ka_scale: 0.25
       creep_gain: 221.8
       creep_time: 0.2
+      kd_scale: 0.5
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:09:35+00:00'
@@ -353,6 +354,6 @@ controller_node:
         proposed.kd: 0.0768, proposed.ki: 14482000000.0, proposed.kp: 1.4482, residual_hz: 8.5, score_um:
         0.76, stable: true, stage: margin, steady_um: 0.0342, trips: 0, vibration_um: 0.63, worst_um:
         1.3}]'
-      tuning_tracking: 'tracking trial ka_scale=1: worst RMS 349.85 um, 4 trips; tracking trial ka_scale=0.5:
-        worst RMS 3.39 um; tracking trial ka_scale=0.25: worst RMS 3.41 um; tracking trial ka_scale=0:
-        worst RMS 3.41 um'
+      tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 3.39 um; tracking trial ka_scale=0.5
+        kd_scale=0.5: worst RMS 1.83 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.77 um;
+        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 3.06 um'

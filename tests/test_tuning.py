@@ -246,6 +246,27 @@ def test_with_no_ka_the_tracking_trials_look_only_at_the_kd_shares():
     assert tracking_looks(base) == len(looks)
 
 
+def test_tracking_only_keeps_the_positioning_design_and_chooses_the_shares_again(tmp_path):
+    """calibrate --tracking-only on a file whose tracking shares were set by hand
+    (full Ka and Kd while sliding, which trips): the tracking trials choose them
+    again at the file's loop delay, with the margin's look, and nothing of the
+    positioning design changes; a missing file is refused with the reason."""
+    source = yaml.safe_load(open(default_config_file()))
+    params = source['controller_node']['ros__parameters']
+    params['tracking'].update(ka_scale=1.0, kd_scale=1.0)
+    given, out = tmp_path / 'given.yaml', tmp_path / 'out.yaml'
+    given.write_text(yaml.safe_dump(source, sort_keys=False))
+    assert calibrate.main(['--tracking-only', str(given), '--output', str(out)]) == 0
+    written = yaml.safe_load(open(out))['controller_node']['ros__parameters']
+    assert (written['tracking']['ka_scale'], written['tracking']['kd_scale']) != (1.0, 1.0)
+    assert 'tracking margin (+1 sample of delay)' in written['provenance']['tuning_tracking']
+    for key in ('proposed', 'tables', 'answer_delay_tolerance', 'design_rates'):
+        assert written[key] == params[key], key
+    assert load_config(str(out), 'proposed').tracking.kd_scale == written['tracking']['kd_scale']
+    code = calibrate.main(['--tracking-only', str(tmp_path / 'none.yaml'), '--output', str(out)])
+    assert code == 2
+
+
 def test_the_refinement_goes_past_the_line_search_step_up_to_the_margin():
     """The line searches stop at kp = 5.66 (their next sqrt(2) step, 8, lacks the
     margin); CMA-ES over the gains together finds a better kp between the two,

@@ -3,6 +3,7 @@ on the library simulator.
 
     python -m pam_experiments.cli.calibrate [--set mass=2.0] [--rate R[,R2]]
         [--max-trials N] [--no-tune] --output F --report DIR
+    python -m pam_experiments.cli.calibrate --tracking-only FILE --output F
     (make calibrate ARGS="...")
 
 The same plan, fits, tuning and controller file as ``ros2 run pam_controller
@@ -11,6 +12,9 @@ played on pam_sim's compiled model instead of a graph: the open-loop
 experiments measure S, C_PV and D (section 3.2, step 1 and 2.2-2.3), then
 closed-loop trials choose Kp, Ki, f_d, Kd and Ka (steps 2.1 and 3) and check
 the margin at every design rate (pam_controller.calibration.tuning).
+``--tracking-only`` keeps a file's positioning design and takes its tracking
+trials again (the tracking controller's shares of Ka and Kd, at the loop
+delay the file was designed for), for a file made before they changed.
 """
 
 from __future__ import annotations
@@ -19,14 +23,18 @@ import argparse
 import dataclasses
 import sys
 
-from pam_controller.calibration.design import write_controller_file
+import yaml
+
+from pam_controller.calibration.design import parameters_yaml, write_controller_file
 from pam_controller.calibration.plan import QUICK, CalibrationPlan
 from pam_controller.calibration.trials import tracking_trial_seconds
 from pam_controller.calibration.tuning import (
     TuningSettings,
     make_tuning_hook,
     search_start,
+    tune_tracking,
 )
+from pam_controller.config import load_config
 from pam_experiments.cli_common import parse_overrides
 from pam_experiments.offline.design import (
     OfflineTrackingTrials,
@@ -90,6 +98,30 @@ def calibrate(
     )
 
 
+def retune_tracking(path, output, plant, seed=0, margin_delay=1.0, progress=print) -> int:
+    """The file's tracking trials again on ``plant``, at its design rates and the
+    loop delay its tuning ran with; the file with the new shares to ``output``."""
+    with open(path) as f:
+        params = yaml.safe_load(f)['controller_node']['ros__parameters']
+    config = load_config(path, 'proposed')
+    settings = yaml.safe_load(params.get('provenance', {}).get('tuning_settings', '{}'))
+    loop_delay = float(settings.get('loop_delay', 0.0))
+    rates = list(config.design_rates) or [1000.0]
+    progress(
+        f'tracking trials of {path} at {", ".join(f"{r:g}" for r in rates)} Hz, loop delay '
+        f'{loop_delay:g} sample(s), margin +{margin_delay:g}'
+    )
+    runner = OfflineTrackingTrials(plant, seed, loop_delay)
+    values, lines = tune_tracking(config, runner, rates, progress, margin_delay)
+    for key, value in values.items():
+        params['tracking'][key.split('.', 1)[1]] = value
+    params.setdefault('provenance', {})['tuning_tracking'] = '; '.join(lines)
+    with open(output, 'w') as f:
+        f.write(parameters_yaml(params))
+    progress(f'wrote {output}: ' + ', '.join(f'{k} {v:g}' for k, v in values.items()))
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(
         prog='python -m pam_experiments.cli.calibrate',
@@ -104,6 +136,12 @@ def main(argv=None) -> int:
         help='design rate(s) [Hz], comma separated: the gains must hold at each (default 1000)',
     )
     ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument(
+        '--tracking-only',
+        metavar='FILE',
+        default=None,
+        help="keep FILE's positioning design, take its tracking trials again, write --output",
+    )
     ap.add_argument('--quick', action='store_true', help='a shorter open-loop plan')
     ap.add_argument(
         '--no-tune', action='store_true', help='measure the tables only; keep the base gains'
@@ -190,6 +228,14 @@ def main(argv=None) -> int:
     except ValueError as exc:
         print(f'calibrate: {exc}', file=sys.stderr)
         return 2
+    if args.tracking_only:
+        try:
+            return retune_tracking(
+                args.tracking_only, args.output, plant, args.seed, args.margin_delay
+            )
+        except (OSError, ValueError, KeyError) as exc:
+            print(f'calibrate: --tracking-only {args.tracking_only}: {exc}', file=sys.stderr)
+            return 2
     source = 'library simulator' + (
         f' ({", ".join(args.set)})' if args.set else ' (config/plant.yaml)'
     )
