@@ -700,8 +700,10 @@ def test_a_staircase_that_passes_the_position_limit_is_run_again_shorter():
 def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
     """calibrate's tracking trials through the topics (here fed by the library
     plant, 1 kHz): two moves (one approached from +0.5 mm), a ramp and a sine,
-    each tracked a few um RMS as the offline trials track them; full Ka while sliding trips, which
-    the player counts and answers with the safe command."""
+    each tracked a few um RMS as the offline trials track them; full Ka and Kd while
+    sliding trip, which the player counts and answers with the safe command. The
+    margin's look (one sample more of delay) holds the design's shares and trips
+    full Kd."""
     from pam_controller.calibration.trials import TrackingTrialPlayer
     from pam_controller.calibration.tuning import TRACKING_TRIALS
     from pam_experiments.offline.tracking import run_case
@@ -719,11 +721,17 @@ def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
         assert not tripped and rms < 10e-6, (name, rms)
         assert rms == pytest.approx(offline.rms_um * 1e-6, rel=0.5), name
 
-    full_ka = with_values(base, {'tracking.ka_scale': 1.0})
-    player = TrackingTrialPlayer(full_ka, 1000.0, TRACKING_TRIALS)
+    full = with_values(base, {'tracking.ka_scale': 1.0, 'tracking.kd_scale': 1.0})
+    player = TrackingTrialPlayer(full, 1000.0, TRACKING_TRIALS)
     u = _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
     assert any(tripped for *_, tripped in player.results())
     assert u[-1] == base.safe_voltage
+
+    for kd_scale, trips in ((base.tracking.kd_scale, False), (1.0, True)):
+        cfg = with_values(base, {'tracking.kd_scale': kd_scale})
+        player = TrackingTrialPlayer(cfg, 1000.0, TRACKING_TRIALS, extra_delay=1)
+        _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
+        assert any(tripped for *_, tripped in player.results()) == trips, kd_scale
 
 
 def test_every_trial_runs_on_the_loop_delay_and_the_file_records_what_was_checked():
