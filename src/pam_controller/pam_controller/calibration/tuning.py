@@ -836,9 +836,8 @@ def tune_tracking(config, tracking_runner, rates, progress=print, margin_delay=0
     every look tripped, the fallback (no Ka, half Kd) is taken and the lines say
     so. (values, [lines])."""
     best, lines = None, []
-    looks = TRACKING_LOOKS
-    if config.gains.ka == 0.0:  # with no Ka every Ka share is the same controller
-        looks = tuple(dict.fromkeys((1.0, kd) for _ka, kd in TRACKING_LOOKS))
+    looks = _tracking_looks(config)
+    if config.gains.ka == 0.0:
         lines.append('Ka is 0: only the Kd shares are looked at')
 
     def look(ka_scale, kd_scale, extra_delay=0.0):
@@ -880,12 +879,17 @@ def tune_tracking(config, tracking_runner, rates, progress=print, margin_delay=0
     return values, lines
 
 
+def _tracking_looks(config) -> tuple:
+    """The (ka_scale, kd_scale) looks for ``config``: with no Ka every Ka share is
+    the same controller, so only the Kd shares differ."""
+    if config.gains.ka == 0.0:
+        return tuple(dict.fromkeys((1.0, kd) for _ka, kd in TRACKING_LOOKS))
+    return TRACKING_LOOKS
+
+
 def tracking_looks(config) -> int:
     """How many looks at the tracking trials tune_tracking takes (the margin's too)."""
-    looks = TRACKING_LOOKS
-    if config.gains.ka == 0.0:
-        looks = tuple(dict.fromkeys(kd for _ka, kd in TRACKING_LOOKS))
-    return len(looks) + 1
+    return len(_tracking_looks(config)) + 1
 
 
 def tracking_rig_seconds(tracking_seconds, config, rates) -> float:

@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import sys
+from pathlib import Path
 
 import yaml
 
@@ -116,6 +117,7 @@ def retune_tracking(path, output, plant, seed=0, margin_delay=1.0, progress=prin
     for key, value in values.items():
         params['tracking'][key.split('.', 1)[1]] = value
     params.setdefault('provenance', {})['tuning_tracking'] = '; '.join(lines)
+    Path(output).parent.mkdir(parents=True, exist_ok=True)
     with open(output, 'w') as f:
         f.write(parameters_yaml(params))
     progress(f'wrote {output}: ' + ', '.join(f'{k} {v:g}' for k, v in values.items()))
