@@ -248,6 +248,22 @@ def test_lockstep_pacer_steps_on_when_the_recorder_goes_quiet():
     assert p.counts['recorder_timeouts'] == 1 and p.recorder_sequence is None
 
 
+def test_the_lockstep_clock_ticks_at_its_own_rate_whatever_the_sample_rate():
+    from pam_sim.lockstep import ClockThrottle
+
+    ms = 1_000_000
+    c = ClockThrottle(10 * ms)  # clock_rate 100 Hz
+    ticks = [k for k in range(0, 35) if c.due(k * ms)]  # 1 kHz samples
+    assert ticks == [0, 10, 20, 30]
+    # a 3 ms sample period: the first sample at or after each 10 ms mark
+    c = ClockThrottle(10 * ms)
+    assert [k for k in range(0, 36, 3) if c.due(k * ms)] == [0, 12, 21, 30]
+    # sim time that starts again below the last tick is told at once
+    assert c.due(2 * ms)
+    every = ClockThrottle(0)  # clock_rate 0: every sample
+    assert all(every.due(k * ms) for k in range(5))
+
+
 def test_stamped_targets_apply_at_their_sample_in_order():
     from pam_controller.targets import TargetSchedule
 

@@ -65,12 +65,11 @@ class ControllerNode(Node):
         check_design_rate(self, config, self.sample_rate, values['allow_other_rate'])
         self.loop = ControllerLoop(config, self.period)
         lockstep = self.get_parameter('use_sim_time').value
-        # Real time: the samples are answered in a thread of their own (SamplePath),
-        # so what users send is queued to it as to a hosted loop. Lockstep keeps the
-        # executor: one sample is in flight at a time and the run must repeat exactly.
-        self.ui = ControllerInterface(
-            self, self.loop, self.sample_rate, values, hosted=not lockstep
-        )
+        self.realtime = not lockstep
+        # The samples are answered in a thread of their own (SamplePath), so what
+        # users send is queued to it as to a hosted loop and applied at the next
+        # sample (a stamped target at its own sample: a lockstep run repeats exactly).
+        self.ui = ControllerInterface(self, self.loop, self.sample_rate, values, hosted=True)
         self.ui.clear_fault_check = self.encoder_missing
         # The watchdog runs on wall time. In lockstep (use_sim_time) samples come
         # at the pace of the graph, so only a long silence means the source died.
@@ -86,15 +85,23 @@ class ControllerNode(Node):
 
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.rt_report = ThreadReport(self.get_logger())
-        self.path = None
+        # On a wait set of its own, not the executor: the executor's 270 us a message
+        # made the answers 1.25 periods late in real time, and halved lockstep's pace.
         if lockstep:
-            self.pub_cmd = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
-            self.create_subscription(EncoderSample, topics.ENCODER, self.on_sample, PAM_QOS)
+            # every sample in order, one in flight at a time: normal scheduling
+            self.path = SamplePath(
+                self,
+                'sample_path',
+                EncoderSample,
+                topics.ENCODER,
+                PAM_QOS,
+                self.on_sample,
+                newest_only=False,
+            )
         else:
             # Real time: the newest sample only (a controller that fell behind answers
             # what is now, not a backlog: a deep queue kept it a constant 1 s behind
-            # at 1 kHz here), on a wait set of its own in a SCHED_FIFO thread: the
-            # executor's 270 us a message made the answers 1.25 periods late.
+            # at 1 kHz here), in a SCHED_FIFO thread.
             self.path = SamplePath(
                 self,
                 'sample_path',
@@ -105,7 +112,7 @@ class ControllerNode(Node):
                 ThreadConfig.from_params(values),
                 on_configured=lambda rt: self.rt_report.configured('sample path', rt),
             )
-            self.pub_cmd = self.path.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
+        self.pub_cmd = self.path.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         # who the valve takes commands from: a second controller is told it is ignored
         self.name = self.get_fully_qualified_name()
         self.owner = ''
@@ -120,24 +127,21 @@ class ControllerNode(Node):
         self.answer_delay = AnswerDelay(values['answer_delay_tolerance'], round(self.sample_rate))
         self.delay_warning = ''
         self.create_timer(1.0, self.publish_diagnostics)
-        if self.path is not None:
-            self.path.start()
+        self.path.start()
         self.get_logger().info(
             f'controller_node: variant {config.variant}, {self.sample_rate:g} Hz, config {source}'
         )
 
     def stop(self):
-        if self.path is not None:
-            self.path.stop()
+        self.path.stop()
 
     # --- the loop ---
     def on_sample(self, msg: EncoderSample):
-        if self.path is not None:
-            self.ui.drain()  # what users sent since the last sample, in this thread
+        self.ui.drain()  # what users sent since the last sample, in this thread
         # real time reads the newest sample only: the ones it never saw since the last
         # are stepped first (ControllerLoop.on_sample), so the law keeps the source's clock
         missed = 0
-        if self.path is not None and self.last_sequence is not None:
+        if self.realtime and self.last_sequence is not None:
             missed = max(0, msg.sequence - self.last_sequence - 1)
         u = self.loop.on_sample(ns_of(msg.header.stamp), msg.position, missed)
         if u is None:
@@ -145,7 +149,7 @@ class ControllerNode(Node):
         if self.loop.ctrl.phase == core.PHASE_FAULT:
             self.applied.reset()  # counted afresh once the fault is cleared
         lag = self.applied.check(msg.sequence, msg.applied_sequence, self.loop.ctrl.moving)
-        if self.path is not None:
+        if self.realtime:
             self.answer_delay.add(msg.sequence, msg.applied_sequence)
         if lag:
             self.loop.fault(
@@ -166,12 +170,11 @@ class ControllerNode(Node):
             answered_sequence=msg.sequence,
             source=self.name,
         )
-        cmd.header.stamp = self.get_clock().now().to_msg()
+        # lockstep: the answer is in force from its sample on (/clock ticks coarser)
+        cmd.header.stamp = self.get_clock().now().to_msg() if self.realtime else msg.header.stamp
         cmd.header.frame_id = msg.header.frame_id
         self.pub_cmd.publish(cmd)
         self.ui.publish_state(msg.header, msg.position)
-        if self.path is None:
-            self.ui.resolve_goals()  # real time: the interface's timer does
 
     def publish_diagnostics(self):
         extra = {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner}

@@ -298,8 +298,10 @@ def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagD
         data.encoder_t, data.encoder_x = a[order, 0], a[order, 1]
         data.encoder_seq = a[order, 2].astype(np.int64)
     if cmd:
+        # by the sample each answers: lockstep log times tick at /clock's rate, not per sample
         a = np.array(cmd)
-        data.command_t, data.command_u = a[:, 0], a[:, 1]
+        order = np.argsort(a[:, 0], kind='stable')
+        data.command_t, data.command_u = a[order, 0], a[order, 1]
     common = sorted(set(p1) & set(p2))
     if common:
         data.pressure_t = np.array(common)

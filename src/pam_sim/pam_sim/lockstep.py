@@ -96,3 +96,23 @@ class LockstepPacer:
             self.counts['timeouts'] += 1
             return True
         return False
+
+
+class ClockThrottle:
+    """Which lockstep samples also go out on /clock: at most one per
+    ``period_ns`` of sim time (0: every sample), as a simulator's clock plugin
+    publishes at its own rate (gazebo_ros: ``publish_rate``). Every node with
+    ``use_sim_time`` wakes its executor for each /clock message (about 0.3 ms of
+    Python here); the samples and commands carry their exact stamps anyway, so
+    /clock only ticks the other nodes' timers and their log times."""
+
+    def __init__(self, period_ns: int):
+        self.period_ns = int(period_ns)
+        self.next_ns = None  # the first stamp at which the next /clock is due
+
+    def due(self, stamp_ns: int) -> bool:
+        p = self.period_ns
+        if p > 0 and self.next_ns is not None and self.next_ns - p <= stamp_ns < self.next_ns:
+            return False
+        self.next_ns = (stamp_ns // p + 1) * p if p > 0 else None
+        return True

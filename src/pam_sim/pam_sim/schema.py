@@ -64,6 +64,17 @@ NODE_PARAMS = (
         0.01,
         600.0,
     ),
+    Param(
+        'clock_rate',
+        float,
+        100.0,
+        'Hz',
+        'lockstep: /clock messages per second of sim time at most (0: one per sample); '
+        'the other nodes\' timers tick at this resolution, samples and commands carry '
+        'their exact stamps',
+        0.0,
+        1.0e6,
+    ),
     Param('seed', int, 1, '', 'noise seed of the first run', 0, 2**62),
     Param(
         'initial_position',

@@ -15,9 +15,10 @@ Controller (``controller``):
   topics are decimated to ``live_rate`` for live viewers.
 
 Clock modes (``clock_mode``):
-- lockstep: publishes /clock; external: sample k+1 is computed once the
-  command answering sample k has arrived (or ``lockstep_timeout`` passed);
-  hosted: as fast as ``lockstep_speed`` allows. Deterministic for a seed,
+- lockstep: publishes /clock (``clock_rate`` per second of sim time);
+  external: sample k+1 is computed once the command answering sample k has
+  arrived (or ``lockstep_timeout`` passed); hosted: as fast as
+  ``lockstep_speed`` allows. Deterministic for a seed,
   never more than ``lockstep_max_lead`` samples ahead of a recorder that
   reports its progress on /pam/recorder/progress.
 - realtime: paced by the wall clock in a loop thread that catches up sample
@@ -55,14 +56,14 @@ from pam_common.node import (
     run_node,
 )
 from pam_common.realtime import ThreadConfig, ThreadReport
-from pam_common.sample_path import command_path
+from pam_common.sample_path import SamplePath, command_path
 from pam_common.stamps import ns_of, stamp_of
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 from pam_msgs.srv import ResetPlant
 
 from . import compiled_loop as cl
-from .lockstep import LockstepPacer
+from .lockstep import ClockThrottle, LockstepPacer
 from .loop import SimLoop
 from .params import SPECS, ParameterError, PlantParams
 from .plant import Plant
@@ -109,16 +110,31 @@ class SimNode(Node):
         self.pub_clock = (
             self.create_publisher(Clock, topics.CLOCK, 10) if mode == 'lockstep' else None
         )
-        # lockstep: every answer (one is in flight at a time), on the executor; real
-        # time: the newest only (a queue of answers to samples long gone is a backlog,
-        # not a command) in a real-time thread of its own (pam_common.sample_path)
+        rate = p['clock_rate']
+        self.clock = ClockThrottle(round(1e9 / rate) if rate > 0 else 0)
+        # The answers in a thread of their own that waits on them alone
+        # (pam_common.sample_path), not the executor (about 0.3 ms a message here,
+        # a third of a lockstep sample's round trip). Lockstep: every answer in
+        # order (one is in flight at a time); real time: the newest only (a queue of
+        # answers to samples long gone is a backlog, not a command), in a thread
+        # configured as ros2_control configures its update thread.
         self.rt = ThreadConfig.from_params(p)
         self.rt_report = ThreadReport(self.get_logger())
-        self.command_path = None
         if mode == 'lockstep':
-            self.create_subscription(ValveCommand, topics.VALVE_COMMAND, self.on_command, PAM_QOS)
+            self.command_path = SamplePath(
+                self,
+                'command_path',
+                ValveCommand,
+                topics.VALVE_COMMAND,
+                PAM_QOS,
+                self.on_command,
+                newest_only=False,
+            )
         else:
             self.command_path = command_path(self, self.on_command, p, self.rt_report)
+        # lockstep: the answer (command path), the recorder and the watchdog
+        # (executor) may each step the sim on; one at a time
+        self.advance_lock = threading.Lock()
         if mode == 'lockstep':
             self.create_subscription(
                 UInt64, topics.RECORDER_PROGRESS, self.on_recorder_progress, 10
@@ -284,20 +300,25 @@ class SimNode(Node):
             delay = time.monotonic() - sent
             self.latency.add(delay)
             self.latency_window.add(delay)
-        if self.mode == 'lockstep' and self.pacer.on_answer(
-            msg.answered_sequence, time.monotonic()
-        ):
-            self.lockstep_advance()
+        if self.mode == 'lockstep':
+            with self.advance_lock:
+                if self.pacer.on_answer(msg.answered_sequence, time.monotonic()):
+                    self.lockstep_advance()
 
     # --- lockstep ---
     def on_recorder_progress(self, msg: UInt64):
-        if self.pacer.on_recorder_progress(msg.data) and not self.hosted:
-            self.lockstep_advance()
+        if self.hosted:
+            self.pacer.on_recorder_progress(msg.data)
+            return
+        with self.advance_lock:
+            if self.pacer.on_recorder_progress(msg.data):
+                self.lockstep_advance()
 
     def lockstep_advance(self):
         stamp_ns = self.sim.time_ns + self.period_ns if self.sim.sequence > 0 else 0
         self.step_sample(stamp_ns)
-        self.pub_clock.publish(Clock(clock=stamp_of(stamp_ns)))
+        if self.clock.due(stamp_ns):
+            self.pub_clock.publish(Clock(clock=stamp_of(stamp_ns)))
 
     def lockstep_watchdog(self):
         ready = (
@@ -306,8 +327,9 @@ class SimNode(Node):
             if not self.pacer.started
             else True
         )
-        if self.pacer.on_tick(time.monotonic(), ready):
-            self.lockstep_advance()
+        with self.advance_lock:
+            if self.pacer.on_tick(time.monotonic(), ready):
+                self.lockstep_advance()
 
     def hosted_lockstep_loop(self):
         """Hosted lockstep: nobody to wait for but the recorder; at most
