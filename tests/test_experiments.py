@@ -173,6 +173,23 @@ def test_a_bag_can_be_written_only_once(tmp_path, store):
         BagWriter(tmp_path / 'b', TOPICS, store=store)
 
 
+def test_unanswered_samples_count_from_the_first_recorded_answer():
+    """A recorder that matched the controller's publishers after the sim's (discovery
+    on a busy machine) holds samples before the first answer: said apart, not counted
+    as samples the controller left unanswered; a gap in the answers after it is."""
+    from pam_recording.loss import LossCounter
+
+    loss = LossCounter()
+    loss.seen['/pam/encoder'] = set(range(1, 101))
+    loss.seen['/pam/valve_command'] = set(range(31, 101)) - {50, 51}
+    loss.seen['/pam/controller_state'] = set(range(31, 101))
+    s = loss.summary()
+    assert s['unanswered_samples'] == 2 and s['samples_before_first_answer'] == 30
+    assert s['lost'] == {'/pam/encoder': 0, '/pam/controller_state': 0}
+    loss.seen['/pam/valve_command'] = set()  # no controller at all
+    assert loss.summary()['unanswered_samples'] == 100
+
+
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
 def test_recorder_round_trip_keeps_every_message_and_value(processes, ros_node, tmp_path, storage):
     from pam_common.node import PAM_QOS

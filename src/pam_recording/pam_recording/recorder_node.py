@@ -182,7 +182,12 @@ class Recorder(Node):
             f"recorder: {self.writer.path}: received {sum(self.received.values())} messages, "
             f"wrote {sum(self.writer.written.values())}; lost (sequence gaps): "
             + ', '.join(f'{t} {n} of {summary["published"][t]}' for t, n in lost.items())
-            + f"; encoder samples without a recorded answer: {summary['unanswered_samples']}",
+            + f"; encoder samples without a recorded answer: {summary['unanswered_samples']}"
+            + (
+                f" ({summary['samples_before_first_answer']} recorded before the first answer)"
+                if summary['samples_before_first_answer']
+                else ''
+            ),
             file=sys.stderr,
         )
 
