@@ -90,25 +90,7 @@ def run_graph(
     graph = Graph(isolated_env(domain), logdir)
     sim_time = 'true' if args.clock == 'lockstep' else 'false'
     try:
-        # the recorder first, as a rig's experiment is recorded: it has matched the
-        # graph's publishers before the first sample (a lockstep sim starts at full
-        # speed once the controller is there, and on two busy cores the recorder's
-        # discovery then came seconds after the first answers)
-        recorder = graph.start(
-            'recorder',
-            [
-                executable('pam_recording', 'recorder'),
-                '--ros-args',
-                '-p',
-                f'use_sim_time:={sim_time}',
-                '-p',
-                f'bag:={bag}',
-                '-p',
-                f'storage:={args.storage}',
-            ],
-        )
-        wait_for_log(graph, 'recorder', 'recording', recorder, 60)
-        watched = [recorder, *start_host(graph, host, variant, args, logdir)]
+        watched = start_host(graph, host, variant, args, logdir)
         if not args.hosted:
             watched.append(
                 graph.start(
@@ -126,6 +108,21 @@ def run_graph(
                     ],
                 )
             )
+        recorder = graph.start(
+            'recorder',
+            [
+                executable('pam_recording', 'recorder'),
+                '--ros-args',
+                '-p',
+                f'use_sim_time:={sim_time}',
+                '-p',
+                f'bag:={bag}',
+                '-p',
+                f'storage:={args.storage}',
+            ],
+        )
+        watched.append(recorder)
+        wait_for_log(graph, 'recorder', 'recording', recorder, 60)
         runner = graph.start('runner', runner_cmd)
         t0 = time.monotonic()
         shown = 0
