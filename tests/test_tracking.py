@@ -116,6 +116,24 @@ def test_a_trajectory_preempts_a_target_and_a_target_preempts_a_trajectory():
     assert second.result.outcome == 'preempted' and loop.trajectory is third
 
 
+def test_trajectory_feedback_waits_for_the_interface_that_looks_on_a_timer():
+    """The action's feedback is due every feedback_every samples and stays due
+    until sent: the interface looks 100 times a second, not at every sample (a
+    flag that lasted one sample was seen by chance, and a 4 s sine in lockstep
+    sent no feedback at all)."""
+    cfg = load_config(default_config_file())
+    loop = ControllerLoop(cfg, 1e-3)
+    run = loop.make_run(TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=1e-3), 0.0)
+    loop.start_trajectory(run)
+    for k in range(105):
+        loop.on_sample((k + 1) * 1_000_000, 0.0)
+    assert run.feedback_due  # due at the 100th sample, still due five samples on
+    run.feedback_due = False  # the interface sent it
+    for k in range(105, 150):
+        loop.on_sample((k + 1) * 1_000_000, 0.0)
+    assert not run.feedback_due
+
+
 @pytest.fixture(scope='module')
 def protocol():
     return tracking_offline.run_protocol(

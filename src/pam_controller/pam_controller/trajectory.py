@@ -380,7 +380,9 @@ class TrajectoryRun:
         elif abs(error) >= SETTLED:
             self.last_above = self.k - n
         self.k += 1
-        self.feedback_due = self.k % self.feedback_every == 0
+        if self.k % self.feedback_every == 0:
+            # latched until the interface sent it: it looks on a timer, not every sample
+            self.feedback_due = True
         if self.k >= n + self.ref.hold:
             self.finish('done')
         return self.k == n
