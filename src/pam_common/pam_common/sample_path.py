@@ -48,15 +48,21 @@ def side_node(owner, suffix: str):
     )
 
 
-def command_path(owner, callback, params: dict, report) -> 'SamplePath':
-    """The valve commands of an executor (driver_node, real-time sim_node): the
+def command_path(owner, callback, params: dict, report, lockstep: bool = False) -> 'SamplePath':
+    """The valve commands of an executor (driver_node, sim_node): in real time the
     newest only, in a configured thread (``params``: its real-time parameters;
-    ``report``: a realtime.ThreadReport)."""
+    ``report``: a realtime.ThreadReport); in ``lockstep`` every command in order
+    (one sample is in flight at a time), normal scheduling."""
     from pam_msgs.msg import ValveCommand
 
     from . import topics
-    from .node import COMMAND_QOS_REALTIME
+    from .node import COMMAND_QOS_REALTIME, PAM_QOS
 
+    if lockstep:
+        return SamplePath(
+            owner, 'command_path', ValveCommand, topics.VALVE_COMMAND, PAM_QOS, callback,
+            newest_only=False,
+        )  # fmt: skip
     return SamplePath(
         owner,
         'command_path',

@@ -81,16 +81,17 @@ class LossCounter:
                 samples_before_first_answer=0,
             )
         samples, answers = self.seen['/pam/encoder'], self.seen['/pam/valve_command']
-        # counted from the first recorded answer on: before it, the recorder may not
-        # have matched the controller's publishers yet (discovery on a busy machine),
-        # which says nothing about the controller
-        first = min(answers) if answers else None
-        unanswered = {s for s in samples - answers if first is not None and s > first}
+        unanswered, before = len(samples), 0
+        if answers:
+            # counted from the first recorded answer on: before it, the recorder may
+            # not have matched the controller's publishers yet (discovery on a busy
+            # machine), which says nothing about the controller
+            first = min(answers)
+            unanswered = sum(1 for s in samples - answers if s > first)
+            before = sum(1 for s in samples if s < first)
         return dict(
             published=published,
             lost=lost,
-            unanswered_samples=len(unanswered) if answers else len(samples),
-            samples_before_first_answer=(
-                sum(1 for s in samples if s < first) if first is not None else 0
-            ),
+            unanswered_samples=unanswered,
+            samples_before_first_answer=before,
         )

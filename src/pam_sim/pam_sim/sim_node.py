@@ -56,7 +56,7 @@ from pam_common.node import (
     run_node,
 )
 from pam_common.realtime import ThreadConfig, ThreadReport
-from pam_common.sample_path import SamplePath, command_path
+from pam_common.sample_path import command_path
 from pam_common.stamps import ns_of, stamp_of
 from pam_common.timing import Histogram
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
@@ -120,18 +120,9 @@ class SimNode(Node):
         # configured as ros2_control configures its update thread.
         self.rt = ThreadConfig.from_params(p)
         self.rt_report = ThreadReport(self.get_logger())
-        if mode == 'lockstep':
-            self.command_path = SamplePath(
-                self,
-                'command_path',
-                ValveCommand,
-                topics.VALVE_COMMAND,
-                PAM_QOS,
-                self.on_command,
-                newest_only=False,
-            )
-        else:
-            self.command_path = command_path(self, self.on_command, p, self.rt_report)
+        self.command_path = command_path(
+            self, self.on_command, p, self.rt_report, lockstep=mode == 'lockstep'
+        )
         # lockstep: the answer (command path), the recorder and the watchdog
         # (executor) may each step the sim on; one at a time
         self.advance_lock = threading.Lock()
