@@ -86,8 +86,9 @@ class Graph:
         self.owner = msg.data
 
     def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
+        from pam_common.node import release
+
+        release(self.node, self.executor)  # its action clients too (pam_common.node.release)
         self.rclpy.try_shutdown()
 
     def spin_until(self, predicate, timeout: float, what: str, waiting: str = ''):

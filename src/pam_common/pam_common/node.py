@@ -210,12 +210,11 @@ def run_node(
     # reach, so that a full collection cannot stall the loop for tens of ms.
     gc.collect()
     gc.freeze()
+    if executor is None:
+        executor = rclpy.get_global_executor()  # what rclpy.spin uses
     try:
-        if executor is None:
-            rclpy.spin(node)
-        else:
-            executor.add_node(node)
-            executor.spin()
+        executor.add_node(node)
+        executor.spin()
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     except Exception:
@@ -229,6 +228,27 @@ def run_node(
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
         if on_shutdown:
             on_shutdown(node)
-        node.destroy_node()
+        release(node, executor)
         rclpy.try_shutdown()
     return 0
+
+
+def release(node, executor=None) -> None:
+    """Destroy the node and everything of it, so that its DDS participant goes now.
+
+    Whatever still holds the node's handle keeps the participant: the executor's
+    wait, left suspended by the signal that ended the spin (with every entity of
+    the node marked in use), and the waitables (action servers and clients),
+    which rclpy's destroy_node leaves. The participant would then outlive the
+    interpreter and be deleted by Fast DDS's static destructor at exit, where a
+    discovery callback from a node exiting at the same time deadlocks it: the
+    process spins a core for ever, deaf to signals (Fast DDS 2.14,
+    DomainParticipantImpl::disable waiting in set_listener for that callback;
+    1 exit in 15 here when a graph is stopped at once)."""
+    if executor is not None:
+        executor.shutdown(timeout_sec=1.0)
+    for waitable in list(node.waitables):
+        destroy = getattr(waitable, 'destroy', None)
+        if destroy is not None:
+            destroy()
+    node.destroy_node()

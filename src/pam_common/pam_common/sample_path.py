@@ -48,6 +48,19 @@ def side_node(owner, suffix: str):
     )
 
 
+def close_side_node(path) -> None:
+    """A stopped path's node and guard, destroyed: a node left alive keeps the
+    process's DDS participant past the interpreter's end, where Fast DDS deletes
+    it in a static destructor that a discovery callback can deadlock (a process
+    that spins a core for ever after SIGTERM; pam_common.node.release). rclpy
+    defers the destruction while the path's thread still holds the handles."""
+    if path.closed or (path.thread is not None and path.thread.is_alive()):
+        return  # closed before, or still in its wait (destroyed with the context at exit)
+    path.closed = True
+    path.node.destroy_node()
+    path.wake.destroy()
+
+
 def command_path(owner, callback, params: dict, report, lockstep: bool = False) -> 'SamplePath':
     """The valve commands of an executor (driver_node, sim_node): in real time the
     newest only, in a configured thread (``params``: its real-time parameters;
@@ -95,6 +108,7 @@ class SamplePath:
         self.wake = GuardCondition(None, None, context=owner.context)
         self.running = False
         self.thread = None
+        self.closed = False
 
     def create_publisher(self, *args, **kwargs):
         """A publisher on the path's node (published from the path's thread)."""
@@ -116,6 +130,7 @@ class SamplePath:
             pass
         if self.thread is not None and self.thread is not threading.current_thread():
             self.thread.join(timeout=2.0)
+        close_side_node(self)
 
     def _run(self) -> None:
         if self.rt is not None:
@@ -171,6 +186,7 @@ class TopicReader:
         self.wake = GuardCondition(None, None, context=owner.context)
         self.running = False
         self.thread = None
+        self.closed = False
 
     def add(self, msg_type, topic: str, qos, callback, raw: bool = False):
         sub = self.node.create_subscription(msg_type, topic, lambda _: None, qos, raw=raw)
@@ -190,6 +206,7 @@ class TopicReader:
             pass
         if self.thread is not None and self.thread is not threading.current_thread():
             self.thread.join()  # on_stop may close a large bag: let it finish
+        close_side_node(self)
 
     def drain(self) -> int:
         """Take every message waiting now (the caller's thread); how many."""

@@ -21,7 +21,7 @@ from rclpy.parameter import parameter_value_to_python
 from std_msgs.msg import String
 
 from pam_common import topics
-from pam_common.node import EVENTS_QOS, LATCHED_QOS
+from pam_common.node import EVENTS_QOS, LATCHED_QOS, release
 
 
 class ExperimentRecord:
@@ -148,6 +148,6 @@ def run_runner(name: str, schema, make, body, args=None) -> int:
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:
-        node.destroy_node()
+        release(node)  # its action clients too (pam_common.node.release)
         rclpy.try_shutdown()
     return 0 if ok else 1

@@ -35,7 +35,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import FluidPressure
 
 from pam_common import realtime, topics
-from pam_common.node import PAM_QOS, declare
+from pam_common.node import PAM_QOS, declare, release
 from pam_common.sample_path import TopicReader, share_interpreter_quickly
 from pam_common.schema import Param, Schema, SchemaError
 from pam_msgs.msg import EncoderSample, ValveCommand
@@ -566,8 +566,7 @@ def run(argv):
     node.stop()
     if rclpy.ok():
         node.pub.publish(ValveCommand(voltage=0.0, source=node.get_fully_qualified_name()))
-    executor.shutdown()
-    node.destroy_node()
+    release(node, executor)
     rclpy.try_shutdown()
     code = result.get('code', 3)
     if node.abort_reason:
