@@ -437,7 +437,17 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     # in real time controller_node takes the 1 kHz design made for the topics' delay
     assert 'controller_1000hz_external.yaml' in processes.output('controller')
 
-    stall(2.0)
-    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 10, 'FAULT')
+    # stopped for good, as a dead host: the FAULT and its reason are published while
+    # the encoder is still silent (by the watchdog), not only once samples come back
+    os.killpg(sim.pid, signal.SIGSTOP)
+    try:
+        spin_until(
+            ros_node,
+            lambda: states[-1].phase == ControllerState.PHASE_FAULT,
+            10,
+            'the FAULT published while the sim stands still',
+        )
+    finally:
+        os.killpg(sim.pid, signal.SIGCONT)
     assert 'no encoder sample for' in states[-1].message
     assert 'encoder_fault_time' in states[-1].message

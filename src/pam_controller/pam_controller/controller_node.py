@@ -21,7 +21,7 @@ import time
 
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
-from std_msgs.msg import String
+from std_msgs.msg import Header, String
 
 from pam_common import topics
 from pam_common.node import LATCHED_QOS, NEWEST_QOS, PAM_QOS, declare, run_node
@@ -121,6 +121,7 @@ class ControllerNode(Node):
         self.encoder_gaps = 0
         self.gap_at = None
         self.last_sample_wall = None
+        self.silent_state_at = -1.0  # the watchdog's last state (monotonic s)
         self.last_sequence = None  # of the last sample answered
         self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
         # real time: how late the answers act, against what the design tolerates
@@ -219,9 +220,14 @@ class ControllerNode(Node):
         return ''
 
     def encoder_watchdog(self):
-        if self.last_sample_wall is None or self.loop.ctrl.phase == core.PHASE_FAULT:
+        if self.last_sample_wall is None:
             return
         silent = time.monotonic() - self.last_sample_wall
+        faulted = self.loop.ctrl.phase == core.PHASE_FAULT
+        if silent > self.encoder_timeout and (self.realtime or faulted):
+            self.publish_state_while_silent()
+        if faulted:
+            return
         if silent > self.encoder_timeout and not self.loop.ctrl.moving:
             # idle, the valve already safe: a gap (a start-up stall) is reported, not latched
             if self.gap_at != self.last_sample_wall:  # once per gap
@@ -258,6 +264,20 @@ class ControllerNode(Node):
             cmd.header.stamp = self.get_clock().now().to_msg()
             self.pub_cmd.publish(cmd)
             self.ui.resolve_goals()
+            self.publish_state_while_silent()
+
+    def publish_state_while_silent(self):
+        """The state is published with each answer; with no sample coming (the sim
+        or the driver gone, the encoder silent) the watchdog publishes it instead,
+        at most 10 per second, so that `pam state` and a GUI see the phase and the
+        FAULT's reason rather than a controller that seems gone. (In lockstep only
+        once faulted: there a silent source is a paused one.)"""
+        now = time.monotonic()
+        if now - self.silent_state_at < 0.1:
+            return
+        self.silent_state_at = now
+        header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.ui.frame_id)
+        self.ui.publish_state(header, self.ui.position)
 
 
 def main(args=None):

@@ -80,6 +80,7 @@ class ControllerInterface:
         )
         self.trajectory_handles = {}  # TrajectoryRun -> (goal handle, Future)
         self.position = 0.0  # the last measured position (the start of a new trajectory)
+        self.frame_id = 'pam_encoder'  # of the last sample
         self.clear_fault_check = None  # () -> reason the fault must stay, or ''
         self.host_clear_fault = None  # hosted: () -> (cleared, message) of the host's latch
         # hosted: the goals in flight are looked at 100 times a second, and only
@@ -309,7 +310,7 @@ class ControllerInterface:
 
     # --- state, faults, diagnostics ---
     def publish_state(self, header, position: float):
-        self.position = position
+        self.position, self.frame_id = position, header.frame_id
         parts = self.loop.ctrl.parts()
         st = self.loop.stats
         s = ControllerState(
