@@ -65,7 +65,7 @@ class Param:
     def check(self, value, where: str = '') -> Any:
         """The value, converted to the parameter's type; SchemaError if refused."""
         label = f'{where}{self.name}'
-        unit = f' {self.unit}' if self.unit else ''
+        unit = f' {self.unit}' if self.unit not in ('', '1') else ''  # '1': dimensionless
         if self.type is bool:
             if not isinstance(value, bool):
                 raise SchemaError(f'{label} must be true or false, got {value!r}')
