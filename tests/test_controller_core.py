@@ -164,6 +164,20 @@ def test_tables_cannot_change_during_a_motion_but_gains_can():
     assert ctrl.config.gains.kp == 5.0
 
 
+def test_a_fault_reports_the_safe_command_at_once():
+    """A FAULT latched between samples (an encoder watchdog) is published before
+    the next sample: its state says the safe command, not the last one."""
+    cfg = load_config(default_config_file())
+    ctrl = Controller(cfg, 1e-3)
+    ctrl.set_target(0.3e-3)
+    for _ in range(50):
+        u = ctrl.step(0.0)
+    assert abs(u - cfg.safe_voltage) > 0.05  # reaching: the valve open
+    ctrl.fault()
+    assert ctrl.parts()['voltage'] == cfg.safe_voltage
+    assert ctrl.parts()['voltage_feedback'] == 0.0
+
+
 def test_batch_gives_the_single_run_result_run_for_run(plant):
     cfg = load_config(default_config_file())
     targets = np.array([0.5e-3, -0.5e-3, 0.3e-3])

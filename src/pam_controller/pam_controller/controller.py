@@ -90,6 +90,9 @@ class Controller:
     def fault(self) -> None:
         """Enter FAULT: from now on the safe valve command, until clear_fault()."""
         self.state[core.K_PHASE] = core.PHASE_FAULT
+        # what the state reports from now on, before the next sample's step says so
+        self.state[core.K_U] = self._cfg[core.C_SAFE_VOLTAGE]
+        self.state[core.K_U_FB] = 0.0
 
     def restart(self) -> None:
         """Forget the motion so far (filters, integrator, phase): a new run."""
