@@ -334,17 +334,33 @@ def test_each_fault_through_the_compiled_link_is_counted_safe_and_recovered(
 
 def test_an_estop_reaches_the_valve_through_the_compiled_link(processes, ros_node, tmp_path):
     """~/estop while the compiled link answers at 10 kHz: the kernel hands over at
-    its next sample, the board goes safe and stays safe until ~/clear_fault."""
+    its next sample, the board goes safe and stays safe until ~/clear_fault. The
+    hosted law does not run on against the held valve (its integrator would act
+    at the clear): it latches FAULT with the driver's reason, refuses a target,
+    and is IDLE after the clear, waiting for a new one."""
+    from pam_msgs.msg import ControllerState, PositionTarget
+
     board, diag = compiled_link_at_10khz(processes, ros_node, tmp_path)
+    states, pub = controller_probe(ros_node, 'the hosted controller')
     reply = call_trigger(ros_node, '/driver_node/estop')
     assert reply.success, reply.message
     status, _ = wait_board(board, lambda s: s['safe'], 2.0, 'the safe state', ros_node)
     assert status['valve_voltage'] == 0.0
-    spin_for(ros_node, 0.5)
+    spin_until(
+        ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 5, 'the law in FAULT'
+    )
+    assert 'driver holds the valve safe' in states[-1].message, states[-1].message
+    assert 'e-stop' in states[-1].message, states[-1].message
+    rejected = states[-1].rejected_targets
+    pub.publish(PositionTarget(position=0.2e-3))
+    spin_until(ros_node, lambda: states[-1].rejected_targets > rejected, 5, 'the target refused')
     assert board.ask('status')['safe'], 'the valve left the safe state before ~/clear_fault'
     reply = call_trigger(ros_node, '/driver_node/clear_fault')
     assert reply.success, reply.message
     wait_board(board, lambda s: not s['safe'], 10, 'driving again after the clear', ros_node)
+    spin_until(
+        ros_node, lambda: states[-1].phase == ControllerState.PHASE_IDLE, 5, 'IDLE after the clear'
+    )
 
 
 @pytest.mark.parametrize('rate', [1000.0, 10000.0])

@@ -139,6 +139,10 @@ class PaperController(HostedController):
         self.loop.fault(message)
 
     @property
+    def faulted(self) -> bool:
+        return self.loop.ctrl.phase == core.PHASE_FAULT
+
+    @property
     def moving(self) -> bool:
         return self.loop.ctrl.moving
 

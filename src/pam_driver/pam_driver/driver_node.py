@@ -459,6 +459,7 @@ class DriverNode(LifecycleNode):
             self.sequence += 1
             seq = self.sequence
             safe = self.supervisor.safe
+            latched = self.supervisor.latched
         if safe or not self.active:
             # commands go to the board as they arrive (on_command); while safe
             # or inactive, the board is told so every sample
@@ -473,6 +474,14 @@ class DriverNode(LifecycleNode):
             return
         stamp = self.get_clock().now()
         if self.controller is not None:
+            if latched and not self.controller.faulted:
+                # the hosted law must not run on against a valve held safe: its
+                # integrator would wind up and act the moment the latch is cleared
+                self.controller.fault(
+                    f'FAULT: the driver holds the valve safe ({latched}); '
+                    '~/clear_fault clears both'
+                )
+                self.get_logger().error(f'hosted controller: FAULT ({latched})')
             self.hosted_sample(seq, stamp, s, x, p1, p2, safe, answered)
             return
         self.publish_sample(stamp.to_msg(), seq, self.encoder.counts(s.encoder), p1, p2)
