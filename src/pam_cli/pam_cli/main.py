@@ -541,8 +541,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_follow)
 
     p = sub.add_parser('state', help='the controller\'s live state')
-    p.add_argument('--once', action='store_true')
-    p.add_argument('--every', type=POSITIVE_DURATION, default=0.5)
+    p.add_argument('--once', action='store_true', help='print one state and exit')
+    p.add_argument(
+        '--every', type=POSITIVE_DURATION, default=0.5, help='print a state this often (0.5 s)'
+    )
     p.set_defaults(func=cmd_state)
 
     p = sub.add_parser('clear-fault', help='~/clear_fault of the controller (or --node)')
