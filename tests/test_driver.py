@@ -541,6 +541,44 @@ def test_the_controller_hosted_in_the_driver_holds_the_target_at_1khz(
     assert diagnostics['hosted_loop'] == hosted_loop
 
 
+def test_a_silent_board_latches_the_hosted_controllers_fault_while_it_lasts(
+    processes, ros_node, tmp_path
+):
+    """Hosted in the driver, holding a target, the board stalls for 1.5 s: the
+    valve goes safe (the driver), and beyond board_fault_time (0.2 s) the law
+    latches FAULT with the reason, published while the board is still silent (no
+    sample steps the law then: the driver publishes its state). When the board
+    is back the mover is not driven again until ~/clear_fault and a new target."""
+    from pam_msgs.msg import ControllerState, PositionTarget
+
+    board, states, pub = hosted_driver(processes, ros_node, tmp_path, 'variant:=pid')
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(
+        ros_node,
+        lambda: states[-1].phase == ControllerState.PHASE_FOLLOWING,
+        20,
+        'the target reached',
+    )
+    board.ask('stall 1.5')
+    t0 = time.monotonic()
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 5, 'the FAULT')
+    assert time.monotonic() - t0 < 1.5, 'the FAULT came only with the samples after the stall'
+    assert 'no valid sample from the board' in states[-1].message, states[-1].message
+    assert 'board_fault_time' in states[-1].message, states[-1].message
+    # the board back (sending again): the valve stays at the safe command, the law
+    # in FAULT, for a second of samples
+    sent = board.ask('status')['frames_sent']
+    wait_board(board, lambda s: s['frames_sent'] > sent + 1000, 10, 'the board back', ros_node)
+    spin_for(ros_node, 1.0)
+    assert states[-1].phase == ControllerState.PHASE_FAULT, states[-1].message
+    assert abs(board.ask('status')['valve_voltage']) < 1e-3
+    reply = call_trigger(ros_node, '/driver_node/clear_fault')
+    assert reply.success, reply.message
+    spin_until(
+        ros_node, lambda: states[-1].phase == ControllerState.PHASE_IDLE, 5, 'IDLE after the clear'
+    )
+
+
 def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, tmp_path):
     from conftest import without_chatter_recovery
 

@@ -31,7 +31,7 @@ import serial
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from sensor_msgs.msg import FluidPressure
-from std_msgs.msg import Bool, String
+from std_msgs.msg import Bool, Header, String
 from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
@@ -81,6 +81,9 @@ class DriverNode(LifecycleNode):
         )
         self.rate, self.board_watchdog = p['rate'], p['board_watchdog']
         self.board_silence = max(p['board_silence'], 5.0 / self.rate)
+        self.board_fault_time = max(p['board_fault_time'], self.board_silence)
+        self.silent_from = None  # since when no valid sample came (None: they come)
+        self.silent_state_at = -1.0  # the last hosted state published while silent
         self.frame_id = p['frame_id']
         self.params = p
         self.board = backend if backend is not None else SerialBoard(p['port'], p['baud'])
@@ -365,6 +368,7 @@ class DriverNode(LifecycleNode):
 
     def after_link(self, n, now):
         """The bookkeeping of ``n`` samples the kernel answered (the last in the ring)."""
+        self.silent_from = None
         ring = self.link.ring
         row = (int(ring.head[0]) - 1) % ring.ints.shape[0]
         last_i, last_f = ring.ints[row], ring.floats[row]
@@ -402,6 +406,7 @@ class DriverNode(LifecycleNode):
     def reconnect(self, lost: bool) -> bool:
         """Open the port again; False (after the retry period) while it is absent."""
         if not self.connect():
+            self.hosted_silence(time.monotonic())
             time.sleep(0.2)  # retry period while the port is absent
             return False
         if lost:
@@ -410,6 +415,8 @@ class DriverNode(LifecycleNode):
 
     def link_lost(self, why: str) -> None:
         self.stats['disconnects'] += 1
+        if self.silent_from is None:
+            self.silent_from = time.monotonic()
         with self.lock:
             self.supervisor.board_silent = True
         self.get_logger().error(f'board link lost: {why}; reconnecting')
@@ -418,13 +425,42 @@ class DriverNode(LifecycleNode):
         """No valid sample now; the start of the silence (the valve safe after
         board_silence of it)."""
         if since is None:
+            if self.silent_from is None:
+                self.silent_from = now
             return now
         if now - since > self.board_silence and not self.supervisor.board_silent:
             self.board_went_silent()
+        self.hosted_silence(now)
         return since
+
+    def hosted_silence(self, now):
+        """Hosted, in the I/O thread while no sample comes: the law is not stepped,
+        so its state goes out from here (at most 10 per second: `pam state` sees
+        it), and a silence beyond board_fault_time while moving latches its FAULT,
+        as controller_node's encoder watchdog does: the mover has been dropped
+        (the valve held safe), and a rig does not start moving again on its own
+        when the board comes back."""
+        if self.controller is None or self.silent_from is None:
+            return
+        silent = now - self.silent_from
+        if silent > self.board_fault_time and self.controller.moving:
+            if not self.controller.faulted:
+                self.controller.fault(
+                    f'FAULT: no valid sample from the board for {silent * 1e3:.0f} ms while '
+                    f'moving (limit {self.board_fault_time * 1e3:.0f} ms, board_fault_time); '
+                    'the valve held safe'
+                )
+                self.get_logger().error(
+                    f'hosted controller: FAULT (the board silent for {silent * 1e3:.0f} ms)'
+                )
+        if silent > self.board_silence and now - self.silent_state_at >= 0.1:
+            self.silent_state_at = now
+            header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
+            self.controller.publish_state(header, self.last[0])
 
     def heard(self):
         """A valid sample: the silence (if any) is over; returns the new start (None)."""
+        self.silent_from = None
         if self.supervisor.board_silent:
             with self.lock:
                 self.supervisor.board_silent = False

@@ -41,6 +41,17 @@ DRIVER_SCHEMA = Schema(
             10.0,
         ),
         Param(
+            'board_fault_time',
+            float,
+            0.2,
+            's',
+            'hosted, while moving: no valid sample from the board for this long latches '
+            'the controller\'s FAULT (as encoder_fault_time does for controller_node); a '
+            'shorter silence is ridden out, the valve held safe meanwhile',
+            0.001,
+            60.0,
+        ),
+        Param(
             'command_timeout',
             float,
             0.05,
