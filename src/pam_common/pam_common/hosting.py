@@ -131,6 +131,11 @@ class HostedController(abc.ABC):
     def moving(self) -> bool:
         """True while a motion is under way (a gap in the samples is then a fault)."""
 
+    @property
+    @abc.abstractmethod
+    def faulted(self) -> bool:
+        """True while FAULT is latched (the host faults it once, not every sample)."""
+
     @abc.abstractmethod
     def set_host_clear_fault(self, clear) -> None:
         """The host's own fault latch joins the controller's ``~/clear_fault``.
