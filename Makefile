@@ -37,9 +37,10 @@ lint: build
 test: build lint
 	@$(IN_ENV) python -m pytest tests $(PYTEST_ARGS)
 
-# the tier that starts no process (the rest is marked graph; conftest keeps it so)
+# the tier that starts no process (the rest is marked graph; conftest keeps it so),
+# on every core: nothing in it is timed, and the graph tier (real time) stays serial
 test-fast: build lint
-	@$(IN_ENV) python -m pytest tests -m "not graph" $(PYTEST_ARGS)
+	@$(IN_ENV) python -m pytest tests -m "not graph" -n auto $(PYTEST_ARGS)
 
 bench: build
 	@$(IN_ENV) python -m pam_experiments.bench.offline && \
