@@ -66,7 +66,12 @@ def test_a_sine_away_from_the_mover_gets_a_lead_in():
         (TrajectorySpec('samples', times=(0.0, 700.0), positions=(0.0, 1e-4)), 0.0,
          'more than tracking.max_duration 600 s'),
         (TrajectorySpec('sine', amplitude=500e-6, frequency=5.0, cycles=1), 0.0,
-         "the sine's peak velocity"),
+         "the sine's peak velocity 0.01571 m/s (amplitude x (2 pi f)) exceeds "
+         'tracking.max_velocity 0.01 m/s: at 5 Hz the amplitude may be up to 0.000318 m, '
+         'or at this amplitude the frequency up to 3.18 Hz'),
+        (TrajectorySpec('sine', amplitude=100e-6, frequency=8.0, cycles=1), 0.0,
+         'exceeds tracking.max_acceleration 0.2 m/s^2: at 8 Hz the amplitude may be up to '
+         '7.92e-05 m'),
         (TrajectorySpec('ramp', end_position=5e-4), 0.0, 'a ramp needs its speed'),
         (TrajectorySpec('point_to_point', end_position=5e-4, max_velocity=1.0), 0.0,
          "max_velocity 1 m/s exceeds the controller's limit"),

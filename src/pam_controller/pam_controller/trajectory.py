@@ -206,14 +206,20 @@ def build_reference(spec: TrajectorySpec, rate: float, start: float, limits: Lim
         for edge in (spec.offset - spec.amplitude, spec.offset + spec.amplitude):
             _inside(edge, limits, 'offset +/- amplitude')
         w = 2.0 * math.pi * spec.frequency
-        for what, value, limit in (
-            ('velocity', w * spec.amplitude, limits.max_velocity),
-            ('acceleration', w * w * spec.amplitude, limits.max_acceleration),
+        for what, value, limit, unit, power in (
+            ('velocity', w * spec.amplitude, limits.max_velocity, 'm/s', 1),
+            ('acceleration', w * w * spec.amplitude, limits.max_acceleration, 'm/s^2', 2),
         ):
             if value > limit * 1.0001:
+                # what the sine may be: the amplitude at this frequency, or the frequency
+                most_amplitude = limit / w**power
+                most_frequency = (limit / spec.amplitude) ** (1.0 / power) / (2.0 * math.pi)
                 raise TrajectoryError(
-                    f'the sine\'s peak {what} {value:.4g} exceeds the limit {limit:g} '
-                    f'(amplitude x (2 pi f){"^2" if what == "acceleration" else ""})'
+                    f'the sine\'s peak {what} {value:.4g} {unit} (amplitude x (2 pi f)'
+                    f'{"^2" if power == 2 else ""}) exceeds tracking.max_{what} {limit:g} '
+                    f'{unit}: at {spec.frequency:g} Hz the amplitude may be up to '
+                    f'{most_amplitude:.3g} m, or at this amplitude the frequency up to '
+                    f'{most_frequency:.3g} Hz'
                 )
         t = np.arange(int(round(spec.cycles / spec.frequency * rate)) + 1) / rate
         body = spec.offset + spec.amplitude * np.sin(w * t)
