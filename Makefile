@@ -34,8 +34,12 @@ setup build:
 lint: build
 	@$(IN_ENV) ruff check src tests scripts && echo "lint: ruff check clean"
 
+# every test: the fast tier on every core, then the graph tier (processes, real
+# time) serially, so that no test's real-time loop shares the cores with another
+# (exit 5: PYTEST_ARGS selected no test of that tier)
 test: build lint
-	@$(IN_ENV) python -m pytest tests $(PYTEST_ARGS)
+	@$(IN_ENV) { python -m pytest tests -m "not graph" -n auto $(PYTEST_ARGS) || [ $$? -eq 5 ]; } \
+	  && { python -m pytest tests -m graph $(PYTEST_ARGS) || [ $$? -eq 5 ]; }
 
 # the tier that starts no process (the rest is marked graph; conftest keeps it so),
 # on every core: nothing in it is timed, and the graph tier (real time) stays serial
