@@ -236,15 +236,16 @@ def run_node(
 def release(node, executor=None) -> None:
     """Destroy the node and everything of it, so that its DDS participant goes now.
 
-    Whatever still holds the node's handle keeps the participant: the executor's
-    wait, left suspended by the signal that ended the spin (with every entity of
-    the node marked in use), and the waitables (action servers and clients),
-    which rclpy's destroy_node leaves. The participant would then outlive the
-    interpreter and be deleted by Fast DDS's static destructor at exit, where a
-    discovery callback from a node exiting at the same time deadlocks it: the
-    process spins a core for ever, deaf to signals (Fast DDS 2.14,
-    DomainParticipantImpl::disable waiting in set_listener for that callback;
-    1 exit in 15 here when a graph is stopped at once)."""
+    Whatever still holds the node's handle keeps the participant: here the
+    waitables (action servers and clients), which rclpy's destroy_node leaves
+    (the side nodes of the sample paths go with their paths: sample_path); the
+    executor is shut down first so that no wait of it still holds an entity.
+    A participant left alive outlives the interpreter and is deleted by Fast
+    DDS's static destructor at exit, where a discovery callback from a node
+    exiting at the same time deadlocks it: the process spins a core for ever,
+    deaf to signals (Fast DDS 2.14, DomainParticipantImpl::disable waiting in
+    set_listener for that callback; 1 exit in 15 here when a graph is stopped
+    at once)."""
     if executor is not None:
         executor.shutdown(timeout_sec=1.0)
     for waitable in list(node.waitables):
