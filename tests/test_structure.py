@@ -264,6 +264,15 @@ def test_the_lockstep_clock_ticks_at_its_own_rate_whatever_the_sample_rate():
     assert all(every.due(k * ms) for k in range(5))
 
 
+def test_states_while_silent_go_out_at_most_ten_a_second_however_often_checked():
+    from pam_common.timing import RateLimit
+
+    limit = RateLimit(0.1)
+    checks = [k * 0.005 for k in range(70)]  # a watchdog every 5 ms for 0.35 s
+    assert len([t for t in checks if limit.ready(t)]) == 4  # 0, 0.1, 0.2, 0.3 s
+    assert limit.ready(10.0) and not limit.ready(10.05)
+
+
 def test_stamped_targets_apply_at_their_sample_in_order():
     from pam_controller.targets import TargetSchedule
 

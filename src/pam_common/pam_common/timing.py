@@ -1,4 +1,4 @@
-"""Loop timing statistics with bounded memory (no rclpy).
+"""Loop timing statistics with bounded memory, and a rate limit (no rclpy).
 
 A histogram of 1 us bins up to 50 ms (longer values land in the last bin, and
 the maximum is kept exactly), so a node can report medians and tails of its
@@ -58,3 +58,19 @@ class Histogram:
             f'{prefix}_p99_us': round(self.quantile(0.99) * unit_scale, 1),
             f'{prefix}_max_us': round(self.max * unit_scale, 1),
         }
+
+
+class RateLimit:
+    """At most one ``ready`` per ``interval`` [s] of the caller's clock: e.g. a
+    state published while no sample comes (controller_node's encoder watchdog,
+    driver_node's hosted silence), 10 per second rather than once per check."""
+
+    def __init__(self, interval: float):
+        self.interval = float(interval)
+        self.last = None
+
+    def ready(self, now: float) -> bool:
+        if self.last is not None and now - self.last < self.interval:
+            return False
+        self.last = now
+        return True

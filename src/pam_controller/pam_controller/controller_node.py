@@ -29,6 +29,7 @@ from pam_common.realtime import ThreadConfig, ThreadReport
 from pam_common.sample_path import SamplePath
 from pam_common.schema import read_parameter_file
 from pam_common.stamps import ns_of
+from pam_common.timing import RateLimit
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from . import core
@@ -121,7 +122,7 @@ class ControllerNode(Node):
         self.encoder_gaps = 0
         self.gap_at = None
         self.last_sample_wall = None
-        self.silent_state_at = -1.0  # the watchdog's last state (monotonic s)
+        self.silent_states = RateLimit(0.1)  # the watchdog's states, 10 per second
         self.last_sequence = None  # of the last sample answered
         self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
         # real time: how late the answers act, against what the design tolerates
@@ -272,10 +273,8 @@ class ControllerNode(Node):
         at most 10 per second, so that `pam state` and a GUI see the phase and the
         FAULT's reason rather than a controller that seems gone. (In lockstep only
         once faulted: there a silent source is a paused one.)"""
-        now = time.monotonic()
-        if now - self.silent_state_at < 0.1:
+        if not self.silent_states.ready(time.monotonic()):
             return
-        self.silent_state_at = now
         header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.ui.frame_id)
         self.ui.publish_state(header, self.ui.position)
 

@@ -48,7 +48,7 @@ from pam_common.node import (
 from pam_common.realtime import ThreadConfig, ThreadReport
 from pam_common.sample_path import command_path, share_interpreter_quickly
 from pam_common.stamps import stamp_of
-from pam_common.timing import Histogram
+from pam_common.timing import Histogram, RateLimit
 from pam_msgs.msg import EncoderSample, SampleBlock, ValveCommand
 
 from . import board_protocol as proto
@@ -83,7 +83,7 @@ class DriverNode(LifecycleNode):
         self.board_silence = max(p['board_silence'], 5.0 / self.rate)
         self.board_fault_time = max(p['board_fault_time'], self.board_silence)
         self.silent_from = None  # since when no valid sample came (None: they come)
-        self.silent_state_at = -1.0  # the last hosted state published while silent
+        self.silent_states = RateLimit(0.1)  # hosted states while silent, 10 per second
         self.frame_id = p['frame_id']
         self.params = p
         self.board = backend if backend is not None else SerialBoard(p['port'], p['baud'])
@@ -453,8 +453,7 @@ class DriverNode(LifecycleNode):
                 self.get_logger().error(
                     f'hosted controller: FAULT (the board silent for {silent * 1e3:.0f} ms)'
                 )
-        if silent > self.board_silence and now - self.silent_state_at >= 0.1:
-            self.silent_state_at = now
+        if silent > self.board_silence and self.silent_states.ready(now):
             header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
             self.controller.publish_state(header, self.last[0])
 
