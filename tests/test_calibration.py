@@ -253,6 +253,21 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
     assert (tmp_path / 'cal' / 'fig8_amplitude.png').is_file()
 
 
+def test_calibrate_on_a_source_at_another_rate_stops_safe_and_says_so(processes, tmp_path):
+    """calibrate started for 1 kHz against a sim at 2 kHz would time its plan and
+    run its trials' law on the wrong period: it stops at once with both rates and
+    the parameter to set, keeps what it measured (nothing), and exits non-zero."""
+    processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'rate:=2000.0'))
+    cal = processes.start(
+        'calibrate', calibrate_command(1000.0, tmp_path / 'c.yaml', tmp_path / 'report')
+    )
+    assert cal.wait(timeout=120) != 0
+    log = processes.output('calibrate')
+    assert 'every 0.5 ms (2000 Hz), and calibrate runs at 1000 Hz' in log, log
+    assert 'start it with -p sample_rate:=2000' in log and 'stopped' in log, log
+    assert not (tmp_path / 'c.yaml').exists()
+
+
 @pytest.mark.parametrize(
     'parameter, said',
     [

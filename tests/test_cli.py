@@ -86,6 +86,32 @@ def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
 
 
 @pytest.mark.graph
+def test_a_controller_on_a_source_at_another_rate_says_so_and_refuses_targets(processes, ros_env):
+    """sim_node at 2 kHz beside the default controller_node (the 1 kHz design): the
+    controller reads the source's rate from the samples, latches FAULT with both
+    rates and what to start instead, holds the valve safe, and a target is refused
+    with that reason, not run by a law made for another rate."""
+    processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'rate:=2000'))
+    processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
+    )
+    # (the watch ends at the FAULT; two 1 s windows of samples show the rate)
+    out = pam('target', '0.3mm', '--watch', '20s', env=ros_env)
+    said = out.stdout + out.stderr
+    # sent before the fault (REACHING, then the FAULT: 3) or after it (refused: 1)
+    assert out.returncode in (1, 3), said
+    assert 'encoder samples come every 0.5 ms (2000 Hz)' in said, said
+    assert 'this design is for 1000 Hz' in said and 'sample_rate:=' in said, said
+    out = pam('target', '0.2mm', '--watch', '0', env=ros_env)
+    assert out.returncode == 1 and '(2000 Hz)' in out.stderr, out.stdout + out.stderr
+    out = pam('clear-fault', env=ros_env)
+    assert out.returncode != 0 and '(2000 Hz)' in out.stdout + out.stderr, out.stdout + out.stderr
+    out = pam('state', '--once', env=ros_env)
+    assert 'FAULT' in out.stdout and 'u +0.000 V' in out.stdout, out.stdout
+
+
+@pytest.mark.graph
 def test_pam_says_when_no_controller_answers(ros_env):
     out = pam('--wait', '1s', 'target', '0.1mm', env=ros_env, timeout=60)
     assert out.returncode == 4 and 'nothing publishes /pam/controller_state' in out.stderr

@@ -405,6 +405,51 @@ def test_the_answer_delay_is_measured_against_what_the_design_tolerates():
     assert slow.n == 0
 
 
+def test_a_source_at_another_rate_than_the_design_is_told_apart_from_jitter_and_loss():
+    """A 1 kHz design on a 5 kHz source (sim_node -p rate:=5000 beside the default
+    controller_node) runs its per-sample law five times too fast; it must be named
+    with the source's rate. A 1 kHz source that loses samples, stamps with the
+    host's jitter, or stalls (a driver that reads a 190 ms backlog at once, its
+    samples stamped when read) is no mismatch; a restarted one is measured afresh."""
+    from pam_controller.applied import SourceRate
+
+    ms = 1_000_000
+
+    def feed(watch, period_ns, n, seq=1, t=0, every=1, jitter=0, stall=None):
+        """n samples; stall = (first sample, samples): those are read at the
+        stall's end, 10 us apart, and stamped when read."""
+        rng = np.random.default_rng(3)
+        flagged = False
+        for k in range(n):
+            seq += every
+            t += every * period_ns
+            stamp = t + int(rng.uniform(0, jitter))
+            if stall is not None and stall[0] <= k < stall[0] + stall[1]:
+                stamp = t + (stall[0] + stall[1] - k) * (period_ns - 10_000)
+            flagged = watch.add(seq, stamp) or flagged
+        return flagged, seq, t
+
+    for stall_at in (500, 980, 1000, 1020, 1990):  # inside a window, at and around its ends
+        ok = SourceRate(ms)
+        flagged, _, _ = feed(ok, ms, 6000, jitter=400_000, stall=(stall_at, 190))
+        assert not flagged and not ok.mismatched and ok.reason('x', 'y') == '', stall_at
+    lossy = SourceRate(ms)
+    assert not feed(lossy, ms, 3000, every=3)[0]  # every third sample read: still 1 kHz
+    fast = SourceRate(ms)
+    flagged, seq, t = feed(fast, ms // 5, 10000, every=4)  # 5 kHz, the newest of four read
+    assert flagged and fast.mismatched
+    reason = fast.reason('this design is for 1000 Hz', 'run at 5000 Hz')
+    assert reason == (
+        'the encoder samples come every 0.2 ms (5000 Hz), and this design is for 1000 Hz: '
+        'run at 5000 Hz'
+    )
+    assert fast.measured_rate == 5000.0
+    # the source restarted at the design's rate: its sequence starts again
+    assert not feed(fast, ms, 3000, seq=0, t=t)[0] and not fast.mismatched
+    slow = SourceRate(ms)
+    assert feed(slow, 2 * ms, 2000)[0] and '(500 Hz)' in slow.reason('x', 'y')
+
+
 def test_samples_a_realtime_reader_missed_are_stepped_so_the_law_keeps_the_sources_clock():
     """controller_node in real time reads the newest sample only; after a burst it
     sees one sample in five. Told how many it missed, the loop steps them first

@@ -134,3 +134,72 @@ class AnswerDelay:
         )
         self.counts, self.n = {}, 0
         return self.last
+
+
+class SourceRate:
+    """Does the encoder sample at the rate the design was made for? The law's
+    gains, filters and trips are per sample: a 1 kHz design on a 5 kHz source
+    runs five times too fast a loop (and a controller over the topics that reads
+    only the newest sample falls behind it). The source's period is read from the
+    samples' stamps and sequences: the stamp span over the sequence span of a
+    window of at least ``window_s`` of source time, so a lost sample, a sample the
+    controller skipped, and the host's stamping jitter and stalls of tens of ms
+    weigh little. ``tolerance``: the relative difference that counts (designs are
+    made per rate: 500 Hz, 1, 2, 10 kHz); two windows in a row must show it. A
+    driver stamps a sample when it reads it: after a stall of its I/O thread the
+    samples read at once carry its end's stamp, which moves one window's end and
+    the next one's start by the stall; a stall of up to encoder_fault_time (0.2 s,
+    beyond it the controller latches FAULT anyway) is 20 % of a 1 s window."""
+
+    def __init__(
+        self, period_ns: int, window_s: float = 1.0, tolerance: float = 0.25, min_samples: int = 20
+    ):
+        self.period_ns = int(period_ns)
+        self.window_ns = int(window_s * 1e9)
+        self.tolerance = float(tolerance)
+        self.min_samples = int(min_samples)
+        self.start = None  # (sequence, stamp) where the window began
+        self.samples = 0
+        self.mismatches = 0  # consecutive windows off the design's period
+        self.measured_ns = None  # the last window's period [ns]
+
+    @property
+    def mismatched(self) -> bool:
+        return self.mismatches >= 2
+
+    def add(self, sequence: int, stamp_ns: int) -> bool:
+        """One sample; True when this one confirms a mismatch (the second window
+        in a row off the period; then every window while it lasts)."""
+        if self.start is None or sequence <= self.start[0] or stamp_ns <= self.start[1]:
+            # the first sample, or a source that restarted: a window afresh
+            self.start = (sequence, stamp_ns)
+            self.samples = 0
+            return False
+        self.samples += 1
+        seq0, stamp0 = self.start
+        span = stamp_ns - stamp0
+        if span < self.window_ns or self.samples < self.min_samples:
+            return False
+        self.measured_ns = span / (sequence - seq0)
+        self.start = (sequence, stamp_ns)
+        self.samples = 0
+        if abs(self.measured_ns / self.period_ns - 1.0) > self.tolerance:
+            self.mismatches += 1
+        else:
+            self.mismatches = 0
+        return self.mismatched
+
+    @property
+    def measured_rate(self) -> float:
+        """[Hz] the source's rate as the last window measured it (0 before one)."""
+        return 1e9 / self.measured_ns if self.measured_ns else 0.0
+
+    def reason(self, expected: str, remedy: str) -> str:
+        """What is wrong (``expected``: what runs at which rate), and ``remedy``,
+        what is accepted, while the mismatch lasts ('' if none)."""
+        if not self.mismatched:
+            return ''
+        return (
+            f'the encoder samples come every {self.measured_ns / 1e6:.4g} ms '
+            f'({self.measured_rate:.0f} Hz), and {expected}: {remedy}'
+        )

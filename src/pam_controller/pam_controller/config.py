@@ -425,3 +425,14 @@ def default_config_file(rate: float | None = None, external: bool = False) -> Pa
     elif external and (folder / 'controller_1000hz_external.yaml').is_file():
         return folder / 'controller_1000hz_external.yaml'
     return folder / 'controller.yaml'
+
+
+def installed_design_rates() -> list[float]:
+    """The rates [Hz] an installed controller file was made for (the 1 kHz
+    ``controller.yaml`` and every ``controller_<rate>hz[_external].yaml``)."""
+    rates = {1000.0}
+    for path in config_dir().glob('controller_*hz*.yaml'):
+        digits = path.name.removeprefix('controller_').split('hz', 1)[0]
+        if digits.isdigit():
+            rates.add(float(digits))
+    return sorted(rates)

@@ -33,10 +33,16 @@ from pam_common.timing import RateLimit
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from . import core
-from .applied import AnswerDelay, AppliedWatch
-from .config import ConfigError, check_design_rate, default_config_file, load_config_dict
+from .applied import AnswerDelay, AppliedWatch, SourceRate
+from .config import (
+    ConfigError,
+    check_design_rate,
+    default_config_file,
+    installed_design_rates,
+    load_config_dict,
+)
 from .interface import ControllerInterface, controller_values
-from .loop import ControllerLoop
+from .loop import FAULT_SUFFIX, ControllerLoop
 from .schema import CONTROLLER_SCHEMA, NODE_ONLY
 
 
@@ -71,7 +77,7 @@ class ControllerNode(Node):
         # users send is queued to it as to a hosted loop and applied at the next
         # sample (a stamped target at its own sample: a lockstep run repeats exactly).
         self.ui = ControllerInterface(self, self.loop, self.sample_rate, values, hosted=True)
-        self.ui.clear_fault_check = self.encoder_missing
+        self.ui.clear_fault_check = self.fault_stays
         # The watchdog runs on wall time. In lockstep (use_sim_time) samples come
         # at the pace of the graph, so only a long silence means the source died.
         if self.get_parameter('use_sim_time').value:
@@ -127,6 +133,9 @@ class ControllerNode(Node):
         self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
         # real time: how late the answers act, against what the design tolerates
         self.answer_delay = AnswerDelay(values['answer_delay_tolerance'], round(self.sample_rate))
+        # the source's own rate, from the stamps: a design runs at the rate it was made for
+        self.source_rate = SourceRate(round(1e9 * self.period))
+        self.installed_rates = installed_design_rates()
         self.delay_warning = ''
         self.create_timer(1.0, self.publish_diagnostics)
         self.path.start()
@@ -153,14 +162,20 @@ class ControllerNode(Node):
         lag = self.applied.check(msg.sequence, msg.applied_sequence, self.loop.ctrl.moving)
         if self.realtime:
             self.answer_delay.add(msg.sequence, msg.applied_sequence)
-        if lag:
+        wrong_rate = self.source_rate.add(msg.sequence, ns_of(msg.header.stamp))
+        if wrong_rate and self.loop.ctrl.phase != core.PHASE_FAULT:
+            # (a fault latched first keeps its reason; ~/clear_fault then gives this one)
+            self.loop.fault(f'FAULT: {self.wrong_rate()}{FAULT_SUFFIX}')
+            self.get_logger().error(self.loop.message)
+            u = self.loop.ctrl.config.safe_voltage
+        elif lag:
             self.loop.fault(
                 f'FAULT: the valve has applied none of this controller\'s commands for {lag} '
                 f'samples ({lag * self.period * 1e3:.0f} ms, limit '
                 f'{self.applied.limit * self.period * 1e3:.0f} ms; the last applied answers '
                 f'sample {msg.applied_sequence}, this is {msg.sequence}): refused as stale or '
                 'as not the owner, held safe, or lost; see the executor\'s /diagnostics '
-                '(refused_*, last refused); safe valve command until ~/clear_fault'
+                '(refused_*, last refused)' + FAULT_SUFFIX
             )
             self.get_logger().error(self.loop.message)
             u = self.loop.ctrl.config.safe_voltage
@@ -180,10 +195,14 @@ class ControllerNode(Node):
 
     def publish_diagnostics(self):
         extra = {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner}
+        if self.source_rate.measured_ns:
+            extra['source_rate_hz'] = f'{1e9 / self.source_rate.measured_ns:.1f}'
         delay = self.answer_delay.summary()
         if delay is not None:
             self.delay_warning = ''
-            if delay['slower_than_design']:
+            # (on a source at another rate the samples are not the design's periods:
+            # the rate's FAULT says what is wrong)
+            if delay['slower_than_design'] and not self.source_rate.mismatched:
                 self.delay_warning = (
                     f'the loop answers later than this design tolerates: p99 answer delay '
                     f'>= {delay["p99"]} sample(s) ({delay["p99"] * self.period * 1e3:g} ms '
@@ -211,6 +230,21 @@ class ControllerNode(Node):
             self.get_logger().error(self.loop.message)
         elif self.loop.message.startswith('ignored:'):
             self.loop.message = ''
+
+    def wrong_rate(self) -> str:
+        installed = ', '.join(f'{r:g}' for r in self.installed_rates)
+        return self.source_rate.reason(
+            f'this design is for {self.sample_rate:g} Hz (its gains, filters and trips are '
+            'per sample)',
+            f'start controller_node with -p sample_rate:={self.source_rate.measured_rate:.0f} '
+            '(where a design for that rate is installed, or one made with calibrate --rate '
+            f'{self.source_rate.measured_rate:.0f}), or the source at {self.sample_rate:g} Hz; '
+            f'installed designs: {installed} Hz',
+        )
+
+    def fault_stays(self) -> str:
+        """~/clear_fault: why the fault must stay, or ''."""
+        return self.encoder_missing() or self.wrong_rate()
 
     def encoder_missing(self) -> str:
         if (

@@ -21,6 +21,7 @@ from .trajectory import Limits, TrajectoryError, TrajectoryRun, build_reference
 # at most this many missed samples are stepped before a sample (1 s at 1 kHz; longer
 # gaps are the encoder watchdog's)
 MAX_REPLAY = 1000
+FAULT_SUFFIX = '; safe valve command until ~/clear_fault'  # how every FAULT message ends
 
 
 class ControllerLoop:
@@ -30,6 +31,7 @@ class ControllerLoop:
         self.schedule = TargetSchedule()
         self.goal: GoalTracker | None = None
         self.trajectory: TrajectoryRun | None = None
+        self.fault_message = ''  # why the loop is in FAULT (what a refusal repeats)
         self.message = ''
         self.stats = dict(
             samples_answered=0,
@@ -76,6 +78,8 @@ class ControllerLoop:
             and self.ctrl.config.check_target(position) is None
         ):
             self.ctrl.restart()  # a new run: filters and integrator start afresh
+        if self.ctrl.phase == core.PHASE_FAULT:
+            return self._refuse('target', self.in_fault())
         try:
             self.ctrl.set_target(position)
         except TargetError as exc:
@@ -89,7 +93,7 @@ class ControllerLoop:
     def check_goal(self, position: float) -> str | None:
         reason = self.ctrl.config.check_target(position)
         if reason is None and self.ctrl.phase == core.PHASE_FAULT:
-            reason = 'controller is in FAULT; clear the fault first'
+            reason = self.in_fault()
         if reason:
             self._refuse('goal', reason)
         return reason
@@ -114,7 +118,7 @@ class ControllerLoop:
         """The reference of ``spec`` from ``position`` (the mover), checked as a
         whole; TrajectoryError (a ValueError) with the reason if refused."""
         if self.ctrl.phase == core.PHASE_FAULT:
-            raise TrajectoryError('controller is in FAULT; clear the fault first')
+            raise TrajectoryError(self.in_fault())
         ref = build_reference(spec, 1.0 / self.period, position, Limits.of(self.ctrl.config))
         return TrajectoryRun(ref)
 
@@ -143,6 +147,7 @@ class ControllerLoop:
             self.stats['faults'] += 1
         self.ctrl.fault()
         self.message = message
+        self.fault_message = message
         self.end_goal('fault', 'fault: ' + message)
         self.end_trajectory('fault', 'fault: ' + message)
 
@@ -167,12 +172,19 @@ class ControllerLoop:
                 f'{cfg.oscillation_window * 1e3:g} ms (error {error * 1e6:+.1f} um)'
             )
         self.stats['trips'] += 1
-        self.fault(f'FAULT: {reason}; safe valve command until ~/clear_fault')
+        self.fault(f'FAULT: {reason}{FAULT_SUFFIX}')
+
+    def in_fault(self) -> str:
+        """A request refused in FAULT: with the fault's reason, so that whoever sent
+        it learns why without reading the node's log."""
+        why = self.fault_message.removeprefix('FAULT: ').removesuffix(FAULT_SUFFIX)
+        return f'controller is in FAULT{": " + why if why else ""}; clear the fault first'
 
     def clear_fault(self) -> None:
         self.ctrl.clear_fault()
         self.schedule.clear()
         self.message = ''
+        self.fault_message = ''
 
     # --- the sample ---
     def on_sample(self, stamp_ns: int, position: float, missed: int = 0):

@@ -38,9 +38,10 @@ from pam_common import realtime, topics
 from pam_common.node import PAM_QOS, declare, release
 from pam_common.sample_path import TopicReader, share_interpreter_quickly
 from pam_common.schema import Param, Schema, SchemaError
+from pam_common.stamps import ns_of
 from pam_msgs.msg import EncoderSample, ValveCommand
 
-from ..applied import AnswerDelay, AppliedWatch, LateAnswers, SampleStream
+from ..applied import AnswerDelay, AppliedWatch, LateAnswers, SampleStream, SourceRate
 from ..config import default_config_file, load_config
 from .design import save_measurements, write_controller_file
 from .plan import QUICK, CalibrationPlan, PlanPlayer
@@ -297,6 +298,8 @@ class CalibrateNode(Node):
         self.late = LateAnswers(max(1, round(g('plan_answer_lag') * self.rate)))
         # one stream of samples is answered (a gap up to the encoder timeout)
         self.stream = SampleStream(max(10, round(g('encoder_timeout') * self.rate)))
+        # at the rate it was started for: the plan's timing and the trials' law are per sample
+        self.source_rate = SourceRate(round(1e9 / self.rate))
         self.pub = self.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
         # Every sample, in order, answered in a thread of its own configured as
         # ros2_control configures its update thread: through rclpy's executor
@@ -418,6 +421,16 @@ class CalibrateNode(Node):
             return
         self.last_sample_wall = time.monotonic()
         self.resolution = msg.resolution
+        if self.source_rate.add(msg.sequence, ns_of(msg.header.stamp)):
+            rate = self.source_rate.measured_rate
+            self.halt(
+                self.source_rate.reason(
+                    f'calibrate runs at {self.rate:g} Hz (sample_rate: its plan and trials are '
+                    'per sample)',
+                    f'start it with -p sample_rate:={rate:.0f}, or the source at {self.rate:g} Hz',
+                )
+            )
+            return
         if self.trial is not None:
             self.answer_delay.add(msg.sequence, msg.applied_sequence)
         if not self.commands_act(msg):
