@@ -56,7 +56,12 @@ ATTENTION, STOP = 0, 1
 OUT_PHASE_BEFORE, OUT_SATURATED, OUT_CHANGED = 0, 1, 2
 
 
-@numba.njit(nogil=True, cache=True)
+# Compiled afresh in every process (about 2 s at start-up), never cached: it takes the
+# law's kernels as arguments, and numba keys a cached overload on the dispatcher
+# objects, which differ in every process (numba/numba#2956). Cached, every start
+# compiled again all the same and appended an overload to the index, whose next
+# rewrite could fail (ReferenceError: underlying object has vanished) and end the node.
+@numba.njit(nogil=True, cache=False)
 def run_samples(
     p,
     st,
