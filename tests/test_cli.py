@@ -1,6 +1,7 @@
 """pam, the command line: units, the parser, and the commands against a graph."""
 
 import subprocess
+import time
 
 import pytest
 from conftest import ROOT, ros2run
@@ -109,6 +110,49 @@ def test_a_controller_on_a_source_at_another_rate_says_so_and_refuses_targets(pr
     assert out.returncode != 0 and '(2000 Hz)' in out.stdout + out.stderr, out.stdout + out.stderr
     out = pam('state', '--once', env=ros_env)
     assert 'FAULT' in out.stdout and 'u +0.000 V' in out.stdout, out.stdout
+
+
+@pytest.mark.graph
+def test_a_controller_node_beside_a_hosted_sim_is_told_it_is_not_heard(processes, ros_env):
+    """Both quick starts at once: sim_node hosting its controller and a
+    controller_node. The sim latches itself as the valve's owner, "(hosted)";
+    controller_node says it is not heard and refuses targets instead of moving
+    (its commands would be refused and it would latch FAULT while the hosted
+    controller holds)."""
+    processes.start(
+        'sim',
+        ros2run(
+            'pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime',
+            '-p', 'controller:=hosted',
+        ),
+    )  # fmt: skip
+    processes.start('controller', ros2run('pam_controller', 'controller_node'))
+    deadline = time.monotonic() + 60
+    while 'hosts its own controller' not in processes.output('controller'):
+        assert time.monotonic() < deadline, processes.output('controller')
+        time.sleep(0.1)
+    out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
+    assert out.returncode == 0, out.stdout + out.stderr
+    log = processes.output('controller')
+    assert "ignored: /sim_node hosts its own controller (controller:=hosted)" in log, log
+    assert 'FAULT' not in log, log  # it never moved
+    out = pam('state', '--once', env=ros_env)
+    assert 'owner /sim_node (hosted)' in out.stdout, out.stdout
+
+
+def test_pam_names_the_controllers_whose_states_it_would_mix(capsys):
+    from types import SimpleNamespace
+
+    from pam_cli.main import Graph
+
+    g = SimpleNamespace(warned_many=False, topics=SimpleNamespace(CONTROLLER_STATE='pam/x'))
+    Graph.warn_if_many(g, ['/sim_node'])
+    assert capsys.readouterr().err == ''
+    Graph.warn_if_many(g, ['/sim_node', '/controller_node'])
+    Graph.warn_if_many(g, ['/sim_node', '/controller_node'])  # once
+    err = capsys.readouterr().err
+    assert err.count('\n') == 1 and 'pam: 2 controllers publish /pam/x' in err
+    assert '(/sim_node, /controller_node)' in err and 'stop all but one' in err
 
 
 @pytest.mark.graph

@@ -450,6 +450,28 @@ def test_a_source_at_another_rate_than_the_design_is_told_apart_from_jitter_and_
     assert feed(slow, 2 * ms, 2000)[0] and '(500 Hz)' in slow.reason('x', 'y')
 
 
+def test_a_loop_whose_commands_are_not_heard_refuses_every_request_with_the_reason():
+    """Beside an executor that hosts its own controller, controller_node's commands
+    never act: a target, a goal or a trajectory is refused with why, not run into
+    a FAULT while the hosted controller holds the mover."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.loop import ControllerLoop
+    from pam_controller.trajectory import TrajectoryError, TrajectorySpec
+
+    loop = ControllerLoop(load_config(default_config_file()), 1e-3)
+    loop.on_sample(1_000_000, 0.0)
+    loop.not_heard = '/sim_node hosts its own controller'
+    reason, when = loop.offer_target(0, 0.2e-3)
+    assert reason == '/sim_node hosts its own controller' and when == 'refused'
+    assert loop.message == 'rejected target: /sim_node hosts its own controller'
+    assert loop.check_goal(0.2e-3) == '/sim_node hosts its own controller'
+    with pytest.raises(TrajectoryError, match='hosts its own controller'):
+        loop.make_run(TrajectorySpec(kind='move', end_position=0.1e-3), 0.0)
+    assert loop.ctrl.phase == core.PHASE_IDLE and loop.stats['rejected_targets'] == 2
+    loop.not_heard = ''
+    assert loop.offer_target(0, 0.2e-3)[0] is None and loop.ctrl.phase == core.PHASE_REACHING
+
+
 def test_samples_a_realtime_reader_missed_are_stepped_so_the_law_keeps_the_sources_clock():
     """controller_node in real time reads the newest sample only; after a burst it
     sees one sample in five. Told how many it missed, the loop steps them first

@@ -72,6 +72,7 @@ class Graph:
         self.state = None
         self.states = 0
         self.owner = None
+        self.warned_many = False  # told that more than one controller publishes states
         # best effort: a slow terminal never throttles the controller's publisher
         self.node.create_subscription(
             ControllerState, topics.CONTROLLER_STATE, self._on_state, qos_profile_sensor_data
@@ -121,7 +122,24 @@ class Graph:
             'sim_node/driver_node with controller:=hosted, running in this ROS_DOMAIN_ID?)',
             waiting='the controller',
         )
-        return self._controller_names()[0]
+        names = self._controller_names()
+        self.warn_if_many(names)
+        return names[0]
+
+    def warn_if_many(self, names: list[str] | None = None) -> None:
+        """Say once when more than one node publishes the controller's state:
+        /pam/target reaches every controller, and their states mix on the topic."""
+        names = self._controller_names() if names is None else names
+        if len(names) > 1 and not self.warned_many:
+            self.warned_many = True
+            topic = '/' + self.topics.CONTROLLER_STATE.lstrip('/')
+            print(
+                f'pam: {len(names)} controllers publish {topic} '
+                f'({", ".join(names)}); every one takes /pam/target and their states mix '
+                'in what pam shows: stop all but one (a sim_node or driver_node with '
+                'controller:=hosted runs its own)',
+                file=sys.stderr,
+            )
 
     def _controller_names(self) -> list[str]:
         infos = self.node.get_publishers_info_by_topic(self.topics.CONTROLLER_STATE)
@@ -142,6 +160,7 @@ class Graph:
         self.spin_until(matched, self.wait, f'subscription of {name} on {topic}')
         # discovery has seen the reader; give the writer's match a moment to settle
         self.spin_for(0.1)
+        self.warn_if_many()
         return pub, name
 
     def service(self, srv_type, name: str):
@@ -208,6 +227,7 @@ def watch(g: Graph, seconds: float, target: float) -> int:
             return EXIT_FAULT
         if time.monotonic() >= next_print:
             next_print += 0.5
+            g.warn_if_many()  # (a controller discovered after the first)
             print(f'  {PHASES.get(s.phase, s.phase):<9} error {um(s.error)}  u {s.voltage:+.3f} V')
     last = [abs(e) for t, e in tail if t > end - 1.0]
     worst = max(last) if last else float('nan')
@@ -347,6 +367,7 @@ def cmd_state(g: Graph, args) -> int:
         g.spin_until(lambda: g.owner is not None, 2.0, 'owner')
     except NoGraph:
         pass
+    g.warn_if_many()
     while True:
         s = g.state
         print(

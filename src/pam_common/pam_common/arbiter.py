@@ -14,6 +14,14 @@ the same ROS domain, or one that restarted) and is refused as unknown.
 from __future__ import annotations
 
 REFUSALS = ('foreign', 'stale', 'unknown', 'hosted')
+# /pam/valve_owner of an executor that hosts its controller: '<its name> (hosted)'
+HOSTED_OWNER_SUFFIX = ' (hosted)'
+
+
+def hosted_owner(executor_name: str) -> str:
+    """What an executor that hosts its controller latches on /pam/valve_owner from
+    its start: no command from the topic is taken."""
+    return executor_name + HOSTED_OWNER_SUFFIX
 
 
 class CommandArbiter:

@@ -24,6 +24,7 @@ from rclpy.node import Node
 from std_msgs.msg import Header, String
 
 from pam_common import topics
+from pam_common.arbiter import HOSTED_OWNER_SUFFIX
 from pam_common.node import LATCHED_QOS, NEWEST_QOS, PAM_QOS, declare, run_node
 from pam_common.realtime import ThreadConfig, ThreadReport
 from pam_common.sample_path import SamplePath
@@ -221,7 +222,17 @@ class ControllerNode(Node):
 
     def on_owner(self, msg: String):
         self.owner = msg.data
-        if self.owner and self.owner != self.name:
+        self.loop.not_heard = ''
+        if self.owner.endswith(HOSTED_OWNER_SUFFIX):
+            host = self.owner.removesuffix(HOSTED_OWNER_SUFFIX)
+            self.loop.not_heard = (
+                f'{host} hosts its own controller (controller:=hosted) and takes no command '
+                'from /pam/valve_command: its controller takes the targets; stop this node, or '
+                'start the executor with controller:=external'
+            )
+            self.loop.message = f'ignored: {self.loop.not_heard}'
+            self.get_logger().error(self.loop.message)
+        elif self.owner and self.owner != self.name:
             self.loop.message = (
                 f'ignored: the valve takes commands from {self.owner!r}, not '
                 f'from {self.name!r} (stop the other controller, or name this '

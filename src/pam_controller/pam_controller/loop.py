@@ -32,6 +32,9 @@ class ControllerLoop:
         self.goal: GoalTracker | None = None
         self.trajectory: TrajectoryRun | None = None
         self.fault_message = ''  # why the loop is in FAULT (what a refusal repeats)
+        # why no request (target, goal, trajectory) is taken at all, or '': the valve's
+        # executor hosts its own controller, so this one's commands never act
+        self.not_heard = ''
         self.message = ''
         self.stats = dict(
             samples_answered=0,
@@ -59,7 +62,7 @@ class ControllerLoop:
 
     def offer_target(self, stamp_ns: int, position: float, restart: bool = False):
         """A target from the topic. Returns (reason refused or None, 'scheduled'|'now'|'late')."""
-        reason = self.ctrl.config.check_target(position)
+        reason = self.not_heard or self.ctrl.config.check_target(position)
         if reason:
             return self._refuse('target', reason), 'refused'
         when = self.schedule.offer(stamp_ns, position, restart)
@@ -91,7 +94,7 @@ class ControllerLoop:
 
     # --- goals ---
     def check_goal(self, position: float) -> str | None:
-        reason = self.ctrl.config.check_target(position)
+        reason = self.not_heard or self.ctrl.config.check_target(position)
         if reason is None and self.ctrl.phase == core.PHASE_FAULT:
             reason = self.in_fault()
         if reason:
@@ -117,6 +120,8 @@ class ControllerLoop:
     def make_run(self, spec, position: float) -> TrajectoryRun:
         """The reference of ``spec`` from ``position`` (the mover), checked as a
         whole; TrajectoryError (a ValueError) with the reason if refused."""
+        if self.not_heard:
+            raise TrajectoryError(self.not_heard)
         if self.ctrl.phase == core.PHASE_FAULT:
             raise TrajectoryError(self.in_fault())
         ref = build_reference(spec, 1.0 / self.period, position, Limits.of(self.ctrl.config))

@@ -35,7 +35,7 @@ from std_msgs.msg import Bool, Header, String
 from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
-from pam_common.arbiter import CommandArbiter
+from pam_common.arbiter import CommandArbiter, hosted_owner
 from pam_common.blocks import N_PARTS, SampleRing
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import (
@@ -124,6 +124,8 @@ class DriverNode(LifecycleNode):
             self.controller.set_host_clear_fault(self.clear_supervisor)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
+        if self.controller is not None:  # a controller_node beside it is told it is not heard
+            self.pub_owner.publish(String(data=hosted_owner(self.get_fully_qualified_name())))
         self.pub_block = self.create_lifecycle_publisher(SampleBlock, topics.SAMPLES, PAM_QOS)
         if self.controller is not None:
             self.outlet = hosting.HostedOutlet(

@@ -46,7 +46,7 @@ from std_msgs.msg import Float64, String, UInt64
 from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
-from pam_common.arbiter import CommandArbiter
+from pam_common.arbiter import CommandArbiter, hosted_owner
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import (
     LATCHED_QOS,
@@ -107,6 +107,8 @@ class SimNode(Node):
         self.pub_p2 = self.create_publisher(FluidPressure, topics.PRESSURE_2, PAM_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS, 10)
         self.pub_owner = self.create_publisher(String, topics.VALVE_OWNER, LATCHED_QOS)
+        if self.hosted:  # a controller_node beside it is told at once that it is not heard
+            self.pub_owner.publish(String(data=hosted_owner(self.get_fully_qualified_name())))
         self.pub_clock = (
             self.create_publisher(Clock, topics.CLOCK, 10) if mode == 'lockstep' else None
         )
