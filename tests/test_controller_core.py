@@ -472,6 +472,31 @@ def test_a_loop_whose_commands_are_not_heard_refuses_every_request_with_the_reas
     assert loop.offer_target(0, 0.2e-3)[0] is None and loop.ctrl.phase == core.PHASE_REACHING
 
 
+def test_a_restarted_source_is_followed_and_cuts_a_motion_with_a_fault():
+    """A restarted lockstep sim stamps from 0 again: the loop, told the source
+    restarted, takes those samples (not stale); idle it just follows, moving it
+    latches FAULT with the reason (the new mover is not where the law left it)."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.loop import ControllerLoop
+
+    loop = ControllerLoop(load_config(default_config_file()), 1e-3)
+    for k in range(1, 5):
+        loop.on_sample(k * 1_000_000, 0.0)
+    assert loop.on_sample(1_000_000, 0.0) is None  # stale, while the source is the same
+    loop.source_restarted('the encoder source restarted (sample 1 after 4)')
+    assert loop.on_sample(1_000_000, 0.0) is not None and loop.ctrl.phase == core.PHASE_IDLE
+    loop.offer_target(0, 0.2e-3)
+    loop.on_sample(2_000_000, 0.0)
+    assert loop.ctrl.moving
+    loop.source_restarted('the encoder source restarted (sample 1 after 2)')
+    assert loop.ctrl.phase == core.PHASE_FAULT
+    assert loop.message == (
+        'FAULT: the encoder source restarted (sample 1 after 2) while moving; safe valve '
+        'command until ~/clear_fault'
+    )
+    assert loop.on_sample(1_000_000, 0.0) == loop.ctrl.config.safe_voltage
+
+
 def test_samples_a_realtime_reader_missed_are_stepped_so_the_law_keeps_the_sources_clock():
     """controller_node in real time reads the newest sample only; after a burst it
     sees one sample in five. Told how many it missed, the loop steps them first

@@ -285,6 +285,39 @@ def test_a_scheduled_reset_applies_at_its_sample_and_a_late_one_is_refused(proce
     assert all(abs(m.position) < 0.1e-3 for m in before[-200:])  # no earlier jump
 
 
+def test_a_restarted_source_is_followed_and_a_motion_it_cut_latches_fault(processes, ros_node):
+    """The lockstep sim restarted under a controller holding a target: the new sim's
+    stamps start again from 0, which the controller took as stale for ever (it
+    never answered again, and the sim crawled at one sample per lockstep timeout).
+    Now the cut motion latches FAULT with the reason, and once cleared a target
+    runs on the new sim."""
+    from std_srvs.srv import Trigger
+
+    start_graph(processes)
+    states, pub = controller_probe(ros_node, 'the graph to run')
+    pub.publish(PositionTarget(position=0.3e-3))
+    following = ControllerState.PHASE_FOLLOWING
+    spin_until(ros_node, lambda: states[-1].phase == following, 30, 'the following phase')
+    processes.stop('sim')
+    processes.start('sim_again', ros2run('pam_sim', 'sim_node', '--ros-args'))
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 60, 'the FAULT')
+    message = states[-1].message
+    assert 'the encoder source restarted (sample 1 after' in message, message
+    assert 'while moving' in message
+    client = ros_node.create_client(Trigger, '/controller_node/clear_fault')
+    spin_until(ros_node, client.service_is_ready, 20, 'the clear_fault service')
+    done = client.call_async(Trigger.Request())
+    spin_until(ros_node, done.done, 20, 'the clear_fault answer')
+    assert done.result().success, done.result().message
+    pub.publish(PositionTarget(position=0.2e-3))
+    spin_until(
+        ros_node,
+        lambda: states[-1].target == 0.2e-3 and states[-1].phase == following,
+        60,
+        'the new target followed on the new sim',
+    )
+
+
 def test_commands_the_valve_refuses_latch_fault_with_the_reason(processes, ros_node):
     """No silent stall: the sim takes commands from another source only (as after a
     second controller claimed the valve, or with every answer refused as stale),

@@ -16,13 +16,17 @@ def indexes(cache: Path) -> dict:
 
 
 @pytest.mark.graph
-def test_a_second_start_of_the_hosts_writes_nothing_to_numbas_cache(tmp_path):
+def test_a_second_start_of_the_hosts_writes_nothing_to_numbas_cache():
     """A host kernel that takes the law's kernels as arguments never hits numba's
     cache (it keys on dispatcher objects, new in every process): every start
     appended an overload to its index, and a rewrite of that index ended
     sim_node at start-up with "ReferenceError: underlying object has vanished"
-    once a few had piled up. Such kernels compile per process; the rest load."""
-    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path))
+    once a few had piled up. Such kernels compile per process; the rest load. (The
+    cache the nodes use: warm after the other graph tests, else the first start
+    fills it.)"""
+    from pam_common.kernel_cache import cache_dir
+
+    env = dict(os.environ)
     env.pop('NUMBA_CACHE_DIR', None)
 
     def start():
@@ -32,7 +36,7 @@ def test_a_second_start_of_the_hosts_writes_nothing_to_numbas_cache(tmp_path):
         assert out.returncode == 0 and out.stdout.strip() == 'warm', out.stderr[-3000:]
 
     start()
-    cache = tmp_path / 'pam_numba'
+    cache = Path(cache_dir())
     first = indexes(cache)
     assert first, 'nothing was cached'
     kernels = {p.name for p in cache.rglob('*.nbc')}

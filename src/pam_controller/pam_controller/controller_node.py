@@ -150,6 +150,20 @@ class ControllerNode(Node):
     # --- the loop ---
     def on_sample(self, msg: EncoderSample):
         self.ui.drain()  # what users sent since the last sample, in this thread
+        if self.last_sequence is not None and msg.sequence < self.last_sequence:
+            # a restarted sim or driver (in lockstep its stamps start again from 0,
+            # which the loop would otherwise ignore as stale for ever)
+            reason = (
+                f'the encoder source restarted (sample {msg.sequence} after {self.last_sequence})'
+            )
+            was_moving = self.loop.ctrl.moving
+            self.loop.source_restarted(reason)
+            if was_moving:
+                self.get_logger().error(self.loop.message)
+            else:
+                self.get_logger().warn(f'{reason}: following it from this sample')
+            self.last_sequence = None
+            self.applied.reset()
         # real time reads the newest sample only: the ones it never saw since the last
         # are stepped first (ControllerLoop.on_sample), so the law keeps the source's clock
         missed = 0

@@ -192,6 +192,21 @@ class ControllerLoop:
         self.fault_message = ''
 
     # --- the sample ---
+    def source_restarted(self, reason: str) -> None:
+        """The encoder's source started afresh (its sequence went back: a restarted
+        sim or driver): its stamps may start again too, so the next sample is taken
+        whatever its stamp. A motion under way latches FAULT with ``reason`` (the
+        mover of a restarted source is not where the law left it, and its integrator
+        was wound for the old one); idle, the loop follows the new source from its
+        first sample, with filters afresh."""
+        self.last_stamp_ns = -1
+        self.last_position = None
+        self.schedule.clear()  # stamped on the old source's clock
+        if self.ctrl.moving:
+            self.fault(f'FAULT: {reason} while moving{FAULT_SUFFIX}')
+        elif self.ctrl.phase == core.PHASE_IDLE:
+            self.ctrl.restart()
+
     def on_sample(self, stamp_ns: int, position: float, missed: int = 0):
         """One encoder sample: the command [V], or None for a stale sample (not
         newer than the last one), which is counted and not answered.
