@@ -119,6 +119,36 @@ def test_the_controller_schema_refuses_an_unknown_key_naming_the_nearest(tmp_pat
         load_config(path)
 
 
+@pytest.mark.parametrize(
+    'arguments, says',
+    [
+        (['-p', 'rate=1000'], r"'-p rate=1000' is not a parameter setting: one is -p NAME:=VALUE"),
+        (
+            ['--params-file', '/nonexistent/plant.yaml'],
+            r'the parameter file /nonexistent/plant.yaml does not exist',
+        ),
+        (
+            ['--params-file', 'BROKEN'],
+            r'the parameter file BROKEN is not a ROS parameter file \(line 3\)',
+        ),
+        (['-r', 'foo'], r"'-r foo' is not a remapping: one is -r FROM:=TO"),
+    ],
+)
+def test_a_command_line_rcl_refuses_says_what_is_accepted(arguments, says, tmp_path, capsys):
+    """What a newcomer mistypes first: without this, every node ended on an
+    RCLError traceback that named a C source file."""
+    from pam_common.node import ros_init
+
+    broken = tmp_path / 'broken.yaml'
+    broken.write_text('sim_node:\n  ros__parameters:\n    rate: [1\n')
+    arguments = [str(broken) if a == 'BROKEN' else a for a in arguments]
+    says = says.replace('BROKEN', re.escape(str(broken)))
+    assert ros_init('sim_node', ['sim_node', '--ros-args', *arguments]) is False
+    err = capsys.readouterr().err
+    assert re.search('sim_node: refusing to start: ' + says, err), err
+    assert '/project/src' not in err  # rcl's source locations are dropped
+
+
 def test_every_key_of_the_shipped_files_is_in_its_schema():
     from pam_controller.schema import CONTROLLER_SCHEMA
     from pam_sim.schema import sim_schema

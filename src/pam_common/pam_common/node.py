@@ -8,6 +8,8 @@ calibrate).
 from __future__ import annotations
 
 import gc
+import os
+import re
 import signal
 import sys
 from typing import Callable, Mapping
@@ -174,6 +176,54 @@ def refuse_unknown_overrides(node, schema: Schema) -> None:
         raise SchemaError(schema.unknown_message(bad))
 
 
+def explain_ros_arguments_error(message: str) -> str:
+    """What rcl's refusal of the command line (``failed to initialize rcl: ...``)
+    means, in the user's words: which argument, what was wrong, what is accepted.
+    rcl's own text stays at the end, without its source locations."""
+    rcl = re.sub(r', at /\S+:\d+', '', message).replace('failed to initialize rcl: ', '')
+    quoted = re.search(r": '(.*?)'(?:\.|$)", rcl)  # rcl quotes the argument it refused
+    argument = quoted.group(1) if quoted else ''
+    if 'parameter override rule' in rcl:
+        what = (
+            f'{argument!r} is not a parameter setting: one is -p NAME:=VALUE '
+            '(e.g. -p rate:=1000; a string -p clock_mode:=realtime)'
+        )
+    elif 'remap rule' in rcl:
+        what = f'{argument!r} is not a remapping: one is -r FROM:=TO (e.g. -r __ns:=/rig2)'
+    elif 'params file' in rcl:
+        path = argument.split(maxsplit=1)[-1] if argument else ''
+        if path and not os.path.isfile(path):
+            what = f'the parameter file {path} does not exist'
+        else:
+            near = re.search(r'line \d+', rcl)
+            where = f' ({near.group(0)})' if near else ''
+            what = (
+                f'the parameter file {path} is not a ROS parameter file{where}: it holds, '
+                'in YAML, a node name, under it ros__parameters:, under that NAME: VALUE '
+                '(config/*.yaml are examples)'
+            )
+    elif 'log level' in rcl:
+        what = f'{argument!r}: a log level is --log-level debug|info|warn|error|fatal'
+    else:
+        what = 'the ROS arguments were refused'
+    return f'{what} [rcl: {rcl}]'
+
+
+def ros_init(name: str, args=None) -> bool:
+    """rclpy.init; a command line that rcl refuses (a mistyped -p, a missing or
+    broken --params-file) prints what was wrong and what is accepted instead of
+    a traceback, and returns False."""
+    try:
+        rclpy.init(args=args)
+    except RuntimeError as exc:  # rclpy._rclpy_pybind11.RCLError
+        if 'failed to initialize rcl' not in str(exc):
+            raise
+        explained = explain_ros_arguments_error(str(exc))
+        print(f'{name}: refusing to start: {explained}', file=sys.stderr)
+        return False
+    return True
+
+
 def run_node(
     name: str,
     factory: Callable,
@@ -194,7 +244,8 @@ def run_node(
         if a.startswith('--describe-parameters') and schema is not None:
             print(schema.defaults_yaml() if a.endswith('=yaml') else schema.listing())
             return 0
-    rclpy.init(args=args)
+    if not ros_init(name, args):
+        return 2
     try:
         node = factory()
     except (

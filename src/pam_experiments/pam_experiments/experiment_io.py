@@ -124,13 +124,15 @@ def run_runner(name: str, schema, make, body, args=None) -> int:
     ok, 1 when not (or interrupted)."""
     import sys
 
+    from pam_common.node import ros_init
     from pam_common.schema import SchemaError
 
     argv = sys.argv[1:] if args is None else args
     if any(a.startswith('--describe-parameters') for a in argv):
         print(schema.listing())
         return 0
-    rclpy.init(args=args)
+    if not ros_init(name, args):
+        return 2
     try:
         node = make()
         node.start()

@@ -35,7 +35,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import FluidPressure
 
 from pam_common import realtime, topics
-from pam_common.node import PAM_QOS, declare, release
+from pam_common.node import PAM_QOS, declare, release, ros_init
 from pam_common.sample_path import TopicReader, share_interpreter_quickly
 from pam_common.schema import Param, Schema, SchemaError
 from pam_common.stamps import ns_of
@@ -486,7 +486,8 @@ class CalibrateNode(Node):
 
 
 def run(argv):
-    rclpy.init(args=argv)
+    if not ros_init('calibrate', argv):
+        return 2
     try:
         node = CalibrateNode()
     except (SchemaError, ValueError) as exc:
