@@ -376,3 +376,29 @@ def test_a_script_that_imports_numba_first_still_gets_the_source_keyed_kernel_ca
         [sys.executable, '-c', probe], env=env, capture_output=True, text=True, check=True
     ).stdout
     assert out.startswith('True'), out
+
+
+def test_old_kernel_caches_go_and_recent_ones_stay(tmp_path):
+    """Every source change makes a new numba cache (about 3 MB each): the ones
+    unused for a week beyond the 8 most recent are removed; one in use stays."""
+    import os
+    import time
+
+    from pam_common.kernel_cache import KEEP_CACHES, prune
+
+    now = time.time()
+    ages_days = [0.5, 1, 2, 3, 4, 5, 6, 6.5, 8, 10, 30, 6.9]  # the last: young, beyond 8
+    for i, age in enumerate(ages_days):
+        old = tmp_path / f'cache{i:02d}'
+        (old / 'pam_sim_x').mkdir(parents=True)
+        (old / 'pam_sim_x' / 'k.nbi').write_bytes(b'x')
+        os.utime(old, (now - age * 86400, now - age * 86400))
+    current = tmp_path / 'current'
+    removed = prune(str(current))
+    kept = sorted(p.name for p in tmp_path.iterdir())
+    # current + the 7 most recent of the others are the 8 newest; of the rest, those
+    # older than a week go, and the ones used 6.5 and 6.9 days ago stay
+    assert len(removed) == 3 and all(not os.path.exists(p) for p in removed)
+    assert 'current' in kept and 'cache11' in kept
+    assert {'cache08', 'cache09', 'cache10'}.isdisjoint(kept)
+    assert len(kept) == KEEP_CACHES + 2

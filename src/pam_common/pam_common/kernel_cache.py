@@ -14,7 +14,9 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import os
+import shutil
 import sys
+import time
 from pathlib import Path
 
 KERNEL_PACKAGES = (
@@ -40,6 +42,35 @@ def cache_dir() -> str:
     return str(base / digest.hexdigest()[:16])
 
 
+# Every change of a kernel package's sources makes a new cache (about 3 MB): the
+# ones unused for a while beyond the most recent few are removed, so that a
+# developer's cache does not grow for ever. A cache in use by a process of an
+# older checkout is younger than the age limit, and stays.
+KEEP_CACHES = 8
+KEEP_DAYS = 7.0
+
+
+def prune(current: str, keep: int = KEEP_CACHES, days: float = KEEP_DAYS) -> list[str]:
+    """Mark ``current`` used now, and remove the sibling caches that are neither
+    among the ``keep`` most recently used nor used within ``days``. Returns the
+    removed paths."""
+    here = Path(current)
+    here.mkdir(parents=True, exist_ok=True)
+    os.utime(here)
+    siblings = sorted(
+        (p for p in here.parent.iterdir() if p.is_dir()),
+        key=lambda p: p.stat().st_mtime,
+        reverse=True,
+    )
+    limit = time.time() - days * 86400.0
+    removed = []
+    for old in siblings[keep:]:
+        if old != here and old.stat().st_mtime < limit:
+            shutil.rmtree(old, ignore_errors=True)
+            removed.append(str(old))
+    return removed
+
+
 def configure() -> None:
     """Set NUMBA_CACHE_DIR (a user's own setting wins). numba reads it when it is first
     imported, so a script that imported numba before a PAM package would otherwise
@@ -47,6 +78,10 @@ def configure() -> None:
     then numba's configuration is read again (the kernels are compiled after this)."""
     if 'NUMBA_CACHE_DIR' not in os.environ:
         os.environ['NUMBA_CACHE_DIR'] = cache_dir()
+        try:
+            prune(os.environ['NUMBA_CACHE_DIR'])
+        except OSError:
+            pass  # a read-only or shared home: numba reports what it cannot write itself
         if 'numba' in sys.modules:
             from numba.core import config
 
