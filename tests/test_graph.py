@@ -97,12 +97,13 @@ def test_every_sample_is_answered_with_its_stamp(processes, ros_node):
         lambda m: commands.setdefault(m.answered_sequence, m.answered_stamp),
         1000,
     )
-    # the two subscriptions may match at different moments: wait for both
+    # the two subscriptions may match seconds apart (a participant whose first
+    # announcement was missed is found at its next): wait for 500 seen by both
     spin_until(
         ros_node,
-        lambda: len(commands) > 500 and len(samples) > 500,
+        lambda: len(set(samples) & set(commands)) > 500,
         60,
-        '500 samples and 500 commands',
+        '500 samples seen with their commands',
     )
     common = sorted(set(samples) & set(commands))
     assert len(common) > 400
@@ -153,7 +154,10 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
     """Same seed, same stamped target: the same run, sample for sample."""
     import os
 
-    STEP_AT = 8  # [s] sim time of the step; the runs are compared 7-9 s
+    # [s] sim time of the step; the runs are compared 19-21 s. Lockstep runs about 3x
+    # the wall clock here, and the probe may find the controller seconds late (a
+    # participant whose first announcement was missed is found at its next)
+    STEP_AT = 20
     runs = []
     for k in range(2):
         env = {**processes.env, 'ROS_DOMAIN_ID': str((domain_id + 50 + k) % 100 + 1)}
