@@ -798,3 +798,48 @@ def test_the_integral_band_is_chosen_last_and_within_the_hold_tolerance():
         TuningSettings(hold_tolerance=-1e-7)
     with pytest.raises(ValueError, match='integral_band_counts'):
         TuningSettings(integral_band_counts=(0.0, 20.0))
+
+
+def test_the_gain_search_lowers_a_detuned_designs_table2_score():
+    """gain_search from a design with its gains at a third: the search must find
+    gain sets that do better on its seeds, and report the start's figure beside."""
+    from pam_controller.calibration.tuning import with_gains_scaled
+    from pam_experiments.cli.gain_search import search
+
+    base = with_gains_scaled(load_config(default_config_file(1000.0), 'proposed'), 1 / 3)
+    best_values, best, start, history = search(
+        PlantParams.default(),
+        base,
+        1000.0,
+        generations=3,
+        population=4,
+        runs=2,
+        targets_mm=(0.3, 1.0),
+        progress=lambda line: None,
+    )
+    assert len(history) == 12 and best_values
+    assert best.score < start.score
+    assert best_values['proposed.kp'] != pytest.approx(base.gains.kp)
+
+
+def test_gain_search_writes_a_design_only_when_it_holds_and_wins(tmp_path, capsys):
+    """--output is written for gains that hold the margin and beat the start on the
+    check's seeds, and loads as a design with its provenance; with two samples of
+    loop delay the +1 sample probe trips them, and nothing is written."""
+    from pam_experiments.cli import gain_search
+
+    small = ['--generations', '1', '--population', '4', '--runs', '1', '--check-runs', '1']
+    found, refused = tmp_path / 'found.yaml', tmp_path / 'refused.yaml'
+    report = tmp_path / 'search.json'
+    assert gain_search.main(small + ['--output', str(found), '--json', str(report)]) == 0
+    printed = capsys.readouterr()
+    assert 'start nominal' in printed.out and 'best +1 sample' in printed.out
+    seen = json.loads(report.read_text())
+    assert len(seen['history']) == 4 and seen['holds_margin'] and seen['beats_start']
+    design = load_config(found)
+    assert design.provenance['gain_search'].startswith('Kp, Ki, Kd, Ka by gain_search')
+    assert design.gains.kp == pytest.approx(seen['best']['proposed.kp'])
+
+    assert gain_search.main(small + ['--extra-delay', '2', '--output', str(refused)]) == 1
+    assert 'not written: the best does not hold the margin' in capsys.readouterr().err
+    assert not refused.exists()
