@@ -334,6 +334,23 @@ def test_a_refusal_message_is_cleared_by_the_next_accepted_target():
     assert loop.message == ''
 
 
+def test_a_target_stamped_on_another_clock_is_refused_not_scheduled_for_ever():
+    """A wall-clock stamp sent to a graph on sim time lies decades ahead of the
+    samples: it was silently scheduled, and the mover never moved."""
+    from pam_controller.loop import ControllerLoop
+
+    loop = ControllerLoop(load_config(default_config_file()), 1e-3)
+    for k in range(1, 4):
+        loop.on_sample(k * 1_000_000, 0.0)  # the source's clock at 3 ms
+    wall = 1_798_093_841_990_000_000
+    reason, when = loop.offer_target(wall, 0.3e-3)
+    assert when == 'refused' and 'ahead of the encoder samples (0.003 s)' in reason
+    assert 'another clock' in reason and 'or 0 to apply it at once' in reason
+    assert loop.message.startswith('rejected target') and not loop.schedule.pending
+    reason, when = loop.offer_target(3_000 * 1_000_000_000, 0.3e-3)  # 50 min ahead: a plan
+    assert reason is None and when == 'scheduled'
+
+
 def test_commands_that_do_not_act_are_noticed_while_moving():
     from pam_controller.applied import AppliedWatch
 

@@ -166,6 +166,12 @@ class ControllerInterface:
                 f'target stamped {ns_of(msg.header.stamp) * 1e-9:.6f} s came after the '
                 f'sample of {self.loop.last_stamp_ns * 1e-9:.6f} s: applied late'
             )
+        elif when == 'scheduled':
+            log.info(
+                f'target {msg.position:+.6g} m scheduled for the sample stamped '
+                f'{ns_of(msg.header.stamp) * 1e-9:.6f} s (the newest is '
+                f'{self.loop.last_stamp_ns * 1e-9:.6f} s)'
+            )
         self.resolve_goals()
 
     # --- the action ---

@@ -62,7 +62,11 @@ class ControllerLoop:
 
     def offer_target(self, stamp_ns: int, position: float, restart: bool = False):
         """A target from the topic. Returns (reason refused or None, 'scheduled'|'now'|'late')."""
-        reason = self.not_heard or self.ctrl.config.check_target(position)
+        reason = (
+            self.not_heard
+            or self.ctrl.config.check_target(position)
+            or self.schedule.ahead_problem(stamp_ns)
+        )
         if reason:
             return self._refuse('target', reason), 'refused'
         when = self.schedule.offer(stamp_ns, position, restart)
