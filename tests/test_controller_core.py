@@ -351,6 +351,32 @@ def test_a_target_stamped_on_another_clock_is_refused_not_scheduled_for_ever():
     assert reason is None and when == 'scheduled'
 
 
+@pytest.mark.parametrize(
+    'fields, says',
+    [
+        ((-1.0, 0.0, 0.0), 'goal tolerance -1.0 m: accepted 0 (the default, 1e-06 m)'),
+        ((0.0, float('inf'), 0.0), 'goal settle_time inf s: accepted 0 (the default, 2 s)'),
+        ((0.0, 0.0, -3.0), 'goal timeout -3.0 s: accepted 0 (the default, 10 s)'),
+        ((0.0, 0.0, 1e5), 'or a positive number, at most 3600 s'),
+        ((0.0, 5.0, 3.0), 'settle_time 5 s is longer than its timeout 3 s'),
+        ((0.0, 12.0, 0.0), 'settle_time 12 s is longer than its timeout 10 s'),
+    ],
+)
+def test_a_goal_whose_fields_could_never_settle_is_refused_with_the_field(fields, says):
+    """A negative tolerance was taken as the default, an infinite settle time ended the
+    action's callback (OverflowError), a settle window longer than the timeout timed
+    out by construction."""
+    from pam_controller.goals import goal_settings
+    from pam_controller.loop import ControllerLoop
+
+    loop = ControllerLoop(load_config(default_config_file()), 1e-3)
+    reason = loop.check_goal(0.2e-3, *fields)
+    assert reason and says in reason and loop.message.startswith('rejected goal')
+    assert loop.check_goal(0.2e-3, 0.0, 0.0, 0.0) is None
+    assert goal_settings(0.0, 0.0, 0.0) == (1e-6, 2.0, 10.0)
+    assert goal_settings(2e-7, 3.0, 3.0) == (2e-7, 3.0, 3.0)
+
+
 def test_commands_that_do_not_act_are_noticed_while_moving():
     from pam_controller.applied import AppliedWatch
 

@@ -16,6 +16,39 @@ import numpy as np
 from . import core
 from .settle import W_COUNT, W_SAMPLES, SettleWindow, window_add
 
+# MoveTo's fields at 0 take these (pam_msgs/action/MoveTo.action)
+DEFAULT_TOLERANCE = 1.0e-6  # [m]
+DEFAULT_SETTLE_TIME = 2.0  # [s]
+DEFAULT_TIMEOUT = 10.0  # [s]
+MAX_GOAL_TIME = 3600.0  # [s] a longer settle window or timeout is a mistyped unit
+
+
+def goal_settings(tolerance: float, settle_time: float, timeout: float):
+    """(tolerance [m], settle_time [s], timeout [s]) with 0 taking the default, or a
+    ValueError that says which field is wrong and what is accepted."""
+    fields = (
+        ('tolerance', tolerance, 'm', DEFAULT_TOLERANCE, math.inf),
+        ('settle_time', settle_time, 's', DEFAULT_SETTLE_TIME, MAX_GOAL_TIME),
+        ('timeout', timeout, 's', DEFAULT_TIMEOUT, MAX_GOAL_TIME),
+    )
+    out = []
+    for name, value, unit, default, high in fields:
+        if not (math.isfinite(value) and 0.0 <= value <= high):
+            limit = f'at most {high:g} {unit}' if math.isfinite(high) else 'finite'
+            raise ValueError(
+                f'goal {name} {value!r} {unit}: accepted 0 (the default, {default:g} {unit}) '
+                f'or a positive number, {limit}'
+            )
+        out.append(value if value > 0.0 else default)
+    tolerance, settle_time, timeout = out
+    if settle_time > timeout:
+        raise ValueError(
+            f'goal settle_time {settle_time:g} s is longer than its timeout {timeout:g} s, '
+            'so it could never settle; accepted: settle_time <= timeout'
+        )
+    return tolerance, settle_time, timeout
+
+
 # a goal's integers and floats, for the compiled step (and a host's compiled loop)
 G_ACTIVE, G_DONE, G_TIMEOUT, G_K_ERROR, G_K_PHASE, G_FOLLOWING, G_FAULT = range(7)
 DONE_SETTLED, DONE_TIMEOUT = 1, 2

@@ -26,7 +26,7 @@ from pam_msgs.msg import ControllerState, PositionTarget, Trajectory
 
 from . import core
 from .config import ConfigError, load_config_dict
-from .goals import GoalTracker
+from .goals import GoalTracker, goal_settings
 from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
 from .trajectory import TrajectorySpec
@@ -183,7 +183,7 @@ class ControllerInterface:
 
     async def execute_goal(self, handle):
         g = handle.request
-        reason = self.loop.check_goal(g.target_position)
+        reason = self.loop.check_goal(g.target_position, g.tolerance, g.settle_time, g.timeout)
         if reason:
             self.node.get_logger().warn(self.loop.message)
             handle.abort()
@@ -193,9 +193,7 @@ class ControllerInterface:
                 final_error=float('nan'),
                 message=f'refused: {reason}',
             )
-        tolerance = g.tolerance if g.tolerance > 0 else 1e-6
-        settle = g.settle_time if g.settle_time > 0 else 2.0
-        timeout = g.timeout if g.timeout > 0 else 10.0
+        tolerance, settle, timeout = goal_settings(g.tolerance, g.settle_time, g.timeout)
         tracker = GoalTracker(
             g.target_position,
             tolerance,

@@ -14,7 +14,7 @@ import collections
 from . import core
 from .config import ControllerConfig
 from .controller import Controller, TargetError
-from .goals import GoalResult, GoalTracker
+from .goals import GoalResult, GoalTracker, goal_settings
 from .targets import TargetSchedule
 from .trajectory import Limits, TrajectoryError, TrajectoryRun, build_reference
 
@@ -97,8 +97,16 @@ class ControllerLoop:
         return None
 
     # --- goals ---
-    def check_goal(self, position: float) -> str | None:
-        reason = self.not_heard or self.ctrl.config.check_target(position)
+    def check_goal(
+        self, position: float, tolerance: float = 0.0, settle_time: float = 0.0, timeout=0.0
+    ) -> str | None:
+        """Why a MoveTo goal is refused (its fields as the action has them), or None."""
+        try:
+            goal_settings(tolerance, settle_time, timeout)
+            reason = None
+        except ValueError as exc:
+            reason = str(exc)
+        reason = reason or self.not_heard or self.ctrl.config.check_target(position)
         if reason is None and self.ctrl.phase == core.PHASE_FAULT:
             reason = self.in_fault()
         if reason:
