@@ -833,7 +833,7 @@ def test_gain_search_writes_a_design_only_when_it_holds_and_wins(tmp_path, capsy
     report = tmp_path / 'search.json'
     assert gain_search.main(small + ['--output', str(found), '--json', str(report)]) == 0
     printed = capsys.readouterr()
-    assert 'start nominal' in printed.out and 'best +1 sample' in printed.out
+    assert 'start nominal' in printed.out and 'best holding +1 sample' in printed.out
     seen = json.loads(report.read_text())
     assert len(seen['history']) == 4 and seen['holds_margin'] and seen['beats_start']
     design = load_config(found)
@@ -841,5 +841,5 @@ def test_gain_search_writes_a_design_only_when_it_holds_and_wins(tmp_path, capsy
     assert design.gains.kp == pytest.approx(seen['best']['proposed.kp'])
 
     assert gain_search.main(small + ['--extra-delay', '2', '--output', str(refused)]) == 1
-    assert 'not written: the best does not hold the margin' in capsys.readouterr().err
+    assert 'not written: none of the best 5 holds the margin' in capsys.readouterr().err
     assert not refused.exists()

@@ -142,10 +142,17 @@ def main(argv=None) -> int:
         help='[samples] the loop answer delay every run has (0: hosted)',
     )
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
+    ap.add_argument(
+        '--candidates',
+        type=int,
+        default=5,
+        help="the search's best sets checked in turn for the margin (default 5)",
+    )
     ap.add_argument('--json', help='write the search and the check to this file')
     ap.add_argument('--output', help='write the design with the best gains here (if it holds)')
     args = ap.parse_args(argv)
-    for name, least in (('generations', 1), ('population', 4), ('runs', 1), ('check_runs', 1)):
+    least_of = (('generations', 1), ('population', 4), ('runs', 1), ('check_runs', 1))
+    for name, least in least_of + (('candidates', 1),):
         if getattr(args, name) < least:
             ap.error(f'--{name.replace("_", "-")} must be at least {least}')
     try:
@@ -181,10 +188,10 @@ def main(argv=None) -> int:
         ('+1 sample', args.extra_delay + 1.0, 1.0),
         ('x1.5', args.extra_delay, 1.5),
     )
-    check = {}
-    for name, values in (('start', {}), ('best', best_values)):
+
+    def checked(values):
         config = with_values(base, values)
-        check[name] = {
+        return {
             probe: look(
                 plant,
                 config,
@@ -197,17 +204,50 @@ def main(argv=None) -> int:
             )
             for probe, delay, scale in probes
         }
+
+    def holding(seen):
+        return all(v.stable for v in seen.values())
+
+    # the search's best sets in order of their score, until one holds the margin on
+    # the check's seeds (the search itself does not probe it: that would triple its
+    # cost); the best of them all is reported beside it when it does not hold
+    check = {'start': checked({})}
+    ranked, seen_sets = [], set()
+    for row in sorted(
+        history, key=lambda r: Look(r['means_um'], r['worst_run_um'], r['trips']).score
+    ):
+        key = tuple(sorted(row['values'].items()))
+        if key not in seen_sets and row['trips'] == 0:
+            seen_sets.add(key)
+            ranked.append(row['values'])
+    held_values = {}
+    for rank, values in enumerate(ranked[: args.candidates]):
+        seen = checked(values)
+        if rank == 0:
+            check['best'] = seen
+        if holding(seen):
+            check['best holding'], held_values = seen, values
+            break
+    best_values = ranked[0] if ranked else {}
+    if 'best' not in check:
+        check['best'] = check['start']
     targets = ' '.join(f'{t:>+8.1f}' for t in paper.TABLE2_TARGETS_MM)
     print(f'\ncheck: {args.check_runs} runs a target from seed {args.check_seed}; means [um]')
     print(f'{"":24}{targets}   worst run  trips')
-    for name in ('start', 'best'):
+    for name in check:
         for probe, _, _ in probes:
             seen = check[name][probe]
             means = ' '.join(f'{m:8.3f}' for m in seen.means_um)
             print(f'{name + " " + probe:<24}{means}   {seen.worst_run_um:8.2f}  {seen.trips:5d}')
     print(f'best gains: {best_values or "the start"} ({searched:.0f} s of search)')
-    holds = all(check['best'][p].stable for p, _, _ in probes)
-    wins = check['best']['nominal'].score < check['start']['nominal'].score
+    if held_values:
+        print(f'best gains that hold the margin: {held_values}')
+    else:
+        print(f'none of the best {args.candidates} gain sets holds the margin')
+    holds = bool(held_values)
+    chosen = check.get('best holding', check['best'])
+    wins = holds and chosen['nominal'].score < check['start']['nominal'].score
+    best_values = held_values or best_values
     if args.json:
         with open(args.json, 'w') as f:
             json.dump(
@@ -229,8 +269,12 @@ def main(argv=None) -> int:
     if args.output:
         if not (best_values and holds and wins):
             why = 'no gain set beat the start' if not best_values else None
-            why = why or ('the best does not hold the margin' if not holds else None)
-            why = why or 'the best does not beat the start on the check seeds'
+            why = why or (
+                f'none of the best {args.candidates} holds the margin' if not holds else None
+            )
+            why = (
+                why or 'the best that holds the margin does not beat the start on the check seeds'
+            )
             print(f'gain_search: {args.output} not written: {why}', file=sys.stderr)
             return 1
         doc = yaml.safe_load(open(config_file))
@@ -241,7 +285,7 @@ def main(argv=None) -> int:
             f'Kp, Ki, Kd, Ka by gain_search from {config_file}: CMA-ES, {evaluations} gain '
             f'sets x 7 targets x {args.runs} runs (seeds {args.seed}+), offline; check on '
             f'seeds {args.check_seed}+ ({args.check_runs} a target): worst mean '
-            f'{max(check["best"]["nominal"].means_um):.3f} um against '
+            f'{max(chosen["nominal"].means_um):.3f} um against '
             f'{max(check["start"]["nominal"].means_um):.3f}, margin held'
         )
         with open(args.output, 'w') as f:
