@@ -677,3 +677,30 @@ def test_a_loop_that_chatters_on_after_its_recovery_trips_and_says_why():
     assert 'kept reversing between the valve limits' in loop.message
     assert 'after its chatter recovery' in loop.message and loop.message.startswith('FAULT:')
     assert np.all(trace[fault[0] :, 1] == cfg.safe_voltage)
+
+
+def test_the_hold_voltage_is_the_feedforward_and_integral_while_following():
+    """What the valve holds when the answers stop: while following, S(x_r) and the
+    integral through C_PV (not the PD, compensation and acceleration parts, which
+    answer one sample's error); while reaching, idle or in FAULT the command itself."""
+    config = load_config(default_config_file())
+    plant = Plant(PlantParams.default(), 1e-3, seed=3, position=1e-6)
+    ctrl = Controller(config, 1e-3)
+    ctrl.set_target(1e-6)
+    u = ctrl.step(plant.encoder_counts() * 1e-7)
+    assert ctrl.hold_voltage() == u  # idle: the safe command
+    ctrl.set_target(0.3e-3)
+    differs = 0
+    for _ in range(2000):
+        u = ctrl.step(plant.encoder_counts() * 1e-7)
+        if ctrl.phase == core.PHASE_REACHING:
+            assert ctrl.hold_voltage() == u
+        else:
+            assert ctrl.phase == core.PHASE_FOLLOWING
+            s = ctrl.state
+            gain = config.cpv.y[-1] / config.cpv.x[-1]  # C_PV: a gain through the origin
+            expected = s[core.K_U_FF] + gain * s[core.K_INTEGRAL]
+            assert ctrl.hold_voltage() == pytest.approx(expected, abs=1e-12)
+            differs += abs(ctrl.hold_voltage() - u) > 1e-4
+        plant.step(u)
+    assert differs > 100  # the PD and acceleration parts are not in it

@@ -186,7 +186,7 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
             'command_timeout:=0.1',
         ),
     )
-    processes.start(
+    controller = processes.start(
         'controller',
         ros2run(
             'pam_controller',
@@ -221,6 +221,21 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
     # the last 2 s says the loop holds the target all the same.
     assert states[-1].target == 0.3e-3
     assert np.median(errors) < 3e-6, (np.median(errors), errors.max())
+
+    # the controller stopped for 60 ms (15 samples): from the third unanswered one
+    # the board holds the last command's hold voltage (command_hold_after)
+
+    diag = driver_diagnostics(ros_node)
+    spin_until(ros_node, lambda: 'held_samples' in diag, 10, 'the driver diagnostics')
+    held = int(diag['held_samples'])
+    os.killpg(controller.pid, signal.SIGSTOP)
+    try:
+        time.sleep(0.06)
+    finally:
+        os.killpg(controller.pid, signal.SIGCONT)
+    spin_until(
+        ros_node, lambda: int(diag['held_samples']) >= held + 5, 10, 'the hold voltage held'
+    )
 
 
 FAULTS = [

@@ -397,6 +397,65 @@ def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node
     assert 'answers later' in processes.output('controller')
 
 
+def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ros_node):
+    """Real time: controller_node stopped (SIGSTOP) for 60 ms while it holds a
+    target: from the third unanswered sample sim_node steps the valve on the last
+    command's hold voltage (held_periods in its diagnostics) and the loop goes on in
+    FOLLOWING near the target. The timeouts are 1 s as in the stalled-host test
+    below (the stimulus is this process's sleep)."""
+    import signal
+
+    processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
+    )
+    ctl = processes.start(
+        'controller',
+        ros2run(
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            'encoder_fault_time:=1.0',
+            '-p',
+            'command_ack_timeout:=1.0',
+        ),
+    )
+    sim_diag = collect_diagnostics(ros_node, 'pam_sim: plant')
+    states, pub = controller_probe(ros_node, 'the loop')
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(
+        ros_node,
+        lambda: (
+            len(states) > 200
+            and all(
+                s.phase == ControllerState.PHASE_FOLLOWING and abs(s.error) < 5e-6
+                for s in states[-200:]
+            )
+            and 'held_periods' in sim_diag
+        ),
+        30,
+        'the settled target',
+    )
+    held_before = int(sim_diag['held_periods'])
+    os.killpg(ctl.pid, signal.SIGSTOP)
+    try:
+        time.sleep(0.06)
+    finally:
+        os.killpg(ctl.pid, signal.SIGCONT)
+    spin_until(
+        ros_node,
+        lambda: int(sim_diag['held_periods']) >= held_before + 30,
+        10,
+        'the valve held on the hold voltage',
+    )
+    before = len(states)
+    spin_until(ros_node, lambda: len(states) > before + 300, 10, '0.3 s of samples after')
+    assert all(s.phase == ControllerState.PHASE_FOLLOWING for s in states[before:]), states[
+        -1
+    ].message
+    assert abs(states[-1].error) < 20e-6, states[-1].error
+
+
 def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ros_node):
     """Real time: the sim's process stopped (SIGSTOP) for 60 ms while the loop
     holds a target, as a loaded 2-core PC stalls a process now and then: the

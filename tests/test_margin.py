@@ -112,13 +112,14 @@ def test_a_stall_of_the_host_holds_the_valve_on_its_last_command(plant, proposed
 
 
 def test_the_move_home_rides_out_stalls_of_the_host_that_trip_the_paper_switch(plant, proposed):
-    """Stalls of 5 ms every 100 ms (a loaded PC; the board holds the valve) on
-    the 1 kHz design's move home from 1 mm: with the arrival rule and the
-    chatter recovery no run trips; with the paper's fixed switch and neither
-    recovery (only the trips) runs trip."""
+    """Stalls of 5 ms every 100 ms (a loaded PC, the board holding the valve on
+    its last command: the driver itself stalled, so no hold voltage) on the 1 kHz
+    design's move home from 1 mm: with the arrival rule and the chatter recovery no
+    run trips; with the paper's fixed switch and neither recovery (only the trips)
+    runs trip."""
     import dataclasses
 
-    stalls = dict(time=1.0, duration=0.005, every=0.1)
+    stalls = dict(time=1.0, duration=0.005, every=0.1, hold_after=0)
     kw = dict(sample_rate=1000.0, start_position=1e-3, stalls=stalls)
     homes, seeds = np.full(10, 1e-6), np.arange(10)
     held = run_positioning(plant, proposed, homes, seeds, **kw)
@@ -206,3 +207,20 @@ def test_a_loop_chattering_between_the_valve_limits_trips_though_its_error_stays
     assert off.faulted.all()
     on = run_positioning(plant, x4, targets, seeds, **kw)
     assert np.all(on.faulted | (on.max_abs_error < 1e-6)), on.max_abs_error
+
+
+def test_a_stalled_controller_is_ridden_out_on_the_hold_voltage(plant, proposed):
+    """50 ms stalls every 0.9 s while following at 0.3 mm: held on the last command
+    (an answer to the error of one sample), the mover is pushed microns off; on its
+    hold voltage (the law's feed-forward and integral, after 3 samples without an
+    answer, as the executors do) it stays within the Table 2 figure."""
+    targets, seeds = np.full(10, 0.3e-3), np.arange(10)
+    worst = {}
+    for hold_after in (0, 3):
+        stalls = dict(time=2.1, duration=0.05, every=0.9, hold_after=hold_after)
+        r = run_positioning(
+            plant, proposed, targets, seeds, sample_rate=1000.0, extra_delay=0.4, stalls=stalls
+        )
+        assert not r.faulted.any()
+        worst[hold_after] = float(np.mean(r.max_abs_error))
+    assert worst[3] < 1.0e-6 < 2.0e-6 < worst[0], worst

@@ -278,6 +278,53 @@ def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params
         assert not np.array_equal(library(0.0), offline)
 
 
+def test_a_stalled_controller_is_held_on_its_hold_voltage_as_the_library_does(params):
+    """sim_node's executor (SimLoop, command_hold_after 3): while no answer comes, the
+    last command holds for two samples, then the hold voltage it carried
+    (ValveCommand.hold_voltage) until the answers resume: the offline stall probe's
+    physics sample for sample, and not the last command's."""
+    from pam_controller.config import default_config_file, load_config
+    from pam_controller.controller import Controller
+    from pam_experiments.offline.closed_loop import run_positioning
+    from pam_sim.loop import SimLoop
+
+    rate, target, x0, n, step = 1000.0, 0.3e-3, 1.0e-6, 2200, 200
+    stall_at, stall = 1500, 60  # samples: while following
+    config = load_config(default_config_file(rate))
+
+    def library(hold_after):
+        return run_positioning(
+            params,
+            config,
+            np.array([target]),
+            np.array([5]),
+            sample_rate=rate,
+            duration=n / rate,
+            step_time=step / rate,
+            window=(1.0, n / rate),
+            start_position=x0,
+            trace_decimate=1,
+            stalls=dict(time=stall_at / rate, duration=stall / rate, hold_after=hold_after),
+        ).traces[0, :, 1]
+
+    sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000, hold_after=3)
+    law = Controller(config, 1.0 / rate)
+    law.set_target(x0)
+    measured = []
+    for k in range(n):
+        if k == step:
+            law.set_target(target)
+        sim.sample(k * 1_000_000)
+        x = sim.counts * params.encoder_resolution
+        measured.append(x)
+        u = law.step(x)  # a stalled controller answers late: none reaches the valve
+        if not stall_at <= k < stall_at + stall:
+            sim.take_command(u, 0.0, law.hold_voltage(), sim.sequence)
+    assert sim.held_periods == stall - 2
+    assert np.array_equal(np.array(measured), library(3))
+    assert not np.array_equal(library(0), library(3))
+
+
 def test_the_valves_hysteresis_is_a_band_the_command_moves_in_without_the_spool(params):
     """valve_hysteresis w: a command that turns back moves the spool only after it
     has crossed the band (w), then drags it along at w/2 behind; within the band

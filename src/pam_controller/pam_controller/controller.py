@@ -38,6 +38,7 @@ class Controller:
         core.step(self._cfg, scratch, 0.0, *self._tables)
         core.track(self._cfg, scratch, 0.0, 0.0, 0.0, self._tables[0], self._tables[1])
         core.end_tracking(self._cfg, scratch, self._tables[0], self._tables[1])
+        core.hold_voltage(self._cfg, scratch, self._tables[4], self._tables[5])
 
     def configure(self, config: ControllerConfig) -> None:
         """Take a new configuration. Tables may change only when not moving."""
@@ -51,6 +52,10 @@ class Controller:
         self.config = config
         self._cfg = config.vector(self.sample_period)
         self._tables = config.tables()
+
+    def hold_voltage(self) -> float:
+        """The command to hold if the next answers do not come (core.hold_voltage)."""
+        return float(core.hold_voltage(self._cfg, self.state, self._tables[4], self._tables[5]))
 
     @property
     def phase(self) -> int:

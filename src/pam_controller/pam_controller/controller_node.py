@@ -196,11 +196,16 @@ class ControllerNode(Node):
             u = self.loop.ctrl.config.safe_voltage
         self.last_sample_wall = time.monotonic()
         self.last_sequence = msg.sequence
+        # what the valve holds if the next answers do not come (this process stalled):
+        # the law's feed-forward and integral while following, else the command itself
+        following = self.loop.ctrl.phase == core.PHASE_FOLLOWING
         cmd = ValveCommand(
             voltage=u,
             answered_stamp=msg.header.stamp,
             answered_sequence=msg.sequence,
             source=self.name,
+            has_hold_voltage=True,
+            hold_voltage=self.loop.ctrl.hold_voltage() if following else u,
         )
         # lockstep: the answer is in force from its sample on (/clock ticks coarser)
         cmd.header.stamp = self.get_clock().now().to_msg() if self.realtime else msg.header.stamp

@@ -450,6 +450,24 @@ def _still_arriving(cfg, cs, e):
     return e * cs[K_V_SLOW] > 0.0 and abs(cs[K_V_SLOW]) > speed
 
 
+@numba.njit(cache=True, nogil=True)
+def hold_voltage(cfg, cs, cpv_p, cpv_u):
+    """What the valve should hold when the answers stop coming (a stalled
+    controller, its executor holding on): in the following phase the last step's
+    feed-forward and integral, without its PD, compensation and acceleration parts,
+    which answer an error of that instant (held for tens of ms they push the mover
+    microns off); otherwise the command itself (open-loop reaching, idle, FAULT's
+    safe command). Call after step(). Limited as the command is."""
+    if int(cs[K_PHASE]) != PHASE_FOLLOWING:
+        return cs[K_U]
+    if cfg[C_USE_COMPENSATOR] > 0.5:
+        u = pwl(cpv_p, cpv_u, pwl(cpv_u, cpv_p, cs[K_U_FF]) + cs[K_INTEGRAL])
+    else:
+        u = cs[K_U_FF] + cs[K_INTEGRAL]
+    lim = cfg[C_U_LIMIT]
+    return min(max(u, -lim), lim)
+
+
 @numba.njit(cache=True)
 def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
     """One sample: measured position x [m] in, valve command [V] out."""

@@ -141,7 +141,12 @@ class DriverNode(LifecycleNode):
         self.last = (0.0, 0.0, 0.0)  # position, p1, p2 of the last sample
         self.sequence = 0
         self.applied_sequence = 0  # the sample the last command sent to the board answers
-        self.stats = dict(samples=0, timeouts=0, disconnects=0, limit_hits=0)
+        # external: the last command's hold voltage, sent to the board once
+        # command_hold_after samples have gone unanswered (ValveCommand.hold_voltage)
+        self.hold_after = 0 if self.controller is not None else p['command_hold_after']
+        self.hold = None
+        self.hold_sent = False
+        self.stats = dict(samples=0, timeouts=0, disconnects=0, limit_hits=0, held_samples=0)
         self.window = (time.monotonic(), 0)
         self.state_name = 'unconfigured'
         self.active = False  # forwarding commands to the valve (the board safe otherwise)
@@ -521,7 +526,27 @@ class DriverNode(LifecycleNode):
                 self.get_logger().error(f'hosted controller: FAULT ({latched})')
             self.hosted_sample(seq, stamp, s, x, p1, p2, safe, answered)
             return
+        if self.hold_after and self.hold is not None and not safe:
+            self.hold_if_unanswered(seq)
         self.publish_sample(stamp.to_msg(), seq, self.encoder.counts(s.encoder), p1, p2)
+
+    def hold_if_unanswered(self, seq):
+        """The answers stopped coming (the controller stalled): from this sample on the
+        board holds the last command's hold voltage instead of its one answer."""
+        with self.write_lock:  # a command arriving now wins: checked under its lock
+            if seq - self.applied_sequence < self.hold_after or self.hold is None:
+                return
+            self.stats['held_samples'] += 1
+            if self.hold_sent:
+                return
+            # not a command: it must not feed the supervisor's command watchdog, which
+            # puts the valve safe when the controller stays silent (command_timeout)
+            u, _ = self.dac.clamp(self.hold)
+            try:
+                self.board.command(self.dac.counts(u), 0)
+                self.hold_sent = True
+            except ConnectionError:
+                pass  # the I/O loop notices and reconnects
 
     def publish_live(self, stamp_ns, seq, counts, p1, p2):
         """Hosted: one sample on the live topics (pam_common.hosting.HostedOutlet)."""
@@ -598,7 +623,10 @@ class DriverNode(LifecycleNode):
                 self.board.command(
                     self.dac.counts(u), counter if seq == msg.answered_sequence else 0
                 )
-            self.applied_sequence = msg.answered_sequence
+                self.applied_sequence = msg.answered_sequence
+                hold = msg.hold_voltage if msg.has_hold_voltage else None
+                self.hold = hold if hold is not None and math.isfinite(hold) else None
+                self.hold_sent = False
         except ConnectionError:
             pass  # the I/O loop notices and reconnects
 

@@ -41,6 +41,17 @@ DRIVER_SCHEMA = Schema(
             10.0,
         ),
         Param(
+            'command_hold_after',
+            int,
+            3,
+            'samples',
+            'external: once this many samples have gone without a newer answer (a stalled '
+            'controller), the board takes the last command\'s hold voltage '
+            '(ValveCommand.hold_voltage) until the next command; 0: the last command holds',
+            0,
+            100000,
+        ),
+        Param(
             'board_fault_time',
             float,
             0.2,

@@ -25,20 +25,20 @@ def host_node(host: str) -> str:
 
 def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> list:
     """sim_node, or the board emulator and driver_node; the processes to watch."""
-    hosted = []
+    host_args = [w for item in getattr(args, 'host_param', ()) for w in ('-p', item)]
     if args.hosted:
-        hosted = ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
-        hosted += controller_file_args(args, 'controller_config')
+        host_args += ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
+        host_args += controller_file_args(args, 'controller_config')
     if host == 'sim':
         sim = [executable('pam_sim', 'sim_node'), '--ros-args', '-p', f'rate:={args.rate}']
-        sim += ['-p', f'clock_mode:={args.clock}', *hosted]
+        sim += ['-p', f'clock_mode:={args.clock}', *host_args]
         return [graph.start('sim', sim)]
     if args.clock != 'realtime':
         raise ValueError('the rig path (driver_node and a board) runs on the wall clock only')
     link = logdir / 'board'
     board = graph.start('board', board_emulator(link, args.rate, '--seed', str(args.seed + 1)))
     wait_for_log(graph, 'board', 'loop thread', board, 60)
-    driver = graph.start('driver', driver_node(link, args.rate, *hosted))
+    driver = graph.start('driver', driver_node(link, args.rate, *host_args))
     return [board, driver]
 
 

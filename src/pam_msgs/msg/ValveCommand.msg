@@ -22,3 +22,12 @@ uint64 answered_sequence
 # The valve takes commands from one source, the first to claim it (or the
 # one its command_source parameter names); others are refused and counted.
 string source
+
+# What to hold when the answers stop coming (has_hold_voltage true): the
+# executor applies hold_voltage for the periods after its
+# command_hold_after-th sample without a newer answer (a stalled controller),
+# until the next command. controller_node fills it with the law's feed-forward
+# and integral, without the parts that answer the error of that one sample.
+# false (open-loop tools, older senders): the last command is held, as a valve does.
+bool has_hold_voltage
+float64 hold_voltage

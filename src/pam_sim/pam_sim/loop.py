@@ -20,8 +20,15 @@ from .plant import Plant
 
 
 class SimLoop:
-    def __init__(self, plant: Plant, period_ns: int, controller=None):
+    def __init__(self, plant: Plant, period_ns: int, controller=None, hold_after: int = 0):
         self.plant = plant
+        # an external command's hold voltage replaces it once this many samples have
+        # gone unanswered since the one it answers (0: the last command holds, as a
+        # valve does); ValveCommand.hold_voltage
+        self.hold_after = int(hold_after)
+        self.hold = None  # [V] the last command's hold voltage, or None
+        self.answered = 0  # the sample the last command answers
+        self.held_periods = 0  # periods stepped on the hold voltage
         self.period_ns = int(period_ns)
         self.controller = controller  # a pam_common.hosting.HostedController, or None
         self.sequence = 0  # of the last sample
@@ -44,17 +51,37 @@ class SimLoop:
         self.command = self.period_command = 0.0
         self.command_late = 0.0
 
-    def take_command(self, u: float, late: float = 0.0) -> None:
+    def take_command(
+        self, u: float, late: float = 0.0, hold: float | None = None, answered: int = 0
+    ) -> None:
         """A command from outside the loop (external), in force from ``late`` periods
         into the current period: 0 (lockstep) the whole period, 1 or more (it came
-        after the period's end) from the next."""
+        after the period's end) from the next. ``hold``: what to hold instead once
+        ``hold_after`` samples after ``answered`` (the sample it answers) have had no
+        newer answer."""
         self.command = u
         self.command_late = min(max(late, 0.0), 1.0)
+        self.hold = hold
+        self.answered = int(answered)
+
+    def holding(self) -> bool:
+        """True when the period after the last sample is stepped on the hold voltage."""
+        return (
+            self.controller is None
+            and self.hold is not None
+            and self.hold_after > 0
+            and self.sequence - self.answered >= self.hold_after
+        )
 
     def sample(self, stamp_ns: int) -> float | None:
         """Compute the sample stamped ``stamp_ns``; returns the hosted controller's
         command (None without one, or for a stale sample)."""
-        if self.sequence > 0:
+        if self.sequence > 0 and self.holding():
+            # the answers stopped coming: the hold voltage, not an answer to one old error
+            self.command, self.command_late = self.hold, 0.0
+            self.held_periods += 1
+            self.plant.step(self.command)
+        elif self.sequence > 0:
             # the model clamps and counts bad commands
             if self.command_late > 0.0:
                 self.plant.step_late(self.period_command, self.command, self.command_late)

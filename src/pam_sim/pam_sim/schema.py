@@ -33,6 +33,17 @@ NODE_PARAMS = (
         choices=('lockstep', 'realtime'),
     ),
     Param(
+        'command_hold_after',
+        int,
+        3,
+        'samples',
+        'external: once this many samples have gone without a newer answer, the valve '
+        'takes the last command\'s hold voltage (ValveCommand.hold_voltage: the law\'s '
+        'feed-forward and integral) instead of that one answer; 0: the last command holds',
+        0,
+        100000,
+    ),
+    Param(
         'lockstep_timeout',
         float,
         0.5,

@@ -93,7 +93,9 @@ class SimNode(Node):
             self.controller, self.block, self.live_every = hosting.start_hosted(
                 self, self.rate, p, self.frame_id
             )
-        self.sim = SimLoop(plant, self.period_ns, self.controller)
+        self.sim = SimLoop(
+            plant, self.period_ns, self.controller, 0 if self.hosted else p['command_hold_after']
+        )
         self.plant = plant
         self.pacer = LockstepPacer(
             p['lockstep_timeout'], p['lockstep_max_lead'], p['recorder_timeout']
@@ -285,7 +287,10 @@ class SimNode(Node):
             # until then); lockstep: from the sample on (the answer within the sample)
             start = self.period_start_wall
             late = 0.0 if start is None else (time.monotonic() - start) / self.period
-            self.sim.take_command(u, late)
+            hold = msg.hold_voltage if msg.has_hold_voltage else None
+            if hold is not None and not math.isfinite(hold):
+                hold = None  # (the plant clamps a finite one, as it does the command)
+            self.sim.take_command(u, late, hold, msg.answered_sequence)
             self.applied_sequence = msg.answered_sequence
             self.stats['commands'] += 1
         seq, sent = self.sent_at[msg.answered_sequence % len(self.sent_at)]
@@ -496,6 +501,8 @@ class SimNode(Node):
         values.update({f'refused_{k}': n for k, n in self.arbiter.refused.items()})
         values['valve_owner'] = self.arbiter.owner or ''
         values['clamped_commands'] = self.plant.clamped_commands
+        if not self.hosted:
+            values['held_periods'] = self.sim.held_periods  # on the hold voltage
         now = time.monotonic()
         t0, n0 = self.window_start
         self.window_start = (now, self.stats['samples'])

@@ -116,6 +116,14 @@ def main(argv=None):
         help='the controller file for every variant (default: the one installed for the '
         'rate and the loop, e.g. controller_1000hz_external.yaml over the topics in real time)',
     )
+    ap.add_argument(
+        '--host-param',
+        action='append',
+        default=[],
+        metavar='NAME:=VALUE',
+        help='a parameter of the host (sim_node, or driver_node), repeatable: another plant '
+        '(plant.mass:=2.5), command_hold_after:=0, ...',
+    )
     ap.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
     ap.add_argument('--seed', type=int, default=0, help='seed of the first run')
     ap.add_argument(
@@ -125,6 +133,9 @@ def main(argv=None):
         help='results folder (default results/positioning/<time>)',
     )
     args = ap.parse_args(argv)
+    for item in args.host_param:
+        if ':=' not in item or item.startswith(':='):
+            ap.error(f'--host-param {item!r}: accepted NAME:=VALUE (e.g. plant.mass:=2.5)')
     if args.full:
         args.targets, args.runs = PAPER_TARGETS, 20
     elif args.targets:

@@ -29,7 +29,11 @@ P_DIST_W = 6  # sinusoid: angular frequency [rad per sample]
 P_STALL_T0 = 7  # sample the host's first stall starts at (stalls: the valve holds its command)
 P_STALL_LEN = 8  # stall length [samples]; 0: no stall
 P_STALL_EVERY = 9  # a stall again every this many samples; 0: once
-N_PROBE = 10
+# samples into a stall after which the valve takes the last applied command's hold
+# voltage (core.hold_voltage, as sim_node and driver_node do: command_hold_after)
+P_STALL_HOLD_AFTER = 10
+N_PROBE = 11
+STALL_HOLD_AFTER = 3  # the executors' default
 DISTURBANCES = {'none': 0, 'step': 1, 'pulse': 2, 'sine': 3}
 
 
@@ -124,7 +128,11 @@ def closed_loop(
         delay, late_steps = delay + 1, 0
     scale = probe[P_GAIN_SCALE]
     held = np.zeros(delay + 1)  # the commands of the last delay samples
+    held_hold = np.zeros(delay + 1)  # and their hold voltages
     u_applied = 0.0  # the command the valve holds from the last period
+    hold_applied = 0.0  # its hold voltage
+    hold_after = int(probe[P_STALL_HOLD_AFTER])
+    stalled_for = 0  # samples into the current stall
     n_ops = ops.shape[0]
     keep = x_out.shape[0] > 0
     for k in range(n_samples):
@@ -141,16 +149,29 @@ def closed_loop(
         st[plant_model.S_F_EXT] = _disturbance(probe, k)
         x_meas = plant_model.encoder_counts(p, st) * res
         u = core.step(cfg, cs, x_meas, s_x, s_u, d_x, d_p, cpv_p, cpv_u)
+        hold = core.hold_voltage(cfg, cs, cpv_p, cpv_u)
         if scale != 1.0:
             # the loop gain raised: the feedback part of the command scaled
             lim = cfg[core.C_U_LIMIT]
             u = min(max(cs[core.K_U_FF] + scale * (u - cs[core.K_U_FF]), -lim), lim)
+            hold = min(max(cs[core.K_U_FF] + scale * (hold - cs[core.K_U_FF]), -lim), lim)
         if delay > 0:
             # extra samples of command delay: apply what was computed delay samples ago
             held[k % (delay + 1)] = u
+            held_hold[k % (delay + 1)] = hold
             u = held[(k + 1) % (delay + 1)] if k >= delay else 0.0
+            hold = held_hold[(k + 1) % (delay + 1)] if k >= delay else 0.0
         if _stalled(probe, k):
-            u = u_applied  # the valve holds what it had before the stall
+            # the valve holds what it had before the stall, and after hold_after
+            # samples without an answer that command's hold voltage
+            stalled_for += 1
+            if hold_after > 0 and stalled_for >= hold_after:
+                u = hold_applied
+            else:
+                u = u_applied
+            hold = hold_applied
+        else:
+            stalled_for = 0
         if win_start <= k < win_end:
             e = target - x_meas
             if abs(e) > max_err:
@@ -175,6 +196,7 @@ def closed_loop(
         else:
             plant_model.advance(p, st, rng, u, n_sub)
         u_applied = u
+        hold_applied = hold
     return max_err, 0.5 * (err_max - err_min), target - st[plant_model.S_X], cs[core.K_PHASE]
 
 
@@ -367,17 +389,23 @@ def make_probe(
         try:
             t0, length = float(d.pop('time')), float(d.pop('duration'))
             every = float(d.pop('every', 0.0))
+            hold_after = int(d.pop('hold_after', STALL_HOLD_AFTER))
         except KeyError as exc:
             raise ValueError(f'stalls need {exc.args[0]!r} [s]') from None
         if d:
-            raise ValueError(f'unknown stall keys {sorted(d)}; accepted: time, duration, every')
+            raise ValueError(
+                f'unknown stall keys {sorted(d)}; accepted: time, duration, every, hold_after'
+            )
         if not all(np.isfinite(v) and v >= 0.0 for v in (t0, length, every)):
             raise ValueError(f'stall time, duration and every must be >= 0 s: {stalls!r}')
+        if hold_after < 0:
+            raise ValueError(f'stall hold_after {hold_after} must be >= 0 samples (0: never)')
         if every and every <= length:
             raise ValueError(f'stalls every {every:g} s must be longer than one, {length:g} s')
         probe[P_STALL_T0] = round(t0 / period)
         probe[P_STALL_LEN] = round(length / period)
         probe[P_STALL_EVERY] = round(every / period)
+        probe[P_STALL_HOLD_AFTER] = hold_after
     return probe
 
 
