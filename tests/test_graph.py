@@ -397,15 +397,13 @@ def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node
     assert 'answers later' in processes.output('controller')
 
 
-def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ros_node):
-    """Real time: controller_node stopped (SIGSTOP) for 60 ms while it holds a
-    target: from the third unanswered sample sim_node steps the valve on the last
-    command's hold voltage (held_periods in its diagnostics) and the loop goes on in
-    FOLLOWING near the target. The timeouts are 1 s as in the stalled-host test
-    below (the stimulus is this process's sleep)."""
-    import signal
-
-    processes.start(
+def settled_realtime_graph(processes, ros_node, diagnostics_of):
+    """sim_node in real time and controller_node (encoder_fault_time and
+    command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
+    which on a loaded CI machine once overslept 60 ms by 250 ms), holding 0.3 mm
+    within 5 um for 0.2 s of samples. Returns (sim, controller, states,
+    the diagnostics of ``diagnostics_of``)."""
+    sim = processes.start(
         'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
     )
     ctl = processes.start(
@@ -420,9 +418,13 @@ def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ro
             'command_ack_timeout:=1.0',
         ),
     )
-    sim_diag = collect_diagnostics(ros_node, 'pam_sim: plant')
+    diag = collect_diagnostics(ros_node, diagnostics_of)
     states, pub = controller_probe(ros_node, 'the loop')
     pub.publish(PositionTarget(position=0.3e-3))
+    # held, not passing: 0.2 s of samples within 5 um. One state within 2 um was
+    # once the first overshoot's zero crossing, 70 ms after the switch: a stall
+    # then held a transient command (0.36 V, the hold needs 0.14 V) for 60 ms and
+    # the mover left by 107 um (FAULT), which is not the stall under test
     spin_until(
         ros_node,
         lambda: (
@@ -431,11 +433,23 @@ def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ro
                 s.phase == ControllerState.PHASE_FOLLOWING and abs(s.error) < 5e-6
                 for s in states[-200:]
             )
-            and 'held_periods' in sim_diag
+            and diag
         ),
         30,
         'the settled target',
     )
+    return sim, ctl, states, diag
+
+
+def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ros_node):
+    """Real time: controller_node stopped (SIGSTOP) for 60 ms while it holds a
+    target: from the third unanswered sample sim_node steps the valve on the last
+    command's hold voltage (held_periods in its diagnostics) and the loop goes on in
+    FOLLOWING near the target. The timeouts are 1 s as in the stalled-host test
+    below (the stimulus is this process's sleep)."""
+    import signal
+
+    _, ctl, states, sim_diag = settled_realtime_graph(processes, ros_node, 'pam_sim: plant')
     held_before = int(sim_diag['held_periods'])
     os.killpg(ctl.pid, signal.SIGSTOP)
     try:
@@ -469,40 +483,7 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     own elsewhere) before the stimulus."""
     import signal
 
-    sim = processes.start(
-        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
-    )
-    processes.start(
-        'controller',
-        ros2run(
-            'pam_controller',
-            'controller_node',
-            '--ros-args',
-            '-p',
-            'encoder_fault_time:=1.0',
-            '-p',
-            'command_ack_timeout:=1.0',
-        ),
-    )
-    diag = collect_diagnostics(ros_node, 'pam_controller: loop')
-    states, pub = controller_probe(ros_node, 'the loop')
-    pub.publish(PositionTarget(position=0.3e-3))
-    # held, not passing: 0.2 s of samples within 5 um. One state within 2 um was
-    # once the first overshoot's zero crossing, 70 ms after the switch: the stall
-    # then held a transient command (0.36 V, the hold needs 0.14 V) for 60 ms and
-    # the mover left by 107 um (FAULT), which is not the stall under test
-    spin_until(
-        ros_node,
-        lambda: (
-            len(states) > 200
-            and all(
-                s.phase == ControllerState.PHASE_FOLLOWING and abs(s.error) < 5e-6
-                for s in states[-200:]
-            )
-        ),
-        30,
-        'the settled target',
-    )
+    sim, _, states, diag = settled_realtime_graph(processes, ros_node, 'pam_controller: loop')
 
     def stall(seconds) -> float:
         """Stop the sim's process for about ``seconds``; the time it actually stood still."""

@@ -231,6 +231,27 @@ def test_amplitude_slope_is_independent_of_position(params):
     assert max(slopes) < 1.15 * min(slopes), slopes
 
 
+def library_positions(params, config, rate, target, x0, n, step, **probe):
+    """The offline batch's measured positions of one run (seed 5) from rest at x0,
+    stepping to target at sample ``step``, every sample; ``probe``: extra_delay,
+    stalls (pam_experiments.offline.closed_loop.run_positioning)."""
+    from pam_experiments.offline.closed_loop import run_positioning
+
+    return run_positioning(
+        params,
+        config,
+        np.array([target]),
+        np.array([5]),
+        sample_rate=rate,
+        duration=n / rate,
+        step_time=step / rate,
+        window=(1.0, n / rate),
+        start_position=x0,
+        trace_decimate=1,
+        **probe,
+    ).traces[0, :, 1]
+
+
 @pytest.mark.parametrize('late', [0.0, 0.25, 0.6])
 def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params, late):
     """sim_node in real time applies an external controller's answer from the
@@ -239,27 +260,13 @@ def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params
     offline kernel's fractional answer delay, sample for sample."""
     from pam_controller.config import default_config_file, load_config
     from pam_controller.controller import Controller
-    from pam_experiments.offline.closed_loop import run_positioning
     from pam_sim.loop import SimLoop
 
     rate, target, x0, n, step = 1000.0, 0.3e-3, 1.0e-6, 1500, 200
     config = load_config(default_config_file(rate))
 
     def library(delay):
-        """The offline batch's measured positions of the same run, every sample."""
-        return run_positioning(
-            params,
-            config,
-            np.array([target]),
-            np.array([5]),
-            sample_rate=rate,
-            duration=n / rate,
-            step_time=step / rate,
-            window=(1.0, n / rate),
-            start_position=x0,
-            trace_decimate=1,
-            extra_delay=delay,
-        ).traces[0, :, 1]
+        return library_positions(params, config, rate, target, x0, n, step, extra_delay=delay)
 
     sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000)
     law = Controller(config, 1.0 / rate)
@@ -285,7 +292,6 @@ def test_a_stalled_controller_is_held_on_its_hold_voltage_as_the_library_does(pa
     physics sample for sample, and not the last command's."""
     from pam_controller.config import default_config_file, load_config
     from pam_controller.controller import Controller
-    from pam_experiments.offline.closed_loop import run_positioning
     from pam_sim.loop import SimLoop
 
     rate, target, x0, n, step = 1000.0, 0.3e-3, 1.0e-6, 2200, 200
@@ -293,19 +299,8 @@ def test_a_stalled_controller_is_held_on_its_hold_voltage_as_the_library_does(pa
     config = load_config(default_config_file(rate))
 
     def library(hold_after):
-        return run_positioning(
-            params,
-            config,
-            np.array([target]),
-            np.array([5]),
-            sample_rate=rate,
-            duration=n / rate,
-            step_time=step / rate,
-            window=(1.0, n / rate),
-            start_position=x0,
-            trace_decimate=1,
-            stalls=dict(time=stall_at / rate, duration=stall / rate, hold_after=hold_after),
-        ).traces[0, :, 1]
+        stalls = dict(time=stall_at / rate, duration=stall / rate, hold_after=hold_after)
+        return library_positions(params, config, rate, target, x0, n, step, stalls=stalls)
 
     sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000, hold_after=3)
     law = Controller(config, 1.0 / rate)
