@@ -69,8 +69,11 @@ class Graph:
         )
         self.executor = rclpy.executors.SingleThreadedExecutor()
         self.executor.add_node(self.node)
-        self.state = None
+        self.state = None  # the followed controller's newest state
         self.states = 0
+        # whose states pam follows (ControllerState.source): the controller that owns
+        # the valve when several publish; until chosen, any
+        self.followed = None
         self.owner = None
         self.warned_many = False  # told that more than one controller publishes states
         # best effort: a slow terminal never throttles the controller's publisher
@@ -80,6 +83,8 @@ class Graph:
         self.node.create_subscription(String, topics.VALVE_OWNER, self._on_owner, LATCHED_QOS)
 
     def _on_state(self, msg):
+        if self.followed is not None and msg.source and msg.source != self.followed:
+            return  # another controller's: mixed in, its counters would mislead
         self.state = msg
         self.states += 1
 
@@ -122,8 +127,27 @@ class Graph:
             'sim_node/driver_node with controller:=hosted, running in this ROS_DOMAIN_ID?)',
             waiting='the controller',
         )
+        from pam_common.arbiter import HOSTED_OWNER_SUFFIX
+
+        # follow the controller the valve takes commands from (its latched owner; a
+        # hosting executor names itself '<node> (hosted)'): another's commands do not
+        # act. The owner and the hosting node's publisher may be discovered a moment
+        # after a controller_node beside them
+        try:
+            self.spin_until(lambda: self.owner is not None, min(self.wait, 3.0), 'owner')
+            owner = self.owner.removesuffix(HOSTED_OWNER_SUFFIX)
+            self.spin_until(
+                lambda: owner in self._controller_names(), min(self.wait, 3.0), 'owner'
+            )
+        except NoGraph:
+            owner = None  # none latched yet (an inactive driver), or not a controller
         names = self._controller_names()
         self.warn_if_many(names)
+        if owner in names:
+            names = [owner] + [n for n in names if n != owner]
+        if self.followed != names[0]:
+            self.followed, self.state = names[0], None
+            self.spin_until(lambda: self.state is not None, self.wait, f'state of {names[0]}')
         return names[0]
 
     def warn_if_many(self, names: list[str] | None = None) -> None:
@@ -135,9 +159,9 @@ class Graph:
             topic = '/' + self.topics.CONTROLLER_STATE.lstrip('/')
             print(
                 f'pam: {len(names)} controllers publish {topic} '
-                f'({", ".join(names)}); every one takes /pam/target and their states mix '
-                'in what pam shows: stop all but one (a sim_node or driver_node with '
-                'controller:=hosted runs its own)',
+                f'({", ".join(names)}); every one takes /pam/target, and pam shows the '
+                "states of the valve's owner only: stop all but one (a sim_node or "
+                'driver_node with controller:=hosted runs its own)',
                 file=sys.stderr,
             )
 

@@ -53,6 +53,7 @@ class ControllerInterface:
         self.inbox = collections.deque()
         self.attention = None  # hosted: the host's compiled loop wants to know (set_attention)
         self.pub_state = node.create_publisher(ControllerState, topics.CONTROLLER_STATE, PAM_QOS)
+        self.source = node.get_fully_qualified_name()  # ControllerState.source
         # deep: a client may send stamped targets ahead (a stream, a schedule), and
         # a burst beyond the depth would drop the oldest unread ones
         node.create_subscription(PositionTarget, topics.TARGET, self.on_target, TARGET_QOS_DEEP)
@@ -334,6 +335,7 @@ class ControllerInterface:
             stale_samples=st['stale_samples'],
             rejected_targets=st['rejected_targets'],
             message=self.loop.message,
+            source=self.source,
         )
         s.header = header
         self.pub_state.publish(s)

@@ -37,3 +37,7 @@ uint64 rejected_targets
 
 # Reason of the last fault or rejection; empty when none.
 string message
+
+# The publishing node's fully qualified name (controller_node, or the sim_node /
+# driver_node hosting the controller): a client tells two controllers' states apart.
+string source
