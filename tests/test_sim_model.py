@@ -252,6 +252,21 @@ def library_positions(params, config, rate, target, x0, n, step, **probe):
     ).traces[0, :, 1]
 
 
+def sim_positions(sim, law, params, x0, target, n, step, answer):
+    """The measured positions of a SimLoop run, every sample, with ``law`` (a
+    Controller) stepping each and ``answer(k, u)`` handing its command to the sim."""
+    law.set_target(x0)
+    measured = []
+    for k in range(n):
+        if k == step:
+            law.set_target(target)
+        sim.sample(k * 1_000_000)
+        x = sim.counts * params.encoder_resolution
+        measured.append(x)
+        answer(k, law.step(x))
+    return np.array(measured)
+
+
 @pytest.mark.parametrize('late', [0.0, 0.25, 0.6])
 def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params, late):
     """sim_node in real time applies an external controller's answer from the
@@ -270,17 +285,13 @@ def test_an_external_command_acts_from_when_it_came_as_the_librarys_delay(params
 
     sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000)
     law = Controller(config, 1.0 / rate)
-    law.set_target(x0)
-    measured = []
-    for k in range(n):
-        if k == step:
-            law.set_target(target)
-        sim.sample(k * 1_000_000)
-        x = sim.counts * params.encoder_resolution
-        measured.append(x)
-        sim.take_command(law.step(x), late)
+
+    def answer(k, u):
+        sim.take_command(u, late)
+
+    measured = sim_positions(sim, law, params, x0, target, n, step, answer)
     offline = library(late)
-    assert np.array_equal(np.array(measured), offline)
+    assert np.array_equal(measured, offline)
     if late:  # and it is not the answer within the sample
         assert not np.array_equal(library(0.0), offline)
 
@@ -304,19 +315,14 @@ def test_a_stalled_controller_is_held_on_its_hold_voltage_as_the_library_does(pa
 
     sim = SimLoop(Plant(params, 1.0 / rate, seed=5, position=x0), 1_000_000, hold_after=3)
     law = Controller(config, 1.0 / rate)
-    law.set_target(x0)
-    measured = []
-    for k in range(n):
-        if k == step:
-            law.set_target(target)
-        sim.sample(k * 1_000_000)
-        x = sim.counts * params.encoder_resolution
-        measured.append(x)
-        u = law.step(x)  # a stalled controller answers late: none reaches the valve
+
+    def answer(k, u):  # a stalled controller answers late: none reaches the valve
         if not stall_at <= k < stall_at + stall:
             sim.take_command(u, 0.0, law.hold_voltage(), sim.sequence)
+
+    measured = sim_positions(sim, law, params, x0, target, n, step, answer)
     assert sim.held_periods == stall - 2
-    assert np.array_equal(np.array(measured), library(3))
+    assert np.array_equal(measured, library(3))
     assert not np.array_equal(library(0), library(3))
 
 
