@@ -50,6 +50,7 @@ class SimLoop:
         self.plant.reset(position=position, seed=None if seed < 0 else int(seed))
         self.command = self.period_command = 0.0
         self.command_late = 0.0
+        self.hold = None  # the hold of a command to the mover before the reset
 
     def take_command(
         self, u: float, late: float = 0.0, hold: float | None = None, answered: int = 0
