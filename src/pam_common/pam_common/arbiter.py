@@ -18,6 +18,13 @@ REFUSALS = ('foreign', 'stale', 'unknown', 'hosted')
 HOSTED_OWNER_SUFFIX = ' (hosted)'
 
 
+def holds_on_hold_voltage(sample: int, answered: int, hold_after: int) -> bool:
+    """The executors' rule for ValveCommand.hold_voltage (sim_node, driver_node):
+    the period after ``sample`` takes the last command's hold voltage once
+    ``hold_after`` samples (> 0) since the one it answers have had no newer answer."""
+    return hold_after > 0 and sample - answered >= hold_after
+
+
 def hosted_owner(executor_name: str) -> str:
     """What an executor that hosts its controller latches on /pam/valve_owner from
     its start: no command from the topic is taken."""

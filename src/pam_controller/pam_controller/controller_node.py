@@ -215,8 +215,8 @@ class ControllerNode(Node):
 
     def publish_diagnostics(self):
         extra = {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner}
-        if self.source_rate.measured_ns:
-            extra['source_rate_hz'] = f'{1e9 / self.source_rate.measured_ns:.1f}'
+        if self.source_rate.measured_rate:
+            extra['source_rate_hz'] = f'{self.source_rate.measured_rate:.1f}'
         delay = self.answer_delay.summary()
         if delay is not None:
             self.delay_warning = ''

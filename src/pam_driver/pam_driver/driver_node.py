@@ -35,7 +35,7 @@ from std_msgs.msg import Bool, Header, String
 from std_srvs.srv import Trigger
 
 from pam_common import hosting, topics
-from pam_common.arbiter import CommandArbiter, hosted_owner
+from pam_common.arbiter import CommandArbiter, holds_on_hold_voltage, hosted_owner
 from pam_common.blocks import N_PARTS, SampleRing
 from pam_common.messages import encoder_sample, fluid_pressure
 from pam_common.node import (
@@ -534,7 +534,9 @@ class DriverNode(LifecycleNode):
         """The answers stopped coming (the controller stalled): from this sample on the
         board holds the last command's hold voltage instead of its one answer."""
         with self.write_lock:  # a command arriving now wins: checked under its lock
-            if seq - self.applied_sequence < self.hold_after or self.hold is None:
+            if self.hold is None or not holds_on_hold_voltage(
+                seq, self.applied_sequence, self.hold_after
+            ):
                 return
             self.stats['held_samples'] += 1
             if self.hold_sent:

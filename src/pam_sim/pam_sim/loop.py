@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import math
 
+from pam_common.arbiter import holds_on_hold_voltage
+
 from .params import ParameterError
 from .plant import Plant
 
@@ -70,8 +72,7 @@ class SimLoop:
         return (
             self.controller is None
             and self.hold is not None
-            and self.hold_after > 0
-            and self.sequence - self.answered >= self.hold_after
+            and holds_on_hold_voltage(self.sequence, self.answered, self.hold_after)
         )
 
     def sample(self, stamp_ns: int) -> float | None:
