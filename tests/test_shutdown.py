@@ -64,3 +64,34 @@ def test_a_node_leaves_no_dds_participant_behind_after_sigterm(module, args, ros
         f'{module} keeps a DDS participant past its clean-up (threads '
         f'{report["dds_threads"]}): Fast DDS would delete it at exit, where it can deadlock'
     )
+
+
+def test_a_signal_between_two_hand_spun_turns_is_the_shutdown_not_an_rcl_error(domain_id):
+    """pam and the runners spin by hand (spin_once in a wait loop). A SIGTERM that
+    lands between the helper's check and the turn leaves rclpy's executor to create
+    its wait timer on a dead context: an RCLError ("the given context is not
+    valid") that pam printed as a traceback instead of exiting 143."""
+    import rclpy
+
+    from pam_common.node import spin_once
+
+    rclpy.init(domain_id=domain_id)
+    node = rclpy.create_node('spin_once_race')
+    executor = rclpy.executors.SingleThreadedExecutor()
+    executor.add_node(node)
+    turn = executor.spin_once
+
+    def signal_lands_first(timeout_sec):
+        rclpy.shutdown()  # what rclpy's SIGTERM handler does
+        turn(timeout_sec=timeout_sec)
+
+    try:
+        spin_once(executor, 0.01)  # a live context: one ordinary turn
+        executor.spin_once = signal_lands_first
+        with pytest.raises(rclpy.executors.ExternalShutdownException):
+            spin_once(executor, 0.01)
+        with pytest.raises(rclpy.executors.ExternalShutdownException):
+            spin_once(node, 0.01)  # a node (rclpy.spin_once) after the shutdown
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()

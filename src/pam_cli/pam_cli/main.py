@@ -97,6 +97,12 @@ class Graph:
         release(self.node, self.executor)  # its action clients too (pam_common.node.release)
         self.rclpy.try_shutdown()
 
+    def spin_once(self, timeout_sec: float):
+        """One executor turn; ExternalShutdownException once SIGTERM took the context."""
+        from pam_common.node import spin_once
+
+        spin_once(self.executor, timeout_sec)
+
     def spin_until(self, predicate, timeout: float, what: str, waiting: str = ''):
         """Spin until ``predicate``; NoGraph after ``timeout``. ``waiting``: said on
         stderr once the wait passes 3 s (discovery alone takes 1-2 s here; a terminal
@@ -110,12 +116,12 @@ class Graph:
             if waiting and now - start > 3.0:
                 print(f'pam: waiting for {waiting} (up to {timeout:g} s, --wait)', file=sys.stderr)
                 waiting = ''
-            self.executor.spin_once(timeout_sec=0.02)
+            self.spin_once(0.02)
 
     def spin_for(self, seconds: float):
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=min(0.02, max(0.0, deadline - time.monotonic())))
+            self.spin_once(min(0.02, max(0.0, deadline - time.monotonic())))
 
     def controller(self) -> str:
         """The fully qualified name of the node that publishes the controller's state
@@ -241,7 +247,7 @@ def watch(g: Graph, seconds: float, target: float) -> int:
     next_print = time.monotonic()
     seen = g.states
     while time.monotonic() < end:
-        g.executor.spin_once(timeout_sec=0.02)
+        g.spin_once(0.02)
         if g.states != seen:
             seen = g.states
             tail.append((time.monotonic(), g.state.error))

@@ -284,6 +284,27 @@ def run_node(
     return 0
 
 
+def spin_once(spinner, timeout_sec: float) -> None:
+    """One turn of ``spinner`` (an executor, or a node for rclpy.spin_once) that
+    ends in ExternalShutdownException, as rclpy.spin does, when SIGINT/SIGTERM has
+    taken the context down: between two turns, or during one (the next turn then
+    fails to create its wait timer with an RCLError, "the given context is not
+    valid", which is the shutdown, not an error; rclcpp#1066 is the same race)."""
+    if not rclpy.ok():
+        raise rclpy.executors.ExternalShutdownException()
+    try:
+        if isinstance(spinner, rclpy.executors.Executor):
+            spinner.spin_once(timeout_sec=timeout_sec)
+        else:
+            rclpy.spin_once(spinner, timeout_sec=timeout_sec)
+    except rclpy.executors.ExternalShutdownException:
+        raise
+    except Exception:
+        if rclpy.ok():
+            raise
+        raise rclpy.executors.ExternalShutdownException() from None
+
+
 def release(node, executor=None) -> None:
     """Destroy the node and everything of it, so that its DDS participant goes now.
 

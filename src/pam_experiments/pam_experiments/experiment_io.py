@@ -21,7 +21,7 @@ from rclpy.parameter import parameter_value_to_python
 from std_msgs.msg import String
 
 from pam_common import topics
-from pam_common.node import EVENTS_QOS, LATCHED_QOS, release
+from pam_common.node import EVENTS_QOS, LATCHED_QOS, release, spin_once
 
 
 class ExperimentRecord:
@@ -53,7 +53,7 @@ class ExperimentRecord:
         ):
             if time.monotonic() > deadline:
                 return False
-            rclpy.spin_once(self.node, timeout_sec=0.05)
+            spin_once(self.node, 0.05)
         return True
 
     def wait_for_recorders(self, timeout: float) -> bool:
@@ -62,7 +62,7 @@ class ExperimentRecord:
         while sum(n >= self.published for n in self.recorded.values()) < self.min_recorders:
             if time.monotonic() > deadline:
                 return False
-            rclpy.spin_once(self.node, timeout_sec=0.05)
+            spin_once(self.node, 0.05)
         return True
 
     def handshake(self):

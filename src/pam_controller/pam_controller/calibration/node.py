@@ -35,7 +35,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import FluidPressure
 
 from pam_common import realtime, topics
-from pam_common.node import PAM_QOS, declare, release, ros_init
+from pam_common.node import PAM_QOS, declare, release, ros_init, spin_once
 from pam_common.sample_path import TopicReader, share_interpreter_quickly
 from pam_common.schema import Param, Schema, SchemaError
 from pam_common.stamps import ns_of
@@ -514,8 +514,11 @@ def run(argv):
         print(f'calibrate: measured again after a late answer: {line}')
     # let the last pressure samples arrive before joining them
     end = time.monotonic() + 0.5
-    while rclpy.ok() and time.monotonic() < end:
-        rclpy.spin_once(node, timeout_sec=0.05)
+    try:
+        while time.monotonic() < end:
+            spin_once(node, 0.05)
+    except rclpy.executors.ExternalShutdownException:
+        pass  # a signal: the samples already in are kept
     with node.p_lock:
         node.keep_pressures = False  # the trials need none
         p1, p2 = node.pressures
@@ -570,7 +573,7 @@ def run(argv):
     try:
         while worker.is_alive():
             if rclpy.ok():
-                executor.spin_once(timeout_sec=0.05)
+                spin_once(executor, 0.05)
             else:
                 worker.join(0.05)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):

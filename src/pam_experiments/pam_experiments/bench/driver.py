@@ -25,6 +25,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 
 from pam_common.graph import Graph, claim_domain, executable, isolated_env
+from pam_common.node import spin_once
 from pam_common.realtime import floor_lines
 from pam_experiments.graph_run import board_emulator, driver_node
 
@@ -105,7 +106,7 @@ def main(argv=None):
     try:
         deadline = time.monotonic() + 60
         while status()['commands'] < 100 or 'pam_driver: board' not in diag:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            spin_once(node, 0.1)
             if time.monotonic() > deadline:
                 sys.exit('bench: the loop did not start within 60 s')
         first = status()  # also resets the board's latency window
@@ -114,7 +115,7 @@ def main(argv=None):
         d0 = dict(diag.get('pam_driver: board', {}))
         end = time.monotonic() + args.seconds
         while time.monotonic() < end:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            spin_once(node, 0.1)
         last = status()
     finally:
         graph.stop()

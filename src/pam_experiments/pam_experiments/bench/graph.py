@@ -26,6 +26,7 @@ from std_srvs.srv import Trigger
 
 from pam_common import topics
 from pam_common.graph import Graph, claim_domain, executable, isolated_env
+from pam_common.node import spin_once
 from pam_common.realtime import floor_lines
 from pam_msgs.msg import PositionTarget
 
@@ -144,7 +145,7 @@ def main(argv=None):
     try:
         deadline = time.monotonic() + 60
         while 'pam_sim: plant' not in last or pub.get_subscription_count() == 0:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            spin_once(node, 0.1)
             if time.monotonic() > deadline:
                 sys.exit('bench_graph: the graph did not come up within 60 s')
         pub.publish(PositionTarget(position=0.5e-3))
@@ -155,11 +156,11 @@ def main(argv=None):
         rclpy.spin_until_future_complete(node, done, timeout_sec=10)
         last.clear()
         while 'pam_sim: plant' not in last:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            spin_once(node, 0.1)
         first = last['pam_sim: plant']
         end = time.monotonic() + args.seconds
         while time.monotonic() < end:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            spin_once(node, 0.1)
         sim = last['pam_sim: plant']
         ctrl = last.get('pam_controller: loop', {})
     finally:

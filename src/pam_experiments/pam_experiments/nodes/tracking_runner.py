@@ -25,14 +25,13 @@ import math
 import sys
 import time
 
-import rclpy
 from rclpy.action import ActionClient
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
 from pam_common import topics
-from pam_common.node import declare
+from pam_common.node import declare, spin_once
 from pam_common.stamps import ns_from_seconds, seconds_of, stamp_of
 from pam_common.topics import FOLLOW_TRAJECTORY
 from pam_controller.config import default_config_file, load_config
@@ -124,7 +123,7 @@ class TrackingRunner(Node):
                     f'{s.message!r})'
                 )
                 raise RuntimeError(f'no {what} within {timeout:g} s{seen}')
-            rclpy.spin_once(self, timeout_sec=0.01)
+            spin_once(self, 0.01)
 
     def wait_sample_time(self, seconds: float, timeout: float):
         until = self.t + seconds
