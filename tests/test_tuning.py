@@ -822,6 +822,32 @@ def test_the_gain_search_lowers_a_detuned_designs_table2_score():
     assert best_values['proposed.kp'] != pytest.approx(base.gains.kp)
 
 
+def test_the_margin_constrained_gain_search_never_picks_a_set_that_fails_a_probe():
+    """--margin: a wide search from the 1 kHz design meets gain sets that beat it
+    but trip with one more sample of delay or the feedback x1.5; none of them may
+    become the search's best (unconstrained, the best is such a set)."""
+    from pam_experiments.cli.gain_search import search
+
+    base = load_config(default_config_file(1000.0), 'proposed')
+    common = dict(
+        generations=3,
+        population=4,
+        runs=1,
+        sigma=1.0,
+        extra_delay=0.5,
+        targets_mm=(0.5, 1.0),
+        progress=lambda line: None,
+    )
+    best_values, best, start, history = search(
+        PlantParams.default(), base, 1000.0, margin=True, **common
+    )
+    failed = [row['values'] for row in history if row.get('holds_margin') is False]
+    assert failed, 'the wide search met no set that fails a margin probe: the test says nothing'
+    assert best_values not in failed
+    if best_values:
+        assert any(r['values'] == best_values and r['holds_margin'] for r in history)
+
+
 def test_gain_search_writes_a_design_only_when_it_holds_and_wins(tmp_path, capsys):
     """--output is written for gains that hold the margin and beat the start on the
     check's seeds, and loads as a design with its provenance; with two samples of

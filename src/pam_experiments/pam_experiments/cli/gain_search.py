@@ -2,7 +2,7 @@
 
     python -m pam_experiments.cli.gain_search --rate 1000 [--config F] [--generations 40]
         [--population 8] [--runs 8] [--seed 100] [--check-runs 40] [--check-seed 400]
-        [--extra-delay D] [--set mass=2.0] [--json F] [--output F]
+        [--extra-delay D] [--margin] [--set mass=2.0] [--json F] [--output F]
 
 CMA-ES (the ``cmaes`` package) over the logarithms of Kp, Ki, Kd and Ka of the
 design in ``--config`` (its tables, band and filters kept), each gain set
@@ -33,7 +33,7 @@ import yaml
 
 from pam_common import paper
 from pam_controller.calibration.design import parameters_yaml
-from pam_controller.calibration.tuning import start_values, with_values
+from pam_controller.calibration.tuning import TuningSettings, start_values, with_values
 from pam_controller.config import default_config_file, load_config
 from pam_experiments.cli_common import parse_overrides
 from pam_experiments.offline.closed_loop import run_positioning
@@ -42,6 +42,10 @@ from pam_sim.params import PlantParams
 GAINS = ('proposed.kp', 'proposed.ki', 'proposed.kd', 'proposed.ka')
 TRIP_PENALTY_UM = 10.0
 STABLE_LIMIT_UM = 5.0  # a probe's run beyond this is not stable (the procedure's limit)
+# the design margin the procedure asks of its winner (its probes: +1 sample, x1.5)
+MARGIN_DELAY = TuningSettings.margin_delay
+MARGIN_GAIN = TuningSettings.margin_gain
+MARGIN_PENALTY_UM = 10.0  # on the score of a gain set that fails a margin probe (--margin)
 
 
 @dataclasses.dataclass
@@ -90,9 +94,17 @@ def search(
     extra_delay=0.0,
     targets_mm=paper.TABLE2_TARGETS_MM,
     progress=print,
+    margin=False,
 ):
     """CMA-ES from ``base``'s gains (a gain at 0 stays 0). Returns (best values,
-    its Look on the search's seeds, the start's Look, every evaluation)."""
+    its Look on the search's seeds, the start's Look, every evaluation).
+
+    ``margin``: the design margin is a constraint of the search, not only of the
+    check: a gain set that beats the best so far is also run with one more sample
+    of delay and with the feedback x1.5 on the same seeds, and is the new best
+    only when both are stable; one that is not is told to CMA-ES with
+    MARGIN_PENALTY_UM on its score (unconstrained, at 1 kHz with a loop delay the
+    search runs to gains that trip under either probe)."""
     from cmaes import CMA
 
     start = start_values(base)
@@ -105,9 +117,22 @@ def search(
     def judge(values):
         return look(plant, with_values(base, values), rate, targets_mm, runs, seed, extra_delay)
 
+    def holds(values):
+        config = with_values(base, values)
+        return all(
+            look(plant, config, rate, targets_mm, runs, seed, delay, scale).stable
+            for delay, scale in ((extra_delay + MARGIN_DELAY, 1.0), (extra_delay, MARGIN_GAIN))
+        )
+
     first = judge({})
     best_values, best = {}, first
-    progress(f'start: score {first.score:.3f} um, means {first.means_um}')
+    start_holds = holds({}) if margin else None
+    progress(
+        f'start: score {first.score:.3f} um, means {first.means_um}'
+        + ('' if start_holds is None else f', margin {"held" if start_holds else "NOT held"}')
+    )
+    if margin and not start_holds:
+        best = Look(first.means_um, first.worst_run_um, first.trips + 1000)  # any holding set wins
     optimizer = CMA(mean=np.zeros(len(keys)), sigma=sigma, seed=1, population_size=population)
     history = []
     for generation in range(generations):
@@ -116,9 +141,15 @@ def search(
             z = optimizer.ask()
             values = values_of(z)
             seen = judge(values)
-            history.append(dict(generation=generation, values=values, **dataclasses.asdict(seen)))
-            told.append((z, seen.score))
-            if seen.score < best.score:
+            row = dict(generation=generation, values=values, **dataclasses.asdict(seen))
+            score = seen.score
+            if margin and seen.score < best.score:
+                row['holds_margin'] = holds(values)
+                if not row['holds_margin']:
+                    score += MARGIN_PENALTY_UM
+            history.append(row)
+            told.append((z, score))
+            if score < best.score:
                 best_values, best = values, seen
                 progress(f'generation {generation}: score {seen.score:.3f} um, {values}')
         optimizer.tell(told)
@@ -147,6 +178,11 @@ def main(argv=None) -> int:
         type=int,
         default=5,
         help="the search's best sets checked in turn for the margin (default 5)",
+    )
+    ap.add_argument(
+        '--margin',
+        action='store_true',
+        help='the margin probes as a constraint of the search (about 1.5-3x its time)',
     )
     ap.add_argument('--json', help='write the search and the check to this file')
     ap.add_argument('--output', help='write the design with the best gains here (if it holds)')
@@ -181,12 +217,13 @@ def main(argv=None) -> int:
         runs=args.runs,
         seed=args.seed,
         extra_delay=args.extra_delay,
+        margin=args.margin,
     )
     searched = time.perf_counter() - t0
     probes = (
         ('nominal', args.extra_delay, 1.0),
-        ('+1 sample', args.extra_delay + 1.0, 1.0),
-        ('x1.5', args.extra_delay, 1.5),
+        ('+1 sample', args.extra_delay + MARGIN_DELAY, 1.0),
+        ('x1.5', args.extra_delay, MARGIN_GAIN),
     )
 
     def checked(values):
@@ -217,7 +254,8 @@ def main(argv=None) -> int:
         history, key=lambda r: Look(r['means_um'], r['worst_run_um'], r['trips']).score
     ):
         key = tuple(sorted(row['values'].items()))
-        if key not in seen_sets and row['trips'] == 0:
+        # (with --margin: not the sets the search's own probes already saw fail)
+        if key not in seen_sets and row['trips'] == 0 and row.get('holds_margin', True):
             seen_sets.add(key)
             ranked.append(row['values'])
     held_values = {}
