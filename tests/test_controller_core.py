@@ -382,12 +382,30 @@ def test_commands_that_do_not_act_are_noticed_while_moving():
 
     w = AppliedWatch(100)
     assert w.check(1000, 0, moving=False) == 0  # idle: nothing to notice
-    assert w.check(1050, 1049, moving=True) == 0  # applied one sample behind
-    assert w.check(1101, 1049, moving=True) == 0  # 52 samples: within the limit
-    assert w.check(1150, 1049, moving=True) == 101  # beyond it: reported
+    assert all(w.check(n, n - 1, moving=True) == 0 for n in range(1001, 1050))  # acting
+    # refused from here on: the valve keeps the answer to 1049
+    assert all(w.check(n, 1049, moving=True) == 0 for n in range(1050, 1151))  # 100: the limit
+    assert w.check(1151, 1049, moving=True) == 101  # beyond it: reported
     w.reset()
     assert w.check(5000, 1049, moving=True) == 0  # afresh from the next sample
+    assert all(w.check(n, 1049, moving=True) == 0 for n in range(5001, 5101))
     assert w.check(5101, 1049, moving=True) == 101  # never applied since
+
+
+def test_a_transport_stall_with_nothing_answered_is_not_commands_that_do_not_act():
+    """A participant joining the graph can hold a process's DDS traffic for 333 ms
+    (Fast DDS's shared-memory health check): no sample comes, nothing is answered,
+    and the one answer caught in it is refused as stale when it lands (333 samples
+    old). That is one answer lost, not a valve that ignores the controller."""
+    from pam_controller.applied import AppliedWatch
+
+    w = AppliedWatch(100)
+    assert all(w.check(n, n - 1, moving=True) == 0 for n in range(9000, 9279))
+    # the answer to 9278 is caught in the stall and refused; the valve keeps 9277's
+    assert w.check(9612, 9277, moving=True) == 0
+    assert all(w.check(n, n - 1, moving=True) == 0 for n in range(9613, 9700))  # acting again
+    assert all(w.check(n, 9699, moving=True) == 0 for n in range(9700, 9801))  # then refused
+    assert w.check(9801, 9699, moving=True) == 101  # 101 answers that never acted
 
 
 def test_the_watch_gives_discovery_its_start_and_a_stall_is_reported_once():
@@ -397,13 +415,13 @@ def test_the_watch_gives_discovery_its_start_and_a_stall_is_reported_once():
     from pam_controller.applied import AppliedWatch, LateAnswers
 
     w = AppliedWatch(100, start_limit=2000)
-    assert w.check(1000, 0, moving=True) == 0
-    assert w.check(2500, 0, moving=True) == 0  # 1500 samples, discovery still matching
+    assert all(w.check(n, 0, moving=True) == 0 for n in range(1000, 3001))  # discovery
     assert w.check(3001, 0, moving=True) == 2001  # never acted within the start
     w = AppliedWatch(100, start_limit=2000)
-    w.check(1000, 0, moving=True)
+    assert all(w.check(n, 0, moving=True) == 0 for n in range(1000, 1500))
     assert w.check(1500, 1499, moving=True) == 0 and w.acked
-    assert w.check(1700, 1499, moving=True) == 201  # now the plain limit
+    assert all(w.check(n, 1499, moving=True) == 0 for n in range(1501, 1601))
+    assert w.check(1601, 1499, moving=True) == 101  # now the plain limit
 
     late = LateAnswers(25)
     assert late.check(5000, 4999) == 0  # in place by the next sample
@@ -452,7 +470,7 @@ def test_a_source_at_another_rate_than_the_design_is_told_apart_from_jitter_and_
     """A 1 kHz design on a 5 kHz source (sim_node -p rate:=5000 beside the default
     controller_node) runs its per-sample law five times too fast; it must be named
     with the source's rate. A 1 kHz source that loses samples, stamps with the
-    host's jitter, or stalls (a driver that reads a 190 ms backlog at once, its
+    host's jitter, or stalls (a driver that reads a 190-480 ms backlog at once, its
     samples stamped when read) is no mismatch; a restarted one is measured afresh."""
     from pam_controller.applied import SourceRate
 
@@ -472,10 +490,16 @@ def test_a_source_at_another_rate_than_the_design_is_told_apart_from_jitter_and_
             flagged = watch.add(seq, stamp) or flagged
         return flagged, seq, t
 
-    for stall_at in (500, 980, 1000, 1020, 1990):  # inside a window, at and around its ends
-        ok = SourceRate(ms)
-        flagged, _, _ = feed(ok, ms, 6000, jitter=400_000, stall=(stall_at, 190))
-        assert not flagged and not ok.mismatched and ok.reason('x', 'y') == '', stall_at
+    # 190 ms: the machine's own stalls; 333 ms: a participant joining (Fast DDS's
+    # shared-memory health check); 480 ms: just within encoder_fault_time
+    for stall_len in (190, 333, 480):
+        for stall_at in (500, 980, 1000, 1020, 1990):  # inside a window, at and around its ends
+            ok = SourceRate(ms)
+            flagged, _, _ = feed(ok, ms, 6000, jitter=400_000, stall=(stall_at, stall_len))
+            assert not flagged and not ok.mismatched and ok.reason('x', 'y') == '', (
+                stall_len,
+                stall_at,
+            )
     lossy = SourceRate(ms)
     assert not feed(lossy, ms, 3000, every=3)[0]  # every third sample read: still 1 kHz
     fast = SourceRate(ms)

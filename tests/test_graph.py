@@ -397,25 +397,23 @@ def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node
     assert 'answers later' in processes.output('controller')
 
 
-def settled_realtime_graph(processes, ros_node, diagnostics_of):
-    """sim_node in real time and controller_node (encoder_fault_time and
-    command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
+def settled_realtime_graph(processes, ros_node, diagnostics_of, long_timeouts=True):
+    """sim_node in real time and controller_node (``long_timeouts``: encoder_fault_time
+    and command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
     which on a loaded CI machine once overslept 60 ms by 250 ms), holding 0.3 mm
     within 5 um for 0.2 s of samples. Returns (sim, controller, states,
     the diagnostics of ``diagnostics_of``)."""
     sim = processes.start(
         'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
     )
+    timeouts = ['encoder_fault_time:=1.0', 'command_ack_timeout:=1.0'] if long_timeouts else []
     ctl = processes.start(
         'controller',
         ros2run(
             'pam_controller',
             'controller_node',
             '--ros-args',
-            '-p',
-            'encoder_fault_time:=1.0',
-            '-p',
-            'command_ack_timeout:=1.0',
+            *(arg for value in timeouts for arg in ('-p', value)),
         ),
     )
     diag = collect_diagnostics(ros_node, diagnostics_of)
@@ -468,6 +466,43 @@ def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ro
         -1
     ].message
     assert abs(states[-1].error) < 20e-6, states[-1].error
+
+
+def test_the_traffic_stall_of_a_joining_participant_is_ridden_out_with_the_defaults(
+    processes, ros_node
+):
+    """A participant joining the graph (`pam state`, a recorder) holds a process's DDS
+    traffic for 333 ms now and then (Fast DDS 2.14's shared-memory health check waits
+    for the new port's idle listener, eProsima/Fast-DDS#6535): no sample and no
+    command passes, and the one answer caught in it lands 333 samples late and is
+    refused as stale. With the default timeouts the controller rides it out: before,
+    `pam state` latched FAULT in 3 of 10 tries (no encoder sample for 200 ms, or none
+    of its commands applied for 333 samples). The stimulus here: the sim's process
+    stopped for 0.33 s; if this process oversleeps past encoder_fault_time (0.5 s),
+    the FAULT is the right answer and is what is checked."""
+    import signal
+
+    sim, _, states, _ = settled_realtime_graph(
+        processes, ros_node, 'pam_controller: loop', long_timeouts=False
+    )
+    before = len(states)
+    start = time.monotonic()
+    os.killpg(sim.pid, signal.SIGSTOP)
+    try:
+        time.sleep(0.33)
+    finally:
+        os.killpg(sim.pid, signal.SIGCONT)
+    stood = time.monotonic() - start
+    spin_until(ros_node, lambda: len(states) > before + 600, 10, '0.6 s of samples after')
+    window = states[before : before + 600]
+    if stood > 0.45:
+        assert any(s.phase == ControllerState.PHASE_FAULT for s in window), stood
+        return
+    assert all(s.phase != ControllerState.PHASE_FAULT for s in window), (
+        f'{window[-1].message} (the sim stood still {stood * 1e3:.0f} ms)'
+    )
+    assert window[-1].phase == ControllerState.PHASE_FOLLOWING, window[-1].message
+    assert abs(window[-1].error) < 20e-6, window[-1].error
 
 
 def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ros_node):

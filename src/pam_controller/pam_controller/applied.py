@@ -13,32 +13,54 @@ short for a whole run).
 
 from __future__ import annotations
 
+import collections
+
 
 class AppliedWatch:
-    """``start_limit``: the limit until a first command of ours shows applied (a
+    """Whether this controller's answers act: how many it has sent since the
+    oldest that the valve has not applied (the executor reports the sample its
+    command in force answers), one a sample while it answers every sample.
+    Counted in answers, not in sample numbers: through a stall of the transport
+    (Fast DDS's shared-memory health check holds a process's traffic 333 ms when
+    a participant joins, docs/realtime.md) nothing is answered, and the one
+    answer caught in it, refused as stale when it lands, is one answer, not the
+    stall's length in samples.
+
+    ``start_limit``: the limit until a first command of ours shows applied (a
     source that commands from its first sample, as calibrate does, waits for
     discovery to match its publisher with the valve's reader); default ``limit``."""
+
+    MAX_PENDING = 1_000_000  # answers remembered at most (17 min at 1 kHz)
 
     def __init__(self, limit_samples: int, start_limit: int | None = None):
         self.limit = int(limit_samples)
         self.start_limit = self.limit if start_limit is None else int(start_limit)
         self.first = None  # the first sample answered since the start or a reset
         self.acked = False  # a command of ours showed applied since then
+        self.pending = collections.deque()  # answered samples not yet shown applied
 
     def reset(self) -> None:
         self.first = None
         self.acked = False
+        self.pending.clear()
 
     def check(self, sequence: int, applied: int, moving: bool) -> int:
-        """The samples since a command of ours last acted, when beyond the limit
-        while moving; else 0."""
+        """The answers sent since the oldest that has not acted, when beyond the
+        limit while moving; else 0. Call it for each sample answered
+        (``sequence``), with the sample the valve's command in force answers
+        (``applied``)."""
         if self.first is None:
             self.first = sequence
         self.acked = self.acked or applied >= self.first
+        pending = self.pending
+        while pending and pending[0] <= applied:
+            pending.popleft()
+        lag = len(pending)
+        if lag < self.MAX_PENDING:
+            pending.append(sequence)
         limit = self.limit if self.acked else self.start_limit
         if limit <= 0 or not moving:
             return 0
-        lag = sequence - max(applied, self.first)
         return lag if lag > limit else 0
 
 
@@ -148,8 +170,10 @@ class SourceRate:
     made per rate: 500 Hz, 1, 2, 10 kHz); two windows in a row must show it. A
     driver stamps a sample when it reads it: after a stall of its I/O thread the
     samples read at once carry its end's stamp, which moves one window's end and
-    the next one's start by the stall; a stall of up to encoder_fault_time (0.2 s,
-    beyond it the controller latches FAULT anyway) is 20 % of a 1 s window."""
+    the next one's start by the stall: one window then reads fast and the next
+    slow, so only windows off the same way count as two in a row (a stall of up
+    to encoder_fault_time, 0.5 s, beyond which the controller latches FAULT
+    anyway, is half a 1 s window)."""
 
     def __init__(
         self, period_ns: int, window_s: float = 1.0, tolerance: float = 0.25, min_samples: int = 20
@@ -160,7 +184,8 @@ class SourceRate:
         self.min_samples = int(min_samples)
         self.start = None  # (sequence, stamp) where the window began
         self.samples = 0
-        self.mismatches = 0  # consecutive windows off the design's period
+        self.mismatches = 0  # consecutive windows off the design's period, the same way
+        self.off_slow = False  # which way: samples further apart than the period
         self.measured_ns = None  # the last window's period [ns]
 
     @property
@@ -183,8 +208,13 @@ class SourceRate:
         self.measured_ns = span / (sequence - seq0)
         self.start = (sequence, stamp_ns)
         self.samples = 0
-        if abs(self.measured_ns / self.period_ns - 1.0) > self.tolerance:
-            self.mismatches += 1
+        off = self.measured_ns / self.period_ns - 1.0
+        if abs(off) > self.tolerance:
+            # the same way as the window before: a stall of a driver's I/O thread
+            # reads a burst at one stamp, and two windows then err opposite ways
+            same_way = self.mismatches and (off > 0) == self.off_slow
+            self.mismatches = self.mismatches + 1 if same_way else 1
+            self.off_slow = off > 0
         else:
             self.mismatches = 0
         return self.mismatched

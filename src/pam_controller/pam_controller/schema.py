@@ -82,12 +82,13 @@ CONTROLLER_SCHEMA = Schema(
         Param(
             'encoder_fault_time',
             float,
-            0.2,
+            0.5,
             's',
             'real time, while moving: no encoder sample for this long latches FAULT; a '
             'shorter gap beyond encoder_timeout_periods (a stall of the host or the '
-            'transport: tens of ms on a loaded 2-core PC) is reported and ridden out, '
-            "the valve held by the host (its own command watchdog makes it safe)",
+            'transport: tens of ms on a loaded 2-core PC, 333 ms when a participant joins '
+            "and Fast DDS's shared-memory health check holds the traffic) is reported and "
+            "ridden out, the valve held by the host (its own command watchdog makes it safe)",
             0.001,
             60.0,
         ),
