@@ -10,6 +10,7 @@ import sys
 import threading
 
 import pytest
+from conftest import ros2run
 
 from pam_common.realtime import ThreadConfig, effective
 
@@ -114,3 +115,54 @@ def test_the_fastdds_profile_puts_the_receiving_threads_under_fifo_49(ros_env):
     names = {k.split('/')[0].rsplit('.', 1)[0] for k in tuned}
     assert names == {'dds.shm', 'dds.udp'}, tuned  # both transports still there
     assert all(v == (1, 49) for v in tuned.values()), tuned  # (policy, rt_priority)
+
+
+# Waits for one /pam/encoder sample (30 s), then names this process's DDS threads.
+ONE_SAMPLE = r"""
+import json, os, time
+import rclpy
+from pam_msgs.msg import EncoderSample
+from pam_common import topics
+from pam_common.node import PAM_QOS
+rclpy.init()
+node = rclpy.create_node('loopback_probe')
+got = []
+node.create_subscription(EncoderSample, topics.ENCODER, got.append, PAM_QOS)
+end = time.monotonic() + 30
+while not got and time.monotonic() < end:
+    rclpy.spin_once(node, timeout_sec=0.1)
+names = sorted({open(f'/proc/self/task/{t}/comm').read().strip().rsplit('.', 1)[0]
+                for t in os.listdir('/proc/self/task')})
+print(json.dumps({'samples': len(got), 'threads': [n for n in names if n.startswith('dds.')]}))
+"""
+
+
+@pytest.mark.graph
+def test_the_loopback_profile_carries_the_graph_without_shared_memory(processes, ros_env):
+    """config/fastdds_loopback_udp.xml with the middleware's discovery range: the
+    sim's samples reach another process, and neither end has a shared-memory
+    transport (no dds.shm threads; the 333 ms health check of a joining
+    participant lives there). Under LOCALHOST rmw_fastrtps adds shared memory
+    back, which the profile's header says."""
+    from ament_index_python.packages import get_package_share_directory
+
+    profile = os.path.join(
+        get_package_share_directory('pam_common'), 'config', 'fastdds_loopback_udp.xml'
+    )
+    env = {
+        **ros_env,
+        'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SYSTEM_DEFAULT',
+        'FASTRTPS_DEFAULT_PROFILES_FILE': profile,
+    }
+    processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime'), env=env
+    )
+    out = subprocess.run(
+        [sys.executable, '-c', ONE_SAMPLE], capture_output=True, text=True, env=env, timeout=90
+    )
+    assert out.returncode == 0, out.stderr
+    seen = json.loads(out.stdout.splitlines()[-1])
+    assert seen['samples'] >= 1, 'no sample over UDP loopback'
+    assert 'dds.udp' in seen['threads'] and 'dds.shm' not in seen['threads'], seen
+    shm = dds_threads(ros_env)  # the project's default (LOCALHOST): shared memory is there
+    assert any(k.startswith('dds.shm') for k in shm), shm

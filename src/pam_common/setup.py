@@ -9,8 +9,12 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-        # the opt-in Fast DDS profile of a real-time graph (docs/realtime.md)
-        ('share/' + package_name + '/config', ['../../config/fastdds_realtime.xml']),
+        # the opt-in Fast DDS profiles: a real-time graph's receiving threads, and
+        # UDP over loopback without shared memory (docs/realtime.md)
+        (
+            'share/' + package_name + '/config',
+            ['../../config/fastdds_realtime.xml', '../../config/fastdds_loopback_udp.xml'],
+        ),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
