@@ -75,7 +75,9 @@ CONTROLLER_SCHEMA = Schema(
             0.1,
             's',
             'while moving: FAULT when the valve executor has applied none of this '
-            'controller\'s commands for this long (EncoderSample.applied_sequence); 0: off',
+            'controller\'s commands for this long (EncoderSample.applied_sequence), '
+            'counted in the answers it sent (one a sample), so that a stall of the '
+            'transport with nothing answered is not counted; 0: off',
             0.0,
             10.0,
         ),
