@@ -134,6 +134,20 @@ def spin_for(node, seconds):
         node.executor_for_test.spin_once(timeout_sec=0.05)
 
 
+def stop_for(proc, seconds: float) -> float:
+    """Stop ``proc``'s process group (SIGSTOP) for about ``seconds``, as a loaded PC
+    or a stalled transport stops a process; the time it actually stood still."""
+    import signal
+
+    start = time.monotonic()
+    os.killpg(proc.pid, signal.SIGSTOP)
+    try:
+        time.sleep(seconds)
+    finally:
+        os.killpg(proc.pid, signal.SIGCONT)
+    return time.monotonic() - start
+
+
 def ros2run(package, executable, *args):
     return [sys.executable, str(ROOT / 'scripts' / 'ros2run'), package, executable, *args]
 

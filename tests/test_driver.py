@@ -17,6 +17,7 @@ from conftest import (
     ros2run,
     spin_for,
     spin_until,
+    stop_for,
 )
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -228,11 +229,7 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
     diag = driver_diagnostics(ros_node)
     spin_until(ros_node, lambda: 'held_samples' in diag, 10, 'the driver diagnostics')
     held = int(diag['held_samples'])
-    os.killpg(controller.pid, signal.SIGSTOP)
-    try:
-        time.sleep(0.06)
-    finally:
-        os.killpg(controller.pid, signal.SIGCONT)
+    stop_for(controller, 0.06)
     spin_until(
         ros_node, lambda: int(diag['held_samples']) >= held + 5, 10, 'the hold voltage held'
     )

@@ -5,7 +5,15 @@ import os
 import time
 
 import numpy as np
-from conftest import ROOT, collect_diagnostics, controller_probe, ros2run, spin_for, spin_until
+from conftest import (
+    ROOT,
+    collect_diagnostics,
+    controller_probe,
+    ros2run,
+    spin_for,
+    spin_until,
+    stop_for,
+)
 from rclpy.action import ActionClient
 
 from pam_msgs.action import MoveTo
@@ -445,15 +453,10 @@ def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ro
     command's hold voltage (held_periods in its diagnostics) and the loop goes on in
     FOLLOWING near the target. The timeouts are 1 s as in the stalled-host test
     below (the stimulus is this process's sleep)."""
-    import signal
 
     _, ctl, states, sim_diag = settled_realtime_graph(processes, ros_node, 'pam_sim: plant')
     held_before = int(sim_diag['held_periods'])
-    os.killpg(ctl.pid, signal.SIGSTOP)
-    try:
-        time.sleep(0.06)
-    finally:
-        os.killpg(ctl.pid, signal.SIGCONT)
+    stop_for(ctl, 0.06)
     spin_until(
         ros_node,
         lambda: int(sim_diag['held_periods']) >= held_before + 30,
@@ -480,19 +483,12 @@ def test_the_traffic_stall_of_a_joining_participant_is_ridden_out_with_the_defau
     of its commands applied for 333 samples). The stimulus here: the sim's process
     stopped for 0.33 s; if this process oversleeps past encoder_fault_time (0.5 s),
     the FAULT is the right answer and is what is checked."""
-    import signal
 
     sim, _, states, _ = settled_realtime_graph(
         processes, ros_node, 'pam_controller: loop', long_timeouts=False
     )
     before = len(states)
-    start = time.monotonic()
-    os.killpg(sim.pid, signal.SIGSTOP)
-    try:
-        time.sleep(0.33)
-    finally:
-        os.killpg(sim.pid, signal.SIGCONT)
-    stood = time.monotonic() - start
+    stood = stop_for(sim, 0.33)
     spin_until(ros_node, lambda: len(states) > before + 600, 10, '0.6 s of samples after')
     window = states[before : before + 600]
     if stood > 0.45:
@@ -520,19 +516,9 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
 
     sim, _, states, diag = settled_realtime_graph(processes, ros_node, 'pam_controller: loop')
 
-    def stall(seconds) -> float:
-        """Stop the sim's process for about ``seconds``; the time it actually stood still."""
-        start = time.monotonic()
-        os.killpg(sim.pid, signal.SIGSTOP)
-        try:
-            time.sleep(seconds)  # the stimulus: how long the host stands still
-        finally:
-            os.killpg(sim.pid, signal.SIGCONT)
-        return time.monotonic() - start
-
     gaps_before = int(diag.get('encoder_gaps', 0))  # gaps while reaching count too
     before = len(states)
-    stood = stall(0.06)
+    stood = stop_for(sim, 0.06)  # the stimulus: how long the host stands still
     spin_until(
         ros_node, lambda: int(diag.get('encoder_gaps', 0)) > gaps_before, 10, 'the gap counted'
     )
