@@ -30,14 +30,14 @@ class AppliedWatch:
     source that commands from its first sample, as calibrate does, waits for
     discovery to match its publisher with the valve's reader); default ``limit``."""
 
-    MAX_PENDING = 1_000_000  # answers remembered at most (17 min at 1 kHz)
-
     def __init__(self, limit_samples: int, start_limit: int | None = None):
         self.limit = int(limit_samples)
         self.start_limit = self.limit if start_limit is None else int(start_limit)
         self.first = None  # the first sample answered since the start or a reset
         self.acked = False  # a command of ours showed applied since then
         self.pending = collections.deque()  # answered samples not yet shown applied
+        # no more are needed: the first count beyond a limit is what is reported
+        self.max_pending = max(self.limit, self.start_limit) + 1
 
     def reset(self) -> None:
         self.first = None
@@ -56,7 +56,7 @@ class AppliedWatch:
         while pending and pending[0] <= applied:
             pending.popleft()
         lag = len(pending)
-        if lag < self.MAX_PENDING:
+        if lag < self.max_pending:
             pending.append(sequence)
         limit = self.limit if self.acked else self.start_limit
         if limit <= 0 or not moving:
