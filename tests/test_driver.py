@@ -198,6 +198,8 @@ def test_closed_loop_through_driver_and_emulated_board_reaches_the_target(
             '-p',
             'sample_rate:=250.0',
             '-p',
+            'state_rate:=250.0',  # a state a sample: the windows below count samples
+            '-p',
             'encoder_timeout_periods:=100',
             # the filters below the 125 Hz Nyquist frequency (300 Hz is refused at 250 Hz)
             '-p',

@@ -118,6 +118,44 @@ def test_every_sample_is_answered_with_its_stamp(processes, ros_node):
     assert all(samples[k] == commands[k] for k in common)
 
 
+def test_the_state_comes_at_state_rate_and_every_command_carries_its_target(processes, ros_node):
+    """A state a sample cost a third of controller_node's sample path and a fifth of a
+    recorder's intake at 2 kHz: the state comes at state_rate (100 Hz) and at every
+    change of phase, numbered so that a recorder counts a lost one, while every
+    command carries the x_r it answers, so each sample's error stays in the record."""
+    start_graph(processes)
+    states, commands = [], []
+    ros_node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+    ros_node.create_subscription(ValveCommand, '/pam/valve_command', commands.append, 10000)
+    pub = ros_node.create_publisher(PositionTarget, '/pam/target', 10)
+    spin_until(
+        ros_node, lambda: len(states) > 5 and pub.get_subscription_count() > 0, 60, 'the graph'
+    )
+    pub.publish(PositionTarget(position=0.3e-3))
+    spin_until(
+        ros_node,
+        lambda: states[-1].phase == ControllerState.PHASE_FOLLOWING and len(states) > 100,
+        60,
+        'the following phase and 100 states',
+    )
+    assert len(states) * 5 < len(commands), (len(states), len(commands))
+    numbers = [s.sequence for s in states]
+    assert numbers == list(range(numbers[0], numbers[0] + len(numbers)))
+    phases = [s.phase for s in states]
+    assert ControllerState.PHASE_REACHING in phases
+    # the first state of each phase is the sample where it began, not up to 10 ms later
+    first_following = states[phases.index(ControllerState.PHASE_FOLLOWING)]
+    answering = [c for c in commands if c.answered_stamp == first_following.header.stamp]
+    assert answering and answering[0].voltage == first_following.voltage
+    assert all(c.has_target for c in commands)
+
+    def at(t):
+        return (t.sec, t.nanosec)
+
+    moved = [c for c in commands if at(c.answered_stamp) >= at(first_following.header.stamp)]
+    assert moved and all(c.target == 0.3e-3 for c in moved)
+
+
 def test_a_bad_parameter_file_stops_the_node_at_start_up(processes, tmp_path):
     bad = tmp_path / 'plant.yaml'
     bad.write_text((ROOT / 'config/plant.yaml').read_text().replace('mass: 1.75', 'mass: -1.75'))
@@ -178,8 +216,16 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
         ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
         ex.add_node(node)
         node.executor_for_test = ex
-        states = []
+        states, commands, positions = [], [], {}
         node.create_subscription(ControllerState, '/pam/controller_state', states.append, 1000)
+        # every sample's record: the command (u and the x_r it answers) and the position
+        node.create_subscription(ValveCommand, '/pam/valve_command', commands.append, 10000)
+        node.create_subscription(
+            EncoderSample,
+            '/pam/encoder',
+            lambda m, p=positions: p.__setitem__((m.header.stamp.sec, m.header.stamp.nanosec), m),
+            10000,
+        )
         pub = node.create_publisher(PositionTarget, '/pam/target', 10)
         sim = processes.start(
             f'sim{k}', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'seed:=7'), env=env
@@ -200,11 +246,18 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
         target.header.stamp.sec = STEP_AT  # applied at that sample, whenever it arrives
         pub.publish(target)
         spin_until(node, lambda s=states: s[-1].header.stamp.sec >= STEP_AT + 1, 120, 'the window')
+        spin_until(
+            node,
+            lambda c=commands: c and c[-1].answered_stamp.sec >= STEP_AT + 1,
+            30,
+            'the window\'s commands',
+        )
         runs.append(
             {
-                (s.header.stamp.sec, s.header.stamp.nanosec): (s.position, s.voltage)
-                for s in states
-                if STEP_AT - 1 <= s.header.stamp.sec < STEP_AT + 1
+                key: (positions[key].position, c.voltage, c.target)
+                for c in commands
+                if STEP_AT - 1 <= c.answered_stamp.sec < STEP_AT + 1
+                and (key := (c.answered_stamp.sec, c.answered_stamp.nanosec)) in positions
             }
         )
         for p in (sim, ctl):
@@ -409,12 +462,13 @@ def settled_realtime_graph(processes, ros_node, diagnostics_of, long_timeouts=Tr
     """sim_node in real time and controller_node (``long_timeouts``: encoder_fault_time
     and command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
     which on a loaded CI machine once overslept 60 ms by 250 ms), holding 0.3 mm
-    within 5 um for 0.2 s of samples. Returns (sim, controller, states,
+    within 5 um for 0.2 s of samples, a state per sample. Returns (sim, controller, states,
     the diagnostics of ``diagnostics_of``)."""
     sim = processes.start(
         'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
     )
     timeouts = ['encoder_fault_time:=1.0', 'command_ack_timeout:=1.0'] if long_timeouts else []
+    timeouts.append('state_rate:=1000.0')  # a state a sample: the windows count samples
     ctl = processes.start(
         'controller',
         ros2run(

@@ -17,6 +17,7 @@ is a gap, reported and counted; while moving, one that lasts
 from __future__ import annotations
 
 import sys
+import threading
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray
@@ -121,17 +122,29 @@ class ControllerNode(Node):
                 on_configured=lambda rt: self.rt_report.configured('sample path', rt),
             )
         self.pub_cmd = self.path.create_publisher(ValveCommand, topics.VALVE_COMMAND, PAM_QOS)
+        self.cmd = ValveCommand(source='', has_hold_voltage=True, has_target=True)
+        self.state_every = max(1, round(self.sample_rate / values['state_rate']))
+        self.answers_since_state = 0
+        self.state_phase = None
         # who the valve takes commands from: a second controller is told it is ignored
         self.name = self.get_fully_qualified_name()
+        self.cmd.source = self.name
         self.owner = ''
         self.create_subscription(String, topics.VALVE_OWNER, self.on_owner, LATCHED_QOS)
         self.applied = AppliedWatch(round(values['command_ack_timeout'] * self.sample_rate))
         self.encoder_gaps = 0
         self.gap_at = None
+        self.gap_lock = threading.Lock()
         self.last_sample_wall = None
         self.silent_states = RateLimit(0.1)  # the watchdog's states, 10 per second
         self.last_sequence = None  # of the last sample answered
-        self.create_timer(max(self.encoder_timeout / 4.0, 0.005), self.encoder_watchdog)
+        # The watchdog only acts on a silence that is still going on (the state while
+        # silent, the FAULT at encoder_fault_time); a gap is counted exactly by the
+        # sample that ends it. Every wake-up of this executor costs about 0.7 ms of a
+        # core (its action servers' wait set): at 200 Hz, 15 % of a core at every rate.
+        self.create_timer(
+            min(max(self.encoder_fault_time / 10.0, 0.005), 0.05), self.encoder_watchdog
+        )
         # real time: how late the answers act, against what the design tolerates
         self.answer_delay = AnswerDelay(values['answer_delay_tolerance'], round(self.sample_rate))
         # the source's own rate, from the stamps: a design runs at the rate it was made for
@@ -150,6 +163,8 @@ class ControllerNode(Node):
     # --- the loop ---
     def on_sample(self, msg: EncoderSample):
         self.ui.drain()  # what users sent since the last sample, in this thread
+        if self.realtime and self.last_sample_wall is not None:
+            self.note_gap(time.monotonic() - self.last_sample_wall, ended=True)
         if self.last_sequence is not None and msg.sequence < self.last_sequence:
             # a restarted sim or driver (in lockstep its stamps start again from 0,
             # which the loop would otherwise ignore as stale for ever)
@@ -198,20 +213,25 @@ class ControllerNode(Node):
         self.last_sequence = msg.sequence
         # what the valve holds if the next answers do not come (this process stalled):
         # the law's feed-forward and integral while following, else the command itself
-        following = self.loop.ctrl.phase == core.PHASE_FOLLOWING
-        cmd = ValveCommand(
-            voltage=u,
-            answered_stamp=msg.header.stamp,
-            answered_sequence=msg.sequence,
-            source=self.name,
-            has_hold_voltage=True,
-            hold_voltage=self.loop.ctrl.hold_voltage() if following else u,
-        )
+        phase = self.loop.ctrl.phase
+        cmd = self.cmd  # one message, refilled: publish() serialises it at once
+        cmd.voltage = u
+        cmd.answered_stamp = msg.header.stamp
+        cmd.answered_sequence = msg.sequence
+        cmd.hold_voltage = self.loop.ctrl.hold_voltage() if phase == core.PHASE_FOLLOWING else u
+        cmd.target = self.loop.ctrl.target
         # lockstep: the answer is in force from its sample on (/clock ticks coarser)
         cmd.header.stamp = self.get_clock().now().to_msg() if self.realtime else msg.header.stamp
         cmd.header.frame_id = msg.header.frame_id
         self.pub_cmd.publish(cmd)
-        self.ui.publish_state(msg.header, msg.position)
+        self.ui.position, self.ui.frame_id = msg.position, msg.header.frame_id
+        # the state at state_rate and at every change of phase (counted in answers,
+        # so a lockstep run repeats its states exactly)
+        self.answers_since_state += 1
+        if self.answers_since_state >= self.state_every or phase != self.state_phase:
+            self.answers_since_state = 0
+            self.state_phase = phase
+            self.ui.publish_state(msg.header, msg.position)
 
     def publish_diagnostics(self):
         extra = {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner}
@@ -293,43 +313,45 @@ class ControllerNode(Node):
             self.publish_state_while_silent()
         if faulted:
             return
-        if silent > self.encoder_timeout and not self.loop.ctrl.moving:
-            # idle, the valve already safe: a gap (a start-up stall) is reported, not latched
-            if self.gap_at != self.last_sample_wall:  # once per gap
-                self.gap_at = self.last_sample_wall
-                self.encoder_gaps += 1
-                self.get_logger().warn(
-                    f'no encoder sample for {silent * 1e3:.1f} ms while '
-                    'idle (reported, not a fault)',
-                    throttle_duration_sec=5.0,
-                )
+        if silent <= self.encoder_fault_time or not self.loop.ctrl.moving:
+            self.note_gap(silent, ended=False)
             return
-        if self.encoder_timeout < silent <= self.encoder_fault_time:
-            # moving: ridden out (the host holds the valve; its own watchdog makes it
-            # safe); the samples that follow are answered as usual, and a mover pushed
-            # off a settled target meanwhile is re-reached (the knock recovery)
-            if self.gap_at != self.last_sample_wall:
-                self.gap_at = self.last_sample_wall
-                self.encoder_gaps += 1
-                self.get_logger().warn(
-                    f'no encoder sample for {silent * 1e3:.1f} ms while moving: a gap, '
-                    f'ridden out (FAULT at {self.encoder_fault_time * 1e3:.0f} ms, '
-                    'encoder_fault_time)',
-                    throttle_duration_sec=5.0,
-                )
-            return
-        if silent > self.encoder_fault_time:
-            self.loop.fault(
-                f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
-                f'(limit {self.encoder_fault_time * 1e3:.1f} ms, encoder_fault_time); '
-                'safe valve command'
+        self.loop.fault(
+            f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
+            f'(limit {self.encoder_fault_time * 1e3:.1f} ms, encoder_fault_time); '
+            'safe valve command'
+        )
+        self.get_logger().error(self.loop.message)
+        cmd = ValveCommand(voltage=self.loop.ctrl.config.safe_voltage, source=self.name)
+        cmd.header.stamp = self.get_clock().now().to_msg()
+        self.pub_cmd.publish(cmd)
+        self.ui.resolve_goals()
+        self.publish_state_while_silent()
+
+    def note_gap(self, silent: float, ended: bool) -> None:
+        """Count and report a gap beyond encoder_timeout once, whether the watchdog
+        sees it while it lasts or the sample that ends it does (the watchdog wakes
+        only every few tens of ms). Idle, the valve already safe: reported, not
+        latched. Moving: ridden out (the host holds the valve; its own watchdog
+        makes it safe); the samples that follow are answered as usual, and a mover
+        pushed off a settled target meanwhile is re-reached (the knock recovery)."""
+        with self.gap_lock:  # the sample path's thread and the executor's
+            if silent <= self.encoder_timeout or self.gap_at == self.last_sample_wall:
+                return
+            self.gap_at = self.last_sample_wall
+            self.encoder_gaps += 1
+        lasted = f'{"a gap of" if ended else "no encoder sample for"} {silent * 1e3:.1f} ms'
+        # two call sites, two throttles: a start-up gap does not silence a later one
+        if self.loop.ctrl.moving:
+            self.get_logger().warn(
+                f'{lasted} while moving: ridden out (FAULT at '
+                f'{self.encoder_fault_time * 1e3:.0f} ms, encoder_fault_time)',
+                throttle_duration_sec=5.0,
             )
-            self.get_logger().error(self.loop.message)
-            cmd = ValveCommand(voltage=self.loop.ctrl.config.safe_voltage, source=self.name)
-            cmd.header.stamp = self.get_clock().now().to_msg()
-            self.pub_cmd.publish(cmd)
-            self.ui.resolve_goals()
-            self.publish_state_while_silent()
+        else:
+            self.get_logger().warn(
+                f'{lasted} while idle (reported, not a fault)', throttle_duration_sec=5.0
+            )
 
     def publish_state_while_silent(self):
         """The state is published with each answer; with no sample coming (the sim

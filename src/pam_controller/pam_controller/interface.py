@@ -81,6 +81,7 @@ class ControllerInterface:
         )
         self.trajectory_handles = {}  # TrajectoryRun -> (goal handle, Future)
         self.position = 0.0  # the last measured position (the start of a new trajectory)
+        self.states_published = 0  # ControllerState.sequence
         self.frame_id = 'pam_encoder'  # of the last sample
         self.clear_fault_check = None  # () -> reason the fault must stay, or ''
         self.host_clear_fault = None  # hosted: () -> (cleared, message) of the host's latch
@@ -318,7 +319,9 @@ class ControllerInterface:
         self.position, self.frame_id = position, header.frame_id
         parts = self.loop.ctrl.parts()
         st = self.loop.stats
+        self.states_published += 1
         s = ControllerState(
+            sequence=self.states_published,
             phase=parts['phase'],
             variant=self.loop.ctrl.config.variant,
             target=parts['target'],

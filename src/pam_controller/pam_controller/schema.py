@@ -23,6 +23,7 @@ NODE_ONLY = (
     'command_ack_timeout',
     'encoder_fault_time',
     'answer_delay_tolerance',
+    'state_rate',
     *(p.name for p in realtime.params()),
 )
 
@@ -80,6 +81,19 @@ CONTROLLER_SCHEMA = Schema(
             'transport with nothing answered is not counted; 0: off',
             0.0,
             10.0,
+        ),
+        Param(
+            'state_rate',
+            float,
+            100.0,
+            'Hz',
+            '/pam/controller_state at most this often (with every state_every-th '
+            'answered sample, and at every change of phase; at or above sample_rate: '
+            'with every answer), as a hosted loop\'s live_rate: a state a sample cost '
+            'a third of the sample path and a fifth of a recorder\'s intake at 2 kHz. '
+            'Every sample\'s x, u and x_r are in /pam/encoder and /pam/valve_command',
+            1.0,
+            20000.0,
         ),
         Param(
             'encoder_fault_time',

@@ -1,5 +1,8 @@
 # State of the reaching/following controller (paper Fig. 9-11), published by
-# pam_controller once per answered encoder sample on /pam/controller_state.
+# pam_controller on /pam/controller_state: controller_node with every
+# state_every-th answered sample (its state_rate) and at every change of phase,
+# a hosted controller at its host's live_rate. Every sample's x, u and x_r are
+# in /pam/encoder and /pam/valve_command (external) or /pam/samples (hosted).
 
 uint8 PHASE_IDLE = 0       # no target yet: the valve is held at the safe command
 uint8 PHASE_REACHING = 1   # open loop, u = S(x_r) (paper section 3.2, step 1)
@@ -31,6 +34,8 @@ float64 voltage                # the command sent, after saturation
 bool saturated                 # true when the output limit clipped u
 
 # Counters since start [1].
+uint64 sequence                # the states this source published, this one included:
+                               # a gap is a lost message
 uint64 samples_answered
 uint64 stale_samples           # samples older than the last one, ignored
 uint64 rejected_targets

@@ -18,6 +18,12 @@ builtin_interfaces/Time answered_stamp
 # sequence of the EncoderSample answered [1]; 0 when none.
 uint64 answered_sequence
 
+# The law's x_r for this answer [m] (has_target true): with the sample's
+# position, each sample's error is in the record without a state message per
+# sample. false: open-loop tools, which have no target.
+bool has_target
+float64 target
+
 # Who commands: the commanding node's name (controller_node fills its own).
 # The valve takes commands from one source, the first to claim it (or the
 # one its command_source parameter names); others are refused and counted.

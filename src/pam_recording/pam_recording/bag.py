@@ -214,14 +214,15 @@ def _stamp(header) -> float:
 
 def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagData:
     """Read one experiment bag into arrays (stamps are the messages' own).
-    targets: also x_r per sample (hosted: from the blocks; external: from
-    every /pam/controller_state, which costs the reading of all of them)."""
+    targets: also x_r per sample (hosted: from the blocks; external: from the
+    commands, which carry the target they answer; a bag whose commands do not:
+    from every /pam/controller_state)."""
     from rosbags.highlevel import AnyReader
 
     path = Path(path)
     store = store or typestore()
     data = BagData(path)
-    enc, cmd, p1, p2, states = [], [], {}, {}, []
+    enc, cmd, p1, p2, states, cmd_targets = [], [], {}, {}, [], []
     with AnyReader([path], default_typestore=store) as reader:
         data.counts = {c.topic: c.msgcount for c in reader.connections}
         blocked = any(c.topic == '/pam/samples' for c in reader.connections)
@@ -260,9 +261,10 @@ def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagD
             elif topic == '/pam/encoder':
                 enc.append((_stamp(msg.header), msg.position, msg.sequence))
             elif topic == '/pam/valve_command':
-                cmd.append(
-                    (msg.answered_stamp.sec + msg.answered_stamp.nanosec * 1e-9, msg.voltage)
-                )
+                answered = msg.answered_stamp.sec + msg.answered_stamp.nanosec * 1e-9
+                cmd.append((answered, msg.voltage))
+                if targets and getattr(msg, 'has_target', False):
+                    cmd_targets.append((answered, msg.target))
             elif topic == '/pam/pressure_1':
                 p1[_stamp(msg.header)] = msg.fluid_pressure
             elif topic == '/pam/pressure_2':
@@ -288,8 +290,8 @@ def read_bag(path: str | os.PathLike, store=None, targets: bool = False) -> BagD
             data.target_t = t
             data.target_x = np.concatenate([np.asarray(b.target) for b in blocks])
         return data
-    if states:
-        a = np.array(states)
+    if cmd_targets or states:
+        a = np.array(cmd_targets or states)
         order = np.argsort(a[:, 0], kind='stable')
         data.target_t, data.target_x = a[order, 0], a[order, 1]
     if enc:

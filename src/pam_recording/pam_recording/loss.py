@@ -1,9 +1,9 @@
 """Counting lost messages from the sequence numbers the graph's messages carry (no rclpy).
 
 EncoderSample.sequence counts the samples a source published, and
-ControllerState.samples_answered the samples the controller answered (one
-state message each): between the first and the last number seen, a missing
-one is a message that was published and not recorded. A ValveCommand
+ControllerState.sequence the states a controller published: between the
+first and the last number seen, a missing one is a message that was
+published and not recorded. A ValveCommand
 carries the sequence of the sample it answers; encoder samples with no
 recorded command are reported apart, as unanswered: a sample the controller
 never answered (e.g. while it started) is not a lost message.
@@ -16,7 +16,7 @@ from .bag import TOPICS, typestore
 SEQUENCE_FIELDS = {
     '/pam/encoder': 'sequence',
     '/pam/valve_command': 'answered_sequence',
-    '/pam/controller_state': 'samples_answered',
+    '/pam/controller_state': 'sequence',
 }
 
 
