@@ -105,6 +105,11 @@ def run_graph(
                         '-p',
                         f'variant:={variant}',
                         *controller_file_args(args),
+                        *(
+                            w
+                            for item in getattr(args, 'controller_param', ())
+                            for w in ('-p', item)
+                        ),
                     ],
                 )
             )

@@ -70,6 +70,13 @@ def main(argv=None):
         help='a further sim_node parameter (repeatable), e.g. live_rate:=20.0',
     )
     ap.add_argument(
+        '--controller-arg',
+        action='append',
+        default=[],
+        metavar='NAME:=VALUE',
+        help='a further controller_node parameter (repeatable), e.g. cpu_affinity:=[0]',
+    )
+    ap.add_argument(
         '--load',
         type=int,
         default=0,
@@ -123,6 +130,7 @@ def main(argv=None):
                 f'use_sim_time:={sim_time}',
                 '-p',
                 f'sample_rate:={args.rate}',
+                *(w for a in args.controller_arg for w in ('-p', a)),
             ],
         )
     bag = None

@@ -124,6 +124,14 @@ def main(argv=None):
         help='a parameter of the host (sim_node, or driver_node), repeatable: another plant '
         '(plant.mass:=2.5), command_hold_after:=0, ...',
     )
+    ap.add_argument(
+        '--controller-param',
+        action='append',
+        default=[],
+        metavar='NAME:=VALUE',
+        help='a parameter of controller_node (not --hosted), repeatable: '
+        'state_rate:=1000.0, cpu_affinity:=0, ...',
+    )
     ap.add_argument('--storage', default='mcap', choices=('mcap', 'sqlite3'))
     ap.add_argument('--seed', type=int, default=0, help='seed of the first run')
     ap.add_argument(
@@ -133,9 +141,17 @@ def main(argv=None):
         help='results folder (default results/positioning/<time>)',
     )
     args = ap.parse_args(argv)
-    for item in args.host_param:
-        if ':=' not in item or item.startswith(':='):
-            ap.error(f'--host-param {item!r}: accepted NAME:=VALUE (e.g. plant.mass:=2.5)')
+    for flag, items in (
+        ('--host-param', args.host_param),
+        ('--controller-param', args.controller_param),
+    ):
+        for item in items:
+            if ':=' not in item or item.startswith(':='):
+                ap.error(f'{flag} {item!r}: accepted NAME:=VALUE (e.g. plant.mass:=2.5)')
+    if args.controller_param and args.hosted:
+        ap.error(
+            '--controller-param: with --hosted there is no controller_node (use --host-param)'
+        )
     if args.full:
         args.targets, args.runs = PAPER_TARGETS, 20
     elif args.targets:
