@@ -310,6 +310,32 @@ def main_job(out, domain: int, *args) -> subprocess.CompletedProcess:
 
 
 @pytest.mark.graph
+def test_the_external_real_time_graph_puts_its_two_loops_on_cpus_of_their_own(monkeypatch):
+    """sim_node's loop threads on the last CPU, controller_node's sample path on the
+    first, only where that is the graph (real time, over the topics, on the sim) and
+    nothing names a CPU already."""
+    from types import SimpleNamespace
+
+    from pam_experiments import graph_run
+
+    monkeypatch.setattr(graph_run.os, 'sched_getaffinity', lambda pid: {0, 1, 2})
+
+    def args(**kw):
+        base = dict(hosted=False, clock='realtime', host_param=[], controller_param=[])
+        return SimpleNamespace(**(base | kw))
+
+    assert graph_run.loop_cpus(args(), 'sim') == (
+        ['-p', 'cpu_affinity:=2'],
+        ['-p', 'cpu_affinity:=0'],
+    )
+    assert graph_run.loop_cpus(args(hosted=True), 'sim') == ([], [])
+    assert graph_run.loop_cpus(args(clock='lockstep'), 'sim') == ([], [])
+    assert graph_run.loop_cpus(args(), 'driver') == ([], [])
+    assert graph_run.loop_cpus(args(controller_param=['cpu_affinity:=1']), 'sim') == ([], [])
+    monkeypatch.setattr(graph_run.os, 'sched_getaffinity', lambda pid: {1})
+    assert graph_run.loop_cpus(args(), 'sim') == ([], [])
+
+
 def test_main_job_runs_the_graph_records_and_reports(tmp_path):
     out = tmp_path / 'result'
     proc = main_job(out, 199, '--targets', '0.3', '--runs', '1')

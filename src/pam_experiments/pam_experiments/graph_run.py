@@ -10,6 +10,7 @@ protocol run their graphs through it.
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -23,9 +24,30 @@ def host_node(host: str) -> str:
     return {'sim': 'sim_node', 'driver': 'driver_node'}[host]
 
 
+def loop_cpus(args, host: str) -> tuple[list[str], list[str]]:
+    """Real time over the topics (sim_node + controller_node): each loop process's
+    threads on a CPU of its own, sim_node's on the last and controller_node's on
+    the first, as ros2_control pins its update thread (cpu_affinity). Left to the
+    scheduler, the two SCHED_FIFO loops at one priority now and then share a core
+    and wait for each other: at 2 kHz with the recorder 51-85 % of the answers came
+    within the period (three 15 s runs), pinned 79-86 %; the protocol at 1 mm held
+    3 of 10 runs below 1 um against 8 of 10 pinned (2026-12-24). Not on the rig
+    path (the board emulator is a third loop), not where a parameter names a CPU
+    already, not on one CPU. Returns the (host, controller) parameter words."""
+    cpus = sorted(os.sched_getaffinity(0))
+    named = any(
+        item.startswith('cpu_affinity:=')
+        for item in (*getattr(args, 'host_param', ()), *getattr(args, 'controller_param', ()))
+    )
+    if args.hosted or args.clock != 'realtime' or host != 'sim' or len(cpus) < 2 or named:
+        return [], []
+    return ['-p', f'cpu_affinity:={cpus[-1]}'], ['-p', f'cpu_affinity:={cpus[0]}']
+
+
 def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> list:
     """sim_node, or the board emulator and driver_node; the processes to watch."""
     host_args = [w for item in getattr(args, 'host_param', ()) for w in ('-p', item)]
+    host_args += loop_cpus(args, host)[0]
     if args.hosted:
         host_args += ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
         host_args += controller_file_args(args, 'controller_config')
@@ -110,6 +132,7 @@ def run_graph(
                             for item in getattr(args, 'controller_param', ())
                             for w in ('-p', item)
                         ),
+                        *loop_cpus(args, host)[1],
                     ],
                 )
             )
