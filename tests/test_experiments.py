@@ -309,7 +309,6 @@ def main_job(out, domain: int, *args) -> subprocess.CompletedProcess:
     )
 
 
-@pytest.mark.graph
 def test_the_external_real_time_graph_puts_its_two_loops_on_cpus_of_their_own(monkeypatch):
     """sim_node's loop threads on the last CPU, controller_node's sample path on the
     first, only where that is the graph (real time, over the topics, on the sim) and
@@ -336,6 +335,7 @@ def test_the_external_real_time_graph_puts_its_two_loops_on_cpus_of_their_own(mo
     assert graph_run.loop_cpus(args(), 'sim') == ([], [])
 
 
+@pytest.mark.graph
 def test_main_job_runs_the_graph_records_and_reports(tmp_path):
     out = tmp_path / 'result'
     proc = main_job(out, 199, '--targets', '0.3', '--runs', '1')
