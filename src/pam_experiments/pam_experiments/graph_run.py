@@ -32,8 +32,10 @@ def loop_cpus(args, host: str) -> tuple[list[str], list[str]]:
     and wait for each other: at 2 kHz with the recorder 51-85 % of the answers came
     within the period (three 15 s runs), pinned 79-86 %; the protocol at 1 mm held
     3 of 10 runs below 1 um against 8 of 10 pinned (2026-12-24). Not on the rig
-    path (the board emulator is a third loop), not where a parameter names a CPU
-    already, not on one CPU. Returns the (host, controller) parameter words."""
+    path, where the board emulator is a third loop (driver_node and controller_node
+    pinned so at 1 kHz: 6 and 1 of 10 below 1 um at 0.3 / 1 mm, unpinned 9 and 1),
+    not where a parameter names a CPU already, not on one CPU. Returns the (host,
+    controller) parameter words."""
     cpus = sorted(os.sched_getaffinity(0))
     named = any(
         item.startswith('cpu_affinity:=')
