@@ -87,11 +87,9 @@ CONTROLLER_SCHEMA = Schema(
             float,
             100.0,
             'Hz',
-            '/pam/controller_state at most this often (with every state_every-th '
-            'answered sample, and at every change of phase; at or above sample_rate: '
-            'with every answer), as a hosted loop\'s live_rate: a state a sample cost '
-            'a third of the sample path and a fifth of a recorder\'s intake at 2 kHz. '
-            'Every sample\'s x, u and x_r are in /pam/encoder and /pam/valve_command',
+            '/pam/controller_state at most this often and at every change of phase '
+            '(at or above sample_rate: with every answer); every sample\'s x, u and x_r '
+            'are in /pam/encoder and /pam/valve_command',
             1.0,
             20000.0,
         ),
