@@ -335,8 +335,10 @@ class ControllerNode(Node):
         latched. Moving: ridden out (the host holds the valve; its own watchdog
         makes it safe); the samples that follow are answered as usual, and a mover
         pushed off a settled target meanwhile is re-reached (the knock recovery)."""
+        if silent <= self.encoder_timeout:  # every sample asks: no lock for the usual answer
+            return
         with self.gap_lock:  # the sample path's thread and the executor's
-            if silent <= self.encoder_timeout or self.gap_at == self.last_sample_wall:
+            if self.gap_at == self.last_sample_wall:
                 return
             self.gap_at = self.last_sample_wall
             self.encoder_gaps += 1
