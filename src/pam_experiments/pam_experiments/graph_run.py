@@ -46,10 +46,14 @@ def loop_cpus(args, host: str) -> tuple[list[str], list[str]]:
     return ['-p', f'cpu_affinity:={cpus[-1]}'], ['-p', f'cpu_affinity:={cpus[0]}']
 
 
+def param_words(items) -> list[str]:
+    """NAME:=VALUE items as a node's ``-p`` command-line words."""
+    return [w for item in items for w in ('-p', item)]
+
+
 def start_host(graph: Graph, host: str, variant: str, args, logdir: Path) -> list:
     """sim_node, or the board emulator and driver_node; the processes to watch."""
-    host_args = [w for item in getattr(args, 'host_param', ()) for w in ('-p', item)]
-    host_args += loop_cpus(args, host)[0]
+    host_args = param_words(getattr(args, 'host_param', ())) + loop_cpus(args, host)[0]
     if args.hosted:
         host_args += ['-p', 'controller:=hosted', '-p', f'variant:={variant}']
         host_args += controller_file_args(args, 'controller_config')
@@ -129,11 +133,7 @@ def run_graph(
                         '-p',
                         f'variant:={variant}',
                         *controller_file_args(args),
-                        *(
-                            w
-                            for item in getattr(args, 'controller_param', ())
-                            for w in ('-p', item)
-                        ),
+                        *param_words(getattr(args, 'controller_param', ())),
                         *loop_cpus(args, host)[1],
                     ],
                 )

@@ -27,7 +27,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from pam_common.graph import Graph, claim_domain, executable, isolated_env
 from pam_common.node import spin_once
 from pam_common.realtime import floor_lines
-from pam_experiments.graph_run import board_emulator, driver_node
+from pam_experiments.graph_run import board_emulator, driver_node, param_words
 
 
 def main(argv=None):
@@ -69,7 +69,7 @@ def main(argv=None):
     while not os.path.exists(ctl):
         time.sleep(0.05)
     hosted = ['-p', 'controller:=hosted', '-p', 'variant:=pid'] if args.hosted else []
-    hosted += [w for a in args.driver_arg for w in ('-p', a)]
+    hosted += param_words(args.driver_arg)
     graph.start('driver', driver_node(link, args.rate, *hosted))
     if not args.hosted:
         graph.start(

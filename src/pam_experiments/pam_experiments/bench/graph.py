@@ -28,6 +28,7 @@ from pam_common import topics
 from pam_common.graph import Graph, claim_domain, executable, isolated_env
 from pam_common.node import spin_once
 from pam_common.realtime import floor_lines
+from pam_experiments.graph_run import param_words
 from pam_msgs.msg import PositionTarget
 
 
@@ -74,7 +75,7 @@ def main(argv=None):
         action='append',
         default=[],
         metavar='NAME:=VALUE',
-        help='a further controller_node parameter (repeatable), e.g. cpu_affinity:=[0]',
+        help='a further controller_node parameter (repeatable), e.g. cpu_affinity:=0',
     )
     ap.add_argument(
         '--load',
@@ -105,7 +106,7 @@ def main(argv=None):
     hosted = (
         ['-p', 'controller:=hosted', '-p', f'spin_wait:={args.spin_wait}'] if args.hosted else []
     )
-    hosted += [w for a in args.sim_arg for w in ('-p', a)]
+    hosted += param_words(args.sim_arg)
     graph.start(
         'sim',
         rt
@@ -130,7 +131,7 @@ def main(argv=None):
                 f'use_sim_time:={sim_time}',
                 '-p',
                 f'sample_rate:={args.rate}',
-                *(w for a in args.controller_arg for w in ('-p', a)),
+                *param_words(args.controller_arg),
             ],
         )
     bag = None
