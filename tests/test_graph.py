@@ -458,17 +458,24 @@ def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node
     assert 'answers later' in processes.output('controller')
 
 
+def states_in(seconds):
+    """How many of controller_node's states cover ``seconds`` at its default state_rate."""
+    return round(100 * seconds)
+
+
 def settled_realtime_graph(processes, ros_node, diagnostics_of, long_timeouts=True):
     """sim_node in real time and controller_node (``long_timeouts``: encoder_fault_time
     and command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
     which on a loaded CI machine once overslept 60 ms by 250 ms), holding 0.3 mm
-    within 5 um for 0.2 s of samples, a state per sample. Returns (sim, controller, states,
-    the diagnostics of ``diagnostics_of``)."""
+    within 5 um for 0.2 s, its states at the default 100 Hz (and at every change of
+    phase, so a FAULT is never missed): a state a sample put 1000 messages a second
+    into this Python process, on a 2-core CI machine the load that once held the
+    controller's transport 114 ms behind before the stimulus. Returns (sim, controller,
+    states, the diagnostics of ``diagnostics_of``)."""
     sim = processes.start(
         'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
     )
     timeouts = ['encoder_fault_time:=1.0', 'command_ack_timeout:=1.0'] if long_timeouts else []
-    timeouts.append('state_rate:=1000.0')  # a state a sample: the windows count samples
     ctl = processes.start(
         'controller',
         ros2run(
@@ -488,10 +495,10 @@ def settled_realtime_graph(processes, ros_node, diagnostics_of, long_timeouts=Tr
     spin_until(
         ros_node,
         lambda: (
-            len(states) > 200
+            len(states) > states_in(0.2)
             and all(
                 s.phase == ControllerState.PHASE_FOLLOWING and abs(s.error) < 5e-6
-                for s in states[-200:]
+                for s in states[-states_in(0.2) :]
             )
             and diag
         ),
@@ -518,7 +525,9 @@ def test_a_stalled_controller_leaves_the_valve_on_its_hold_voltage(processes, ro
         'the valve held on the hold voltage',
     )
     before = len(states)
-    spin_until(ros_node, lambda: len(states) > before + 300, 10, '0.3 s of samples after')
+    spin_until(
+        ros_node, lambda: len(states) > before + states_in(0.3), 10, '0.3 s of states after'
+    )
     assert all(s.phase == ControllerState.PHASE_FOLLOWING for s in states[before:]), states[
         -1
     ].message
@@ -543,8 +552,10 @@ def test_the_traffic_stall_of_a_joining_participant_is_ridden_out_with_the_defau
     )
     before = len(states)
     stood = stop_for(sim, 0.33)
-    spin_until(ros_node, lambda: len(states) > before + 600, 10, '0.6 s of samples after')
-    window = states[before : before + 600]
+    spin_until(
+        ros_node, lambda: len(states) > before + states_in(0.6), 10, '0.6 s of states after'
+    )
+    window = states[before : before + states_in(0.6)]
     if stood > 0.45:
         assert any(s.phase == ControllerState.PHASE_FAULT for s in window), stood
         return
@@ -576,10 +587,12 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     spin_until(
         ros_node, lambda: int(diag.get('encoder_gaps', 0)) > gaps_before, 10, 'the gap counted'
     )
-    # the 0.6 s after the gap (a state a sample), not whatever came later: the 1 Hz
-    # diagnostics take up to a second to count the gap
-    spin_until(ros_node, lambda: len(states) > before + 600, 10, '0.6 s of samples after the gap')
-    window = states[before : before + 600]
+    # the 0.6 s after the gap, not whatever came later: the 1 Hz diagnostics take up
+    # to a second to count the gap
+    spin_until(
+        ros_node, lambda: len(states) > before + states_in(0.6), 10, '0.6 s of states after'
+    )
+    window = states[before : before + states_in(0.6)]
     assert all(s.phase != ControllerState.PHASE_FAULT for s in window), (
         f'{window[-1].message} (the sim stood still {stood * 1e3:.0f} ms)'
     )
