@@ -2,6 +2,7 @@
 
 import math
 import os
+import re
 import time
 
 import numpy as np
@@ -599,6 +600,10 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     assert window[-1].phase == ControllerState.PHASE_FOLLOWING, window[-1].message
     assert abs(window[-1].error) < 20e-6, window[-1].error
     assert 'ridden out' in processes.output('controller')
+    # the loop processes' DDS reception threads one priority below their loops (root on CI)
+    for name in ('sim', 'controller'):
+        reception = r'DDS reception threads \(dds\.shm\.\d+.*\): FIFO 49\n'
+        assert os.geteuid() != 0 or re.search(reception, processes.output(name)), name
     # in real time controller_node takes the 1 kHz design made for the topics' delay
     assert 'controller_1000hz_external.yaml' in processes.output('controller')
 

@@ -117,6 +117,39 @@ def test_the_fastdds_profile_puts_the_receiving_threads_under_fifo_49(ros_env):
     assert all(v == (1, 49) for v in tuned.values()), tuned  # (policy, rt_priority)
 
 
+RECEPTION = """
+import json, os, re, time
+import rclpy
+from pam_common.realtime import configure_reception_threads
+rclpy.init()
+node = rclpy.create_node('reception_probe')
+applied, warnings = configure_reception_threads(49)
+others = {}
+for task in os.listdir('/proc/self/task'):
+    name = open(f'/proc/self/task/{task}/comm').read().strip()
+    if name.startswith('dds.') and not re.fullmatch(r'dds\\.(shm|udp)\\.\\d+', name):
+        others[name] = os.sched_getscheduler(int(task))
+print(json.dumps(dict(applied=applied, warnings=warnings, others=others)))
+"""
+
+
+@pytest.mark.graph
+@pytest.mark.skipif(not PERMITTED, reason='SCHED_FIFO is not permitted to this user')
+def test_a_loop_process_puts_its_dds_reception_threads_one_below_the_loop(ros_env):
+    """The threads that take samples and commands off the transport go under
+    SCHED_FIFO (read back from the OS), both transports; the middleware's other
+    threads (events, the shared-memory watchdog) keep normal scheduling."""
+    out = subprocess.run(
+        [sys.executable, '-c', RECEPTION], capture_output=True, text=True, env=ros_env, timeout=60
+    )
+    assert out.returncode == 0, out.stderr
+    r = json.loads(out.stdout.splitlines()[-1])
+    assert not r['warnings'], r['warnings']
+    assert {n.rsplit('.', 1)[0] for n in r['applied']} == {'dds.shm', 'dds.udp'}, r
+    assert set(r['applied'].values()) == {'FIFO 49'}, r
+    assert r['others'] and all(policy == os.SCHED_OTHER for policy in r['others'].values()), r
+
+
 # Waits for one /pam/encoder sample (30 s), then names this process's DDS threads.
 ONE_SAMPLE = r"""
 import json, os, time

@@ -11,6 +11,14 @@ period. Scheduling, slack and affinity are set in the calling thread only
 (Linux applies them per thread), so the executor and DDS threads stay
 normal; memory locking is per process.
 
+One exception: the DDS reception threads of a process with a loop thread
+(Fast DDS's ``dds.shm.<port>`` and ``dds.udp.<port>``) go under SCHED_FIFO one
+priority below the loop. They hand each sample and command to the loop; left
+normal, a busy machine delays them: with two other processes busy on the two
+cores, 1-2 % of the external graph's answers at 1 kHz came late, the p99
+command latency was 0.8-1.2 ms and the worst 6 ms; with them FIFO 0.02-0.06 %,
+0.39 ms and 1.4 ms (docs/realtime.md).
+
 Granting it on a rig (as ros2_control's docs say): a ``realtime`` group with
 ``@realtime - rtprio 99`` and ``@realtime - memlock unlimited`` in
 /etc/security/limits.conf, the user in that group, then log in again; a
@@ -21,6 +29,8 @@ from __future__ import annotations
 
 import ctypes
 import os
+import re
+import threading
 from dataclasses import dataclass, field
 
 from .schema import Param
@@ -140,10 +150,58 @@ class ThreadConfig:
         )
 
 
+# Fast DDS names its reception threads after the transport and the port
+RECEPTION_THREAD = re.compile(r'dds\.(shm|udp)\.\d+')
+
+
+def reception_threads() -> dict:
+    """This process's DDS reception threads: thread id -> name."""
+    found = {}
+    for tid in os.listdir('/proc/self/task'):
+        try:
+            with open(f'/proc/self/task/{tid}/comm') as f:
+                name = f.read().strip()
+        except OSError:
+            continue  # a thread that just ended
+        if RECEPTION_THREAD.fullmatch(name):
+            found[int(tid)] = name
+    return found
+
+
+def configure_reception_threads(priority: int) -> tuple[dict, list]:
+    """Put this process's DDS reception threads under SCHED_FIFO at ``priority``
+    (Linux schedules threads by their id). Returns (thread name -> the policy and
+    priority read back, warnings); never raises."""
+    applied, warnings = {}, []
+    for tid, name in sorted(reception_threads().items()):
+        try:
+            os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(priority))
+        except ProcessLookupError:
+            continue
+        except OSError as exc:
+            if not warnings:
+                warnings.append(
+                    f'SCHED_FIFO priority {priority} for the DDS reception threads refused '
+                    f'({exc.strerror}): samples and commands wait for normal threads; {GRANT}'
+                )
+        try:
+            policy = POLICIES.get(os.sched_getscheduler(tid), '?')
+            applied[name] = f'{policy} {os.sched_getparam(tid).sched_priority}'
+        except OSError:
+            pass
+    return applied, warnings
+
+
+_reception_lock = threading.Lock()
+_reception_done = False
+
+
 class ThreadReport(dict):
     """What each configured loop thread of a node got, for its /diagnostics
     (``<what>_policy``, ``<what>_priority``, ..., ``<what>_warnings``), logged
-    once when the thread configures itself."""
+    once when the thread configures itself. The first loop thread of a process
+    under SCHED_FIFO also puts the process's DDS reception threads one priority
+    below it (``dds_reception_*``)."""
 
     def __init__(self, logger):
         super().__init__()
@@ -156,6 +214,26 @@ class ThreadReport(dict):
         for w in rt.warnings:
             self.logger.warn(f'{what}: {w}')
         self.logger.info(f'{what} thread: {rt.summary()}')
+        if rt.priority > 0:
+            self.configure_reception(max(rt.priority - 1, 1))
+
+    def configure_reception(self, priority: int) -> None:
+        global _reception_done
+        with _reception_lock:
+            if _reception_done:
+                return
+            _reception_done = True
+        applied, warnings = configure_reception_threads(priority)
+        got = sorted(set(applied.values()))
+        self['dds_reception_threads'] = len(applied)
+        self['dds_reception_scheduling'] = ', '.join(got)
+        self['dds_reception_warnings'] = '; '.join(warnings)
+        for w in warnings:
+            self.logger.warn(w)
+        self.logger.info(
+            f'DDS reception threads ({", ".join(sorted(applied)) or "none found"}): '
+            f'{", ".join(got) or "-"}'
+        )
 
 
 POLICIES = {
