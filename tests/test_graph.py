@@ -604,8 +604,8 @@ def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ro
     for name in ('sim', 'controller'):
         reception = r'DDS reception threads \(dds\.shm\.\d+.*\): FIFO 49\n'
         assert os.geteuid() != 0 or re.search(reception, processes.output(name)), name
-    # in real time controller_node takes the 1 kHz design made for the topics' delay
-    assert 'controller_1000hz_external.yaml' in processes.output('controller')
+    # in real time as in lockstep controller_node takes the installed 1 kHz design
+    assert '/config/controller.yaml' in processes.output('controller')
 
     # stopped for good, as a dead host: the FAULT and its reason are published while
     # the encoder is still silent (by the watchdog), not only once samples come back

@@ -442,12 +442,12 @@ def test_a_run_that_tripped_in_the_approach_is_counted_as_faulted():
 
 
 def test_half_kd_while_tracking_keeps_a_delayed_loop_from_oscillating():
-    """The external 1 kHz design, its answers 1.5 samples late (its own half
+    """The half-sample 1 kHz design, its answers 1.5 samples late (its own half
     sample and the delay margin's one): with full Kd while the mover slides the
     move oscillates and trips; with the Kd share calibrate chooses it tracks to
     a few um. Holding (no trajectory), the share does not act."""
     base = load_config(
-        os.path.join(os.path.dirname(default_config_file()), 'controller_1000hz_external.yaml')
+        os.path.join(os.path.dirname(default_config_file()), 'controller_1000hz_half_sample.yaml')
     )
     plant, spec = PlantParams.default(), CASES['p2p_0.5mm']
     results = {}

@@ -506,17 +506,15 @@ def test_the_installed_design_is_picked_by_rate():
         cfg = load_config(default_config_file(rate))
         assert cfg.rate_mismatch(rate) is None and cfg.nyquist_problem(rate) is None
     assert default_config_file(1234.0).name == 'controller.yaml'
-    # over the topics in real time the answer comes half a 1 kHz period late: the
-    # 1 kHz design made for that delay, recorded in the file; the other rates have
-    # one design for both loops
-    external = default_config_file(1000.0, external=True)
-    assert external.name == 'controller_1000hz_external.yaml'
-    assert default_config_file(None, external=True) == external
-    doc = yaml.safe_load(external.read_text())['controller_node']['ros__parameters']
+    assert default_config_file(1000.0).name == 'controller.yaml'
+    assert default_config_file(None).name == 'controller.yaml'
+    # the design for a loop whose answers come half a 1 kHz period late stays
+    # installed for config_file, with the delay it was made for recorded
+    slow = default_config_file(1000.0).parent / 'controller_1000hz_half_sample.yaml'
+    doc = yaml.safe_load(slow.read_text())['controller_node']['ros__parameters']
     assert doc['answer_delay_tolerance'] == 1.5
     assert 'on a loop delay of 0.5 sample' in doc['provenance']['tuning']
-    assert default_config_file(1000.0).name == 'controller.yaml'
-    assert default_config_file(10000.0, external=True).name == 'controller_10000hz.yaml'
+    assert load_config(slow).rate_mismatch(1000.0) is None
 
 
 def test_design_rates_are_validated():

@@ -407,29 +407,27 @@ def config_dir() -> Path:
     return Path(__file__).resolve().parents[3] / 'config'
 
 
-def default_config_file(rate: float | None = None, external: bool = False) -> Path:
+def default_config_file(rate: float | None = None) -> Path:
     """The installed controller file for ``rate`` [Hz]: ``controller_<rate>hz.yaml``
     where the design procedure made one for that rate, else ``controller.yaml``
-    (the 1 kHz design: the graph's default rate). Gains depend on the rate, and
-    on the loop's answer delay: ``external`` (controller_node over the topics in
-    real time, the answer 0.3-0.5 ms after the sample) takes
-    ``controller_<rate>hz_external.yaml`` where one was made for that delay."""
+    (the 1 kHz design: the graph's default rate). One design per rate serves the
+    hosted loop and controller_node over the topics: at 1 kHz the answer over the
+    topics comes 0.17-0.25 ms after its sample at the median (p99 0.4-0.7 ms), and
+    the 1 kHz design, checked stable to 1.3 samples of constant delay, held the
+    mover better there than ``controller_1000hz_half_sample.yaml``, the design made
+    for half a sample plus the margin (docs/calibration.md), which stays installed
+    for a slower loop (``config_file``)."""
     folder = config_dir()
     if rate is not None and math.isfinite(rate) and rate > 0 and abs(rate - round(rate)) < 1e-6:
-        names = [f'controller_{rate:.0f}hz.yaml']
-        if external:
-            names.insert(0, f'controller_{rate:.0f}hz_external.yaml')
-        for name in names:
-            if (folder / name).is_file():
-                return folder / name
-    elif external and (folder / 'controller_1000hz_external.yaml').is_file():
-        return folder / 'controller_1000hz_external.yaml'
+        path = folder / f'controller_{rate:.0f}hz.yaml'
+        if path.is_file():
+            return path
     return folder / 'controller.yaml'
 
 
 def installed_design_rates() -> list[float]:
     """The rates [Hz] an installed controller file was made for (the 1 kHz
-    ``controller.yaml`` and every ``controller_<rate>hz[_external].yaml``)."""
+    ``controller.yaml`` and every ``controller_<rate>hz[_<loop>].yaml``)."""
     rates = {1000.0}
     for path in config_dir().glob('controller_*hz*.yaml'):
         digits = path.name.removeprefix('controller_').split('hz', 1)[0]

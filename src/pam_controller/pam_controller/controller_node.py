@@ -57,10 +57,7 @@ class ControllerNode(Node):
         if not source:
             # the installed design for the rate asked for (-p sample_rate), else the 1 kHz one
             rate = overrides['sample_rate'].value if 'sample_rate' in overrides else None
-            # in real time the answer acts 0.3-0.5 ms after the sample: the design made
-            # for that delay where there is one (lockstep: the answer within the sample)
-            lockstep = 'use_sim_time' in overrides and overrides['use_sim_time'].value
-            source = str(default_config_file(rate, external=not lockstep))
+            source = str(default_config_file(rate))
         file_values = controller_values(read_parameter_file(source, 'controller_node'), source)
         file_values.pop('config_file', None)
         values = declare(self, CONTROLLER_SCHEMA, file_values)

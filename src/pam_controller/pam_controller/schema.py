@@ -113,7 +113,7 @@ CONTROLLER_SCHEMA = Schema(
             'samples',
             'the constant answer delay this design was checked stable at (the design '
             "procedure's loop delay plus its delay margin: 0 + 1 for the hosted designs, "
-            '0.5 + 1 for controller_1000hz_external.yaml); '
+            '0.5 + 1 for controller_1000hz_half_sample.yaml); '
             'real time: a warning and a WARN diagnostic when the p99 of the measured '
             'answer delay (EncoderSample.applied_sequence) reaches it',
             0.0,

@@ -261,10 +261,9 @@ class CalibrateNode(Node):
         )
         self.rate = float(g('sample_rate'))
         # where the gain search starts, checked before the plan: a bad file is refused at
-        # start-up, not after minutes of rig time (through the topics in real time the
-        # installed design is the one made for their delay, as controller_node picks it)
-        lockstep = bool(self.get_parameter('use_sim_time').value)
-        start, start_name = search_start(g('start_from'), self.rate, external=not lockstep)
+        # start-up, not after minutes of rig time (the installed design for the rate, as
+        # controller_node picks it)
+        start, start_name = search_start(g('start_from'), self.rate)
         self.tuning = TuningSettings(
             max_trials=g('max_trials'),
             runs_per_target=g('trial_runs'),
@@ -278,7 +277,7 @@ class CalibrateNode(Node):
             start_name=start_name,
         )
         if g('tune'):  # a rig-time cap that leaves no trials is refused now, not after the plan
-            installed = load_config(default_config_file(self.rate, external=not lockstep))
+            installed = load_config(default_config_file(self.rate))
             tracking = (
                 tracking_rig_seconds(tracking_trial_seconds, installed, [self.rate])
                 if g('tracking_trials')

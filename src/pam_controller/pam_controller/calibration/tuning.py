@@ -358,14 +358,14 @@ def start_values(config: ControllerConfig) -> dict:
     }
 
 
-def search_start(start_from: str, rate: float, external: bool = False) -> tuple[dict | None, str]:
+def search_start(start_from: str, rate: float) -> tuple[dict | None, str]:
     """``TuningSettings.start`` and ``start_name`` for a procedure's ``start_from``:
-    'installed' (the design installed for ``rate``, as controller_node picks it;
-    ``external``: through the topics in real time), 'paper' (Table 1) or the path of
-    a controller file. ValueError saying what is accepted."""
+    'installed' (the design installed for ``rate``, as controller_node picks it),
+    'paper' (Table 1) or the path of a controller file. ValueError saying what is
+    accepted."""
     if start_from == 'paper':
         return None, "Table 1's gains"
-    path = default_config_file(rate, external) if start_from == 'installed' else Path(start_from)
+    path = default_config_file(rate) if start_from == 'installed' else Path(start_from)
     try:
         config = load_config(path)
     except ConfigError as exc:
@@ -817,7 +817,7 @@ TRACKING_TRIALS = {
         TrajectorySpec('sine', amplitude=500e-6, frequency=0.5, cycles=2, hold_time=2),
         0.0,
     ),
-    # a faster one: at half a sample of delay the external 1 kHz design took the full
+    # a faster one: at half a sample of delay the half-sample 1 kHz design took the full
     # Ka share on the four above (2.74 um worst) and then held this sine at 37 um RMS
     'sine_200um_2Hz': (
         TrajectorySpec('sine', amplitude=200e-6, frequency=2.0, cycles=4, hold_time=2),

@@ -224,7 +224,7 @@ def main(argv=None) -> int:
             hold_tolerance=args.hold_tolerance,
             max_rig_minutes=args.max_rig_minutes,
         )
-        start, start_name = search_start(args.start_from, rates[0], args.loop_delay > 0.0)
+        start, start_name = search_start(args.start_from, rates[0])
         settings = dataclasses.replace(settings, start=start, start_name=start_name)
         CalibrationPlan(position_limit=args.position_limit)
     except ValueError as exc:

@@ -113,8 +113,7 @@ def main(argv=None):
         '--config',
         type=Path,
         default=None,
-        help='the controller file for every variant (default: the one installed for the '
-        'rate and the loop, e.g. controller_1000hz_external.yaml over the topics in real time)',
+        help='the controller file for every variant (default: the one installed for the rate)',
     )
     ap.add_argument(
         '--host-param',
