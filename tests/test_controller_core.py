@@ -446,20 +446,28 @@ def test_calibrate_follows_one_stream_of_samples_and_ignores_another():
 
 def test_the_answer_delay_is_measured_against_what_the_design_tolerates():
     """A loop whose answers are in place by the next sample has lag 0; one
-    whose answers come two periods late in 2 % of the samples is slower than a
-    design checked up to 1 sample (answer_delay_tolerance), not than one up to 3."""
+    whose answers come two periods late in 20 % of the samples is slower than a
+    design checked up to 1 sample (answer_delay_tolerance), not than one up to 3;
+    one with 2 % of its answers that late (rare late answers, through which the
+    valve holds) is not slower than either."""
     from pam_controller.applied import AnswerDelay
 
     fast, slow, tolerant = AnswerDelay(1.0, 100), AnswerDelay(1.0, 100), AnswerDelay(3.0, 100)
+    rare = AnswerDelay(1.0, 100)
     for n in range(2, 1002):
         fast.add(n, n - 1)
-        late = 3 if n % 50 == 0 else 1  # every 50th answer two periods later
+        late = 3 if n % 5 == 0 else 1  # every 5th answer two periods later
         slow.add(n, n - late)
         tolerant.add(n, n - late)
-    assert fast.summary() == dict(samples=1000, p50=0, p99=0, max=0, slower_than_design=False)
+        rare.add(n, n - (3 if n % 50 == 0 else 1))
+    assert fast.summary() == dict(
+        samples=1000, p50=0, p90=0, p99=0, max=0, slower_than_design=False
+    )
     s = slow.summary()
-    assert (s['p50'], s['p99'], s['max'], s['slower_than_design']) == (0, 2, 2, True)
+    assert (s['p50'], s['p90'], s['p99'], s['slower_than_design']) == (0, 2, 2, True)
     assert not tolerant.summary()['slower_than_design']
+    r = rare.summary()
+    assert (r['p90'], r['p99'], r['slower_than_design']) == (0, 2, False)
     assert slow.summary() is None  # counted afresh: too few samples since
     slow.add(5, 0)  # nothing of ours applied yet: not a lag
     slow.add(5, 7)  # a restarted source: not a lag

@@ -421,7 +421,7 @@ def test_commands_the_valve_refuses_latch_fault_with_the_reason(processes, ros_n
 
 def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node):
     """controller_node measures how late its answers act (applied_sequence) and
-    says so when the p99 reaches the design's answer_delay_tolerance: here 0
+    says so when the p90 reaches the design's answer_delay_tolerance: here 0
     samples, which any loop over the topics reaches (a design that tolerates no
     delay at all), so the warning must come, with the figures in /diagnostics."""
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -454,7 +454,7 @@ def test_a_loop_slower_than_the_design_tolerates_is_reported(processes, ros_node
     status = next(s for s in seen if 'answers later' in s.message)
     values = {kv.key: kv.value for kv in status.values}
     assert status.level == DiagnosticStatus.WARN
-    assert int(values['answer_delay_p99_samples']) >= 0
+    assert int(values['answer_delay_p90_samples']) >= 0
     assert 'answer_delay_tolerance' in status.message and 'controller:=hosted' in status.message
     assert 'answers later' in processes.output('controller')
 

@@ -116,7 +116,10 @@ class AnswerDelay:
     lag = n - 1 - a whole periods beyond its sample's (0: in place by the next
     sample). A design is checked stable up to ``tolerated`` samples of constant
     answer delay (the design procedure's loop delay plus its margin); a loop
-    whose p99 lag reaches it is slower than the design was made for."""
+    whose p90 lag reaches it is slower than the design was made for. Not the
+    p99: a rare late answer is not a constant delay (the valve holds the one
+    before it), and over the topics at 1-2 kHz the p99 reached one period in
+    runs that held the mover with no trip, while the p90 stayed at 0."""
 
     def __init__(self, tolerated: float, window: int):
         self.tolerated = float(tolerated)
@@ -142,17 +145,18 @@ class AnswerDelay:
 
     def summary(self) -> dict | None:
         """The lags since the last call (None below ``window`` samples, which are
-        kept for the next): median, p99, max [samples], and whether the loop is
-        slower than the design (p99 at or beyond ``tolerated``)."""
+        kept for the next): median, p90, p99, max [samples], and whether the loop
+        is slower than the design (p90 at or beyond ``tolerated``)."""
         if self.n < self.window:
             return None
-        p99 = self.percentile(0.99)
+        p90 = self.percentile(0.9)
         self.last = dict(
             samples=self.n,
             p50=self.percentile(0.5),
-            p99=p99,
+            p90=p90,
+            p99=self.percentile(0.99),
             max=max(self.counts),
-            slower_than_design=p99 >= self.tolerated,
+            slower_than_design=p90 >= self.tolerated,
         )
         self.counts, self.n = {}, 0
         return self.last

@@ -241,8 +241,8 @@ class ControllerNode(Node):
             # the rate's FAULT says what is wrong)
             if delay['slower_than_design'] and not self.source_rate.mismatched:
                 self.delay_warning = (
-                    f'the loop answers later than this design tolerates: p99 answer delay '
-                    f'>= {delay["p99"]} sample(s) ({delay["p99"] * self.period * 1e3:g} ms '
+                    f'the loop answers later than this design tolerates: p90 answer delay '
+                    f'>= {delay["p90"]} sample(s) ({delay["p90"] * self.period * 1e3:g} ms '
                     f'beyond the sample\'s own period) over the last {delay["samples"]} '
                     f'samples; the design was checked stable up to '
                     f'{self.answer_delay.tolerated:g} (answer_delay_tolerance): expect '
@@ -253,7 +253,7 @@ class ControllerNode(Node):
                 self.get_logger().warn(self.delay_warning, throttle_duration_sec=30.0)
         last = self.answer_delay.last
         if last is not None:
-            extra |= {f'answer_delay_{k}_samples': last[k] for k in ('p50', 'p99', 'max')}
+            extra |= {f'answer_delay_{k}_samples': last[k] for k in ('p50', 'p90', 'p99', 'max')}
         self.pub_diag.publish(self.ui.diagnostics(extra | self.rt_report, self.delay_warning))
 
     def on_owner(self, msg: String):

@@ -114,8 +114,9 @@ CONTROLLER_SCHEMA = Schema(
             'the constant answer delay this design was checked stable at (the design '
             "procedure's loop delay plus its delay margin: 0 + 1 for the hosted designs, "
             '0.5 + 1 for controller_1000hz_half_sample.yaml); '
-            'real time: a warning and a WARN diagnostic when the p99 of the measured '
-            'answer delay (EncoderSample.applied_sequence) reaches it',
+            'real time: a warning and a WARN diagnostic when the p90 of the measured '
+            'answer delay (EncoderSample.applied_sequence) reaches it (a loop that slow, '
+            'not a rare late answer, through which the valve holds)',
             0.0,
             100.0,
         ),
