@@ -1,5 +1,6 @@
 """pam, the command line: units, the parser, and the commands against a graph."""
 
+import re
 import subprocess
 import time
 
@@ -26,6 +27,7 @@ def test_a_bad_unit_says_what_is_accepted():
     assert units.velocity('2mm/s') == pytest.approx(2e-3)
     assert units.duration('500ms') == pytest.approx(0.5)
     assert units.frequency('5Hz') == units.frequency('5') == 5.0
+    assert units.force('500mN') == pytest.approx(0.5) and units.force('-6N') == units.force('-6')
 
 
 def test_negative_lengths_are_values_not_options():
@@ -84,6 +86,15 @@ def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
     assert out.returncode == 0 and out.stdout.splitlines()[-1].startswith('settled'), out.stdout
     out = pam('state', '--once', env=ros_env)
     assert out.returncode == 0 and 'FOLLOWING' in out.stdout and '-0.200000 mm' in out.stdout
+    # a knock on the held mover, above the guide's static friction (3.2 N); lockstep
+    # runs faster than the wall clock here, so 20 ms of this process's time are tens
+    # of ms of the sim's: 6 N, not 10 N. Recovered, no FAULT
+    out = pam('knock', '6N', '--watch', '5s', env=ros_env)
+    assert out.returncode == 0, out.stdout + out.stderr
+    peak = float(re.search(r'peak \|error\| ([\d.]+) um', out.stdout).group(1))
+    assert peak > 5.0 and 'back within 1 um for good after' in out.stdout, out.stdout
+    out = pam('knock', '3 parsecs', env=ros_env)
+    assert out.returncode == 2 and 'accepted: N, mN, kN' in out.stderr, out.stderr
 
 
 @pytest.mark.graph

@@ -11,6 +11,7 @@ and `ros2 service call` do on a full install, with the graph's own sense).
     pam clear-fault [--node /driver_node]
     pam estop
     pam board stall 0.5 | drop S | corrupt S | disconnect S | status
+    pam knock 10N --for 20ms              the simulated mover pushed, the recovery timed
 
 Lengths take a unit (m, mm, um; a bare number is m), durations s or ms,
 velocities mm/s. Every command waits for the controller itself (the node
@@ -268,6 +269,56 @@ def watch(g: Graph, seconds: float, target: float) -> int:
     return EXIT_OK
 
 
+def cmd_knock(g: Graph, args) -> int:
+    """A force on the simulated mover (sim_node's /pam/disturbance) for ``--for``
+    (0: left on; `pam knock 0` takes it off), then how the controller took it: the
+    peak error, when it came back within ``--tolerance`` for good, the final error."""
+    from std_msgs.msg import Float64
+
+    name = g.controller()
+    topic = g.topics.DISTURBANCE
+    pub = g.node.create_publisher(Float64, topic, 10)
+    g.spin_until(lambda: pub.get_subscription_count() > 0, g.wait, f'sim_node on {topic}')
+    g.spin_for(0.1)  # the writer's match settles, as for the targets
+    g.spin_until(lambda: g.state is not None, g.wait, f'a state of {name}')
+    start = time.monotonic()
+    pub.publish(Float64(data=args.force))
+    if args.duration > 0:
+        g.spin_for(args.duration)  # (this process's clock: a few ms of jitter)
+        pub.publish(Float64(data=0.0))
+        held = f'for {(time.monotonic() - start) * 1e3:.0f} ms'
+    else:
+        held = 'left on (pam knock 0 takes it off)'
+    print(f'{args.force:g} N on the mover {held}; {name} watched for {args.watch:g} s')
+    if args.watch <= 0:
+        return EXIT_OK
+    seen, after = g.states, []
+    while time.monotonic() < start + args.watch:
+        g.spin_once(0.01)
+        if g.states != seen:
+            seen = g.states
+            after.append((time.monotonic() - start, g.state.error, g.state.phase))
+    if not after:
+        print('no state of the controller after the force', file=sys.stderr)
+        return EXIT_NO_GRAPH
+    peak = max(abs(e) for _, e, _ in after)
+    back = next(
+        (t for i, (t, _, _) in enumerate(after)
+         if all(abs(e) <= args.tolerance and p != 3 for _, e, p in after[i:])),
+        None,
+    )  # fmt: skip
+    final = after[-1][1]
+    print(
+        f'peak |error| {peak * 1e6:.2f} um; back within {args.tolerance * 1e6:g} um for good '
+        f'{"after " + format(back, ".3f") + " s" if back is not None else "not within the watch"}'
+        f'; final {um(final)} ({len(after)} states)'
+    )
+    if g.state.phase == 3:
+        print(f'FAULT: {g.state.message}', file=sys.stderr)
+        return EXIT_FAULT
+    return EXIT_OK if back is not None else EXIT_REFUSED
+
+
 def cmd_move_to(g: Graph, args) -> int:
     from rclpy.action import ActionClient
 
@@ -510,6 +561,7 @@ ACCELERATION = _unit(units.acceleration, 'acceleration')
 JERK = _unit(units.jerk, 'jerk')
 DURATION = _unit(units.duration, 'duration')
 FREQUENCY = _unit(units.frequency, 'frequency')
+FORCE = _unit(units.force, 'force')
 POSITIVE_LENGTH = _bounded(LENGTH, 'length', strict=True)
 POSITIVE_DURATION = _bounded(DURATION, 'duration', strict=True)
 POSITIVE_FREQUENCY = _bounded(FREQUENCY, 'frequency', strict=True)
@@ -604,6 +656,23 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser('estop', help='the driver\'s e-stop (service and /pam/estop)')
     p.set_defaults(func=cmd_estop)
+
+    p = sub.add_parser(
+        'knock', help='a force on the simulated mover (/pam/disturbance), the recovery timed'
+    )
+    p.add_argument('force', type=FORCE, help='e.g. 10N, -6N, 500mN (a bare number is N)')
+    p.add_argument(
+        '--for',
+        dest='duration',
+        type=NONNEGATIVE_DURATION,
+        default=0.02,
+        help='how long (20 ms; 0: left on)',
+    )
+    p.add_argument(
+        '--watch', type=NONNEGATIVE_DURATION, default=1.5, help='watch the error this long (1.5 s)'
+    )
+    p.add_argument('--tolerance', type=POSITIVE_LENGTH, default=1e-6, help='(1um)')
+    p.set_defaults(func=cmd_knock)
 
     p = sub.add_parser('board', help='the emulated board\'s fault injection and status')
     p.add_argument('action', choices=(*BOARD_FAULTS, 'status'))

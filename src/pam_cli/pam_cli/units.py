@@ -19,6 +19,7 @@ ACCELERATION = {f'{k}/s^2': v for k, v in LENGTH.items()} | {
 JERK = {f'{k}/s^3': v for k, v in LENGTH.items()} | {f'{k}/s3': v for k, v in LENGTH.items()}
 DURATION = {'s': 1.0, 'ms': 1e-3, 'us': 1e-6, 'min': 60.0}
 FREQUENCY = {'hz': 1.0, 'khz': 1e3}
+FORCE = {'N': 1.0, 'mN': 1e-3, 'kN': 1e3}
 
 _NUMBER = re.compile(r'^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*$')
 
@@ -65,6 +66,11 @@ def duration(text: str) -> float:
 
 def frequency(text: str) -> float:
     return _parse(text, FREQUENCY, 'frequency')
+
+
+def force(text: str) -> float:
+    """'10N', '-6N', '500mN', '10' (N) -> newtons."""
+    return _parse(text, FORCE, 'force')
 
 
 def read_samples(path: str, unit: str = 'm') -> tuple[tuple, tuple]:
