@@ -28,6 +28,10 @@ def test_a_bad_unit_says_what_is_accepted():
     assert units.duration('500ms') == pytest.approx(0.5)
     assert units.frequency('5Hz') == units.frequency('5') == 5.0
     assert units.force('500mN') == pytest.approx(0.5) and units.force('-6N') == units.force('-6')
+    assert build_parser().parse_args(['knock', '-6N']).force == -6.0
+    for bad in (['knock', '20kN'], ['knock', '2kN', '--for', '-1ms']):
+        with pytest.raises(SystemExit):
+            build_parser().parse_args(bad)
 
 
 def test_negative_lengths_are_values_not_options():

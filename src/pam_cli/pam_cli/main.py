@@ -561,7 +561,17 @@ ACCELERATION = _unit(units.acceleration, 'acceleration')
 JERK = _unit(units.jerk, 'jerk')
 DURATION = _unit(units.duration, 'duration')
 FREQUENCY = _unit(units.frequency, 'frequency')
-FORCE = _unit(units.force, 'force')
+_FORCE = _unit(units.force, 'force')
+
+
+def FORCE(text):  # noqa: N802 (an argparse type, named as the others)
+    """A force sim_node takes (pam_sim.plant: within +/-1e4 N), refused before any waiting."""
+    value = _FORCE(text)
+    if abs(value) > 1.0e4:
+        raise argparse.ArgumentTypeError(f'force {text!r}: sim_node takes at most +/-1e4 N')
+    return value
+
+
 POSITIVE_LENGTH = _bounded(LENGTH, 'length', strict=True)
 POSITIVE_DURATION = _bounded(DURATION, 'duration', strict=True)
 POSITIVE_FREQUENCY = _bounded(FREQUENCY, 'frequency', strict=True)
