@@ -90,13 +90,15 @@ def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
     assert out.returncode == 0 and out.stdout.splitlines()[-1].startswith('settled'), out.stdout
     out = pam('state', '--once', env=ros_env)
     assert out.returncode == 0 and 'FOLLOWING' in out.stdout and '-0.200000 mm' in out.stdout
-    # a knock on the held mover, above the guide's static friction (3.2 N); lockstep
-    # runs faster than the wall clock here, so 20 ms of this process's time are tens
-    # of ms of the sim's: 6 N, not 10 N. Recovered, no FAULT
+    # a knock on the held mover: the sim applies it and takes it off, the controller
+    # ends back within 1 um with no FAULT. (How far 6 N for 20 ms moves it depends on
+    # whether the guide was stuck: 1 um to over 100 um; lockstep runs faster than
+    # this process's clock, so 20 ms here are tens of ms of the sim's: not 10 N)
     out = pam('knock', '6N', '--watch', '5s', env=ros_env)
     assert out.returncode == 0, out.stdout + out.stderr
-    peak = float(re.search(r'peak \|error\| ([\d.]+) um', out.stdout).group(1))
-    assert peak > 5.0 and 'back within 1 um for good after' in out.stdout, out.stdout
+    assert re.search(r'peak \|error\| [\d.]+ um; back within 1 um for good after', out.stdout)
+    said = processes.output('sim')
+    assert 'disturbance: 6 N on the mover' in said and 'disturbance: 0 N on the mover' in said
     out = pam('knock', '3 parsecs', env=ros_env)
     assert out.returncode == 2 and 'accepted: N, mN, kN' in out.stderr, out.stderr
 
