@@ -70,9 +70,10 @@ def test_a_refused_configuration_warns_how_to_grant_it_and_runs_normally():
 
 
 DDS_THREADS = """
-import json, os, re, time
+import json, os, time
 import rclpy
 from std_msgs.msg import String
+from pam_common.realtime import RECEPTION_THREAD
 rclpy.init()
 node = rclpy.create_node('dds_profile_probe')
 node.create_subscription(String, '/pam_probe', lambda _: None, 10)
@@ -81,7 +82,7 @@ out = {}
 for _ in range(50):  # the transports' receiving threads start with the participant
     for task in os.listdir('/proc/self/task'):
         name = open(f'/proc/self/task/{task}/comm').read().strip()
-        if re.fullmatch(r'dds\\.(shm|udp)\\.\\d+', name):
+        if RECEPTION_THREAD.fullmatch(name):
             # /proc/<tid>/stat after the command (field 3 on): rt_priority is field 40,
             # policy 41
             fields = open(f'/proc/self/task/{task}/stat').read().rsplit(')', 1)[1].split()
@@ -118,16 +119,16 @@ def test_the_fastdds_profile_puts_the_receiving_threads_under_fifo_49(ros_env):
 
 
 RECEPTION = """
-import json, os, re, time
+import json, os
 import rclpy
-from pam_common.realtime import configure_reception_threads
+from pam_common.realtime import RECEPTION_THREAD, configure_reception_threads
 rclpy.init()
 node = rclpy.create_node('reception_probe')
 applied, warnings = configure_reception_threads(49)
 others = {}
 for task in os.listdir('/proc/self/task'):
     name = open(f'/proc/self/task/{task}/comm').read().strip()
-    if name.startswith('dds.') and not re.fullmatch(r'dds\\.(shm|udp)\\.\\d+', name):
+    if name.startswith('dds.') and not RECEPTION_THREAD.fullmatch(name):
         others[name] = os.sched_getscheduler(int(task))
 print(json.dumps(dict(applied=applied, warnings=warnings, others=others)))
 """

@@ -275,12 +275,11 @@ def cmd_knock(g: Graph, args) -> int:
     peak error, when it came back within ``--tolerance`` for good, the final error."""
     from std_msgs.msg import Float64
 
-    name = g.controller()
+    name = g.controller()  # (once it publishes a state)
     topic = g.topics.DISTURBANCE
     pub = g.node.create_publisher(Float64, topic, 10)
     g.spin_until(lambda: pub.get_subscription_count() > 0, g.wait, f'sim_node on {topic}')
     g.spin_for(0.1)  # the writer's match settles, as for the targets
-    g.spin_until(lambda: g.state is not None, g.wait, f'a state of {name}')
     start = time.monotonic()
     pub.publish(Float64(data=args.force))
     if args.duration > 0:
@@ -302,11 +301,10 @@ def cmd_knock(g: Graph, args) -> int:
         print('no state of the controller after the force', file=sys.stderr)
         return EXIT_NO_GRAPH
     peak = max(abs(e) for _, e, _ in after)
-    back = next(
-        (t for i, (t, _, _) in enumerate(after)
-         if all(abs(e) <= args.tolerance and p != 3 for _, e, p in after[i:])),
-        None,
-    )  # fmt: skip
+    # back for good: the state after the last one outside the tolerance (or in FAULT)
+    outside = [i for i, (_, e, p) in enumerate(after) if abs(e) > args.tolerance or p == 3]
+    last_out = outside[-1] if outside else -1
+    back = after[last_out + 1][0] if last_out + 1 < len(after) else None
     final = after[-1][1]
     print(
         f'peak |error| {peak * 1e6:.2f} um; back within {args.tolerance * 1e6:g} um for good '
