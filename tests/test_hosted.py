@@ -83,7 +83,11 @@ def test_hosted_lockstep_gives_the_librarys_numbers_sample_for_sample(tmp_path):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert 'lost (sequence gaps): /pam/samples 0 of' in proc.stdout
     data = read_bag(out / 'bags' / 'proposed')
+    # the runs begin once the recorder holds the first event and receives the
+    # samples (a sim at 10x real time ran a whole run before a late recorder matched)
+    assert [e['event'] for e in data.events][:2] == ['ready', 'run_start']
     t0 = next(e['t'] for e in data.events if e['event'] == 'run_start')
+    assert data.encoder_t[0] < t0
     k0 = int(np.searchsorted(data.encoder_t, t0 - 1e-7))
     graph = data.encoder_x[k0 : k0 + 5000]
     assert np.all(np.diff(data.encoder_seq) == 1)  # no sample lost

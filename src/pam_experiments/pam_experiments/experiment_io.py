@@ -6,7 +6,10 @@ the parameters of the experiment and of the graph's nodes (JSON on
 on /pam/recorder/events_received how many events it holds; the runner waits
 on that before its first run and before it exits, because a subscription the
 runner sees is not yet a match on the recorder's side, and a bag without its
-run events cannot be analysed.
+run events cannot be analysed. It reports there too the newest sample it
+holds, and the runs start only once the recorders receive the samples: the
+sim's or driver's publisher is matched with a recorder apart from the
+runner's, and a lockstep sim runs ahead until the recorder paces it.
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ class ExperimentRecord:
         self.pub_events = node.create_publisher(String, topics.EXPERIMENT_EVENTS, EVENTS_QOS)
         self.pub_params = node.create_publisher(String, topics.EXPERIMENT_PARAMETERS, LATCHED_QOS)
         self.recorded: dict[str, int] = {}  # each recorder's count of the events it holds
+        self.sampled: dict[str, int] = {}  # each recorder's newest sample sequence
         self.published = 0
         node.create_subscription(
             String, topics.RECORDER_EVENTS_RECEIVED, self._on_recorded, LATCHED_QOS
@@ -39,6 +43,7 @@ class ExperimentRecord:
     def _on_recorded(self, msg: String):
         record = json.loads(msg.data)
         self.recorded[record['recorder']] = int(record['events'])
+        self.sampled[record['recorder']] = int(record.get('samples', 0))
 
     def event(self, kind: str, t: float, **fields):
         self.pub_events.publish(String(data=json.dumps(dict(event=kind, t=t, **fields))))
@@ -66,7 +71,8 @@ class ExperimentRecord:
         return True
 
     def handshake(self):
-        """The first event: the runs start once the recorders hold it."""
+        """The first event: the runs start once the recorders hold it and
+        receive the samples."""
         if not self.min_recorders:
             return
         self.event('ready', 0.0)
@@ -75,6 +81,15 @@ class ExperimentRecord:
                 f'within 30 s, fewer than {self.min_recorders} recorder(s) reported the '
                 'first event on /pam/recorder/events_received'
             )
+        deadline = time.monotonic() + 30.0
+        while sum(n > 0 for n in self.sampled.values()) < self.min_recorders:
+            if time.monotonic() > deadline:
+                raise RuntimeError(
+                    f'within 30 s, fewer than {self.min_recorders} recorder(s) reported '
+                    'receiving encoder samples (/pam/recorder/events_received: '
+                    f'{self.sampled}); is the sim or driver publishing /pam/encoder?'
+                )
+            spin_once(self.node, 0.05)
 
     def finish(self) -> bool:
         """Before the runner exits: False when a recorder misses events."""

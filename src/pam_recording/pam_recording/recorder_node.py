@@ -15,7 +15,10 @@ It publishes the last encoder sequence it has received on
 /pam/recorder/progress (std_msgs/UInt64), so that a lockstep sim_node does
 not run further ahead of it than its lockstep_max_lead: on 2 cores a
 lockstep loop that runs flat out starves the recorder, which then loses
-samples however deep its queue (a 23 min run lost 35 % of them).
+samples however deep its queue (a 23 min run lost 35 % of them). On
+/pam/recorder/events_received (latched JSON) it says how many experiment
+events it holds and its newest sample: a runner starts its runs once both
+have come.
 """
 
 from __future__ import annotations
@@ -96,8 +99,9 @@ class Recorder(Node):
             String, topics.RECORDER_EVENTS_RECEIVED, LATCHED
         )
         self.last_encoder = 0
+        self.held_samples = 0  # the newest sample last reported on events_received
         self.create_timer(0.5, self.publish_diagnostics)
-        self.create_timer(0.1, self.publish_progress)
+        self.create_timer(0.1, self.report)
         self.reader.start()
         self.get_logger().info(f'recording {len(TOPICS)} topics to {path} ({storage})')
 
@@ -118,8 +122,7 @@ class Recorder(Node):
     def _on_message(self, topic: str, data: bytes):
         self.received[topic] += 1
         if topic == '/pam/experiment/events':
-            held = {'recorder': self.get_fully_qualified_name(), 'events': self.received[topic]}
-            self.pub_events_received.publish(String(data=json.dumps(held)))
+            self.publish_held()
         self.writer.write(
             topic, self.get_clock().now().nanoseconds, data, lambda: self.offered_qos(topic)
         )
@@ -156,6 +159,24 @@ class Recorder(Node):
     def publish_progress(self):
         if self.last_encoder:
             self.pub_progress.publish(UInt64(data=self.last_encoder))
+
+    def publish_held(self):
+        """What this recorder holds: the events, and the newest sample (a runner
+        starts its runs once the recorders receive the samples, not only the events:
+        the sim's publisher and the runner's are matched separately)."""
+        held = {
+            'recorder': self.get_fully_qualified_name(),
+            'events': self.received['/pam/experiment/events'],
+            'samples': self.last_encoder,
+        }
+        self.pub_events_received.publish(String(data=json.dumps(held)))
+
+    def report(self):
+        with self.lock:
+            self.publish_progress()
+            if self.last_encoder != self.held_samples:
+                self.held_samples = self.last_encoder
+                self.publish_held()
 
     def finish(self):
         """In the intake's thread, after its last wake-up: what is still waiting,

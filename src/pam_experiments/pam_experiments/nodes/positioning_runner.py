@@ -85,6 +85,9 @@ class PositioningRunner(Node):
         self.wall_start = time.monotonic()
         self.done = rclpy.task.Future()
         self.described = False
+        # the schedule waits for start(): its handshake spins the node, and a run
+        # begun before the recorders receive the samples is missing from the bag
+        self.started = False
 
     # --- parameters of the experiment and the nodes, recorded once ---
     def describe(self):
@@ -152,6 +155,8 @@ class PositioningRunner(Node):
         self.pending = t0
 
     def on_sample(self, msg: EncoderSample):
+        if not self.started:
+            return
         t = _stamp(msg)
         if self.awaiting is not None:
             # the start target must have reached the controller before the run is armed
@@ -271,6 +276,7 @@ class PositioningRunner(Node):
             )
         self.describe()
         self.record.handshake()
+        self.started, self.wall_start = True, time.monotonic()
 
 
 def _until_done(node):
