@@ -484,14 +484,16 @@ def test_a_source_at_another_rate_than_the_design_is_told_apart_from_jitter_and_
 
     ms = 1_000_000
 
-    def feed(watch, period_ns, n, seq=1, t=0, every=1, jitter=0, stall=None):
+    def feed(watch, period_ns, n, seq=1, t=0, every=1, jitter=0, stall=None, skips=()):
         """n samples; stall = (first sample, samples): those are read at the
-        stall's end, 10 us apart, and stamped when read."""
+        stall's end, 10 us apart, and stamped when read; skips = {sample: periods}:
+        a sim in real time that skips ahead after a stall (its time stretches)."""
         rng = np.random.default_rng(3)
         flagged = False
+        skips = dict(skips)
         for k in range(n):
             seq += every
-            t += every * period_ns
+            t += every * period_ns + skips.get(k, 0) * period_ns
             stamp = t + int(rng.uniform(0, jitter))
             if stall is not None and stall[0] <= k < stall[0] + stall[1]:
                 stamp = t + (stall[0] + stall[1] - k) * (period_ns - 10_000)
@@ -508,6 +510,13 @@ def test_a_source_at_another_rate_than_the_design_is_told_apart_from_jitter_and_
                 stall_len,
                 stall_at,
             )
+    # a sim in real time skips the stalled samples (its time stretches over the
+    # stall): two stalls a second apart (a participant joining, then this machine)
+    # read 694 Hz in two windows in a row and latched FAULT at 1 kHz
+    for first, second in ((300, 1300), (200, 900), (990, 1010)):
+        ok = SourceRate(ms)
+        assert not feed(ok, ms, 6000, jitter=400_000, skips={first: 540, second: 333})[0]
+        assert ok.measured_rate == pytest.approx(1000.0, rel=0.01)
     lossy = SourceRate(ms)
     assert not feed(lossy, ms, 3000, every=3)[0]  # every third sample read: still 1 kHz
     fast = SourceRate(ms)

@@ -14,6 +14,7 @@ short for a whole run).
 from __future__ import annotations
 
 import collections
+import statistics
 
 
 class AppliedWatch:
@@ -167,17 +168,18 @@ class SourceRate:
     gains, filters and trips are per sample: a 1 kHz design on a 5 kHz source
     runs five times too fast a loop (and a controller over the topics that reads
     only the newest sample falls behind it). The source's period is read from the
-    samples' stamps and sequences: the stamp span over the sequence span of a
-    window of at least ``window_s`` of source time, so a lost sample, a sample the
-    controller skipped, and the host's stamping jitter and stalls of tens of ms
-    weigh little. ``tolerance``: the relative difference that counts (designs are
-    made per rate: 500 Hz, 1, 2, 10 kHz); two windows in a row must show it. A
-    driver stamps a sample when it reads it: after a stall of its I/O thread the
-    samples read at once carry its end's stamp, which moves one window's end and
-    the next one's start by the stall: one window then reads fast and the next
-    slow, so only windows off the same way count as two in a row (a stall of up
-    to encoder_fault_time, 0.5 s, beyond which the controller latches FAULT
-    anyway, is half a 1 s window)."""
+    samples' stamps and sequences: each sample gives the stamp step over the
+    sequence step from the sample before (a lost sample or one the controller
+    skipped weighs nothing), and a window of at least ``window_s`` of source time
+    takes the median of them. A wrong rate shows in every step; a stall shows in
+    one: a sim in real time that skips ahead after a stall stretches its time
+    over it (one step of the stall's length), a driver that reads a backlog at
+    once stamps it when read (a burst of short steps, then one long). The mean
+    over a window (the stamp span over the sequence span) read a 0.33 s stall
+    as a 694 Hz source, and two such stalls a second apart latched FAULT.
+    ``tolerance``: the relative difference that counts (designs are made per
+    rate: 500 Hz, 1, 2, 10 kHz); two windows in a row must show it, the same
+    way."""
 
     def __init__(
         self, period_ns: int, window_s: float = 1.0, tolerance: float = 0.25, min_samples: int = 20
@@ -187,7 +189,8 @@ class SourceRate:
         self.tolerance = float(tolerance)
         self.min_samples = int(min_samples)
         self.start = None  # (sequence, stamp) where the window began
-        self.samples = 0
+        self.last = None  # (sequence, stamp) of the sample before
+        self.steps: list[float] = []  # [ns] stamp step per sequence step, this window
         self.mismatches = 0  # consecutive windows off the design's period, the same way
         self.off_slow = False  # which way: samples further apart than the period
         self.measured_ns = None  # the last window's period [ns]
@@ -199,23 +202,20 @@ class SourceRate:
     def add(self, sequence: int, stamp_ns: int) -> bool:
         """One sample; True when this one confirms a mismatch (the second window
         in a row off the period; then every window while it lasts)."""
-        if self.start is None or sequence <= self.start[0] or stamp_ns <= self.start[1]:
+        last = self.last
+        if last is None or sequence <= last[0] or stamp_ns < last[1]:
             # the first sample, or a source that restarted: a window afresh
-            self.start = (sequence, stamp_ns)
-            self.samples = 0
+            self.start = self.last = (sequence, stamp_ns)
+            self.steps = []
             return False
-        self.samples += 1
-        seq0, stamp0 = self.start
-        span = stamp_ns - stamp0
-        if span < self.window_ns or self.samples < self.min_samples:
+        self.last = (sequence, stamp_ns)
+        self.steps.append((stamp_ns - last[1]) / (sequence - last[0]))
+        if stamp_ns - self.start[1] < self.window_ns or len(self.steps) < self.min_samples:
             return False
-        self.measured_ns = span / (sequence - seq0)
-        self.start = (sequence, stamp_ns)
-        self.samples = 0
+        self.measured_ns = float(statistics.median(self.steps))
+        self.start, self.steps = self.last, []
         off = self.measured_ns / self.period_ns - 1.0
         if abs(off) > self.tolerance:
-            # the same way as the window before: a stall of a driver's I/O thread
-            # reads a burst at one stamp, and two windows then err opposite ways
             same_way = self.mismatches and (off > 0) == self.off_slow
             self.mismatches = self.mismatches + 1 if same_way else 1
             self.off_slow = off > 0
