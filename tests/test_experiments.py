@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -288,6 +289,84 @@ def test_the_main_job_refuses_a_controller_file_that_is_not_there(tmp_path, caps
     assert 'mine.yaml: no such file' in capsys.readouterr().err
 
 
+def test_the_main_job_refuses_a_target_outside_the_controllers_range(tmp_path, capsys):
+    """A target the controller would refuse is refused before any node starts (a run
+    to it measured the 1.4 mm distance as its error); a range widened on the
+    command line is the one that counts."""
+    from pam_experiments.cli import positioning
+
+    with pytest.raises(SystemExit) as exc:
+        positioning.main(['--targets', '0.3,1.4', '--out', str(tmp_path)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert '--targets: 1.4 mm outside the working range [-1, 1] mm of ' in err
+    assert 'controller.yaml (position_min, position_max)' in err
+    args = SimpleNamespace(
+        targets=(1.2e-3,),
+        config=None,
+        rate=1000.0,
+        controller_param=['position_max:=0.0012'],
+        host_param=[],
+    )
+    assert positioning.targets_outside(args) == ''
+    with pytest.raises(SystemExit) as exc:
+        positioning.main(['--targets', '0.3mm', '--out', str(tmp_path)])
+    assert "accepted numbers in mm, e.g. -0.5,0.3,1" in capsys.readouterr().err
+
+
+@pytest.mark.graph
+def test_the_runner_refuses_a_target_the_controller_would_refuse(processes):
+    """ros2 run positioning_runner with a target beyond controller_node's range: the
+    runner reads the range with the node's parameters and refuses to start; where it
+    cannot read it (a hosted controller), the controller's refusal ends the protocol
+    with the reason. Either way no run is measured to a target never taken."""
+    processes.start('sim', ros2run('pam_sim', 'sim_node'))
+    processes.start(
+        'controller',
+        ros2run(
+            'pam_controller',
+            'controller_node',
+            '--ros-args',
+            '-p',
+            'use_sim_time:=true',
+            '-p',
+            'position_max:=0.0005',
+        ),
+    )
+
+    def runner(name, *params):
+        proc = processes.start(
+            name,
+            ros2run(
+                'pam_experiments',
+                'positioning_runner',
+                '--ros-args',
+                '-p',
+                'use_sim_time:=true',
+                '-p',
+                'targets:=[0.0003, 0.0007]',
+                '-p',
+                'runs_per_target:=1',
+                '-p',
+                'min_recorders:=0',
+                *params,
+            ),
+        )
+        return proc.wait(timeout=120), processes.output(name)
+
+    code, log = runner('runner')
+    assert code == 2, log
+    assert (
+        'refusing to start: targets [0.0007] m outside the working range [-0.001, 0.0005] m '
+        'of controller_node (its position_min, position_max)' in log
+    ), log
+    code, log = runner('blind_runner', '-p', "describe_nodes:=['sim_node']")
+    assert code == 1, log
+    assert 'run 1/2 done (target +0.30 mm)' in log  # the first target is inside
+    assert 'the controller refused a target of the protocol: ' in log, log
+    assert 'run 2/2 done' not in log
+
+
 def main_job(out, domain: int, *args) -> subprocess.CompletedProcess:
     """`make positioning` (the CLI) for the proposed variant into ``out``, in a domain
     of its own; ``args``: its further options."""
@@ -344,6 +423,15 @@ def test_main_job_runs_the_graph_records_and_reports(tmp_path):
     assert float(line.split()[3]) < 1.0  # mean max |error| [um] through the graph (design goal)
     assert 'lost (sequence gaps): /pam/encoder 0 of' in proc.stdout
     assert '/pam/controller_state 0 of' in proc.stdout
+    # the nodes' parameters are in the bag, the controller's gains among them (its
+    # unset optional tables made rclpy answer none of them, and the record was empty)
+    from pam_controller.config import default_config_file, load_config
+
+    recorded = read_bag(out / 'bags' / 'proposed').parameters
+    gains = load_config(default_config_file(), 'proposed').gains
+    assert recorded['controller_node']['proposed.kp'] == gains.kp
+    assert recorded['controller_node']['tables.cpv_pressure'] is None
+    assert recorded['sim_node']['rate'] == 1000.0
     for f in (
         'report.md',
         'table2.csv',

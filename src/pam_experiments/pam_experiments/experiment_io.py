@@ -102,12 +102,14 @@ class ExperimentRecord:
             return False
         return True
 
-    def describe(self, record: dict, nodes):
-        """The experiment's own parameters and those of the named nodes, once."""
+    def describe(self, record: dict, nodes) -> dict:
+        """The experiment's own parameters and those of the named nodes, once;
+        returns what was published."""
         record = dict(record)
         for name in nodes:
             record[name] = self.node_parameters(name)
         self.pub_params.publish(String(data=json.dumps(record)))
+        return record
 
     def node_parameters(self, name: str) -> dict:
         node = self.node
@@ -121,8 +123,18 @@ class ExperimentRecord:
         got = listed and self._call(getter, GetParameters.Request(names=listed.result.names))
         if not got:
             return {'error': f'node {name} did not answer its parameter services within 30 s'}
-        names = listed.result.names
-        return {n: parameter_value_to_python(v) for n, v in zip(names, got.values, strict=False)}
+        names = list(listed.result.names)
+        if len(got.values) == len(names):
+            values = zip(names, got.values, strict=True)
+            return {n: parameter_value_to_python(v) for n, v in values}
+        # rclpy answers a request naming any declared parameter that holds no value
+        # (an optional table left unset) with no values at all: ask one by one, and
+        # record those as None, so that the record is never silently empty
+        out = {}
+        for name_ in names:
+            one = self._call(getter, GetParameters.Request(names=[name_]))
+            out[name_] = parameter_value_to_python(one.values[0]) if one and one.values else None
+        return out
 
     def _call(self, client, request):
         """The response, or None. A node answers once its executor spins: one that

@@ -38,6 +38,37 @@ from pam_experiments.graph_run import HOSTS, host_node, run_graph
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
 
 
+def targets_outside(args) -> str:
+    """Why a target lies outside the working range of the controller file the
+    graph will load ('' when every one is inside): the controller would refuse
+    it, and a run to a refused target measures nothing."""
+    from pam_controller.config import ConfigError, default_config_file, load_config
+
+    path = args.config or default_config_file(args.rate)
+    try:
+        config = load_config(path)
+    except ConfigError:
+        return ''  # the nodes refuse the file at start-up and say why
+    low, high = config.position_min, config.position_max
+    for item in (*args.controller_param, *args.host_param):
+        name, _, value = item.partition(':=')
+        try:  # the range set on the command line wins, as in the node
+            if name.endswith('position_min'):
+                low = float(value)
+            elif name.endswith('position_max'):
+                high = float(value)
+        except ValueError:
+            return ''  # the node refuses the value and says why
+    bad = [t for t in args.targets if not low <= t <= high]
+    if not bad:
+        return ''
+    listed = ', '.join(f'{t * 1e3:g}' for t in bad)
+    return (
+        f'--targets: {listed} mm outside the working range [{low * 1e3:g}, {high * 1e3:g}] '
+        f'mm of {path} (position_min, position_max); accepted targets within it'
+    )
+
+
 def run_variant(variant, args, out: Path, domain: int) -> Path:
     targets = '[' + ','.join(repr(float(t)) for t in args.targets) + ']'
     sim_time = 'true' if args.clock == 'lockstep' else 'false'
@@ -154,7 +185,10 @@ def main(argv=None):
     if args.full:
         args.targets, args.runs = PAPER_TARGETS, 20
     elif args.targets:
-        args.targets = tuple(float(t) * 1e-3 for t in args.targets.split(','))
+        try:
+            args.targets = tuple(float(t) * 1e-3 for t in args.targets.split(','))
+        except ValueError:
+            ap.error(f'--targets {args.targets!r}: accepted numbers in mm, e.g. -0.5,0.3,1')
     else:
         args.targets = SHORT_TARGETS
     if args.runs < 1:
@@ -167,6 +201,9 @@ def main(argv=None):
         ap.error('--load must be 0 or more')
     if args.config is not None and not args.config.is_file():
         ap.error(f'--config {args.config}: no such file (a controller YAML, e.g. config/*.yaml)')
+    outside = targets_outside(args)
+    if outside:
+        ap.error(outside)
     out = args.out or Path('results/positioning') / datetime.now().strftime('%Y%m%d-%H%M%S')
     out.mkdir(parents=True, exist_ok=True)
     variants = [v.strip() for v in args.variants.split(',') if v.strip()]
@@ -186,6 +223,11 @@ def main(argv=None):
     busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.load)]
     try:
         return run_all(args, variants, out, domain, mode)
+    except RuntimeError as exc:
+        # a node that refused its parameters, one that ended, a runner that failed:
+        # said as the node said it; the logs and what was recorded stay in out/
+        print(f'positioning: {exc}\n(logs: {out / "logs"})', file=sys.stderr)
+        return 2 if 'refusing to start' in str(exc) else 1
     finally:
         for proc in busy:
             proc.kill()

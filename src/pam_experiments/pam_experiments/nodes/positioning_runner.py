@@ -14,6 +14,7 @@ analysis. The schedule is pam_experiments.protocol; this node only wires it.
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 
@@ -71,6 +72,7 @@ class PositioningRunner(Node):
             ControllerState, topics.CONTROLLER_STATE, self.on_state, FRESH_QOS
         )
         self.controller_target = None
+        self.rejected = None  # the controller's count of refused targets when first seen
         self.controller_phase, self.controller_message = None, ''
         # (sample time, reason) of the controller's last fall into FAULT: a run that
         # saw one says so in its run_end event (the report counts it)
@@ -101,8 +103,19 @@ class PositioningRunner(Node):
             'seed_base',
         )
         protocol = {k: getattr(self.protocol, k) for k in fields}
-        self.record.describe({'protocol': protocol}, self.values['describe_nodes'])
+        record = self.record.describe({'protocol': protocol}, self.values['describe_nodes'])
         self.described = True
+        for name, params in record.items():
+            # a controller_node's working range: a target beyond it would be refused
+            if not isinstance(params, dict) or 'position_max' not in params:
+                continue
+            low, high = params.get('position_min', -math.inf), params['position_max']
+            bad = [t for t in self.protocol.targets if not low <= t <= high]
+            if bad:
+                raise ValueError(
+                    f'targets {bad} m outside the working range [{low:g}, {high:g}] m of '
+                    f'{name} (its position_min, position_max): accepted targets within it'
+                )
 
     def event(self, kind: str, t: float, run=None, **extra):
         if run is not None:
@@ -112,6 +125,22 @@ class PositioningRunner(Node):
     # --- the schedule, clocked by the samples ---
     def on_state(self, msg: ControllerState):
         self.controller_target = msg.target
+        if self.rejected is None:
+            self.rejected = msg.rejected_targets
+        elif msg.rejected_targets > self.rejected and self.started and not self.done.done():
+            # the only one sending targets here: a refused run would measure nothing
+            run = self.sequencer.current
+            reason = msg.message or (
+                f'its refusals rose to {msg.rejected_targets} (run '
+                f'{run.index if run else "-"}, target {run.target if run else "-"} m)'
+            )
+            self.get_logger().error(
+                f'the controller refused a target of the protocol: {reason}; the '
+                'protocol ends here (targets within the controller\'s working range are '
+                'accepted)'
+            )
+            self.done.set_result(False)
+            return
         if (
             msg.phase == ControllerState.PHASE_FAULT
             and self.controller_phase != ControllerState.PHASE_FAULT
