@@ -36,6 +36,9 @@ from pam_experiments.analysis import analyze_experiment, fault_lines, format_tab
 from pam_experiments.graph_run import HOSTS, host_node, run_graph
 
 SHORT_TARGETS = (-0.5e-3, 0.3e-3, 1.0e-3)
+# [Hz] the highest rate the external graph (sim_node + controller_node over the
+# topics) held in real time here (docs/results/external-graph-2026-12-24.md)
+EXTERNAL_RATE_HELD = 2000.0
 
 
 def targets_outside(args) -> str:
@@ -204,6 +207,17 @@ def main(argv=None):
     outside = targets_outside(args)
     if outside:
         ap.error(outside)
+    if args.clock == 'realtime' and not args.hosted and args.rate > EXTERNAL_RATE_HELD:
+        # not refused: a faster PC may hold more; but say it before the runs fail
+        print(
+            f'positioning: warning: over the topics in real time this 2-core machine holds '
+            f'the graph up to {EXTERNAL_RATE_HELD:g} Hz (docs/realtime.md); at '
+            f'{args.rate:g} Hz the samples, commands and the recorder fall behind (at 10 '
+            'kHz the recorder missed the runner\'s first event for 30 s): --hosted runs the '
+            'controller beside the valve at any rate',
+            file=sys.stderr,
+            flush=True,
+        )
     out = args.out or Path('results/positioning') / datetime.now().strftime('%Y%m%d-%H%M%S')
     out.mkdir(parents=True, exist_ok=True)
     variants = [v.strip() for v in args.variants.split(',') if v.strip()]
