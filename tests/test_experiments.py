@@ -296,7 +296,9 @@ def test_the_main_job_refuses_a_target_outside_the_controllers_range(tmp_path, c
     from pam_experiments.cli import positioning
 
     with pytest.raises(SystemExit) as exc:
-        positioning.main(['--targets', '0.3,1.4', '--out', str(tmp_path)])
+        # a list that starts with a negative target is a value (argparse took it for
+        # an option: "expected one argument")
+        positioning.main(['--targets', '-1,0.3,1.4', '--out', str(tmp_path)])
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert '--targets: 1.4 mm outside the working range [-1, 1] mm of ' in err

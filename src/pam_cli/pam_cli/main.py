@@ -26,10 +26,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import re
 import socket
 import sys
 import time
+
+from pam_common.argparsing import Parser
 
 from . import units
 
@@ -578,15 +579,6 @@ NONNEGATIVE_VELOCITY = _bounded(VELOCITY, 'velocity', strict=False)
 NONNEGATIVE_ACCELERATION = _bounded(ACCELERATION, 'acceleration', strict=False)
 NONNEGATIVE_JERK = _bounded(JERK, 'jerk', strict=False)
 POSITIVE_NUMBER = _bounded(float, 'number', strict=True)
-
-
-class Parser(argparse.ArgumentParser):
-    """'-0.5mm' is a value, not an option: argparse takes only bare negative
-    numbers for values."""
-
-    def __init__(self, *args, **kwargs):
-        super().__init__(*args, **kwargs)
-        self._negative_number_matcher = re.compile(r'^-\.?\d')
 
 
 def build_parser() -> argparse.ArgumentParser:

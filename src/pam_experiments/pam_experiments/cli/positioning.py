@@ -20,7 +20,6 @@ reset: each run waits settle_time at the start position).
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import subprocess
@@ -29,6 +28,7 @@ import time
 from datetime import datetime
 from pathlib import Path
 
+from pam_common.argparsing import Parser
 from pam_common.graph import claim_domain, executable, release_domain
 from pam_common.paper import TABLE2_TARGETS as PAPER_TARGETS
 from pam_common.realtime import floor_lines
@@ -105,7 +105,7 @@ def run_variant(variant, args, out: Path, domain: int) -> Path:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap = Parser(description=__doc__.split('\n\n')[0])
     ap.add_argument(
         '--full',
         action='store_true',

@@ -13,7 +13,6 @@ question of how low the sampling rate can go (--rates).
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 import time
@@ -21,6 +20,7 @@ import time
 import numpy as np
 
 from pam_common import paper
+from pam_common.argparsing import Parser
 from pam_controller.config import default_config_file, load_config
 from pam_experiments.cli_common import parse_overrides
 from pam_experiments.offline.closed_loop import run_positioning
@@ -77,7 +77,7 @@ def offline_table2(
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap = Parser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--runs', type=int, default=5, help='runs per target (paper: 20)')
     ap.add_argument(
         '--rates',
