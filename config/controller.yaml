@@ -88,6 +88,7 @@ controller_node:
       creep_gain: 220.4
       creep_time: 0.2
       kd_scale: 0.5
+      ki_scale: 8.0
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:08:34+00:00'
@@ -384,4 +385,6 @@ controller_node:
         0.7}]'
       tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 41.98 um; tracking trial ka_scale=0.5
         kd_scale=0.5: worst RMS 1.62 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.37 um;
-        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 2.38 um'
+        tracking trial ka_scale=0.25 kd_scale=0.5 ki_scale=4: worst RMS 1.11 um; tracking trial ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 0.99 um; tracking margin (+1 sample of delay) ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 1.58 um'

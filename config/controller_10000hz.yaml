@@ -88,6 +88,7 @@ controller_node:
       creep_gain: 219.1
       creep_time: 0.2
       kd_scale: 0.5
+      ki_scale: 8.0
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:11:43+00:00'
@@ -370,4 +371,6 @@ controller_node:
         0, vibration_um: 0.2267, worst_um: 0.5}]'
       tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 1.56 um; tracking trial ka_scale=0.5
         kd_scale=0.5: worst RMS 0.72 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 0.64 um;
-        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 0.66 um'
+        tracking trial ka_scale=0.25 kd_scale=0.5 ki_scale=4: worst RMS 0.56 um; tracking trial ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 0.54 um; tracking margin (+1 sample of delay) ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 0.55 um'

@@ -88,6 +88,7 @@ controller_node:
       creep_gain: 220.4
       creep_time: 0.2
       kd_scale: 0.5
+      ki_scale: 4.0
     answer_delay_tolerance: 1.5
     provenance:
       date: '2026-12-20T10:10:30+00:00'
@@ -364,4 +365,6 @@ controller_node:
         vibration_um: 0.7633, worst_um: 1.3}]'
       tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 2.99 um; tracking trial ka_scale=0.5
         kd_scale=0.5: worst RMS 1.35 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.32 um;
-        tracking margin (+1 sample of delay) ka_scale=0.5 kd_scale=0.5: worst RMS 1.79 um'
+        tracking trial ka_scale=0.5 kd_scale=0.5 ki_scale=4: worst RMS 1.01 um; tracking trial ka_scale=0.5
+        kd_scale=0.5 ki_scale=8: worst RMS 0.99 um; tracking margin (+1 sample of delay) ka_scale=0.5
+        kd_scale=0.5 ki_scale=4: worst RMS 1.33 um'

@@ -88,6 +88,7 @@ controller_node:
       creep_gain: 219.7
       creep_time: 0.2
       kd_scale: 0.5
+      ki_scale: 8.0
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:11:42+00:00'
@@ -396,4 +397,6 @@ controller_node:
         true, stage: margin, steady_um: 0.0369, trips: 0, vibration_um: 0.29, worst_um: 0.7}]'
       tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 1.94 um; tracking trial ka_scale=0.5
         kd_scale=0.5: worst RMS 1.14 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.04 um;
-        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 1.22 um'
+        tracking trial ka_scale=0.25 kd_scale=0.5 ki_scale=4: worst RMS 0.83 um; tracking trial ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 0.80 um; tracking margin (+1 sample of delay) ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 0.93 um'

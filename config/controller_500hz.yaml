@@ -88,6 +88,7 @@ controller_node:
       creep_gain: 221.8
       creep_time: 0.2
       kd_scale: 0.5
+      ki_scale: 8.0
     answer_delay_tolerance: 1.0
     provenance:
       date: '2026-12-20T10:09:35+00:00'
@@ -356,4 +357,6 @@ controller_node:
         1.3}]'
       tuning_tracking: 'tracking trial ka_scale=0.5 kd_scale=1: worst RMS 3.39 um; tracking trial ka_scale=0.5
         kd_scale=0.5: worst RMS 1.83 um; tracking trial ka_scale=0.25 kd_scale=0.5: worst RMS 1.77 um;
-        tracking margin (+1 sample of delay) ka_scale=0.25 kd_scale=0.5: worst RMS 3.06 um'
+        tracking trial ka_scale=0.25 kd_scale=0.5 ki_scale=4: worst RMS 1.31 um; tracking trial ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 1.14 um; tracking margin (+1 sample of delay) ka_scale=0.25
+        kd_scale=0.5 ki_scale=8: worst RMS 1.80 um'

@@ -290,11 +290,20 @@ def test_the_tracking_trials_pick_the_shares_that_do_not_trip_with_the_delay_mar
 
     quiet = dict(progress=lambda _: None, margin_delay=1.0)
     values, lines = tune_tracking(base, runner(False), [1000.0], **quiet)
-    assert values == {'tracking.ka_scale': 0.25, 'tracking.kd_scale': 0.5}
-    assert 'trips' in lines[0] and len(lines) == len(TRACKING_LOOKS) + 1
+    # the RMS does not depend on the Ki share here: one raised share looked at, kept at 1
+    assert values == {
+        'tracking.ka_scale': 0.25,
+        'tracking.kd_scale': 0.5,
+        'tracking.ki_scale': 1.0,
+    }
+    assert 'trips' in lines[0] and len(lines) == len(TRACKING_LOOKS) + 2
     assert 'tracking margin (+1 sample of delay)' in lines[-1]
     values, lines = tune_tracking(base, runner(True), [1000.0], **quiet)
-    assert values == {'tracking.ka_scale': 0.0, 'tracking.kd_scale': 0.5}
+    assert values == {
+        'tracking.ka_scale': 0.0,
+        'tracking.kd_scale': 0.5,
+        'tracking.ki_scale': 1.0,
+    }
     assert 'the fallback' in lines[-1]
 
 

@@ -181,9 +181,9 @@ def test_the_trial_budget_is_the_rig_time_the_plan_and_the_tracking_trials_leave
 
 def test_the_tuning_hook_spends_no_more_rig_time_than_the_cap():
     """Through the hook calibrate uses: a tuner that would take 60 trials gets what
-    fits in 5 min after a 60 s plan and 30 s of tracking trials (one trial of
-    5 x 1 runs: 31 s -> 6 trials); the file's provenance says the whole procedure's
-    rig time, within the cap."""
+    fits in 5 min after a 60 s plan and at most 52.5 s of tracking trials (seven
+    looks of 7.5 s; one trial of 5 x 1 runs: 31 s -> 6 trials); the file's
+    provenance says the whole procedure's rig time, within the cap."""
     params = yaml.safe_load(default_config_file().read_text())['controller_node']
     params = params['ros__parameters']
     settings = TuningSettings(max_trials=60, runs_per_target=1, max_rig_minutes=5.0)
@@ -237,13 +237,46 @@ def test_with_no_ka_the_tracking_trials_look_only_at_the_kd_shares():
     looks = []
 
     def runner(config, rate, extra_delay=0.0):
-        looks.append((config.tracking.ka_scale, config.tracking.kd_scale, extra_delay))
+        t = config.tracking
+        looks.append((t.ka_scale, t.kd_scale, t.ki_scale, extra_delay))
         return [('ramp', 3e-6, False)]
 
-    _values, lines = tune_tracking(base, runner, [1000.0], lambda _: None, margin_delay=1.0)
-    assert looks == [(1.0, 1.0, 0.0), (1.0, 0.5, 0.0), (1.0, 1.0, 1.0)]
+    values, lines = tune_tracking(base, runner, [1000.0], lambda _: None, margin_delay=1.0)
+    # the Kd shares, then a raised Ki share that does not pay, then the margin
+    assert looks == [
+        (1.0, 1.0, 1.0, 0.0),
+        (1.0, 0.5, 1.0, 0.0),
+        (1.0, 1.0, 4.0, 0.0),
+        (1.0, 1.0, 1.0, 1.0),
+    ]
+    assert values['tracking.ki_scale'] == 1.0
     assert 'Kd shares' in lines[0]
-    assert tracking_looks(base) == len(looks)
+    assert tracking_looks(base) >= len(looks)
+
+
+def test_the_tracking_trials_raise_the_ki_share_while_it_pays_and_the_margin_holds():
+    """Ki x4 and x8 while tracking lower the RMS here: the file takes x8 where it
+    holds one more sample of delay, and the full Ki share (looked at with that
+    delay too) where it trips there; the lines say which and why."""
+    base = load_config(default_config_file())
+
+    def runner_with(margin_trips_above):
+        def runner(config, rate, extra_delay=0.0):
+            t = config.tracking
+            rms = 3e-6 / t.ki_scale**0.5 + (1e-6 if t.kd_scale == 1.0 else 0.0)
+            tripped = extra_delay > 0 and t.ki_scale > margin_trips_above
+            return [('ramp', rms, tripped)]
+
+        return runner
+
+    values, lines = tune_tracking(base, runner_with(10.0), [1000.0], lambda _: None, 1.0)
+    assert values['tracking.ki_scale'] == 8.0 and values['tracking.kd_scale'] == 0.5
+    assert 'ki_scale=4: worst RMS 1.50 um' in '; '.join(lines)
+    assert tracking_looks(base) >= len(lines)
+    values, lines = tune_tracking(base, runner_with(1.0), [1000.0], lambda _: None, 1.0)
+    assert values['tracking.ki_scale'] == 1.0 and values['tracking.kd_scale'] == 0.5
+    assert 'ki_scale=8: worst RMS 1.06 um, 1 trips' in lines[-2]
+    assert lines[-1].endswith('ki_scale=1: worst RMS 3.00 um')
 
 
 def test_tracking_only_keeps_the_positioning_design_and_chooses_the_shares_again(tmp_path):
@@ -717,16 +750,21 @@ def test_the_tracking_trial_player_runs_the_tracking_trials_a_rig_would_run():
             PlantParams.default(), base, name, TRACKING_TRIALS[name][0], 1000.0, 'track', 1
         )
         assert not tripped and rms < 10e-6, (name, rms)
-        assert rms == pytest.approx(offline.rms_um * 1e-6, rel=0.5), name
+        # within half, or 3 counts: p2p_1mm is approached from +0.5 mm here and
+        # starts there offline (0.60 / 0.32 um with the shipped Ki share of 8)
+        assert rms == pytest.approx(offline.rms_um * 1e-6, rel=0.5, abs=0.3e-6), name
 
-    full = with_values(base, {'tracking.ka_scale': 1.0, 'tracking.kd_scale': 1.0})
+    # (with the full Ki share: a Ki share of 8 holds even full Ka and Kd here)
+    full = with_values(
+        base, {'tracking.ka_scale': 1.0, 'tracking.kd_scale': 1.0, 'tracking.ki_scale': 1.0}
+    )
     player = TrackingTrialPlayer(full, 1000.0, TRACKING_TRIALS)
     u = _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
     assert any(tripped for *_, tripped in player.results())
     assert u[-1] == base.safe_voltage
 
     for kd_scale, trips in ((base.tracking.kd_scale, False), (1.0, True)):
-        cfg = with_values(base, {'tracking.kd_scale': kd_scale})
+        cfg = with_values(base, {'tracking.kd_scale': kd_scale, 'tracking.ki_scale': 1.0})
         player = TrackingTrialPlayer(cfg, 1000.0, TRACKING_TRIALS, extra_delay=1)
         _play(player, Plant(PlantParams.default(), 1e-3, seed=1))
         assert any(tripped for *_, tripped in player.results()) == trips, kd_scale

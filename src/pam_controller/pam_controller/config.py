@@ -81,6 +81,7 @@ class TrackingSettings:
     max_duration: float = 600.0  # [s]
     ka_scale: float = 0.5  # factor on proposed.ka while tracking
     kd_scale: float = 1.0  # factor on proposed.kd while tracking
+    ki_scale: float = 1.0  # factor on proposed.ki while tracking
 
 
 @dataclass(frozen=True)
@@ -158,6 +159,7 @@ class ControllerConfig:
         c[core.C_CREEP_POLE] = math.exp(-sample_period / tracking.creep_time)
         c[core.C_KA_TRACK] = tracking.ka_scale
         c[core.C_KD_TRACK] = tracking.kd_scale
+        c[core.C_KI_TRACK] = tracking.ki_scale
         return c
 
     def tables(self):

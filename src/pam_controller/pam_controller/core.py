@@ -73,7 +73,8 @@ C_SLOW_POLE = 27  # exp(-Ts / ARRIVAL_SPEED_TIME): the mover's speed averaged fo
 C_CHATTER_REVERSALS = 28  # saturated-command reversals (decaying count) that recover; 0: off
 C_CHATTER_POLE = 29  # exp(-Ts / chatter_window): the reversal count's decay
 C_KD_TRACK = 30  # factor on Kd while tracking: a sliding mover has little damping of its own
-N_CONFIG = 31
+C_KI_TRACK = 31  # factor on Ki while tracking: the friction the reference's motion reverses
+N_CONFIG = 32
 
 ARRIVAL_SPEED_TIME = 0.02  # [s] the speed the switch reads is the encoder's, averaged over this
 
@@ -562,7 +563,11 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
     e_i = e
     if cs[K_TRACKING] < 0.5 and abs(e) <= cfg[C_I_BAND]:
         e_i = 0.0
-    integral = cs[K_INTEGRAL] + cfg[C_KI] * e_i * ts
+    # while tracking, the integral takes up the friction each reversal of the motion
+    # flips (the feed-forward has no friction term): the proposed controller's
+    # share of Ki there is calibrate's tracking trials'
+    ki = cfg[C_KI] * (cfg[C_KI_TRACK] if cs[K_TRACKING] > 0.5 and compensated else 1.0)
+    integral = cs[K_INTEGRAL] + ki * e_i * ts
     node = p_pd + integral - p_a
     if compensated:
         # C_PV at the operating point: u = U(U^-1(S(x_r)) + p), U the measured

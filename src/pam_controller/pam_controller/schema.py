@@ -440,6 +440,17 @@ CONTROLLER_SCHEMA = Schema(
             1.0,
             read_only=False,
         ),
+        Param(
+            'tracking.ki_scale',
+            float,
+            1.0,
+            '',
+            'factor on proposed.ki while tracking (chosen by calibrate\'s tracking trials: '
+            'the integral takes up the friction each reversal of the reference flips)',
+            0.0,
+            10.0,
+            read_only=False,
+        ),
         # --- the measured relations (section 3.2) ---
         Param(
             'tables.feedforward_position',

@@ -156,7 +156,7 @@ CALIBRATE_SCHEMA = Schema(
             True,
             '',
             'after the gains: the tracking trials (two moves, a ramp, two sines; 4 x ~31 s of '
-            'rig time) that choose tracking.ka_scale and tracking.kd_scale',
+            'rig time) that choose tracking.ka_scale, tracking.kd_scale and tracking.ki_scale',
         ),
         Param(
             'trial_targets',

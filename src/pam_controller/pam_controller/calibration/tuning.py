@@ -795,6 +795,13 @@ def tuned_parameters(result: TuningResult) -> dict:
 # lower). Full Ka on a sliding mover sustains a limit cycle (37-350 um).
 TRACKING_LOOKS = ((0.5, 1.0), (0.5, 0.5), (0.25, 0.5))
 TRACKING_FALLBACK = (0.0, 0.5)  # every look tripped, or the winner lacked the margin: safest
+# then the share of Ki while tracking, upwards while it pays: the feed-forward has no
+# friction term, and the integral takes up the friction each reversal of the motion
+# flips (offline on the shipped designs, 15 tracking cases: Ki x2 / x4 / x8 lowered
+# the RMS by 11 / 20 / 29 % on average at 1 kHz, 9 / 13.5 / 15 % at 10 kHz; x4: 14
+# of 15 cases better and no trip at one more sample of delay). Two looks up, not
+# three: each look is half a minute of rig time out of the 15 the procedure has
+TRACKING_KI_LOOKS = (4.0, 8.0)
 # the tracking trials: moves, a ramp and a sine of the tracking protocol
 # (pam_experiments.protocols.tracking holds the same), name -> (spec, start):
 # each from home, approached slowly when its start is elsewhere. p2p_1mm
@@ -828,20 +835,29 @@ TRACKING_TRIALS = {
 
 def tune_tracking(config, tracking_runner, rates, progress=print, margin_delay=0.0):
     """The tracking controller's tuned shares of Ka and Kd while the mover slides
-    (TRACKING_LOOKS). ``tracking_runner(config, rate, extra_delay=0)`` ->
-    [(case, rms [m], tripped)] of the tracking trials; the look with the lowest
-    worst RMS over the cases and rates, among those that never trip, wins, and
-    must not trip with ``margin_delay`` more samples of command delay either (the
-    positioning design's delay margin, one more look). Where it trips there, or
-    every look tripped, the fallback (no Ka, half Kd) is taken and the lines say
+    (TRACKING_LOOKS), then of Ki (TRACKING_KI_LOOKS, upwards while it pays).
+    ``tracking_runner(config, rate, extra_delay=0)`` -> [(case, rms [m], tripped)]
+    of the tracking trials; the look with the lowest worst RMS over the cases and
+    rates, among those that never trip, wins, and must not trip with
+    ``margin_delay`` more samples of command delay either (the positioning
+    design's delay margin, one more look; a raised Ki share that trips there is
+    looked at again with the full Ki). Where it still trips, or every look
+    tripped, the fallback (no Ka, half Kd, full Ki) is taken and the lines say
     so. (values, [lines])."""
     best, lines = None, []
     looks = _tracking_looks(config)
     if config.gains.ka == 0.0:
         lines.append('Ka is 0: only the Kd shares are looked at')
 
-    def look(ka_scale, kd_scale, extra_delay=0.0):
-        cfg = with_values(config, {'tracking.ka_scale': ka_scale, 'tracking.kd_scale': kd_scale})
+    def look(ka_scale, kd_scale, extra_delay=0.0, ki_scale=1.0):
+        cfg = with_values(
+            config,
+            {
+                'tracking.ka_scale': ka_scale,
+                'tracking.kd_scale': kd_scale,
+                'tracking.ki_scale': ki_scale,
+            },
+        )
         worst, trips = 0.0, 0
         for rate in rates:
             for _case, rms, tripped in tracking_runner(cfg, rate, extra_delay=extra_delay):
@@ -865,18 +881,31 @@ def tune_tracking(config, tracking_runner, rates, progress=print, margin_delay=0
     fallback = {'tracking.ka_scale': ka_fallback, 'tracking.kd_scale': kd_fallback}
     if best is None:
         say('every tracking trial tripped: the fallback, no Ka and half Kd while tracking')
-        return fallback, lines
+        return fallback | {'tracking.ki_scale': 1.0}, lines
+    ki_scale = 1.0
+    for candidate in TRACKING_KI_LOOKS:
+        worst, trips = look(best[0], best[1], ki_scale=candidate)
+        say(
+            f'tracking trial ka_scale={best[0]:g} kd_scale={best[1]:g} ki_scale={candidate:g}: '
+            f'worst RMS {worst * 1e6:.2f} um' + (f', {trips} trips' if trips else '')
+        )
+        if trips or worst >= best[2] * 0.98:
+            break
+        ki_scale, best = candidate, (best[0], best[1], worst)
     values = {'tracking.ka_scale': best[0], 'tracking.kd_scale': best[1]}
     if margin_delay > 0.0:
-        worst, trips = look(best[0], best[1], margin_delay)
-        say(
-            f'tracking margin (+{margin_delay:g} sample of delay) ka_scale={best[0]:g} '
-            f'kd_scale={best[1]:g}: worst RMS {worst * 1e6:.2f} um'
-            + (f', {trips} trips: the fallback, no Ka and half Kd while tracking' if trips else '')
-        )
-        if trips:
-            return fallback, lines
-    return values, lines
+        for share in dict.fromkeys((ki_scale, 1.0)):
+            worst, trips = look(best[0], best[1], margin_delay, share)
+            say(
+                f'tracking margin (+{margin_delay:g} sample of delay) ka_scale={best[0]:g} '
+                f'kd_scale={best[1]:g} ki_scale={share:g}: worst RMS {worst * 1e6:.2f} um'
+                + (f', {trips} trips' if trips else '')
+            )
+            if not trips:
+                return values | {'tracking.ki_scale': share}, lines
+        say('the fallback, no Ka and half Kd (and the full Ki) while tracking')
+        return fallback | {'tracking.ki_scale': 1.0}, lines
+    return values | {'tracking.ki_scale': ki_scale}, lines
 
 
 def _tracking_looks(config) -> tuple:
@@ -888,15 +917,18 @@ def _tracking_looks(config) -> tuple:
 
 
 def tracking_looks(config) -> int:
-    """How many looks at the tracking trials tune_tracking takes (the margin's too)."""
-    return len(_tracking_looks(config)) + 1
+    """How many looks at the tracking trials tune_tracking takes at most (the Ki
+    shares' and the margin's, twice where the raised Ki share lacks it, too)."""
+    return len(_tracking_looks(config)) + len(TRACKING_KI_LOOKS) + 2
 
 
 def tracking_rig_seconds(tracking_seconds, config, rates) -> float:
     """[s] the rig time the tracking trials may take: every look of tune_tracking
     (TRACKING_LOOKS and the margin's) at the rate whose look takes longest;
     ``tracking_seconds(config, rate)`` is one look's (trials.tracking_trial_seconds)."""
-    return max(tracking_seconds(config, r) for r in rates) * (len(TRACKING_LOOKS) + 1)
+    return max(tracking_seconds(config, r) for r in rates) * (
+        len(TRACKING_LOOKS) + len(TRACKING_KI_LOOKS) + 2
+    )
 
 
 class LoopTooSlow(ValueError):
