@@ -155,8 +155,9 @@ CALIBRATE_SCHEMA = Schema(
             bool,
             True,
             '',
-            'after the gains: the tracking trials (two moves, a ramp, two sines; 4 x ~31 s of '
-            'rig time) that choose tracking.ka_scale, tracking.kd_scale and tracking.ki_scale',
+            'after the gains: the tracking trials (two moves, a ramp, two sines; at most 7 x '
+            '~31 s of rig time) that choose tracking.ka_scale, tracking.kd_scale and '
+            'tracking.ki_scale',
         ),
         Param(
             'trial_targets',
