@@ -61,10 +61,18 @@ class ExperimentRecord:
             spin_once(self.node, 0.05)
         return True
 
-    def wait_for_recorders(self, timeout: float) -> bool:
-        """Spin until min_recorders recorders hold every event published so far."""
+    def wait_for_recorders(self, timeout: float, samples: bool = False) -> bool:
+        """Spin until min_recorders recorders hold every event published so far
+        (``samples``: and report receiving the encoder samples)."""
         deadline = time.monotonic() + timeout
-        while sum(n >= self.published for n in self.recorded.values()) < self.min_recorders:
+
+        def held() -> int:
+            return sum(
+                n >= self.published and (not samples or self.sampled.get(name, 0) > 0)
+                for name, n in self.recorded.items()
+            )
+
+        while held() < self.min_recorders:
             if time.monotonic() > deadline:
                 return False
             spin_once(self.node, 0.05)
@@ -81,15 +89,12 @@ class ExperimentRecord:
                 f'within 30 s, fewer than {self.min_recorders} recorder(s) reported the '
                 'first event on /pam/recorder/events_received'
             )
-        deadline = time.monotonic() + 30.0
-        while sum(n > 0 for n in self.sampled.values()) < self.min_recorders:
-            if time.monotonic() > deadline:
-                raise RuntimeError(
-                    f'within 30 s, fewer than {self.min_recorders} recorder(s) reported '
-                    'receiving encoder samples (/pam/recorder/events_received: '
-                    f'{self.sampled}); is the sim or driver publishing /pam/encoder?'
-                )
-            spin_once(self.node, 0.05)
+        if not self.wait_for_recorders(30.0, samples=True):
+            raise RuntimeError(
+                f'within 30 s, fewer than {self.min_recorders} recorder(s) reported '
+                'receiving encoder samples (/pam/recorder/events_received: '
+                f'{self.sampled}); is the sim or driver publishing /pam/encoder?'
+            )
 
     def finish(self) -> bool:
         """Before the runner exits: False when a recorder misses events."""

@@ -72,7 +72,7 @@ class PositioningRunner(Node):
             ControllerState, topics.CONTROLLER_STATE, self.on_state, FRESH_QOS
         )
         self.controller_target = None
-        self.rejected = None  # the controller's count of refused targets when first seen
+        self.rejected = None  # the controller's count of refused targets as the runs begin
         self.controller_phase, self.controller_message = None, ''
         # (sample time, reason) of the controller's last fall into FAULT: a run that
         # saw one says so in its run_end event (the report counts it)
@@ -125,9 +125,11 @@ class PositioningRunner(Node):
     # --- the schedule, clocked by the samples ---
     def on_state(self, msg: ControllerState):
         self.controller_target = msg.target
-        if self.rejected is None:
+        if self.rejected is None or not self.started:
+            # the count when the runs begin: a refusal of somebody else's target before
+            # them is not the protocol's
             self.rejected = msg.rejected_targets
-        elif msg.rejected_targets > self.rejected and self.started and not self.done.done():
+        elif msg.rejected_targets > self.rejected and not self.done.done():
             # the only one sending targets here: a refused run would measure nothing
             run = self.sequencer.current
             reason = msg.message or (
