@@ -152,6 +152,11 @@ def ros2run(package, executable, *args):
     return [sys.executable, str(ROOT / 'scripts' / 'ros2run'), package, executable, *args]
 
 
+def with_params(package, executable, *params):
+    """ros2run with these parameters (name:=value each)."""
+    return ros2run(package, executable, '--ros-args', *[w for p in params for w in ('-p', p)])
+
+
 def collect_diagnostics(node, status_name):
     """A dict kept up to date with the values of one /diagnostics status."""
     from diagnostic_msgs.msg import DiagnosticArray

@@ -7,7 +7,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from conftest import ROOT, collect_diagnostics, ros2run, spin_until
+from conftest import ROOT, collect_diagnostics, ros2run, spin_until, with_params
 
 from pam_experiments.analysis import runs_from_bag, summarize
 from pam_experiments.protocols.positioning import Protocol, RunSequencer
@@ -325,35 +325,17 @@ def test_the_runner_refuses_a_target_the_controller_would_refuse(processes):
     processes.start('sim', ros2run('pam_sim', 'sim_node'))
     processes.start(
         'controller',
-        ros2run(
-            'pam_controller',
-            'controller_node',
-            '--ros-args',
-            '-p',
-            'use_sim_time:=true',
-            '-p',
-            'position_max:=0.0005',
+        with_params(
+            'pam_controller', 'controller_node', 'use_sim_time:=true', 'position_max:=0.0005'
         ),
     )
 
     def runner(name, *params):
-        proc = processes.start(
-            name,
-            ros2run(
-                'pam_experiments',
-                'positioning_runner',
-                '--ros-args',
-                '-p',
-                'use_sim_time:=true',
-                '-p',
-                'targets:=[0.0003, 0.0007]',
-                '-p',
-                'runs_per_target:=1',
-                '-p',
-                'min_recorders:=0',
-                *params,
-            ),
+        protocol = ('use_sim_time:=true', 'targets:=[0.0003, 0.0007]', 'runs_per_target:=1')
+        command = with_params(
+            'pam_experiments', 'positioning_runner', *protocol, 'min_recorders:=0', *params
         )
+        proc = processes.start(name, command)
         return proc.wait(timeout=120), processes.output(name)
 
     code, log = runner('runner')
@@ -362,7 +344,7 @@ def test_the_runner_refuses_a_target_the_controller_would_refuse(processes):
         'refusing to start: targets [0.0007] m outside the working range [-0.001, 0.0005] m '
         'of controller_node (its position_min, position_max)' in log
     ), log
-    code, log = runner('blind_runner', '-p', "describe_nodes:=['sim_node']")
+    code, log = runner('blind_runner', "describe_nodes:=['sim_node']")
     assert code == 1, log
     assert 'run 1/2 done (target +0.30 mm)' in log  # the first target is inside
     assert 'the controller refused a target of the protocol: ' in log, log

@@ -20,6 +20,7 @@ reset: each run waits settle_time at the start position).
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import subprocess
@@ -62,7 +63,8 @@ def targets_outside(args) -> str:
                 high = float(value)
         except ValueError:
             return ''  # the node refuses the value and says why
-    bad = [t for t in args.targets if not low <= t <= high]
+    ranged = dataclasses.replace(config, position_min=low, position_max=high)
+    bad = [t for t in args.targets if ranged.check_target(t)]  # the controller's own test
     if not bad:
         return ''
     listed = ', '.join(f'{t * 1e3:g}' for t in bad)
