@@ -535,7 +535,7 @@ def test_a_filter_above_nyquist_is_refused_at_start_up(tmp_path):
 def test_the_installed_design_is_picked_by_rate():
     from pam_controller.config import default_config_file
 
-    for rate in (500.0, 1000.0, 2000.0, 10000.0):
+    for rate in (500.0, 1000.0, 2000.0, 5000.0, 10000.0):
         cfg = load_config(default_config_file(rate))
         assert cfg.rate_mismatch(rate) is None and cfg.nyquist_problem(rate) is None
     assert default_config_file(1234.0).name == 'controller.yaml'

@@ -133,7 +133,9 @@ def main(argv=None):
     ap.add_argument('--variants', default='proposed,pid')
     ap.add_argument('--config', default=None, help='controller YAML')
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
-    ap.add_argument('--out', type=Path, default=Path('results/disturbance'))
+    ap.add_argument(
+        '--out', default='results/disturbance', help='figure folder ("" for no figure)'
+    )
     args = ap.parse_args(argv)
     try:
         plant = PlantParams.default().replace(**parse_overrides(args.set))
@@ -210,7 +212,8 @@ def main(argv=None):
         held = res.max_abs_error[~res.faulted]
         bounded = f', {held.max() * 1e6:.1f} um' if held.size else ''
         print(f'{"proposed":<10}{rate:>10g}  {int(res.faulted.sum())}/{args.runs}{bounded}')
-    plot(args.out, rows, args.target * 1e-3)
+    if args.out:
+        plot(Path(args.out), rows, args.target * 1e-3)
     return 0
 
 

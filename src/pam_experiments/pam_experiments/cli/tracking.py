@@ -169,8 +169,27 @@ def run_graph_protocol(args) -> int:
                 release_domain(claimed)
         print(f'  {name}: {time.monotonic() - t:.0f} s', flush=True)
     analyse_bags(bags, out, args.json, f'through the graph at {args.rate:g} Hz ({mode})')
+    if args.clock == 'realtime':
+        print_loop_and_floors(bags, args.rate)
     print(f'bags in {out / "bags"}')
     return 0
+
+
+def print_loop_and_floors(bags, rate: float) -> None:
+    """A real-time figure beside how its loop answered (hosted bags carry each
+    block's latency) and the machine's floors, measured now (as positioning)."""
+    from pam_common.realtime import floor_lines
+    from pam_experiments.analysis import loop_timing
+    from pam_recording.bag import read_bag
+
+    for bag in bags:
+        data = read_bag(bag)
+        if data.latency.size and data.sample_period > 0:
+            line = loop_timing(data.latency, data.sample_period)
+            if line:
+                print(f'  loop of {Path(bag).name}: {line}')
+    for line in floor_lines(1.0 / rate, 5.0):
+        print(f'  {line}')
 
 
 def analyse_bags(bags, out: Path, json_path, title: str) -> list[TrackingResult]:
