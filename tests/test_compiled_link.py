@@ -203,3 +203,50 @@ def test_a_raised_flag_and_a_hung_up_port_return_at_once(pipes, law):
     os.close(w)
     link.run(r, law, True, 0, 0, 2**63 - 1, 100, 1000)
     assert link.reason == cl.R_LOST
+
+
+def test_a_trajectory_is_answered_in_the_kernel_as_in_python():
+    """A trajectory in flight: the kernel steps its reference and figures itself
+    and answers every sample with the command the Python path gives (before, a
+    trajectory sent every sample to the Python path); the run's count is the
+    Python run's."""
+    from pam_controller.trajectory import TrajectorySpec
+
+    ctx = rclpy.Context()
+    domain = claim_domain()
+    rclpy.init(context=ctx, domain_id=domain)
+    try:
+        pair = []
+        for name in ('link_tracking', 'python_tracking'):
+            node = Node(name, context=ctx)
+            c = PaperController(node, RATE, str(default_config_file(RATE)))
+            spec = TrajectorySpec('sine', offset=0.0, amplitude=20e-6, frequency=5.0, cycles=1)
+            c.loop.start_trajectory(c.loop.make_run(spec, 0.0))
+            pair.append(c)
+        kernel_side, python_side = pair
+        board, host = socket.socketpair()
+        raws = [ENCODER.raw(x) for x in np.linspace(0.0, 1e-5, 200)]
+        board.sendall(
+            b''.join(
+                proto.encode(proto.SAMPLE, k, 100 + k, raw, 2000, 2000, 0)
+                for k, raw in enumerate(raws)
+            )
+        )
+        link = new_link(512)
+        n, _ = link.run(
+            host.fileno(), kernel_side.prepare_compiled()[0], True, 0, 0, 2**63 - 1, 1000, 1
+        )
+        assert (n, link.reason) == (200, cl.R_TIMEOUT)
+        _, floats = link.ring.take()
+        expected = [
+            python_side.loop.on_sample((k + 1) * 100_000, ENCODER.position(raw))
+            for k, raw in enumerate(raws)
+        ]
+        assert np.array_equal(floats[:, RF_VOLTAGE], [DAC.clamp(u)[0] for u in expected])
+        assert kernel_side.loop.trajectory.k == python_side.loop.trajectory.k == 200
+        assert kernel_side.loop.trajectory.rms == python_side.loop.trajectory.rms > 0
+        board.close()
+        host.close()
+    finally:
+        rclpy.shutdown(context=ctx)
+        release_domain(domain)

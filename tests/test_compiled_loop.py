@@ -183,3 +183,52 @@ def test_a_movetos_settle_window_is_stepped_by_the_kernel_to_the_same_sample(con
     assert [r.outcome for r in done_b] == ['settled', 'timeout']
     assert done_a == done_b  # the same sample count, window maximum and final error
     assert b[1].loop.goal is None
+
+
+def test_a_trajectory_is_followed_in_the_kernel_with_the_interpreted_numbers(context):
+    """A trajectory stays in the kernel (its reference and figures are compiled):
+    the same samples, the same result at the same sample as the interpreted loop,
+    and a second trajectory that pre-empts the first ends it alike. Before, every
+    sample of a trajectory went through the interpreter: hosted at 10 kHz in real
+    time a third of them came late."""
+    from pam_controller.trajectory import TrajectorySpec
+
+    def follow(spec):
+        def act(sim, controller):
+            run = controller.loop.make_run(spec, sim.counts * 1e-7)
+            controller.loop.start_trajectory(run)
+
+        return act
+
+    sine = TrajectorySpec('sine', offset=0.3e-3, amplitude=0.1e-3, frequency=5.0, cycles=2)
+    ramp = TrajectorySpec('ramp', end_position=0.5e-3, max_velocity=2e-3, hold_time=0.2)
+    a, b, (ia, fa), (ib, fb) = both(
+        context,
+        [(8000, target(0.3e-3)), (2000, follow(sine)), (8000, follow(ramp))],
+    )
+    assert np.array_equal(ia, ib) and np.array_equal(fa, fb)
+    done_a, done_b = list(a[1].loop.finished_trajectories), list(b[1].loop.finished_trajectories)
+    assert [r.outcome for r in done_b] == ['preempted', 'done']
+    assert done_a == done_b
+    assert 0 < done_b[1].rms_error < 5e-6 and abs(done_b[1].final_error) < 1e-6
+    assert b[1].loop.trajectory is None
+
+
+def test_the_kernel_answers_a_trajectorys_samples_itself(context):
+    """While a trajectory runs, prepare_compiled offers the law with the run's
+    arrays and the kernel answers every sample of it without returning (before,
+    it offered none and each sample went through Python)."""
+    from pam_controller.trajectory import TrajectorySpec
+
+    sim, controller = hosted(context, 'tracking_in_kernel')
+    loop = cl.CompiledHostedLoop(sim, cl.SampleRing(1 << 15), realtime=False)
+    run = controller.loop.make_run(
+        TrajectorySpec('sine', offset=0.0, amplitude=50e-6, frequency=2.0, cycles=1), 0.0
+    )
+    controller.loop.start_trajectory(run)
+    law, until = controller.prepare_compiled()
+    size = run.ref.x.size + run.ref.hold
+    assert loop.run(law, 0, 0, 0, until, size + 100) == size  # back to Python at its end
+    assert run.finished and run.k == size
+    controller.loop.after_compiled(size, sim.time_ns, None, 0)
+    assert [r.outcome for r in controller.loop.finished_trajectories] == ['done']

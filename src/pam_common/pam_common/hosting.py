@@ -59,7 +59,11 @@ class CompiledLaw:
     ``u = step(cfg, state, x, *tables)``, a numba function, and the indices
     of ``state`` the host reads (``parts``: PARTS order); after every step the
     loop calls ``monitor(*monitor_arrays, state)`` (a numba function: a goal's
-    settle window), which returns 1 when the host must hand over to Python."""
+    settle window), which returns 1 when the host must hand over to Python.
+    Around every step, ``before(*reference_arrays, cfg, state, tables[0],
+    tables[1])`` and, after the monitor, ``after(...)`` with the same
+    arguments (numba functions: a trajectory's reference for the sample, then
+    its figures; ``after`` returns 1 when the host must hand over)."""
 
     step: object
     cfg: object
@@ -71,11 +75,15 @@ class CompiledLaw:
     saturated_index: int
     monitor: object
     monitor_arrays: tuple
+    before: object
+    after: object
+    reference_arrays: tuple
 
     def kernel_args(self) -> tuple:
         """The law as a host kernel takes it, in this order: step, cfg, state, the six
-        tables, part_index, phase_index, watch_index, saturated_index, monitor and
-        the four monitor arrays (pam_sim.compiled_loop, pam_driver.compiled_link)."""
+        tables, part_index, phase_index, watch_index, saturated_index, monitor, the
+        four monitor arrays, before, after and the three reference arrays
+        (pam_sim.compiled_loop, pam_driver.compiled_link)."""
         return (
             self.step,
             self.cfg,
@@ -87,6 +95,9 @@ class CompiledLaw:
             self.saturated_index,
             self.monitor,
             *self.monitor_arrays,
+            self.before,
+            self.after,
+            *self.reference_arrays,
         )
 
     def copy(self) -> CompiledLaw:
@@ -101,6 +112,9 @@ class CompiledLaw:
             self.saturated_index,
             self.monitor,
             tuple(a.copy() for a in self.monitor_arrays),
+            self.before,
+            self.after,
+            tuple(a.copy() for a in self.reference_arrays),
         )
 
 
@@ -149,7 +163,7 @@ class HostedController(abc.ABC):
     def prepare_compiled(self) -> tuple[CompiledLaw, int] | None:
         """Apply what users sent, then (the law, the first sample stamp [ns] the
         compiled loop must leave to ``on_sample``: a target due at it), or None
-        while only ``on_sample`` may answer (a trajectory)."""
+        where only ``on_sample`` may answer (a controller with no compiled law)."""
         return None
 
     def after_compiled(

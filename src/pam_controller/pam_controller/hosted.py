@@ -26,6 +26,7 @@ from .interface import ControllerInterface, controller_values
 from .loop import ControllerLoop
 from .schema import CONTROLLER_SCHEMA, DYNAMIC_PREFIXES, NODE_ONLY
 from .settle import SettleWindow
+from .trajectory import idle_trajectory_arrays, trajectory_after_step, trajectory_before_step
 
 PREFIX = 'hosted.'
 # the state's entries in pam_common.blocks.PARTS order (what parts() writes)
@@ -92,6 +93,7 @@ class PaperController(HostedController):
         self.source = source
         idle = SettleWindow(1)
         self.no_goal = (*goal_arrays(False, 0, 0.0), idle.ints, idle.floats)
+        self.no_trajectory = idle_trajectory_arrays()
 
     def on_sample(self, stamp_ns: int, position: float):
         self.ui.drain()
@@ -103,9 +105,7 @@ class PaperController(HostedController):
     def prepare_compiled(self):
         self.ui.drain()
         until = self.loop.compiled_until()
-        if until is None:
-            return None
-        ctrl, goal = self.loop.ctrl, self.loop.goal
+        ctrl, goal, run = self.loop.ctrl, self.loop.goal, self.loop.trajectory
         monitored = (
             (goal.ints, goal.floats, goal.window.ints, goal.window.floats)
             if goal is not None
@@ -123,6 +123,9 @@ class PaperController(HostedController):
             core.K_SATURATED,
             goal_monitor,
             monitored,
+            trajectory_before_step,
+            trajectory_after_step,
+            run.kernel_arrays() if run is not None else self.no_trajectory,
         )
         return law, until
 

@@ -250,22 +250,19 @@ class ControllerLoop:
         for t in self.schedule.due(stamp_ns):
             self.apply_target(t.position, t.restart)
         run = self.trajectory
-        ref = run.reference() if run is not None else None
-        if ref is not None:
-            self.ctrl.track(*ref)
+        if run is not None:
+            run.before_step(self.ctrl)  # this sample's reference
         was = self.ctrl.phase
         u = self.ctrl.step(position)
         self._after_step(was, run, 1, int(self.ctrl.state[core.K_SATURATED] > 0.5))
         return u
 
     # --- samples a host's compiled loop answered (pam_sim.compiled_loop) ---
-    def compiled_until(self) -> int | None:
+    def compiled_until(self) -> int:
         """The first sample stamp [ns] that needs ``on_sample`` (a target due at it;
-        2**63 - 1: none), or None while only ``on_sample`` may answer: a trajectory
-        (a reference per sample) in flight. A MoveTo goal's window is stepped by the
-        compiled loop itself (goals.goal_monitor)."""
-        if self.trajectory is not None:
-            return None
+        2**63 - 1: none). A MoveTo goal's window and a trajectory's reference and
+        figures are stepped by the compiled loop itself (goals.goal_monitor,
+        trajectory.trajectory_before_step / trajectory_after_step)."""
         pending = self.schedule.pending
         return pending[0].stamp_ns if pending else 2**63 - 1
 
@@ -278,6 +275,10 @@ class ControllerLoop:
         self.schedule.last_sample_ns = last_stamp_ns
         was = self.ctrl.phase if phase_before is None else int(phase_before)
         self._after_step(was, None, n, saturated, goal_sample=False)
+        run = self.trajectory
+        if run is not None and run.finished:
+            self.finished_trajectories.append(run.finish('done'))
+            self.trajectory = None
         goal = self.goal
         if goal is not None:
             goal.check(float(self.ctrl.state[core.K_ERROR]))
@@ -318,12 +319,10 @@ class ControllerLoop:
                 )
         self.stats['samples_answered'] += n
         self.stats['saturated_samples'] += saturated
-        if run is not None and self.trajectory is run:
-            if run.add(float(s[core.K_ERROR])):
-                self.ctrl.end_tracking()  # the reference ended: the positioning law holds
-            if run.done:
-                self.finished_trajectories.append(run.result)
-                self.trajectory = None
+        if run is not None and self.trajectory is run and run.after_step(self.ctrl):
+            # at the reference's end the positioning law took over (after_step); its hold ended
+            self.finished_trajectories.append(run.finish('done'))
+            self.trajectory = None
         goal = self.goal
         if goal is not None and goal_sample:
             goal.add(float(s[core.K_ERROR]), self.ctrl.phase == core.PHASE_FOLLOWING)

@@ -24,10 +24,13 @@ from the end until |error| stays below 1 um.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
+import numba
 import numpy as np
 from scipy.interpolate import PchipInterpolator
+
+from . import core
 
 KINDS = ('samples', 'point_to_point', 'ramp', 'sine')
 LEAD_IN_TOLERANCE = 1.0e-6  # [m] a start closer than this to the mover needs no lead-in
@@ -348,50 +351,129 @@ class TrajectoryResult:
         return self.outcome == 'done'
 
 
-@dataclass(eq=False)  # identity: a run is a key of the action's handles
-class TrajectoryRun:
-    """One reference being followed, sample by sample, and how well."""
+# A run's state lives in arrays that a host's compiled loop steps as well
+# (trajectory_before/after_step, in the same order as ControllerLoop.on_sample),
+# so that a hosted loop follows a trajectory without the interpreter and both
+# paths share one count. TI_*: ints, TF_*: floats.
+TI_ACTIVE, TI_K, TI_N, TI_HOLD, TI_LAST_ABOVE, TI_FEEDBACK_EVERY, TI_FEEDBACK_DUE = range(7)
+TI_FINISHED = 7  # the hold has ended: the host finishes the run ('done')
+N_TI = 8
+TF_SUM_SQ, TF_MAX_ABS, TF_LAST_ERROR = range(3)
+N_TF = 3
 
-    ref: Reference
-    k: int = 0  # samples so far (reference, then hold)
-    sum_sq: float = 0.0
-    max_abs: float = 0.0
-    last_above: int = -1  # last hold sample with |e| >= SETTLED
-    last_error: float = 0.0
-    result: TrajectoryResult | None = None
-    feedback_due: bool = False
-    feedback_every: int = field(default=100)
+
+@numba.njit(cache=True, nogil=True)
+def trajectory_before_step(ti, tf, refs, cfg, cs, s_x, s_u):
+    """This sample's reference (core.track), while the run's reference lasts;
+    before the law's step."""
+    k = ti[TI_K]
+    if ti[TI_ACTIVE] != 0 and ti[TI_FINISHED] == 0 and k < ti[TI_N]:
+        core.track(cfg, cs, refs[0, k], refs[1, k], refs[2, k], s_x, s_u)
+
+
+@numba.njit(cache=True, nogil=True)
+def trajectory_after_step(ti, tf, refs, cfg, cs, s_x, s_u):
+    """The sample's x_ref - x into the run's figures; at the reference's end the
+    positioning law holds its last x_r (core.end_tracking). 1 when the hold has
+    ended (the host finishes the run), else 0. A sample that tripped is not
+    counted: the host ends the run in FAULT."""
+    if ti[TI_ACTIVE] == 0 or ti[TI_FINISHED] != 0 or cs[core.K_PHASE] == core.PHASE_FAULT:
+        return 0
+    error = cs[core.K_ERROR]
+    n = ti[TI_N]
+    k = ti[TI_K]
+    tf[TF_LAST_ERROR] = error
+    if k < n:
+        tf[TF_SUM_SQ] += error * error
+        tf[TF_MAX_ABS] = max(tf[TF_MAX_ABS], abs(error))
+    elif abs(error) >= SETTLED:
+        ti[TI_LAST_ABOVE] = k - n
+    k += 1
+    ti[TI_K] = k
+    if k % ti[TI_FEEDBACK_EVERY] == 0:
+        # latched until the interface sent it: it looks on a timer, not every sample
+        ti[TI_FEEDBACK_DUE] = 1
+    if k == n:
+        core.end_tracking(cfg, cs, s_x, s_u)
+    if k >= n + ti[TI_HOLD]:
+        ti[TI_FINISHED] = 1
+        return 1
+    return 0
+
+
+def idle_trajectory_arrays() -> tuple:
+    """The arrays of no run (what a compiled loop is given while none is in flight)."""
+    return np.zeros(N_TI, dtype=np.int64), np.zeros(N_TF), np.zeros((3, 1))
+
+
+class TrajectoryRun:
+    """One reference being followed, sample by sample, and how well. Its count
+    and figures are the arrays ``ints``, ``floats`` (TI_*, TF_*), stepped by
+    ``before_step`` / ``after_step`` here or by a host's compiled loop; a run
+    is a key of the action's handles (identity)."""
+
+    def __init__(self, ref: Reference, feedback_every: int = 100):
+        self.ref = ref
+        self.result: TrajectoryResult | None = None
+        self.refs = np.ascontiguousarray(np.vstack((ref.x, ref.v, ref.a)), dtype=np.float64)
+        self.ints = np.zeros(N_TI, dtype=np.int64)
+        self.floats = np.zeros(N_TF)
+        self.ints[TI_ACTIVE] = 1
+        self.ints[TI_N] = ref.x.size
+        self.ints[TI_HOLD] = ref.hold
+        self.ints[TI_LAST_ABOVE] = -1  # last hold sample with |e| >= SETTLED
+        self.ints[TI_FEEDBACK_EVERY] = max(1, int(feedback_every))
+
+    def kernel_arrays(self) -> tuple:
+        return self.ints, self.floats, self.refs
+
+    def before_step(self, ctrl) -> None:
+        """This sample's reference into ``ctrl`` (a Controller), before its step."""
+        trajectory_before_step(
+            self.ints, self.floats, self.refs, ctrl._cfg, ctrl.state, *ctrl._tables[:2]
+        )
+
+    def after_step(self, ctrl) -> bool:
+        """The sample just stepped, counted; True when the run's hold has ended."""
+        return bool(
+            trajectory_after_step(
+                self.ints, self.floats, self.refs, ctrl._cfg, ctrl.state, *ctrl._tables[:2]
+            )
+        )
+
+    @property
+    def k(self) -> int:
+        """Samples so far (reference, then hold)."""
+        return int(self.ints[TI_K])
 
     @property
     def tracking(self) -> bool:
         return self.k < self.ref.x.size
 
     @property
+    def finished(self) -> bool:
+        """The hold has ended (the host finishes the run 'done')."""
+        return bool(self.ints[TI_FINISHED])
+
+    @property
     def done(self) -> bool:
         return self.result is not None
 
-    def reference(self):
-        """(x_ref, v_ref, a_ref) for this sample; None once the reference ended."""
-        if self.k < self.ref.x.size:
-            return self.ref.x[self.k], self.ref.v[self.k], self.ref.a[self.k]
-        return None
+    @property
+    def feedback_due(self) -> bool:
+        return bool(self.ints[TI_FEEDBACK_DUE])
 
-    def add(self, error: float) -> bool:
-        """This sample's x_ref - x; True when the reference has just ended."""
-        n = self.ref.x.size
-        self.last_error = error
-        if self.k < n:
-            self.sum_sq += error * error
-            self.max_abs = max(self.max_abs, abs(error))
-        elif abs(error) >= SETTLED:
-            self.last_above = self.k - n
-        self.k += 1
-        if self.k % self.feedback_every == 0:
-            # latched until the interface sent it: it looks on a timer, not every sample
-            self.feedback_due = True
-        if self.k >= n + self.ref.hold:
-            self.finish('done')
-        return self.k == n
+    @feedback_due.setter
+    def feedback_due(self, due: bool) -> None:
+        self.ints[TI_FEEDBACK_DUE] = int(due)
+
+    @property
+    def last_error(self) -> float:
+        return float(self.floats[TF_LAST_ERROR])
+
+    @property
+    def max_abs(self) -> float:
+        return float(self.floats[TF_MAX_ABS])
 
     @property
     def progress(self) -> float:
@@ -399,15 +481,17 @@ class TrajectoryRun:
 
     @property
     def rms(self) -> float:
-        return math.sqrt(self.sum_sq / max(1, min(self.k, self.ref.x.size)))
+        return math.sqrt(float(self.floats[TF_SUM_SQ]) / max(1, min(self.k, self.ref.x.size)))
 
     def finish(self, outcome: str, message: str = '') -> TrajectoryResult:
         if self.result is None:
+            self.ints[TI_ACTIVE] = 0  # a compiled loop steps it no further
             rate = self.ref.rate
+            k, last_above = self.k, int(self.ints[TI_LAST_ABOVE])
             settle = -1.0
-            if self.k >= self.ref.x.size + self.ref.hold:
-                settle = (self.last_above + 1) / rate
-                if self.last_above + 1 >= self.ref.hold:
+            if k >= self.ref.x.size + self.ref.hold:
+                settle = (last_above + 1) / rate
+                if last_above + 1 >= self.ref.hold:
                     settle = -1.0
             self.result = TrajectoryResult(
                 outcome,

@@ -15,10 +15,10 @@ publishes (pam_common.hosting.HostedOutlet.rows).
 The kernel handles the normal case only and hands everything else to the
 Python path of driver_node, sample by sample, with the sample it stopped
 at: a limit crossed (the supervisor latches with its message), a target
-due at the sample's stamp, a trajectory (the law is not compiled then), a
-phase change or a goal that ended (after the sample, already answered), a
-request from another thread (``flags[ATTENTION]``), the port silent for
-the poll timeout, or the port gone. The decoder's state (the bytes of a
+due at the sample's stamp, a phase change, a goal or a trajectory that
+ended (after the sample, already answered), a request from another
+thread (``flags[ATTENTION]``), the port silent for the poll timeout, or
+the port gone. The decoder's state (the bytes of a
 frame in flight, the last sequence number) lives in the arrays here, so the
 kernel is the one reader of the port whichever path answers.
 """
@@ -279,6 +279,11 @@ def serve_link(
     m1,
     m2,
     m3,
+    before,
+    after,
+    r0,
+    r1,
+    r2,
     sequence,
     stop_stamp_ns,
     n_max,
@@ -344,6 +349,7 @@ def serve_link(
         ):
             out[O_REASON] = R_SAMPLE
             return n
+        before(r0, r1, r2, cfg, cs, t0, t1)  # a trajectory's reference for this sample
         was, watched = cs[phase_k], cs[watch_k]
         u = law(cfg, cs, x, t0, t1, t2, t3, t4, t5)
         if not math.isfinite(u):
@@ -369,13 +375,15 @@ def serve_link(
         ring_f[row, RF_P1] = p1
         ring_f[row, RF_P2] = p2
         ring_f[row, RF_VOLTAGE] = v
+        if cs[saturated_k] > 0.5:
+            out[O_SATURATED] += 1
+        ended = monitor(m0, m1, m2, m3, cs)
+        ended |= after(r0, r1, r2, cfg, cs, t0, t1)
+        # the parts as the Python path reports them: after the sample's bookkeeping
         for j in range(N_PARTS):
             ring_f[row, RF_PARTS + j] = cs[part_index[j]]
         head[0] += 1
         n += 1
-        if cs[saturated_k] > 0.5:
-            out[O_SATURATED] += 1
-        ended = monitor(m0, m1, m2, m3, cs)
         if cs[phase_k] != was or cs[watch_k] != watched or ended != 0:
             out[O_PHASE_BEFORE] = np.int64(was)
             out[O_REASON] = R_CHANGED

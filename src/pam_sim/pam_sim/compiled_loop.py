@@ -12,8 +12,10 @@ normal thread turns into SampleBlocks and live topics.
 The kernel computes the samples that need nothing but the plant and the
 law, and returns to Python when Python has something to do: a user's
 request (the host raises ``flags[ATTENTION]``), a target due at a stamp, a
-reset, a trajectory, a change of phase (the switch, a trip), a knock
-recovered, a goal ended (the law's ``monitor``), or ``flags[STOP]``. It
+reset, a change of phase (the switch, a trip), a knock recovered, a goal
+ended (the law's ``monitor``), a trajectory's hold ended (the law's
+``after``; its reference for each sample is the law's ``before``), or
+``flags[STOP]``. It
 calls the same kernels in the same order as pam_sim.loop.SimLoop.sample, so
 a run gives the same numbers sample for sample (tests/test_compiled_loop.py).
 
@@ -87,6 +89,11 @@ def run_samples(
     m1,
     m2,
     m3,
+    before,
+    after,
+    r0,
+    r1,
+    r2,
     sequence,
     epoch_ns,
     index0,
@@ -134,6 +141,7 @@ def run_samples(
         p1 = model.measure_pressure(p, st, rng, 1)
         p2 = model.measure_pressure(p, st, rng, 2)
         x = counts * resolution
+        before(r0, r1, r2, cfg, cs, t0, t1)  # a trajectory's reference for this sample
         was, watched = cs[phase_k], cs[watch_k]
         u = law(cfg, cs, x, t0, t1, t2, t3, t4, t5)
         hold[0] = u
@@ -149,13 +157,16 @@ def run_samples(
         ring_f[row, RF_P1] = p1
         ring_f[row, RF_P2] = p2
         ring_f[row, RF_VOLTAGE] = u
+        if cs[saturated_k] > 0.5:
+            out[OUT_SATURATED] += 1
+        ended = monitor(m0, m1, m2, m3, cs)  # a goal's sample, after the step
+        ended |= after(r0, r1, r2, cfg, cs, t0, t1)  # a trajectory's
+        # the parts as the interpreted host reads them: after the sample's bookkeeping
+        # (at a reference's end the positioning feed-forward has taken over)
         for j in range(N_PARTS):
             ring_f[row, RF_PARTS + j] = cs[part_index[j]]
         head[0] += 1
         n += 1
-        if cs[saturated_k] > 0.5:
-            out[OUT_SATURATED] += 1
-        ended = monitor(m0, m1, m2, m3, cs)  # a goal's sample, after the step
         if cs[phase_k] != was or cs[watch_k] != watched:
             out[OUT_PHASE_BEFORE] = was
             out[OUT_CHANGED] = 1.0
@@ -238,7 +249,7 @@ class CompiledHostedLoop:
     ) -> int:
         """Answer samples from ``index`` on while ``keep_going()``: in the kernel where
         the law alone answers, one in Python (``sim.sample``) where the controller or a
-        reset needs it (a target due at its stamp, a trajectory). Sample k is
+        reset needs it (a target due at its stamp). Sample k is
         stamped ``epoch_ns + k * period`` and, in real time, due at ``due0_ns + k *
         period`` on CLOCK_MONOTONIC. Returns the next sample's index."""
         sim, flags, period_ns = self.sim, self.flags, self.sim.period_ns

@@ -124,7 +124,8 @@ NODE_PARAMS = (
         '',
         'hosted realtime: compiled: the wait, the plant and the control law in one numba '
         'function off the interpreter lock (pam_sim.compiled_loop), Python only where a '
-        'request, a stamped target or a trajectory needs it; interpreted: every sample in Python',
+        'request or a stamped target needs it (trajectories stay in it); interpreted: every '
+        'sample in Python',
         choices=('compiled', 'interpreted'),
     ),
     Param(

@@ -375,7 +375,7 @@ class SimNode(Node):
 
     def compiled_realtime_loop(self):
         """Samples in the kernel, off the interpreter lock; one in Python only where
-        the controller or a reset needs it (a target due at a stamp, a trajectory)."""
+        the controller or a reset needs it (a target due at a stamp)."""
         self.rt_report.configured('loop', self.rt.apply())
         self.pacer.started = True
         epoch_ns = self.get_clock().now().nanoseconds
