@@ -114,6 +114,47 @@ def test_supervisor_watchdog_limits_estop_and_clear():
     assert sup.latched == 'e-stop'
 
 
+def test_a_board_at_another_rate_latches_the_fault_and_stalls_do_not():
+    """BoardRate reads the board's rate from its own sample counter: a 10 kHz
+    board beside a driver at 1 kHz is named within two windows, with both rates
+    and what to set, and clear() refuses while it lasts; lost frames, a host
+    that reads a backlog late and a board that stalls for 1.5 s are not a rate."""
+    from pam_driver.safety import BoardRate
+
+    def feed(check, counters, times):
+        return [check.add(c, t) for c, t in zip(counters, times, strict=True)]
+
+    fast = BoardRate(1000.0)
+    k = np.arange(0, 20_000, 50)  # a kernel's return every 50 samples of a 10 kHz board
+    confirmed = feed(fast, k, k / 10_000.0)
+    assert any(confirmed) and confirmed.index(True) * 50 / 10_000.0 <= 1.1
+    assert 'board samples at 10000 Hz and driver_node runs at rate 1000 Hz' in fast.reason()
+    assert '-p rate:=10000' in fast.reason()
+    sup = Supervisor(Limits())
+    sup.rate_problem = fast.reason()
+    sup.fault(sup.rate_problem)
+    assert sup.clear(0.0, 3e5, 3e5) == fast.reason() and sup.latched
+    sup.rate_problem = ''
+    assert sup.clear(0.0, 3e5, 3e5) == '' and not sup.latched
+
+    right = BoardRate(1000.0)
+    counters = np.arange(10_000)
+    times = counters / 1000.0
+    lost = counters[counters % 7 != 3]  # every 7th frame lost
+    assert not any(feed(right, lost, lost / 1000.0))
+    # the host stalled 0.4 s twice, then read the board's backlog at once
+    late = times.copy()
+    for t0 in (2.0, 2.6):
+        held = (times >= t0) & (times < t0 + 0.4)
+        late[held] = t0 + 0.4
+    right.restart()
+    assert not any(feed(right, counters, late))
+    # the board itself silent for 1.5 s (its counter on hold), then on again
+    stalled = np.where(times < 3.0, times, times + 1.5)
+    right.restart()
+    assert not any(feed(right, counters, stalled))
+
+
 # --- the driver against the emulated board, over a pty -------------------------
 class Board:
     def __init__(self, processes, tmp_path, *extra):
@@ -591,6 +632,30 @@ def test_a_silent_board_latches_the_hosted_controllers_fault_while_it_lasts(
     spin_until(
         ros_node, lambda: states[-1].phase == ControllerState.PHASE_IDLE, 5, 'IDLE after the clear'
     )
+
+
+def test_a_board_at_another_rate_latches_the_fault_with_both_rates(processes, ros_node, tmp_path):
+    """The emulated board at 2 kHz (its --rate; it keeps it, whatever CONFIG says)
+    beside driver_node at its default 1 kHz, hosting the 1 kHz design: the driver
+    latches the fault with both rates and the parameter to set, the hosted law
+    goes to FAULT with that reason, and the valve is held safe. Before, the 1 kHz
+    law ran on the 2 kHz samples and nothing said so."""
+    from pam_msgs.msg import ControllerState
+
+    board = Board(processes, tmp_path, '--rate', '2000')
+    processes.start(
+        'driver',
+        ros2run('pam_driver', 'driver_node', '--ros-args', '-p', f'port:={board.link}',
+                '-p', 'controller:=hosted'),
+    )  # fmt: skip
+    states, _ = controller_probe(ros_node, 'the hosted loop', min_states=1)
+    spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 10, 'the FAULT')
+    message = states[-1].message
+    assert 'the board samples at 2000 Hz and driver_node runs at rate 1000 Hz' in message, message
+    assert '-p rate:=2000' in message, message
+    assert abs(board.ask('status')['valve_voltage']) < 1e-3
+    reply = call_trigger(ros_node, '/driver_node/clear_fault')
+    assert not reply.success and 'the board samples at 2000 Hz' in reply.message, reply.message
 
 
 def test_an_unstable_hosted_gain_trips_through_the_driver(processes, ros_node, tmp_path):

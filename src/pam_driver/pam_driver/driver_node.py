@@ -55,7 +55,7 @@ from . import board_protocol as proto
 from . import compiled_link as cl
 from .backend import Backend, BoardSample, SerialBoard
 from .conversions import Encoder, PressureSensor, ValveDac
-from .safety import Limits, Supervisor
+from .safety import BoardRate, Limits, Supervisor
 from .schema import DRIVER_SCHEMA
 
 
@@ -80,6 +80,7 @@ class DriverNode(LifecycleNode):
             Limits(p['position_min'], p['position_max'], p['pressure_max'], p['command_timeout'])
         )
         self.rate, self.board_watchdog = p['rate'], p['board_watchdog']
+        self.board_rate = BoardRate(self.rate)  # the board's own rate, from its counter
         self.board_silence = max(p['board_silence'], 5.0 / self.rate)
         self.board_fault_time = max(p['board_fault_time'], self.board_silence)
         self.silent_from = None  # since when no valid sample came (None: they come)
@@ -247,6 +248,7 @@ class DriverNode(LifecycleNode):
         try:
             self.board.open()
             self.board.configure(self.rate, self.board_watchdog, self.safe_mode)
+            self.board_rate.restart()  # a new stream: its counter may start afresh
             return True
         except (OSError, ConnectionError, serial.SerialException) as exc:
             self.get_logger().warn(f'board not reachable: {exc}', throttle_duration_sec=2.0)
@@ -376,6 +378,7 @@ class DriverNode(LifecycleNode):
     def after_link(self, n, now):
         """The bookkeeping of ``n`` samples the kernel answered (the last in the ring)."""
         self.silent_from = None
+        self.check_board_rate(int(self.link.out[cl.O_COUNTER]), self.link.out[cl.O_WAKE_NS] * 1e-9)
         ring = self.link.ring
         row = (int(ring.head[0]) - 1) % ring.ints.shape[0]
         last_i, last_f = ring.ints[row], ring.floats[row]
@@ -486,7 +489,24 @@ class DriverNode(LifecycleNode):
         except ConnectionError:
             pass
 
+    def check_board_rate(self, counter: int, now: float) -> None:
+        """The board's sample counter against ``rate`` (safety.BoardRate): a board at
+        another rate latches the fault with both rates and what to set; clear_fault
+        refuses while it lasts."""
+        if self.board_rate.add(counter, now):
+            reason = self.board_rate.reason()
+            with self.lock:
+                new = not self.supervisor.latched
+                self.supervisor.rate_problem = reason
+                self.supervisor.fault(reason)
+            if new:
+                self.get_logger().error(f'FAULT: {reason}; valve safe until cleared')
+        elif self.supervisor.rate_problem:
+            with self.lock:
+                self.supervisor.rate_problem = ''
+
     def on_board_sample(self, s, now, answered=None):
+        self.check_board_rate(s.counter, now)
         x = self.encoder.position(s.encoder)
         p1, p2 = self.sensors[0].pascal(s.adc1), self.sensors[1].pascal(s.adc2)
         with self.lock:

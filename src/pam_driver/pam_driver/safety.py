@@ -7,7 +7,8 @@ clamped to the limits, or the safe state. The safe state is entered
   valid sample (``board_silent``: frames lost, corrupted, a stalled board);
 - latched, when the position leaves the soft limits, a pressure exceeds
   its limit, the e-stop is pressed, or the board reports its own watchdog
-  or safe state; a latched fault is cleared only by ``clear()``, and only
+  or safe state, or the board samples at another rate than the driver's
+  (``BoardRate``); a latched fault is cleared only by ``clear()``, and only
   once its cause is gone.
 """
 
@@ -35,6 +36,7 @@ class Supervisor:
     def __init__(self, limits: Limits):
         self.limits = limits
         self.latched = ''  # reason of a latched fault, '' when none
+        self.rate_problem = ''  # the board samples at another rate (BoardRate): clear refuses
         self.watchdog = False  # the command watchdog holds the valve safe
         self.board_silent = False  # no valid sample from the board: hold safe
         self.command = 0.0  # last valid command [V]
@@ -114,6 +116,77 @@ class Supervisor:
             return f'position {position * 1e3:+.3f} mm is still outside the soft limits'
         if max(p1, p2) > lim.pressure_max:
             return 'a pressure is still above its limit'
+        if self.rate_problem:
+            return self.rate_problem
         self.latched = ''
         self.last_command_time = None  # wait for a fresh command before leaving safe
         return ''
+
+
+class BoardRate:
+    """Does the board sample at driver_node's ``rate``? A board that keeps its own
+    rate (firmware with a fixed one, an emulator started with ``--rate``) while
+    the driver sends its own in CONFIG would feed a design made for one rate
+    with samples at another: a 1 kHz design on a 10 kHz board positioned
+    poorly and a trajectory, played ten times too fast, tripped. Read from the
+    board's own sample counter over the driver's receive time (monotonic), over
+    windows of at least ``window_s``: a host stall biases nothing (the board
+    counts on and the backlog comes with its counters), nor do lost frames; a
+    board that stalls shows in one window only (a window closes at the first
+    sample after the silence). Two windows in a row off by more than
+    ``tolerance``, the same way, confirm a mismatch (designs are made per
+    rate: 500 Hz, 1, 2, 5, 10 kHz)."""
+
+    def __init__(self, rate: float, window_s: float = 0.5, tolerance: float = 0.25):
+        self.rate = float(rate)
+        self.window_s = float(window_s)
+        self.tolerance = float(tolerance)
+        self.start = None  # (counter, time) where the window began
+        self.last_counter = None
+        self.mismatches = 0  # consecutive windows off the rate, the same way
+        self.off_fast = False
+        self.measured = 0.0  # [Hz] the last window's rate
+
+    def restart(self) -> None:
+        """A new stream (the port opened again): a window afresh."""
+        self.start = self.last_counter = None
+        self.mismatches = 0
+
+    @property
+    def mismatched(self) -> bool:
+        return self.mismatches >= 2
+
+    def add(self, counter: int, now: float) -> bool:
+        """The board's sample ``counter`` received at ``now`` [s]; True while a
+        mismatch is confirmed (from the second window in a row off the rate)."""
+        counter = int(counter)
+        if self.last_counter is None or counter < self.last_counter:
+            # the first sample, or a board that restarted its counter
+            self.start, self.last_counter = (counter, now), counter
+            return self.mismatched
+        self.last_counter = counter
+        c0, t0 = self.start
+        if now - t0 < self.window_s or counter == c0:
+            return self.mismatched
+        self.measured = (counter - c0) / (now - t0)
+        self.start = (counter, now)
+        off = self.measured / self.rate - 1.0
+        if abs(off) > self.tolerance:
+            same_way = self.mismatches and (off > 0) == self.off_fast
+            self.mismatches = self.mismatches + 1 if same_way else 1
+            self.off_fast = off > 0
+        else:
+            self.mismatches = 0
+        return self.mismatched
+
+    def reason(self) -> str:
+        """What is wrong and what to set, while the mismatch lasts ('' if none)."""
+        if not self.mismatched:
+            return ''
+        likely = float(f'{self.measured:.2g}')  # 10001 Hz measured: a 10 kHz board
+        return (
+            f'the board samples at {self.measured:.0f} Hz and driver_node runs at rate '
+            f'{self.rate:g} Hz (the board keeps its own rate, not the one CONFIG sent): '
+            f'start driver_node with -p rate:={likely:g} (hosted, with the controller file '
+            'for that rate), or the board at the driver\'s rate'
+        )

@@ -10,7 +10,16 @@ DRIVER_SCHEMA = Schema(
     (
         Param('port', str, '/tmp/pam_board', '', 'serial port of the I/O board'),
         Param('baud', int, 1000000, 'baud', 'baud rate of the serial port', 9600, 12000000),
-        Param('rate', float, 1000.0, 'Hz', 'board sample rate', 1.0, 20000.0),
+        Param(
+            'rate',
+            float,
+            1000.0,
+            'Hz',
+            'board sample rate (sent to the board; a board that samples at another rate '
+            'latches a fault naming both)',
+            1.0,
+            20000.0,
+        ),
         Param(
             'autostart',
             bool,
@@ -151,8 +160,8 @@ DRIVER_SCHEMA = Schema(
             '',
             'hosted: compiled: the board link (read, decode, limits, the control law, the '
             'command frame) in one numba function off the interpreter lock '
-            '(pam_driver.compiled_link), Python only where a request, a stamped target, a '
-            'trajectory or a limit needs it; interpreted: every sample in Python',
+            '(pam_driver.compiled_link), trajectories included; Python only where a request, '
+            'a stamped target or a limit needs it; interpreted: every sample in Python',
             choices=('compiled', 'interpreted'),
         ),
     )
