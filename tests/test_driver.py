@@ -116,19 +116,21 @@ def test_supervisor_watchdog_limits_estop_and_clear():
 
 def test_a_board_at_another_rate_latches_the_fault_and_stalls_do_not():
     """BoardRate reads the board's rate from its own sample counter: a 10 kHz
-    board beside a driver at 1 kHz is named within two windows, with both rates
-    and what to set, and clear() refuses while it lasts; lost frames, a host
-    that reads a backlog late and a board that stalls for 1.5 s are not a rate."""
+    board beside a driver at 1 kHz is named within 2 s, with both rates and
+    what to set, and clear() refuses while it lasts; lost frames, a host that
+    reads a backlog late, a board that stalls for 1.5 s and a reader that
+    stalls and catches up are not a rate."""
     from pam_driver.safety import BoardRate
 
     def feed(check, counters, times):
         return [check.add(c, t) for c, t in zip(counters, times, strict=True)]
 
     fast = BoardRate(1000.0)
-    k = np.arange(0, 20_000, 50)  # a kernel's return every 50 samples of a 10 kHz board
+    k = np.arange(0, 40_000, 50)  # a kernel's return every 50 samples of a 10 kHz board
     confirmed = feed(fast, k, k / 10_000.0)
-    assert any(confirmed) and confirmed.index(True) * 50 / 10_000.0 <= 1.1
-    assert 'board samples at 10000 Hz and driver_node runs at rate 1000 Hz' in fast.reason()
+    assert any(confirmed) and confirmed.index(True) * 50 / 10_000.0 <= 2.1
+    assert 'board samples at 10000 Hz (10000 Hz measured)' in fast.reason()
+    assert 'driver_node runs at rate 1000 Hz' in fast.reason()
     assert '-p rate:=10000' in fast.reason()
     sup = Supervisor(Limits())
     sup.rate_problem = fast.reason()
@@ -153,6 +155,16 @@ def test_a_board_at_another_rate_latches_the_fault_and_stalls_do_not():
     stalled = np.where(times < 3.0, times, times + 1.5)
     right.restart()
     assert not any(feed(right, counters, stalled))
+    # a reader that stalls 0.3 s every 1.2 s and then catches up at 1.5 samples a
+    # period (a Python path on a busy machine): the mean over a window read this
+    # 1 kHz board as 1.5 kHz
+    read, free = np.empty(times.size), 0.0
+    for i, t in enumerate(times):
+        if t % 1.2 < 1e-9:
+            free = max(free, t + 0.3)
+        free = read[i] = max(t, free + (1.0 / 1500.0 if free > t else 0.0))
+    right.restart()
+    assert not any(feed(right, counters, read))
 
 
 # --- the driver against the emulated board, over a pty -------------------------
@@ -651,7 +663,8 @@ def test_a_board_at_another_rate_latches_the_fault_with_both_rates(processes, ro
     states, _ = controller_probe(ros_node, 'the hosted loop', min_states=1)
     spin_until(ros_node, lambda: states[-1].phase == ControllerState.PHASE_FAULT, 10, 'the FAULT')
     message = states[-1].message
-    assert 'the board samples at 2000 Hz and driver_node runs at rate 1000 Hz' in message, message
+    assert 'the board samples at 2000 Hz' in message, message
+    assert 'driver_node runs at rate 1000 Hz' in message, message
     assert '-p rate:=2000' in message, message
     assert abs(board.ask('status')['valve_voltage']) < 1e-3
     reply = call_trigger(ros_node, '/driver_node/clear_fault')

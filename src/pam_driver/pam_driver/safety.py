@@ -14,6 +14,7 @@ clamped to the limits, or the safe state. The safe state is entered
 
 from __future__ import annotations
 
+import collections
 import math
 from dataclasses import dataclass
 
@@ -123,33 +124,55 @@ class Supervisor:
         return ''
 
 
+PAUSE_S = 0.2  # [s] a receive gap this long with few counts: the board paused
+
+
 class BoardRate:
     """Does the board sample at driver_node's ``rate``? A board that keeps its own
     rate (firmware with a fixed one, an emulator started with ``--rate``) while
     the driver sends its own in CONFIG would feed a design made for one rate
     with samples at another: a 1 kHz design on a 10 kHz board positioned
-    poorly and a trajectory, played ten times too fast, tripped. Read from the
-    board's own sample counter over the driver's receive time (monotonic), over
-    windows of at least ``window_s``: a host stall biases nothing (the board
-    counts on and the backlog comes with its counters), nor do lost frames; a
-    board that stalls shows in one window only (a window closes at the first
-    sample after the silence). Two windows in a row off by more than
-    ``tolerance``, the same way, confirm a mismatch (designs are made per
-    rate: 500 Hz, 1, 2, 5, 10 kHz)."""
+    poorly and a trajectory, played ten times too fast, tripped.
 
-    def __init__(self, rate: float, window_s: float = 0.5, tolerance: float = 0.25):
+    Read from the board's own sample counter against the driver's receive time
+    (monotonic). A sample can arrive late (a host stall, a backlog read at
+    once, a Python path that lags and catches up), never early: each window of
+    ``window_s`` keeps its least delayed sample (the smallest receive time less
+    counter / rate), and the rate is the counter step over the time step from
+    the oldest such sample of the last ``baseline_s`` to the newest, at least
+    ``min_baseline_s`` apart, so that what one sample's delay can bias shrinks
+    with the baseline. Lost frames bias nothing; a board that pauses (no sample
+    for ``PAUSE_S`` or longer, its counter held) starts the baseline afresh. Two
+    windows in a row off by
+    more than ``tolerance``, the same way, confirm a mismatch: designs are made
+    per rate (500 Hz, 1, 2, 5, 10 kHz), at least a factor 2 apart. The mean
+    over one window (counter span over time span) read a 1 kHz board as 1.5
+    kHz on a busy machine, twice in a row."""
+
+    def __init__(
+        self,
+        rate: float,
+        window_s: float = 0.5,
+        tolerance: float = 0.35,
+        min_baseline_s: float = 1.0,
+        baseline_s: float = 10.0,
+    ):
         self.rate = float(rate)
         self.window_s = float(window_s)
         self.tolerance = float(tolerance)
-        self.start = None  # (counter, time) where the window began
-        self.last_counter = None
+        self.min_baseline_s = float(min_baseline_s)
+        self.points = collections.deque(maxlen=max(2, int(baseline_s / window_s) + 1))
         self.mismatches = 0  # consecutive windows off the rate, the same way
         self.off_fast = False
-        self.measured = 0.0  # [Hz] the last window's rate
+        self.measured = 0.0  # [Hz] the last estimate
+        self.restart()
 
     def restart(self) -> None:
-        """A new stream (the port opened again): a window afresh."""
-        self.start = self.last_counter = None
+        """A new stream (the port opened again): windows afresh."""
+        self.window_start = None  # receive time of the window's first sample
+        self.last_counter = self.last_time = None
+        self.best = None  # (lead, counter, time): the window's least delayed sample
+        self.points.clear()  # (counter, time) of each window's least delayed sample
         self.mismatches = 0
 
     @property
@@ -160,16 +183,29 @@ class BoardRate:
         """The board's sample ``counter`` received at ``now`` [s]; True while a
         mismatch is confirmed (from the second window in a row off the rate)."""
         counter = int(counter)
-        if self.last_counter is None or counter < self.last_counter:
-            # the first sample, or a board that restarted its counter
-            self.start, self.last_counter = (counter, now), counter
+        if self.last_counter is not None:
+            gap = now - self.last_time
+            if counter < self.last_counter or (
+                gap > PAUSE_S and counter - self.last_counter < 0.2 * gap * self.rate
+            ):
+                # a board that restarted its counter, or one that paused (its counter
+                # held while the time ran: a new time base, not a rate)
+                self.restart()
+        self.last_counter, self.last_time = counter, now
+        lead = now - counter / self.rate
+        if self.window_start is None:
+            self.window_start, self.best = now, (lead, counter, now)
             return self.mismatched
-        self.last_counter = counter
-        c0, t0 = self.start
-        if now - t0 < self.window_s or counter == c0:
+        if lead < self.best[0]:
+            self.best = (lead, counter, now)
+        if now - self.window_start < self.window_s:
             return self.mismatched
-        self.measured = (counter - c0) / (now - t0)
-        self.start = (counter, now)
+        self.points.append(self.best[1:])
+        self.window_start, self.best = now, (lead, counter, now)
+        (c0, t0), (c1, t1) = self.points[0], self.points[-1]
+        if t1 - t0 < self.min_baseline_s or c1 <= c0:
+            return self.mismatched
+        self.measured = (c1 - c0) / (t1 - t0)
         off = self.measured / self.rate - 1.0
         if abs(off) > self.tolerance:
             same_way = self.mismatches and (off > 0) == self.off_fast
@@ -185,7 +221,8 @@ class BoardRate:
             return ''
         likely = float(f'{self.measured:.2g}')  # 10001 Hz measured: a 10 kHz board
         return (
-            f'the board samples at {self.measured:.0f} Hz and driver_node runs at rate '
+            f'the board samples at {likely:g} Hz ({self.measured:.0f} Hz measured) and '
+            'driver_node runs at rate '
             f'{self.rate:g} Hz (the board keeps its own rate, not the one CONFIG sent): '
             f'start driver_node with -p rate:={likely:g} (hosted, with the controller file '
             'for that rate), or the board at the driver\'s rate'
