@@ -74,3 +74,29 @@ class RateLimit:
             return False
         self.last = now
         return True
+
+
+class WindowsOff:
+    """How many windows in a row a measured rate (or period) was off its nominal
+    value by more than ``tolerance``, the same way: one off window is a stall or
+    a backlog, two in a row a source at another rate (controller_node's
+    SourceRate, driver_node's BoardRate)."""
+
+    def __init__(self, tolerance: float):
+        self.tolerance = float(tolerance)
+        self.count = 0
+        self.above = False  # which way: the measured value above the nominal one
+
+    def reset(self) -> None:
+        self.count = 0
+
+    def judge(self, ratio: float) -> int:
+        """One window's measured / nominal value; the count of windows in a row off."""
+        off = ratio - 1.0
+        if abs(off) > self.tolerance:
+            same_way = self.count and (off > 0) == self.above
+            self.count = self.count + 1 if same_way else 1
+            self.above = off > 0
+        else:
+            self.count = 0
+        return self.count

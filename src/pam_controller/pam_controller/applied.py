@@ -16,6 +16,8 @@ from __future__ import annotations
 import collections
 import statistics
 
+from pam_common.timing import WindowsOff
+
 
 class AppliedWatch:
     """Whether this controller's answers act: how many it has sent since the
@@ -186,18 +188,16 @@ class SourceRate:
     ):
         self.period_ns = int(period_ns)
         self.window_ns = int(window_s * 1e9)
-        self.tolerance = float(tolerance)
         self.min_samples = int(min_samples)
         self.start = None  # (sequence, stamp) where the window began
         self.last = None  # (sequence, stamp) of the sample before
         self.steps: list[float] = []  # [ns] stamp step per sequence step, this window
-        self.mismatches = 0  # consecutive windows off the design's period, the same way
-        self.off_slow = False  # which way: samples further apart than the period
+        self.off = WindowsOff(tolerance)  # windows in a row off the design's period
         self.measured_ns = None  # the last window's period [ns]
 
     @property
     def mismatched(self) -> bool:
-        return self.mismatches >= 2
+        return self.off.count >= 2
 
     def add(self, sequence: int, stamp_ns: int) -> bool:
         """One sample; True when this one confirms a mismatch (the second window
@@ -214,13 +214,7 @@ class SourceRate:
             return False
         self.measured_ns = float(statistics.median(self.steps))
         self.start, self.steps = self.last, []
-        off = self.measured_ns / self.period_ns - 1.0
-        if abs(off) > self.tolerance:
-            same_way = self.mismatches and (off > 0) == self.off_slow
-            self.mismatches = self.mismatches + 1 if same_way else 1
-            self.off_slow = off > 0
-        else:
-            self.mismatches = 0
+        self.off.judge(self.measured_ns / self.period_ns)
         return self.mismatched
 
     @property

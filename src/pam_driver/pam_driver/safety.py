@@ -18,6 +18,8 @@ import collections
 import math
 from dataclasses import dataclass
 
+from pam_common.timing import WindowsOff
+
 
 @dataclass(frozen=True)
 class Limits:
@@ -159,11 +161,9 @@ class BoardRate:
     ):
         self.rate = float(rate)
         self.window_s = float(window_s)
-        self.tolerance = float(tolerance)
         self.min_baseline_s = float(min_baseline_s)
         self.points = collections.deque(maxlen=max(2, int(baseline_s / window_s) + 1))
-        self.mismatches = 0  # consecutive windows off the rate, the same way
-        self.off_fast = False
+        self.off = WindowsOff(tolerance)  # windows in a row off the rate
         self.measured = 0.0  # [Hz] the last estimate
         self.restart()
 
@@ -173,11 +173,11 @@ class BoardRate:
         self.last_counter = self.last_time = None
         self.best = None  # (lead, counter, time): the window's least delayed sample
         self.points.clear()  # (counter, time) of each window's least delayed sample
-        self.mismatches = 0
+        self.off.reset()
 
     @property
     def mismatched(self) -> bool:
-        return self.mismatches >= 2
+        return self.off.count >= 2
 
     def add(self, counter: int, now: float) -> bool:
         """The board's sample ``counter`` received at ``now`` [s]; True while a
@@ -206,13 +206,7 @@ class BoardRate:
         if t1 - t0 < self.min_baseline_s or c1 <= c0:
             return self.mismatched
         self.measured = (c1 - c0) / (t1 - t0)
-        off = self.measured / self.rate - 1.0
-        if abs(off) > self.tolerance:
-            same_way = self.mismatches and (off > 0) == self.off_fast
-            self.mismatches = self.mismatches + 1 if same_way else 1
-            self.off_fast = off > 0
-        else:
-            self.mismatches = 0
+        self.off.judge(self.measured / self.rate)
         return self.mismatched
 
     def reason(self) -> str:
