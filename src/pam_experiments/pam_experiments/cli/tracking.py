@@ -168,38 +168,43 @@ def run_graph_protocol(args) -> int:
             if claimed:
                 release_domain(claimed)
         print(f'  {name}: {time.monotonic() - t:.0f} s', flush=True)
-    analyse_bags(bags, out, args.json, f'through the graph at {args.rate:g} Hz ({mode})')
+    timing = {}
+    analyse_bags(bags, out, args.json, f'through the graph at {args.rate:g} Hz ({mode})', timing)
     if args.clock == 'realtime':
-        print_loop_and_floors(bags, args.rate)
+        print_loop_and_floors(timing, args.rate)
     print(f'bags in {out / "bags"}')
     return 0
 
 
-def print_loop_and_floors(bags, rate: float) -> None:
-    """A real-time figure beside how its loop answered (hosted bags carry each
-    block's latency) and the machine's floors, measured now (as positioning)."""
+def print_loop_and_floors(timing: dict, rate: float) -> None:
+    """A real-time figure beside how its loop answered (``timing``: analyse_bags'
+    line per hosted bag) and the machine's floors, measured now (as positioning)."""
     from pam_common.realtime import floor_lines
-    from pam_experiments.analysis import loop_timing
-    from pam_recording.bag import read_bag
 
-    for bag in bags:
-        data = read_bag(bag)
-        if data.latency.size and data.sample_period > 0:
-            line = loop_timing(data.latency, data.sample_period)
-            if line:
-                print(f'  loop of {Path(bag).name}: {line}')
+    for bag, line in timing.items():
+        print(f'  loop of {Path(bag).name}: {line}')
     for line in floor_lines(1.0 / rate, 5.0):
         print(f'  {line}')
 
 
-def analyse_bags(bags, out: Path, json_path, title: str) -> list[TrackingResult]:
+def analyse_bags(
+    bags, out: Path, json_path, title: str, timing: dict | None = None
+) -> list[TrackingResult]:
     """Judge the runs of tracking bags (tracking_runner's events); print the
-    table, write out/summary.json, the JSON asked for and the figures."""
+    table, write out/summary.json, the JSON asked for and the figures.
+    ``timing``: filled with each hosted bag's loop_timing line (its blocks'
+    latencies), from the same read."""
+    from pam_experiments.analysis import loop_timing
     from pam_recording.bag import read_bag
 
     results = []
     for bag in bags:
-        results += runs_from_bag(read_bag(bag, targets=True))
+        data = read_bag(bag, targets=True)
+        if timing is not None and data.latency.size and data.sample_period > 0:
+            line = loop_timing(data.latency, data.sample_period)
+            if line:
+                timing[str(bag)] = line
+        results += runs_from_bag(data)
     order = {c: i for i, c in enumerate(CASES)}
     results.sort(
         key=lambda r: (order.get(r.case, len(order)), r.run, VARIANTS.index(r.variant)
