@@ -745,3 +745,32 @@ def test_the_hold_voltage_is_the_feedforward_and_integral_while_following():
             differs += abs(ctrl.hold_voltage() - u) > 1e-4
         plant.step(u)
     assert differs > 100  # the PD and acceleration parts are not in it
+
+
+def test_late_arrivals_measure_a_backlog_against_the_transports_own_delay():
+    """A constant offset between the stamping clock and this one cancels; samples
+    held behind a backlog measure how far behind they come; the reference follows a
+    slow drift (the windows forget); a restarted source starts afresh."""
+    from pam_common.timing import LateArrivals
+
+    ms = 1_000_000
+    late = LateArrivals(20 * ms)
+    offset = 3_600_000 * ms  # the stamping clock an hour off this one
+    # 1 kHz, each sample 0.3-0.5 ms on its way
+    for k in range(1000):
+        assert late.late_ns(k * ms, k * ms + offset + (3 + k % 3) * ms // 10) <= ms // 5
+    # held 200 ms, then let out two a sample: 200 ms late at first, then less
+    arrivals = [1000 * ms + 200 * ms + (k // 2) * ms for k in range(400)]
+    lateness = [late.late_ns((1000 + k) * ms, a + offset) for k, a in enumerate(arrivals)]
+    assert 199 * ms < lateness[0] < 201 * ms
+    assert all(b <= a + ms for a, b in zip(lateness, lateness[1:], strict=False))
+    assert lateness[-1] < lateness[0]
+    assert sum(v > late.limit_ns for v in lateness) > 300
+    # a clock 0.1 % fast (1 ms a second): the reference forgets the old offset
+    worst = 0
+    for k in range(5000):
+        t = 2000 + k
+        worst = max(worst, late.late_ns(t * ms, t * ms + offset + (t - 2000) * ms // 1000))
+    assert worst < 4 * ms, worst
+    late.reset()
+    assert late.late_ns(0, 5 * ms) == 0

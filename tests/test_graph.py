@@ -3,6 +3,7 @@
 import math
 import os
 import re
+import sys
 import time
 
 import numpy as np
@@ -464,18 +465,25 @@ def states_in(seconds):
     return round(100 * seconds)
 
 
-def settled_realtime_graph(processes, ros_node, diagnostics_of, long_timeouts=True):
+def settled_realtime_graph(
+    processes, ros_node, diagnostics_of, long_timeouts=True, relay_encoder=False
+):
     """sim_node in real time and controller_node (``long_timeouts``: encoder_fault_time
     and command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
     which on a loaded CI machine once overslept 60 ms by 250 ms), holding 0.3 mm
     within 5 um for 0.2 s, its states at the default 100 Hz (and at every change of
     phase, so a FAULT is never missed): a state a sample put 1000 messages a second
     into this Python process, on a 2-core CI machine the load that once held the
-    controller's transport 114 ms behind before the stimulus. Returns (sim, controller,
-    states, the diagnostics of ``diagnostics_of``)."""
+    controller's transport 114 ms behind before the stimulus. ``relay_encoder``: the
+    samples reach the controller through tests/helpers/lag_relay.py. Returns (sim,
+    controller, states, the diagnostics of ``diagnostics_of``)."""
+    remap = ['-r', '/pam/encoder:=/pam/encoder_raw'] if relay_encoder else []
     sim = processes.start(
-        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
+        'sim',
+        ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime', *remap),
     )
+    if relay_encoder:
+        processes.start('relay', [sys.executable, str(ROOT / 'tests/helpers/lag_relay.py')])
     timeouts = ['encoder_fault_time:=1.0', 'command_ack_timeout:=1.0'] if long_timeouts else []
     ctl = processes.start(
         'controller',
@@ -565,6 +573,40 @@ def test_the_traffic_stall_of_a_joining_participant_is_ridden_out_with_the_defau
     )
     assert window[-1].phase == ControllerState.PHASE_FOLLOWING, window[-1].message
     assert abs(window[-1].error) < 20e-6, window[-1].error
+
+
+def test_samples_behind_a_transport_backlog_are_not_answered_and_the_loop_rides_it_out(
+    processes, ros_node
+):
+    """Real time, the default timeouts: the samples held 0.2 s on their way to the
+    controller and then let out in order, two a sample (as a DDS reception does
+    after a stall): answered, each answer would reach the valve older than
+    command_max_age and be refused, and 100 refused answers latch FAULT (once on CI:
+    "the valve has applied none of this controller's commands for 101 samples").
+    Those samples are stepped but not answered, the valve holds its hold voltage
+    meanwhile, and the loop goes on at the target."""
+    from std_msgs.msg import Float64
+
+    _, _, states, diag = settled_realtime_graph(
+        processes, ros_node, 'pam_controller: loop', long_timeouts=False, relay_encoder=True
+    )
+    hold = ros_node.create_publisher(Float64, '/lag_relay/hold', 10)
+    spin_until(ros_node, lambda: hold.get_subscription_count() > 0, 10, 'the relay')
+    before = len(states)
+    hold.publish(Float64(data=0.2))
+    spin_until(
+        ros_node, lambda: int(diag.get('late_samples_unanswered', 0)) > 50, 10, 'late samples'
+    )
+    # the valve on its hold voltage for ~0.4 s may let the mover drift past the
+    # recovery band (then it is re-reached, as after a knock): settled again within 2 s
+    spin_until(ros_node, lambda: len(states) > before + states_in(2.0), 10, '2 s of states after')
+    window = states[before:]
+    assert all(s.phase != ControllerState.PHASE_FAULT for s in window), window[-1].message
+    assert window[-1].phase == ControllerState.PHASE_FOLLOWING, window[-1].message
+    assert abs(window[-1].error) < 20e-6, window[-1].error
+    log = processes.output('controller')
+    said = r'\d+ encoder samples came up to \d+ ms later .* stepped, not answered'
+    assert re.search(said, log), log
 
 
 def test_a_stalled_host_is_ridden_out_and_a_dead_one_latches_fault(processes, ros_node):

@@ -100,3 +100,46 @@ class WindowsOff:
         else:
             self.count = 0
         return self.count
+
+
+class LateArrivals:
+    """How much later than usual a sample arrives: its arrival time minus its
+    stamp, against the least of that over the last ``windows`` windows of
+    ``window_ns`` (the transport's own delay; a constant offset between the
+    stamping clock and this one cancels, and the windows follow a slow drift).
+
+    After a transport stall the samples may come in order but hundreds of ms
+    behind (a backlog that drains at the pace it fills): an answer to one of
+    them reaches the valve older than its executor takes (command_max_age) and
+    is refused. controller_node answers none of those, and counts them as no
+    sample for its encoder watchdogs (ridden out up to encoder_fault_time).
+    A clock stepped back by more than the limit looks the same until the
+    windows forget the old offset."""
+
+    def __init__(self, limit_ns: int, window_ns: int = 500_000_000, windows: int = 4):
+        self.limit_ns = int(limit_ns)
+        self.window_ns = int(window_ns)
+        self.windows = int(windows)
+        self.reset()
+
+    def reset(self) -> None:
+        self.window = None  # the current window's index
+        self.current = None  # the least offset in it
+        self.older = []  # the least offsets of the windows before it, newest last
+        self.older_min = None
+
+    def late_ns(self, stamp_ns: int, arrival_ns: int) -> int:
+        """How much later than the least-delayed recent sample this one arrived [ns]
+        (>= 0; 0 for the first)."""
+        offset = arrival_ns - stamp_ns
+        window = arrival_ns // self.window_ns
+        if window != self.window:
+            if self.current is not None:
+                self.older.append((self.window, self.current))
+            self.older = [(w, m) for w, m in self.older if w > window - self.windows]
+            self.older_min = min((m for _, m in self.older), default=None)
+            self.window, self.current = window, offset
+        elif offset < self.current:
+            self.current = offset
+        base = self.current if self.older_min is None else min(self.current, self.older_min)
+        return offset - base

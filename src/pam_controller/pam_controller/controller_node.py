@@ -31,7 +31,7 @@ from pam_common.realtime import ThreadConfig, ThreadReport
 from pam_common.sample_path import SamplePath
 from pam_common.schema import read_parameter_file
 from pam_common.stamps import ns_of
-from pam_common.timing import RateLimit
+from pam_common.timing import LateArrivals, RateLimit
 from pam_msgs.msg import EncoderSample, ValveCommand
 
 from . import core
@@ -130,6 +130,11 @@ class ControllerNode(Node):
         self.create_subscription(String, topics.VALVE_OWNER, self.on_owner, LATCHED_QOS)
         self.applied = AppliedWatch(round(values['command_ack_timeout'] * self.sample_rate))
         self.encoder_gaps = 0
+        # real time: samples behind a transport backlog are stepped, not answered
+        self.late = LateArrivals(round(values['late_sample_limit'] * 1e9))
+        self.late_samples = 0  # in all
+        self.late_in_gap = 0  # since the last sample answered
+        self.latest_late_ns = 0  # the latest of those
         self.gap_at = None
         self.gap_lock = threading.Lock()
         self.last_sample_wall = None
@@ -160,8 +165,6 @@ class ControllerNode(Node):
     # --- the loop ---
     def on_sample(self, msg: EncoderSample):
         self.ui.drain()  # what users sent since the last sample, in this thread
-        if self.realtime and self.last_sample_wall is not None:
-            self.note_gap(time.monotonic() - self.last_sample_wall, ended=True)
         if self.last_sequence is not None and msg.sequence < self.last_sequence:
             # a restarted sim or driver (in lockstep its stamps start again from 0,
             # which the loop would otherwise ignore as stale for ever)
@@ -176,6 +179,13 @@ class ControllerNode(Node):
                 self.get_logger().warn(f'{reason}: following it from this sample')
             self.last_sequence = None
             self.applied.reset()
+            self.late.reset()
+        late = False
+        if self.realtime:
+            lateness_ns = self.late.late_ns(ns_of(msg.header.stamp), time.monotonic_ns())
+            late = 0 < self.late.limit_ns < lateness_ns
+        if self.realtime and self.last_sample_wall is not None and not late:
+            self.note_gap(time.monotonic() - self.last_sample_wall, ended=True)
         # real time reads the newest sample only: the ones it never saw since the last
         # are stepped first (ControllerLoop.on_sample), so the law keeps the source's clock
         missed = 0
@@ -184,6 +194,23 @@ class ControllerNode(Node):
         u = self.loop.on_sample(ns_of(msg.header.stamp), msg.position, missed)
         if u is None:
             return
+        if late:
+            # stepped (the law keeps the source's clock) but not answered: the answer
+            # would reach the valve older than it takes. The valve holds its hold
+            # voltage meanwhile, and the watchdog counts this as no sample.
+            self.last_sequence = msg.sequence
+            self.late_samples += 1
+            self.late_in_gap += 1
+            self.latest_late_ns = max(self.latest_late_ns, lateness_ns)
+            return
+        if self.late_in_gap:
+            self.get_logger().warn(
+                f'{self.late_in_gap} encoder samples came up to {self.latest_late_ns * 1e-6:.0f} '
+                f'ms later than the transport brings them (a backlog; the limit '
+                f'{self.late.limit_ns * 1e-6:g} ms, late_sample_limit): stepped, not answered',
+                throttle_duration_sec=5.0,
+            )
+            self.late_in_gap = self.latest_late_ns = 0
         if self.loop.ctrl.phase == core.PHASE_FAULT:
             self.applied.reset()  # counted afresh once the fault is cleared
         lag = self.applied.check(msg.sequence, msg.applied_sequence, self.loop.ctrl.moving)
@@ -231,7 +258,11 @@ class ControllerNode(Node):
             self.ui.publish_state(msg.header, msg.position)
 
     def publish_diagnostics(self):
-        extra = {'encoder_gaps': self.encoder_gaps, 'valve_owner': self.owner}
+        extra = {
+            'encoder_gaps': self.encoder_gaps,
+            'late_samples_unanswered': self.late_samples,
+            'valve_owner': self.owner,
+        }
         if self.source_rate.measured_rate:
             extra['source_rate_hz'] = f'{self.source_rate.measured_rate:.1f}'
         delay = self.answer_delay.summary()
@@ -315,8 +346,8 @@ class ControllerNode(Node):
             return
         self.loop.fault(
             f'FAULT: no encoder sample for {silent * 1e3:.1f} ms '
-            f'(limit {self.encoder_fault_time * 1e3:.1f} ms, encoder_fault_time); '
-            'safe valve command'
+            f'(limit {self.encoder_fault_time * 1e3:.1f} ms, encoder_fault_time)'
+            f'{self.late_note()}; safe valve command'
         )
         self.get_logger().error(self.loop.message)
         cmd = ValveCommand(voltage=self.loop.ctrl.config.safe_voltage, source=self.name)
@@ -339,7 +370,10 @@ class ControllerNode(Node):
                 return
             self.gap_at = self.last_sample_wall
             self.encoder_gaps += 1
-        lasted = f'{"a gap of" if ended else "no encoder sample for"} {silent * 1e3:.1f} ms'
+        lasted = (
+            f'{"a gap of" if ended else "no encoder sample for"} {silent * 1e3:.1f} ms'
+            f'{self.late_note()}'
+        )
         # two call sites, two throttles: a start-up gap does not silence a later one
         if self.loop.ctrl.moving:
             self.get_logger().warn(
@@ -351,6 +385,14 @@ class ControllerNode(Node):
             self.get_logger().warn(
                 f'{lasted} while idle (reported, not a fault)', throttle_duration_sec=5.0
             )
+
+    def late_note(self) -> str:
+        if not self.late_in_gap:
+            return ''
+        return (
+            f' ({self.late_in_gap} samples came more than {self.late.limit_ns * 1e-6:g} ms later '
+            'than the transport brings them, a backlog: stepped, not answered, late_sample_limit)'
+        )
 
     def publish_state_while_silent(self):
         """The state is published with each answer; with no sample coming (the sim

@@ -21,6 +21,7 @@ NODE_ONLY = (
     'lockstep_encoder_timeout',
     'allow_other_rate',
     'command_ack_timeout',
+    'late_sample_limit',
     'encoder_fault_time',
     'answer_delay_tolerance',
     'state_rate',
@@ -79,6 +80,18 @@ CONTROLLER_SCHEMA = Schema(
             'controller\'s commands for this long (EncoderSample.applied_sequence), '
             'counted in the answers it sent (one a sample), so that a stall of the '
             'transport with nothing answered is not counted; 0: off',
+            0.0,
+            10.0,
+        ),
+        Param(
+            'late_sample_limit',
+            float,
+            0.02,
+            's',
+            'real time: a sample that arrives this much later than the least-delayed of '
+            'the last 2 s (a transport backlog) is stepped but not answered (the '
+            'executor would refuse the answer as stale, command_max_age) and counts as '
+            'no sample for encoder_fault_time; 0: off',
             0.0,
             10.0,
         ),
