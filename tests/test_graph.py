@@ -198,7 +198,9 @@ def test_sim_stamps_never_round_back_a_second():
         last = t
 
 
-def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, domain_id, tmp_path):
+def test_lockstep_with_a_stamped_target_repeats_exactly(
+    processes, ros_node, domain_id, tmp_path, request
+):
     """Same seed, same stamped target: the same run, sample for sample."""
     import os
 
@@ -206,9 +208,14 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(processes, ros_node, dom
     # the wall clock here, and the probe may find the controller seconds late (a
     # participant whose first announcement was missed is found at its next)
     STEP_AT = 20
+    from pam_common.graph import claim_domain, release_domain
+
     runs = []
     for k in range(2):
-        env = {**processes.env, 'ROS_DOMAIN_ID': str((domain_id + 50 + k) % 100 + 1)}
+        # a domain of its own for each run, claimed as the fixture's is
+        run_domain = claim_domain(domain_id + 1 + k)
+        request.addfinalizer(lambda d=run_domain: release_domain(d))
+        env = {**processes.env, 'ROS_DOMAIN_ID': str(run_domain)}
         # a node of the test in each run's domain
         import rclpy
 
