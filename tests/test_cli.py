@@ -130,6 +130,29 @@ def test_a_controller_on_a_source_at_another_rate_says_so_and_refuses_targets(pr
 
 
 @pytest.mark.graph
+def test_a_controller_on_the_wall_clock_beside_a_lockstep_sim_says_so_and_holds(
+    processes, ros_env
+):
+    """A newcomer's mix: sim_node in its default lockstep and controller_node on the
+    wall clock (no use_sim_time), at 10 kHz, where lockstep runs slower than the wall
+    clock. The controller says how to run in lockstep, answers every sample however
+    far behind the wall clock its stamps fall (they run at the graph's pace, not
+    late), and settles the target, as it does in lockstep."""
+    processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'rate:=10000'))
+    processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'sample_rate:=10000'),
+    )
+    out = pam('target', '0.3mm', '--watch', '4s', env=ros_env)
+    said = out.stdout + out.stderr
+    assert out.returncode == 0, said
+    assert 'FOLLOWING' in said and 'FAULT' not in said, said
+    log = processes.output('controller')
+    assert 'a node publishes /clock' in log and 'use_sim_time:=true' in log, log
+    assert 'not answered' not in log, log
+
+
+@pytest.mark.graph
 def test_a_controller_node_beside_a_hosted_sim_is_told_it_is_not_heard(processes, ros_env):
     """Both quick starts at once: sim_node hosting its controller and a
     controller_node. The sim latches itself as the valve's owner, "(hosted)";

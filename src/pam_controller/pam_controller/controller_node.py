@@ -132,6 +132,13 @@ class ControllerNode(Node):
         self.encoder_gaps = 0
         # real time: samples behind a transport backlog are stepped, not answered
         self.late = LateArrivals(round(values['late_sample_limit'] * 1e9))
+        # judged only beside a source on the wall clock: a lockstep sim's stamps run at
+        # the graph's pace, and a controller on the wall clock beside it (use_sim_time
+        # false) would find its samples ever later. Armed once the graph has shown no
+        # /clock publisher for two diagnostics periods (discovery takes up to a second).
+        self.late_armed = False
+        self.clock_free_checks = 0
+        self.told_clock = False
         self.late_samples = 0  # in all
         self.late_in_gap = 0  # since the last sample answered
         self.latest_late_ns = 0  # the latest of those
@@ -181,7 +188,7 @@ class ControllerNode(Node):
             self.applied.reset()
             self.late.reset()
         late = False
-        if self.realtime:
+        if self.late_armed:
             lateness_ns = self.late.late_ns(ns_of(msg.header.stamp), time.monotonic_ns())
             late = 0 < self.late.limit_ns < lateness_ns
         if self.realtime and self.last_sample_wall is not None and not late:
@@ -257,7 +264,31 @@ class ControllerNode(Node):
             self.state_phase = phase
             self.ui.publish_state(msg.header, msg.position)
 
+    def watch_for_a_clock(self) -> None:
+        """Real time: arm the late-sample judgement while no node publishes /clock;
+        beside one (a lockstep sim_node, a bag played with --clock) disarm it and say
+        once how to run in lockstep instead."""
+        if not self.realtime:
+            return
+        if self.count_publishers(topics.CLOCK) == 0:
+            self.clock_free_checks += 1
+            if self.clock_free_checks >= 2 and not self.late_armed:
+                self.late.reset()
+                self.late_armed = True
+            return
+        self.clock_free_checks = 0
+        self.late_armed = False
+        if not self.told_clock:
+            self.told_clock = True
+            self.get_logger().warn(
+                'a node publishes /clock (a lockstep sim_node, or a bag played with --clock) '
+                'and this controller runs on the wall clock (use_sim_time false): it answers '
+                'every sample as it comes, without judging how late; to run in lockstep, '
+                'start it with -p use_sim_time:=true'
+            )
+
     def publish_diagnostics(self):
+        self.watch_for_a_clock()
         extra = {
             'encoder_gaps': self.encoder_gaps,
             'late_samples_unanswered': self.late_samples,

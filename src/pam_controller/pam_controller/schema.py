@@ -91,7 +91,7 @@ CONTROLLER_SCHEMA = Schema(
             'real time: a sample that arrives this much later than the least-delayed of '
             'the last 2 s (a transport backlog) is stepped but not answered (the '
             'executor would refuse the answer as stale, command_max_age) and counts as '
-            'no sample for encoder_fault_time; 0: off',
+            'no sample for encoder_fault_time; judged while no node publishes /clock; 0: off',
             0.0,
             10.0,
         ),
