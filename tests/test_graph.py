@@ -204,10 +204,13 @@ def test_lockstep_with_a_stamped_target_repeats_exactly(
     """Same seed, same stamped target: the same run, sample for sample."""
     import os
 
-    # [s] sim time of the step; the runs are compared 19-21 s. Lockstep runs about 3x
-    # the wall clock here, and the probe may find the controller seconds late (a
-    # participant whose first announcement was missed is found at its next)
-    STEP_AT = 20
+    # [s] sim time of the step; the runs are compared 11-13 s. The probe may find the
+    # controller seconds late (a participant whose first announcement was missed is
+    # found at its next): its first state came at 0-3 s of sim time in 4 runs here,
+    # and a later one fails the run below rather than compare a partial window. (The
+    # two runs one after the other: at once, the probe's Python callbacks could not
+    # keep up with two lockstep graphs, and windows came out with holes.)
+    STEP_AT = 12
     from pam_common.graph import claim_domain, release_domain
 
     runs = []
