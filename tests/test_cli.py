@@ -153,6 +153,30 @@ def test_a_controller_on_the_wall_clock_beside_a_lockstep_sim_says_so_and_holds(
 
 
 @pytest.mark.graph
+def test_a_lockstep_controller_beside_a_real_time_sim_says_to_drop_use_sim_time(
+    processes, ros_env
+):
+    """The other mix: sim_node in real time and controller_node with use_sim_time
+    (lockstep reads every sample in order, so a stall leaves it behind for good).
+    No /clock comes, so its ROS timers never fire; it says so on the steady clock."""
+    processes.start(
+        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
+    )
+    processes.start(
+        'controller',
+        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
+    )
+    out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
+    assert out.returncode == 0, out.stdout + out.stderr
+    deadline = time.monotonic() + 10
+    said = 'encoder samples come but no node publishes /clock'
+    while said not in processes.output('controller'):
+        assert time.monotonic() < deadline, processes.output('controller')
+        time.sleep(0.1)
+    assert 'start it without use_sim_time' in processes.output('controller')
+
+
+@pytest.mark.graph
 def test_a_controller_node_beside_a_hosted_sim_is_told_it_is_not_heard(processes, ros_env):
     """Both quick starts at once: sim_node hosting its controller and a
     controller_node. The sim latches itself as the valve's owner, "(hosted)";

@@ -21,6 +21,7 @@ import threading
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import Header, String
 
@@ -139,6 +140,9 @@ class ControllerNode(Node):
         self.late_armed = False
         self.clock_free_checks = 0
         self.told_clock = False
+        # on the steady clock: with use_sim_time and no /clock, ROS timers never fire
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(1.0, self.watch_for_a_clock, clock=steady)
         self.late_samples = 0  # in all
         self.late_in_gap = 0  # since the last sample answered
         self.latest_late_ns = 0  # the latest of those
@@ -267,10 +271,24 @@ class ControllerNode(Node):
     def watch_for_a_clock(self) -> None:
         """Real time: arm the late-sample judgement while no node publishes /clock;
         beside one (a lockstep sim_node, a bag played with --clock) disarm it and say
-        once how to run in lockstep instead."""
+        once how to run in lockstep instead. Lockstep beside a source on the wall
+        clock: say once how to run in real time instead."""
+        clocks = self.count_publishers(topics.CLOCK)
         if not self.realtime:
+            # lockstep beside a source on the wall clock: every sample in order, and a
+            # loop that fell behind stays behind (its answers refused as stale)
+            self.clock_free_checks = self.clock_free_checks + 1 if clocks == 0 else 0
+            if self.clock_free_checks >= 2 and self.last_sequence and not self.told_clock:
+                self.told_clock = True
+                self.get_logger().warn(
+                    'encoder samples come but no node publishes /clock: the source runs on '
+                    'the wall clock (sim_node clock_mode:=realtime, or driver_node) and this '
+                    'controller in lockstep (use_sim_time true) answers every sample in '
+                    'order, so that a stall leaves it behind for good; start it without '
+                    'use_sim_time'
+                )
             return
-        if self.count_publishers(topics.CLOCK) == 0:
+        if clocks == 0:
             self.clock_free_checks += 1
             if self.clock_free_checks >= 2 and not self.late_armed:
                 self.late.reset()
@@ -288,7 +306,6 @@ class ControllerNode(Node):
             )
 
     def publish_diagnostics(self):
-        self.watch_for_a_clock()
         extra = {
             'encoder_gaps': self.encoder_gaps,
             'late_samples_unanswered': self.late_samples,
