@@ -5,7 +5,7 @@ import subprocess
 import time
 
 import pytest
-from conftest import ROOT, ros2run
+from conftest import ROOT, ros2run, with_params
 
 from pam_cli import units
 from pam_cli.main import build_parser
@@ -68,13 +68,17 @@ def pam(*args, env, timeout=120):
     )
 
 
+def start_sim_and_controller(processes, sim_params=(), controller_params=()):
+    """sim_node and controller_node, each with these parameters (name:=value)."""
+    processes.start('sim', with_params('pam_sim', 'sim_node', *sim_params))
+    processes.start(
+        'controller', with_params('pam_controller', 'controller_node', *controller_params)
+    )
+
+
 @pytest.mark.graph
 def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
-    processes.start('sim', ros2run('pam_sim', 'sim_node'))
-    processes.start(
-        'controller',
-        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
-    )
+    start_sim_and_controller(processes, controller_params=['use_sim_time:=true'])
     out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
     assert out.returncode == 0, out.stdout + out.stderr
     assert 'sent to /controller_node' in out.stdout and 'applied' in out.stdout
@@ -109,11 +113,7 @@ def test_a_controller_on_a_source_at_another_rate_says_so_and_refuses_targets(pr
     controller reads the source's rate from the samples, latches FAULT with both
     rates and what to start instead, holds the valve safe, and a target is refused
     with that reason, not run by a law made for another rate."""
-    processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'rate:=2000'))
-    processes.start(
-        'controller',
-        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
-    )
+    start_sim_and_controller(processes, ['rate:=2000'], ['use_sim_time:=true'])
     # (the watch ends at the FAULT; two 1 s windows of samples show the rate)
     out = pam('target', '0.3mm', '--watch', '20s', env=ros_env)
     said = out.stdout + out.stderr
@@ -138,11 +138,7 @@ def test_a_controller_on_the_wall_clock_beside_a_lockstep_sim_says_so_and_holds(
     clock. The controller says how to run in lockstep, answers every sample however
     far behind the wall clock its stamps fall (they run at the graph's pace, not
     late), and settles the target, as it does in lockstep."""
-    processes.start('sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'rate:=10000'))
-    processes.start(
-        'controller',
-        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'sample_rate:=10000'),
-    )
+    start_sim_and_controller(processes, ['rate:=10000'], ['sample_rate:=10000'])
     out = pam('target', '0.3mm', '--watch', '4s', env=ros_env)
     said = out.stdout + out.stderr
     assert out.returncode == 0, said
@@ -159,13 +155,7 @@ def test_a_lockstep_controller_beside_a_real_time_sim_says_to_drop_use_sim_time(
     """The other mix: sim_node in real time and controller_node with use_sim_time
     (lockstep reads every sample in order, so a stall leaves it behind for good).
     No /clock comes, so its ROS timers never fire; it says so on the steady clock."""
-    processes.start(
-        'sim', ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime')
-    )
-    processes.start(
-        'controller',
-        ros2run('pam_controller', 'controller_node', '--ros-args', '-p', 'use_sim_time:=true'),
-    )
+    start_sim_and_controller(processes, ['clock_mode:=realtime'], ['use_sim_time:=true'])
     out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
     assert out.returncode == 0, out.stdout + out.stderr
     deadline = time.monotonic() + 10

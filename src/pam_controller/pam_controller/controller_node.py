@@ -135,8 +135,8 @@ class ControllerNode(Node):
         self.late = LateArrivals(round(values['late_sample_limit'] * 1e9))
         # judged only beside a source on the wall clock: a lockstep sim's stamps run at
         # the graph's pace, and a controller on the wall clock beside it (use_sim_time
-        # false) would find its samples ever later. Armed once the graph has shown no
-        # /clock publisher for two diagnostics periods (discovery takes up to a second).
+        # false) would find its samples ever later. Armed once two checks a second apart
+        # with samples coming have found no /clock publisher.
         self.late_armed = False
         self.clock_free_checks = 0
         self.told_clock = False
@@ -289,7 +289,9 @@ class ControllerNode(Node):
                 )
             return
         if clocks == 0:
-            self.clock_free_checks += 1
+            # counted once samples come: the source's /clock publisher, if it has one,
+            # is known by then (a node started beside this one is found later)
+            self.clock_free_checks += self.last_sequence is not None
             if self.clock_free_checks >= 2 and not self.late_armed:
                 self.late.reset()
                 self.late_armed = True
