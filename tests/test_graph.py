@@ -506,6 +506,11 @@ def settled_realtime_graph(
     )
     diag = collect_diagnostics(ros_node, diagnostics_of)
     states, pub = controller_probe(ros_node, 'the loop')
+    if relay_encoder:
+        # the samples and the answers take different paths: the sim may find the
+        # controller's publisher after the samples reach it through the relay
+        sim_diag = collect_diagnostics(ros_node, 'pam_sim: plant')
+        spin_until(ros_node, lambda: int(sim_diag.get('commands', 0)) > 0, 30, 'answers taken')
     pub.publish(PositionTarget(position=0.3e-3))
     # held, not passing: 0.2 s of samples within 5 um. One state within 2 um was
     # once the first overshoot's zero crossing, 70 ms after the switch: a stall
@@ -602,6 +607,8 @@ def test_samples_behind_a_transport_backlog_are_not_answered_and_the_loop_rides_
     )
     hold = ros_node.create_publisher(Float64, '/lag_relay/hold', 10)
     spin_until(ros_node, lambda: hold.get_subscription_count() > 0, 10, 'the relay')
+    # (judged once samples have come for a while with no /clock in the graph)
+    spin_until(ros_node, lambda: diag.get('late_samples_judged') == 'true', 10, 'judging')
     before = len(states)
     hold.publish(Float64(data=0.2))
     spin_until(

@@ -135,14 +135,16 @@ class ControllerNode(Node):
         self.late = LateArrivals(round(values['late_sample_limit'] * 1e9))
         # judged only beside a source on the wall clock: a lockstep sim's stamps run at
         # the graph's pace, and a controller on the wall clock beside it (use_sim_time
-        # false) would find its samples ever later. Armed once two checks a second apart
-        # with samples coming have found no /clock publisher.
+        # false) would find its samples ever later. Armed at a check that finds no
+        # /clock publisher once samples have come for a while (the source's publishers,
+        # /clock among them if it has one, are known by then).
         self.late_armed = False
+        self.first_sample_wall = None
         self.clock_free_checks = 0
         self.told_clock = False
         # on the steady clock: with use_sim_time and no /clock, ROS timers never fire
         steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.create_timer(1.0, self.watch_for_a_clock, clock=steady)
+        self.create_timer(0.5, self.watch_for_a_clock, clock=steady)
         self.late_samples = 0  # in all
         self.late_in_gap = 0  # since the last sample answered
         self.latest_late_ns = 0  # the latest of those
@@ -191,6 +193,7 @@ class ControllerNode(Node):
             self.last_sequence = None
             self.applied.reset()
             self.late.reset()
+            self.first_sample_wall = None
         late = False
         if self.late_armed:
             lateness_ns = self.late.late_ns(ns_of(msg.header.stamp), time.monotonic_ns())
@@ -245,6 +248,8 @@ class ControllerNode(Node):
             self.get_logger().error(self.loop.message)
             u = self.loop.ctrl.config.safe_voltage
         self.last_sample_wall = time.monotonic()
+        if self.first_sample_wall is None:
+            self.first_sample_wall = self.last_sample_wall
         self.last_sequence = msg.sequence
         # what the valve holds if the next answers do not come (this process stalled):
         # the law's feed-forward and integral while following, else the command itself
@@ -278,7 +283,7 @@ class ControllerNode(Node):
             # lockstep beside a source on the wall clock: every sample in order, and a
             # loop that fell behind stays behind (its answers refused as stale)
             self.clock_free_checks = self.clock_free_checks + 1 if clocks == 0 else 0
-            if self.clock_free_checks >= 2 and self.last_sequence and not self.told_clock:
+            if self.clock_free_checks >= 4 and self.last_sequence and not self.told_clock:
                 self.told_clock = True
                 self.get_logger().warn(
                     'encoder samples come but no node publishes /clock: the source runs on '
@@ -289,14 +294,11 @@ class ControllerNode(Node):
                 )
             return
         if clocks == 0:
-            # counted once samples come: the source's /clock publisher, if it has one,
-            # is known by then (a node started beside this one is found later)
-            self.clock_free_checks += self.last_sequence is not None
-            if self.clock_free_checks >= 2 and not self.late_armed:
+            coming = self.first_sample_wall is not None
+            if coming and time.monotonic() - self.first_sample_wall > 0.3 and not self.late_armed:
                 self.late.reset()
                 self.late_armed = True
             return
-        self.clock_free_checks = 0
         self.late_armed = False
         if not self.told_clock:
             self.told_clock = True
@@ -311,6 +313,7 @@ class ControllerNode(Node):
         extra = {
             'encoder_gaps': self.encoder_gaps,
             'late_samples_unanswered': self.late_samples,
+            'late_samples_judged': str(self.late_armed).lower(),
             'valve_owner': self.owner,
         }
         if self.source_rate.measured_rate:
