@@ -430,8 +430,11 @@ def test_main_job_runs_the_graph_records_and_reports(tmp_path):
 def test_a_run_that_trips_is_counted_and_named_and_the_protocol_goes_on(tmp_path):
     """A design unstable on a move (Kd x3.3: it holds the start, it trips on the 0.3 mm
     step) through the main job: the trip is in its run's run_end event, the table
-    counts it, the reason is printed, and the runner logs it after a run that did not
-    trip (a logger call that changed severity at one call site once crashed it)."""
+    counts it, the reason is printed, and the run after it starts (the runner clears
+    the fault before it sends the next start target: sent into the FAULT, the target
+    was refused and the protocol ended, seen in real time through the driver); the
+    runner logs a tripped run and one that did not trip (a logger call that changed
+    severity at one call site once crashed it)."""
     from conftest import without_chatter_recovery
 
     config = without_chatter_recovery(tmp_path)
@@ -439,19 +442,18 @@ def test_a_run_that_trips_is_counted_and_named_and_the_protocol_goes_on(tmp_path
     assert text.count('\n      kd: 0.12\n') == 1
     config.write_text(text.replace('\n      kd: 0.12\n', '\n      kd: 0.4\n'))
     out = tmp_path / 'result'
-    proc = main_job(out, 198, '--targets', '0,0.3', '--runs', '1', '--config', str(config))
+    proc = main_job(out, 198, '--targets', '0.3,0', '--runs', '1', '--config', str(config))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     rows = {
         ln.split()[1]: ln.split() for ln in proc.stdout.splitlines() if ln.startswith('proposed ')
     }
     assert rows['0.00'][-2:] == ['1', '0'], rows  # held the start: below 1 um, no FAULT
     assert rows['0.30'][-2:] == ['0', '1'], rows
-    named = [ln for ln in proc.stdout.splitlines() if 'proposed run 1 (+0.30 mm): FAULT: ' in ln]
+    named = [ln for ln in proc.stdout.splitlines() if 'proposed run 0 (+0.30 mm): FAULT: ' in ln]
     assert len(named) == 1, proc.stdout
-    assert (
-        'run 2/2 done (target +0.30 mm), in FAULT: FAULT: '
-        in (out / 'logs' / 'proposed' / 'runner.log').read_text()
-    )
+    log = (out / 'logs' / 'proposed' / 'runner.log').read_text()
+    assert 'run 1/2 done (target +0.30 mm), in FAULT: FAULT: ' in log, log
+    assert 'run 2/2 done (target +0.00 mm);' in log, log
 
 
 def launched(tree):

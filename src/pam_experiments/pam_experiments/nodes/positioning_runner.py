@@ -246,7 +246,12 @@ class PositioningRunner(Node):
             return
         kind, run = action
         if kind == 'start':
-            # to the start position; the reset follows once the controller shows it
+            # to the start position; the reset follows once the controller shows it. A
+            # controller in FAULT (the last run tripped) would refuse it, which ends the
+            # protocol: the fault is cleared first (on_sample's awaiting), then it is sent
+            if self.controller_phase == ControllerState.PHASE_FAULT:
+                self.awaiting = (self.protocol.start_position, time.monotonic())
+                return
             self.pub_target.publish(PositionTarget(position=self.protocol.start_position))
             self.awaiting = (self.protocol.start_position, time.monotonic() + 0.1)
         elif kind == 'step':
