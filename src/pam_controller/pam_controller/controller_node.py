@@ -142,9 +142,11 @@ class ControllerNode(Node):
         self.first_sample_wall = None
         self.clock_free_checks = 0
         self.told_clock = False
-        # on the steady clock: with use_sim_time and no /clock, ROS timers never fire
-        steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.create_timer(0.5, self.watch_for_a_clock, clock=steady)
+        if lockstep:
+            # on the steady clock: with use_sim_time and no /clock, ROS timers never fire
+            steady = Clock(clock_type=ClockType.STEADY_TIME)
+            self.create_timer(1.0, self.watch_for_a_clock, clock=steady)
+        # (real time: at each diagnostics period, no executor wake-up of its own)
         self.late_samples = 0  # in all
         self.late_in_gap = 0  # since the last sample answered
         self.latest_late_ns = 0  # the latest of those
@@ -283,7 +285,7 @@ class ControllerNode(Node):
             # lockstep beside a source on the wall clock: every sample in order, and a
             # loop that fell behind stays behind (its answers refused as stale)
             self.clock_free_checks = self.clock_free_checks + 1 if clocks == 0 else 0
-            if self.clock_free_checks >= 4 and self.last_sequence and not self.told_clock:
+            if self.clock_free_checks >= 2 and self.last_sequence and not self.told_clock:
                 self.told_clock = True
                 self.get_logger().warn(
                     'encoder samples come but no node publishes /clock: the source runs on '
@@ -310,6 +312,8 @@ class ControllerNode(Node):
             )
 
     def publish_diagnostics(self):
+        if self.realtime:
+            self.watch_for_a_clock()
         extra = {
             'encoder_gaps': self.encoder_gaps,
             'late_samples_unanswered': self.late_samples,
