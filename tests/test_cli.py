@@ -154,10 +154,12 @@ def test_a_lockstep_controller_beside_a_real_time_sim_says_to_drop_use_sim_time(
 ):
     """The other mix: sim_node in real time and controller_node with use_sim_time
     (lockstep reads every sample in order, so a stall leaves it behind for good).
-    No /clock comes, so its ROS timers never fire; it says so on the steady clock."""
+    No /clock comes, so its ROS timers never fire; it says so on the steady clock.
+    The target may settle or, behind after a stall, latch FAULT with its reason (on
+    CI: "the valve has applied none of this controller's commands"); never silence."""
     start_sim_and_controller(processes, ['clock_mode:=realtime'], ['use_sim_time:=true'])
     out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
-    assert out.returncode == 0, out.stdout + out.stderr
+    assert out.returncode in (0, 3), out.stdout + out.stderr  # settled, or FAULT said
     deadline = time.monotonic() + 10
     said = 'encoder samples come but no node publishes /clock'
     while said not in processes.output('controller'):
