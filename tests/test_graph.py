@@ -476,7 +476,7 @@ def states_in(seconds):
 
 
 def settled_realtime_graph(
-    processes, ros_node, diagnostics_of, long_timeouts=True, relay_encoder=False
+    processes, ros_node, diagnostics_of, long_timeouts=True, relay_encoder=False, rate=1000
 ):
     """sim_node in real time and controller_node (``long_timeouts``: encoder_fault_time
     and command_ack_timeout 1 s: the stall tests' stimulus is this process's sleep,
@@ -485,16 +485,27 @@ def settled_realtime_graph(
     phase, so a FAULT is never missed): a state a sample put 1000 messages a second
     into this Python process, on a 2-core CI machine the load that once held the
     controller's transport 114 ms behind before the stimulus. ``relay_encoder``: the
-    samples reach the controller through tests/helpers/lag_relay.py. Returns (sim,
+    samples reach the controller through tests/helpers/lag_relay.py; ``rate``: the
+    sim's and the controller's (its installed design). Returns (sim,
     controller, states, the diagnostics of ``diagnostics_of``)."""
     remap = ['-r', '/pam/encoder:=/pam/encoder_raw'] if relay_encoder else []
     sim = processes.start(
         'sim',
-        ros2run('pam_sim', 'sim_node', '--ros-args', '-p', 'clock_mode:=realtime', *remap),
+        ros2run(
+            'pam_sim',
+            'sim_node',
+            '--ros-args',
+            '-p',
+            'clock_mode:=realtime',
+            '-p',
+            f'rate:={rate:.1f}',
+            *remap,
+        ),  # fmt: skip
     )
     if relay_encoder:
         processes.start('relay', [sys.executable, str(ROOT / 'tests/helpers/lag_relay.py')])
     timeouts = ['encoder_fault_time:=1.0', 'command_ack_timeout:=1.0'] if long_timeouts else []
+    timeouts.append(f'sample_rate:={rate:.1f}')
     ctl = processes.start(
         'controller',
         ros2run(
@@ -602,8 +613,16 @@ def test_samples_behind_a_transport_backlog_are_not_answered_and_the_loop_rides_
     meanwhile, and the loop goes on at the target."""
     from std_msgs.msg import Float64
 
+    # at 500 Hz: the relay's extra hop (1-2 ms on a loaded CI machine) put the 1 kHz
+    # design's answers 2 samples late, past what it tolerates, and it tripped before
+    # the stimulus; at 500 Hz the same hop is within a sample
     _, _, states, diag = settled_realtime_graph(
-        processes, ros_node, 'pam_controller: loop', long_timeouts=False, relay_encoder=True
+        processes,
+        ros_node,
+        'pam_controller: loop',
+        long_timeouts=False,
+        relay_encoder=True,
+        rate=500,
     )
     hold = ros_node.create_publisher(Float64, '/lag_relay/hold', 10)
     spin_until(ros_node, lambda: hold.get_subscription_count() > 0, 10, 'the relay')
@@ -612,7 +631,7 @@ def test_samples_behind_a_transport_backlog_are_not_answered_and_the_loop_rides_
     before = len(states)
     hold.publish(Float64(data=0.2))
     spin_until(
-        ros_node, lambda: int(diag.get('late_samples_unanswered', 0)) > 50, 10, 'late samples'
+        ros_node, lambda: int(diag.get('late_samples_unanswered', 0)) > 30, 10, 'late samples'
     )
     # the valve on its hold voltage for ~0.4 s may let the mover drift past the
     # recovery band (then it is re-reached, as after a knock): settled again within 2 s
