@@ -15,6 +15,7 @@ from conftest import (
     spin_for,
     spin_until,
     stop_for,
+    with_params,
 )
 from rclpy.action import ActionClient
 
@@ -403,14 +404,8 @@ def test_commands_the_valve_refuses_latch_fault_with_the_reason(processes, ros_n
     of sitting in FOLLOWING with a constant error."""
     processes.start(
         'sim',
-        ros2run(
-            'pam_sim',
-            'sim_node',
-            '--ros-args',
-            '-p',
-            'clock_mode:=realtime',
-            '-p',
-            'command_source:=/another_controller',
+        with_params(
+            'pam_sim', 'sim_node', 'clock_mode:=realtime', 'command_source:=/another_controller'
         ),
     )
     processes.start('controller', ros2run('pam_controller', 'controller_node'))
@@ -491,16 +486,7 @@ def settled_realtime_graph(
     remap = ['-r', '/pam/encoder:=/pam/encoder_raw'] if relay_encoder else []
     sim = processes.start(
         'sim',
-        ros2run(
-            'pam_sim',
-            'sim_node',
-            '--ros-args',
-            '-p',
-            'clock_mode:=realtime',
-            '-p',
-            f'rate:={rate:.1f}',
-            *remap,
-        ),  # fmt: skip
+        with_params('pam_sim', 'sim_node', 'clock_mode:=realtime', f'rate:={rate:.1f}') + remap,
     )
     if relay_encoder:
         processes.start('relay', [sys.executable, str(ROOT / 'tests/helpers/lag_relay.py')])
@@ -508,12 +494,7 @@ def settled_realtime_graph(
     timeouts.append(f'sample_rate:={rate:.1f}')
     ctl = processes.start(
         'controller',
-        ros2run(
-            'pam_controller',
-            'controller_node',
-            '--ros-args',
-            *(arg for value in timeouts for arg in ('-p', value)),
-        ),
+        with_params('pam_controller', 'controller_node', *timeouts),
     )
     diag = collect_diagnostics(ros_node, diagnostics_of)
     states, pub = controller_probe(ros_node, 'the loop')

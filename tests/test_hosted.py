@@ -5,7 +5,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import collect_diagnostics, controller_probe, ros2run, spin_until
+from conftest import collect_diagnostics, controller_probe, ros2run, spin_until, with_params
 
 from pam_common.node import PAM_QOS
 from pam_msgs.msg import ControllerState, PositionTarget, ValveCommand
@@ -230,15 +230,11 @@ def test_a_knock_on_the_hosted_loop_in_real_time_is_recovered(processes, ros_nod
 
     processes.start(
         'sim',
-        ros2run(
+        with_params(
             'pam_sim',
             'sim_node',
-            '--ros-args',
-            '-p',
             'clock_mode:=realtime',
-            '-p',
             'controller:=hosted',
-            '-p',
             'live_rate:=1000.0',
         ),
     )
