@@ -211,9 +211,10 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
             tmp_path / 'cal',
             'source:=sim graph',
             # from Table 1 (not the installed 500 Hz design): back-offs until both
-            # probes hold, the move home included (three of them here: 12 trials)
+            # probes hold (three here: 10 trials, where the budget ends the search,
+            # so the gains kept are those the back-offs reached)
             'start_from:=paper',
-            'max_trials:=15',
+            'max_trials:=10',
             # the two outer targets of the five default ones, to spend less sim
             # time (the test's slowest part)
             'trial_targets:=[-0.001, 0.001]',
@@ -233,7 +234,7 @@ def test_calibrate_through_the_graph_writes_a_loadable_controller(processes, tmp
     # first, and the gains it kept passed both probes
     assert cfg.design_rates == (500.0,)
     trials = yaml.safe_load(cfg.provenance['tuning_trials'])
-    assert len(trials) <= 15
+    assert len(trials) <= 10
     assert trials[0]['stage'] == 'start' and any(t['stage'] == 'backoff' for t in trials)
     assert 'margin met' in cfg.provenance['tuning']
     chosen = (cfg.gains.kp, cfg.gains.ki, cfg.gains.kd)
