@@ -224,3 +224,22 @@ def test_a_stalled_controller_is_ridden_out_on_the_hold_voltage(plant, proposed)
         assert not r.faulted.any()
         worst[hold_after] = float(np.mean(r.max_abs_error))
     assert worst[3] < 1.0e-6 < 2.0e-6 < worst[0], worst
+
+
+def test_a_rate_without_a_design_runs_the_nearest_installed_one(plant):
+    """No design was made for 250 Hz: the 1 kHz file there has four times the
+    delay it was designed for and trips; the nearest installed design (500 Hz)
+    holds every target. At 4 kHz the nearest is the 5 kHz design."""
+    assert load_config(default_config_file(250.0)).design_rates == (500.0,)
+    assert load_config(default_config_file(4000.0)).design_rates == (5000.0,)
+    assert load_config(default_config_file(800.0)).design_rates == (1000.0,)
+    targets = np.array([-1e-3, 0.3e-3, 0.7e-3, 1e-3])
+    seeds = [0, 1, 2, 3]
+    nearest = run_positioning(
+        plant, load_config(default_config_file(250.0)), targets, seeds, sample_rate=250.0
+    )
+    assert not nearest.faulted.any() and nearest.max_abs_error.max() < 5e-6
+    one_khz = run_positioning(
+        plant, load_config(default_config_file(1000.0)), targets, seeds, sample_rate=250.0
+    )
+    assert one_khz.faulted.any()

@@ -313,7 +313,8 @@ def host_params() -> tuple:
             str,
             '',
             '',
-            'hosted: the controller file (empty: the installed config/controller.yaml)',
+            'hosted: the controller file (empty: the installed design for rate, else the '
+            "nearest rate's)",
         ),
         Param(
             'allow_other_rate',

@@ -411,20 +411,30 @@ def config_dir() -> Path:
 
 def default_config_file(rate: float | None = None) -> Path:
     """The installed controller file for ``rate`` [Hz]: ``controller_<rate>hz.yaml``
-    where the design procedure made one for that rate, else ``controller.yaml``
-    (the 1 kHz design: the graph's default rate). One design per rate serves the
-    hosted loop and controller_node over the topics: at 1 kHz the answer over the
-    topics comes 0.17-0.25 ms after its sample at the median (p99 0.4-0.7 ms), and
-    the 1 kHz design, checked stable to 1.3 samples of constant delay, held the
-    mover better there than ``controller_1000hz_half_sample.yaml``, the design made
-    for half a sample plus the margin (docs/calibration.md), which stays installed
-    for a slower loop (``config_file``)."""
+    where the design procedure made one for that rate, ``controller.yaml`` (the 1 kHz
+    design: the graph's default rate) for 1 kHz or no rate, and for a rate no design
+    was made for, the design of the nearest installed rate on a log scale (a tie
+    goes to the slower design, made for the longer period's delay): offline at 250 Hz
+    the 500 Hz design holds every Table 2 target (worst mean 1.6 um over 5 runs)
+    where the 1 kHz one trips in 19 of 35 runs, at 800 Hz the 1 kHz design holds
+    (0.82 um). A node still refuses a file made for another rate unless told
+    (``allow_other_rate``). One design per rate serves the hosted loop and
+    controller_node over the topics: at 1 kHz the answer over the topics comes
+    0.17-0.25 ms after its sample at the median (p99 0.4-0.7 ms), and the 1 kHz
+    design, checked stable to 1.3 samples of constant delay, held the mover better
+    there than ``controller_1000hz_half_sample.yaml``, the design made for half a
+    sample plus the margin (docs/calibration.md), which stays installed for a slower
+    loop (``config_file``)."""
     folder = config_dir()
-    if rate is not None and math.isfinite(rate) and rate > 0 and abs(rate - round(rate)) < 1e-6:
-        path = folder / f'controller_{rate:.0f}hz.yaml'
-        if path.is_file():
-            return path
-    return folder / 'controller.yaml'
+    if rate is None or not math.isfinite(rate) or rate <= 0:
+        return folder / 'controller.yaml'
+    designs = {1000.0: folder / 'controller.yaml'}
+    for path in folder.glob('controller_*hz.yaml'):
+        digits = path.name.removeprefix('controller_').removesuffix('hz.yaml')
+        if digits.isdigit():
+            designs[float(digits)] = path
+    nearest = min(designs, key=lambda r: (abs(math.log(rate / r)), r))
+    return designs[nearest]
 
 
 def installed_design_rates() -> list[float]:

@@ -56,7 +56,7 @@ class ControllerNode(Node):
         overrides = getattr(self, '_parameter_overrides', {})
         source = overrides['config_file'].value if 'config_file' in overrides else ''
         if not source:
-            # the installed design for the rate asked for (-p sample_rate), else the 1 kHz one
+            # the installed design for the rate asked for (-p sample_rate), else the nearest
             rate = overrides['sample_rate'].value if 'sample_rate' in overrides else None
             source = str(default_config_file(rate))
         file_values = controller_values(read_parameter_file(source, 'controller_node'), source)

@@ -42,8 +42,8 @@ CONTROLLER_SCHEMA = Schema(
             str,
             '',
             '',
-            'controller file to take the values from (empty: the '
-            'installed config/controller.yaml)',
+            'controller file to take the values from (empty: the installed design '
+            'for sample_rate, else the nearest rate\'s)',
         ),
         Param(
             'sample_rate',
