@@ -185,6 +185,18 @@ def test_a_bad_controller_file_stops_the_node_at_start_up(processes, tmp_path):
     assert 'voltage_limit = 20.0 V is outside [0.01, 10] V' in processes.output('controller')
 
 
+def test_a_sample_rate_that_is_not_a_number_is_refused_by_name(processes):
+    """-p sample_rate:=abc picks the controller file before the parameters are
+    checked: it once ended on a TypeError from math.isfinite."""
+    proc = processes.start(
+        'controller', with_params('pam_controller', 'controller_node', 'sample_rate:=abc')
+    )
+    assert proc.wait(timeout=60) == 2
+    out = processes.output('controller')
+    assert "refusing to start: sample_rate must be a number [Hz], got 'abc'" in out, out
+    assert 'Traceback' not in out
+
+
 def test_sim_stamps_never_round_back_a_second():
     """Regression: 10.9999999 s was stamped 10.000 s, a sample 'older' than the last."""
     from pam_common.stamps import stamp_of

@@ -426,7 +426,13 @@ def default_config_file(rate: float | None = None) -> Path:
     sample plus the margin (docs/calibration.md), which stays installed for a slower
     loop (``config_file``)."""
     folder = config_dir()
-    if rate is None or not math.isfinite(rate) or rate <= 0:
+    # not a rate (None, a string from -p sample_rate:=abc, ...): the parameter check refuses it
+    if (
+        isinstance(rate, bool)
+        or not isinstance(rate, (int, float))
+        or not math.isfinite(rate)
+        or rate <= 0
+    ):
         return folder / 'controller.yaml'
     designs = {1000.0: folder / 'controller.yaml'}
     for path in folder.glob('controller_*hz.yaml'):
