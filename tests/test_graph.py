@@ -7,6 +7,7 @@ import sys
 import time
 
 import numpy as np
+import pytest
 from conftest import (
     ROOT,
     collect_diagnostics,
@@ -185,15 +186,21 @@ def test_a_bad_controller_file_stops_the_node_at_start_up(processes, tmp_path):
     assert 'voltage_limit = 20.0 V is outside [0.01, 10] V' in processes.output('controller')
 
 
-def test_a_sample_rate_that_is_not_a_number_is_refused_by_name(processes):
-    """-p sample_rate:=abc picks the controller file before the parameters are
-    checked: it once ended on a TypeError from math.isfinite."""
-    proc = processes.start(
-        'controller', with_params('pam_controller', 'controller_node', 'sample_rate:=abc')
-    )
+@pytest.mark.parametrize(
+    'setting, said',
+    [
+        ('sample_rate:=abc', "sample_rate must be a number [Hz], got 'abc'"),
+        ('config_file:=123', 'config_file must be a string (the path of a file), got 123'),
+    ],
+)
+def test_a_value_of_the_wrong_type_is_refused_by_name(processes, setting, said):
+    """sample_rate and config_file pick the controller file before the parameters
+    are checked: a number for the path or a word for the rate once ended on a
+    TypeError."""
+    proc = processes.start('controller', with_params('pam_controller', 'controller_node', setting))
     assert proc.wait(timeout=60) == 2
     out = processes.output('controller')
-    assert "refusing to start: sample_rate must be a number [Hz], got 'abc'" in out, out
+    assert 'refusing to start: ' + said in out, out
     assert 'Traceback' not in out
 
 

@@ -55,6 +55,8 @@ class ControllerNode(Node):
         # the controller file gives the values; -p / --params-file override them
         overrides = getattr(self, '_parameter_overrides', {})
         source = overrides['config_file'].value if 'config_file' in overrides else ''
+        if not isinstance(source, str):
+            raise ConfigError(f'config_file must be a string (the path of a file), got {source!r}')
         if not source:
             # the installed design for the rate asked for (-p sample_rate), else the nearest
             rate = overrides['sample_rate'].value if 'sample_rate' in overrides else None
