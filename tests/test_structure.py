@@ -189,6 +189,13 @@ def test_schema_messages_say_what_is_accepted():
         DRIVER_SCHEMA.validate({'safe_mode': 'open'})
     with pytest.raises(SchemaError, match=r"'command_timout' \(did you mean 'command_timeout'"):
         DRIVER_SCHEMA.validate({'command_timout': 0.1})
+    from pam_experiments.schema import TRACKING_RUNNER_SCHEMA
+
+    # a list of names is asked for as names, not as numbers
+    with pytest.raises(
+        SchemaError, match=r"cases must be a list of at least 1 strings, got 'abc'"
+    ):
+        TRACKING_RUNNER_SCHEMA.validate({'cases': 'abc'})
 
 
 @pytest.mark.graph

@@ -78,8 +78,9 @@ class Param:
             return value
         if self.type is list:
             if not isinstance(value, (list, tuple)) or len(value) < self.min_len:
+                items = 'strings' if self.item is str else 'numbers'
                 raise SchemaError(
-                    f'{label} must be a list of at least {self.min_len} numbers'
+                    f'{label} must be a list of at least {self.min_len} {items}'
                     f'{f" [{self.unit}]" if self.unit else ""}, got {value!r}'
                 )
             if self.item is str:
