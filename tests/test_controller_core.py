@@ -1,5 +1,7 @@
 """pam_controller as a library: configuration checks, the switch, closed loop on pam_sim."""
 
+import re
+
 import numpy as np
 import pytest
 import yaml
@@ -219,12 +221,13 @@ def test_proposed_reaches_every_table2_target_below_1um_and_beats_pid(plant):
     assert proposed.half_range.mean() < 0.5 * pid.half_range.mean()
 
 
-def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1, knock=None):
+def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1, knock=None, plant=None):
     """Plant and ControllerLoop stepped as a host does; returns (trace, loop).
-    ``knock``: (start [s], seconds, force [N]) on the mover."""
+    ``knock``: (start [s], seconds, force [N]) on the mover; ``plant``: PlantParams
+    (the default plant's if None)."""
     from pam_controller.loop import ControllerLoop
 
-    plant = Plant(PlantParams.default(), 1.0 / rate, seed=seed)
+    plant = Plant(plant or PlantParams.default(), 1.0 / rate, seed=seed)
     loop = ControllerLoop(cfg, 1.0 / rate)
     period_ns = round(1e9 / rate)
     rows = []
@@ -239,6 +242,29 @@ def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1, knock=None):
         rows.append((plant.position, u, loop.ctrl.phase, loop.ctrl.state[core.K_TRIP_ARMED]))
         plant.step(u)
     return np.array(rows), loop
+
+
+def test_a_trip_after_a_reach_that_landed_far_off_says_the_tables_do_not_fit():
+    """The shipped tables on another plant (muscles a third softer: the open-loop
+    reach lands 270 um past 1 mm at 1 kHz, beyond the following-error limit, where
+    the default plant's lands 1-55 um off): the trip's reason names the reach's
+    residual and what to do about it; on the default plant a trip (an unstable Kd)
+    does not."""
+    plant = PlantParams.default().replace(b0=-1.0e5)
+    cfg = load_config(default_config_file(1000.0))
+    trace, loop = run_library_loop(cfg, 1000.0, target=1e-3, plant=plant)
+    assert loop.ctrl.phase == core.PHASE_FAULT
+    said = re.search(r'the reaching phase left the mover (\d+) um from the target', loop.message)
+    assert said and 150 < int(said.group(1)) < 400, loop.message
+    assert 'measure it with calibrate' in loop.message
+    import dataclasses
+
+    from pam_controller.config import Gains
+
+    g = cfg.gains
+    unstable = dataclasses.replace(cfg, gains=Gains(g.kp, g.ki, 0.6, g.ka))
+    trace, loop = run_library_loop(unstable, 1000.0)
+    assert loop.ctrl.phase == core.PHASE_FAULT and 'reaching phase left' not in loop.message
 
 
 @pytest.mark.parametrize('rate,kd', [(1000.0, 0.6), (10000.0, 1.0)])

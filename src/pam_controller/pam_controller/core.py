@@ -132,7 +132,8 @@ K_LAST_SAT_SIGN = 35  # sign of the last saturated command (0: none since the re
 K_CHATTERS = 36  # chatter recoveries (of K_RECOVERIES), since the reset
 K_CHATTER_SPENT = 37  # 1 after a chatter recovery, until the loop settles (or a new target)
 K_CHATTER_RUN = 38  # samples the command has chattered since its recovery was spent (the trip's)
-N_STATE = 39
+K_REACH_LEFT = 39  # |e| the reaching phase left this target with [m] (-1: not yet)
+N_STATE = 40
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -190,6 +191,7 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_LAST_SAT_SIGN] = 0.0
     cs[K_CHATTER_SPENT] = 0.0
     cs[K_CHATTER_RUN] = 0.0
+    cs[K_REACH_LEFT] = -1.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -237,6 +239,7 @@ def track(cfg, cs, x_ref, v_ref, a_ref, s_x, s_u):
         cs[K_TRACKING] = 1.0
         cs[K_TRIP_ARMED] = 0.0
         cs[K_HOLD_SETTLE] = 0.0
+        cs[K_REACH_LEFT] = -1.0
 
 
 @numba.njit(cache=True)
@@ -518,6 +521,8 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
             # bumpless: the integrator takes up what PD and acceleration add now
             p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
             cs[K_INTEGRAL] = -(p_pd - p_a) - cfg[C_KI] * e * ts
+            if cs[K_REACH_LEFT] < 0.0:  # the target's own reach, not a recovery's
+                cs[K_REACH_LEFT] = abs(e)
             cs[K_PHASE] = PHASE_FOLLOWING
             cs[K_SAMPLES_IN_PHASE] = 0.0
             cs[K_BAND_COUNT] = 0.0  # settling is counted afresh in the following phase

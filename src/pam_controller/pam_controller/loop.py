@@ -188,6 +188,15 @@ class ControllerLoop:
                 f'decaying over {cfg.oscillation_windows} windows of '
                 f'{cfg.oscillation_window * 1e3:g} ms (error {error * 1e6:+.1f} um)'
             )
+        left = self.ctrl.state[core.K_REACH_LEFT]
+        if cfg.variant != 'pid' and left > cfg.following_error_limit > 0.0:
+            # what a new rig meets first: the shipped tables were measured on another
+            # plant, the open-loop reach lands far off and the following phase starts
+            # beyond the trip's own limit (on the default plant, 1-55 um from the target)
+            reason += (
+                f'; the reaching phase left the mover {left * 1e6:.0f} um from the target: '
+                'the feed-forward table S does not fit this plant (measure it with calibrate)'
+            )
         self.stats['trips'] += 1
         self.fault(f'FAULT: {reason}{FAULT_SUFFIX}')
 
