@@ -121,6 +121,7 @@ def test_a_controller_on_a_source_at_another_rate_says_so_and_refuses_targets(pr
     assert out.returncode in (1, 3), said
     assert 'encoder samples come every 0.5 ms (2000 Hz)' in said, said
     assert 'this design is for 1000 Hz' in said and 'sample_rate:=' in said, said
+    assert 'FAULT: FAULT' not in said, said  # the controller's message says FAULT once
     out = pam('target', '0.2mm', '--watch', '0', env=ros_env)
     assert out.returncode == 1 and '(2000 Hz)' in out.stderr, out.stdout + out.stderr
     out = pam('clear-fault', env=ros_env)

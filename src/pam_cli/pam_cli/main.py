@@ -36,6 +36,13 @@ from . import units
 
 EXIT_OK, EXIT_REFUSED, EXIT_USAGE, EXIT_FAULT, EXIT_NO_GRAPH = 0, 1, 2, 3, 4
 PHASES = {0: 'IDLE', 1: 'REACHING', 2: 'FOLLOWING', 3: 'FAULT'}
+
+
+def fault_text(message: str) -> str:
+    """A FAULT state's message as printed: the controllers' own start with 'FAULT: '."""
+    return message if message.startswith('FAULT') else f'FAULT: {message}'
+
+
 BOARD_FAULTS = ('stall', 'drop', 'corrupt', 'disconnect')
 
 
@@ -255,7 +262,7 @@ def watch(g: Graph, seconds: float, target: float) -> int:
             tail.append((time.monotonic(), g.state.error))
         s = g.state
         if s.phase == 3:
-            print(f'FAULT: {s.message}', file=sys.stderr)
+            print(fault_text(s.message), file=sys.stderr)
             return EXIT_FAULT
         if time.monotonic() >= next_print:
             next_print += 0.5
@@ -313,7 +320,7 @@ def cmd_knock(g: Graph, args) -> int:
         f'; final {um(final)} ({len(after)} states)'
     )
     if g.state.phase == 3:
-        print(f'FAULT: {g.state.message}', file=sys.stderr)
+        print(fault_text(g.state.message), file=sys.stderr)
         return EXIT_FAULT
     return EXIT_OK if back is not None else EXIT_REFUSED
 
