@@ -83,6 +83,9 @@ class CampaignSettings:
     # rig time of the whole procedure (plan, trials, tracking trials) per rate
     start_from: str = 'installed'
     max_rig_minutes: float = 15.0
+    # the installed design for each rate as shipped, not re-made on the plant: what a
+    # rig gets that skips calibrate (the tables are the default plant's)
+    shipped: bool = False
 
 
 def draw_plant(seed: int, index: int):
@@ -116,14 +119,16 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     import numba
 
     numba.set_num_threads(1)  # one core per task: the cluster's workers are the parallelism
+    import yaml
+
     from pam_controller.calibration.tuning import TuningSettings
-    from pam_controller.config import load_config_dict
+    from pam_controller.config import default_config_file, load_config_dict
     from pam_experiments.offline.closed_loop import run_positioning
     from pam_experiments.offline.design import design_plant
 
     t0 = time.perf_counter()
     plant, drawn = draw_plant(seed, index)
-    record = dict(seed=seed, index=index, plant=drawn, rates={})
+    record = dict(seed=seed, index=index, plant=drawn, rates={}, shipped=settings.shipped)
     tuning = TuningSettings(
         max_trials=settings.max_trials,
         runs_per_target=settings.trial_runs,
@@ -132,14 +137,26 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     plant_seed = int(seed) * 100003 + int(index)
     # the open-loop relations (S, C_PV, D) do not depend on the loop's rate: measured
     # once per plant, at the first rate; the closed-loop design is per rate
-    designs, error = design_plant(
-        plant,
-        settings.rates,
-        tuning,
-        plant_seed,
-        quick=settings.quick_plan,
-        start_from=settings.start_from,
-    )
+    if settings.shipped:
+        designs, error = {}, None
+        for rate in settings.rates:
+            params = yaml.safe_load(default_config_file(rate).read_text())
+            params = params['controller_node']['ros__parameters']
+            params['provenance'] = dict(
+                params.get('provenance', {}),
+                tuning='the shipped design for the rate, not re-made on this plant',
+                tuning_trials='',
+            )
+            designs[rate] = (params, False)
+    else:
+        designs, error = design_plant(
+            plant,
+            settings.rates,
+            tuning,
+            plant_seed,
+            quick=settings.quick_plan,
+            start_from=settings.start_from,
+        )
     if error:
         record['error'] = error
     for rate in settings.rates:
@@ -169,12 +186,17 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
         )
         m = runs.max_abs_error.reshape(len(paper.TABLE2_TARGETS), n) * 1e6
         means = m.mean(axis=1)
+        # the tripped runs whose open-loop reach had left the mover beyond the trip's
+        # own limit (the feed-forward table S not fitting the plant)
+        far = runs.faulted & (runs.reach_left > cfg.following_error_limit)
         trials = params['provenance']['tuning_trials']
         out.update(
             mean_um=[round(float(v), 4) for v in means],
             worst_mean_um=round(float(means.max()), 4),
             worst_run_um=round(float(m.max()), 4),
             trips=int(runs.faulted.sum()),
+            trips_after_far_reach=int(far.sum()),
+            worst_reach_left_um=round(float(runs.reach_left.max()) * 1e6, 1),
             stable=bool(runs.faulted.sum() == 0 and m.max() < STABLE_LIMIT_UM),
             below_goal=bool(means.max() < GOAL_UM),
             margin_met=bool(margin_met),
@@ -188,8 +210,9 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
 
 
 # --- the results file ---------------------------------------------------------
-def load_results(path: Path, seed: int) -> dict:
-    """{index: record} of the results already in ``path`` for ``seed``."""
+def load_results(path: Path, seed: int, shipped: bool = False) -> dict:
+    """{index: record} of the results already in ``path`` for ``seed`` (and the
+    designs re-made or ``shipped``)."""
     done = {}
     if path.is_file():
         for line in path.read_text().splitlines():
@@ -197,7 +220,7 @@ def load_results(path: Path, seed: int) -> dict:
                 r = json.loads(line)
             except json.JSONDecodeError:
                 continue  # a line cut by a crash: that plant is run again
-            if r.get('seed') == seed:
+            if r.get('seed') == seed and r.get('shipped', False) == shipped:
                 done[r['index']] = r
     return done
 
@@ -214,7 +237,7 @@ def run_campaign(
     """Run what is not yet in ``out/results.jsonl`` on Dask; return every record."""
     out.mkdir(parents=True, exist_ok=True)
     path = out / 'results.jsonl'
-    done = load_results(path, seed)
+    done = load_results(path, seed, settings.shipped)
     todo = [i for i in range(plants) if i not in done]
     progress(
         f'campaign seed {seed}: {plants} plants at {", ".join(f"{r:g}" for r in settings.rates)}'
@@ -271,6 +294,8 @@ def worst_plants(records, rate, n=5):
 
 def report(records, settings: CampaignSettings, out: Path, wall: float | None = None) -> str:
     summary = summarize(records, settings.rates)
+    if settings.shipped:
+        return _report_shipped(records, settings, out, summary, wall)
     lines = [
         f'# Robustness campaign: {len(records)} random plants',
         '',
@@ -337,6 +362,42 @@ def report(records, settings: CampaignSettings, out: Path, wall: float | None = 
     return text
 
 
+def _report_shipped(records, settings, out: Path, summary, wall) -> str:
+    """The report of the shipped designs on the plants (no procedure run)."""
+    lines = [
+        f'# The shipped designs on {len(records)} random plants',
+        '',
+        'Each plant: the controller file installed for each rate as shipped (its tables '
+        "and gains are the default simulated plant's), not re-made on the plant; Table 2 "
+        f'({settings.table2_runs} runs per target) at that rate; offline (compiled sim). '
+        'What a rig that skips calibrate gets.',
+        '',
+        '| rate [Hz] | below 1 um (all 7 means) | stable (no run > 5 um, no trip) | no trip | '
+        'tripped runs | of them after a reach beyond following_error_limit | '
+        'median worst mean [um] |',
+        '|---|---|---|---|---|---|---|',
+    ]
+    for key, s in summary.items():
+        rs = [r['rates'].get(key, {}) for r in records]
+        trips = sum(x.get('trips', 0) for x in rs)
+        far = sum(x.get('trips_after_far_reach', 0) for x in rs)
+        lines.append(
+            f'| {key} | {100 * s["below_goal"]:.1f} % | {100 * s["stable"]:.1f} % | '
+            f'{100 * s["no_trip"]:.1f} % | {trips} | {far} | {s["median_worst_mean_um"]:.3f} |'
+        )
+    lines += [
+        '',
+        'A trip after such a reach says so in its FAULT message (the feed-forward table S '
+        'does not fit the plant: measure it with calibrate); the campaign without --shipped '
+        'runs the procedure on each plant.'
+        + (f' Wall {wall:.0f} s for this run.' if wall else ''),
+    ]
+    text = '\n'.join(lines) + '\n'
+    (out / 'report.md').write_text(text)
+    _figure(records, settings.rates, out / 'campaign.png')
+    return text
+
+
 def _relative(drawn: dict) -> dict:
     from pam_sim.params import PlantParams
 
@@ -396,6 +457,12 @@ def main(argv=None) -> int:
         default=CampaignSettings.max_rig_minutes,
         help='rig time of the whole procedure per rate and plant (0: no cap; default %(default)s)',
     )
+    ap.add_argument(
+        '--shipped',
+        action='store_true',
+        help='run the installed design for each rate as shipped, not the procedure on '
+        'each plant (what a rig that skips calibrate gets; its own folder under --out)',
+    )
     args = ap.parse_args(argv)
     try:
         if args.plants < 1:
@@ -409,6 +476,7 @@ def main(argv=None) -> int:
             args.quick_plan,
             args.start_from,
             args.max_rig_minutes,
+            args.shipped,
         )
         for rate in rates:  # a bad start or budget is refused before any plant runs
             search_start(settings.start_from, rate)
@@ -416,7 +484,7 @@ def main(argv=None) -> int:
     except ValueError as exc:
         print(f'campaign: {exc}', file=sys.stderr)
         return 2
-    out = Path(args.out) / f'seed{args.seed}'
+    out = Path(args.out) / (f'shipped_seed{args.seed}' if args.shipped else f'seed{args.seed}')
     t0 = time.perf_counter()
     records = run_campaign(args.plants, args.seed, settings, out, args.scheduler, args.workers)
     print(report(records, settings, out, time.perf_counter() - t0))

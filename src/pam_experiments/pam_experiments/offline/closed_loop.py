@@ -197,7 +197,13 @@ def closed_loop(
             plant_model.advance(p, st, rng, u, n_sub)
         u_applied = u
         hold_applied = hold
-    return max_err, 0.5 * (err_max - err_min), target - st[plant_model.S_X], cs[core.K_PHASE]
+    return (
+        max_err,
+        0.5 * (err_max - err_min),
+        target - st[plant_model.S_X],
+        cs[core.K_PHASE],
+        cs[core.K_REACH_LEFT],
+    )
 
 
 @numba.njit(cache=True, parallel=True)
@@ -226,7 +232,7 @@ def _run_batch(
     no_ops = np.zeros(0, dtype=np.int64)
     none = np.zeros(0)
     for r in numba.prange(targets.shape[0]):
-        a, b, c, phase = closed_loop(
+        a, b, c, phase, reach_left = closed_loop(
             p,
             n_sub,
             cfg,
@@ -257,6 +263,7 @@ def _run_batch(
         out[r, 1] = b
         out[r, 2] = c
         out[r, 3] = phase
+        out[r, 4] = reach_left
 
 
 @dataclass
@@ -270,6 +277,8 @@ class PositioningResult:
     sample_period: float
     decimate: int
     faulted: np.ndarray | None = None  # True where the run ended in FAULT (a trip)
+    # [m] how far from its target the open-loop reach left the mover (-1: no reach)
+    reach_left: np.ndarray | None = None
 
 
 def run_positioning(
@@ -317,7 +326,7 @@ def run_positioning(
     probe = make_probe(period, extra_delay, gain_scale, disturbance, stalls)
     n_trace = (n_samples + trace_decimate - 1) // trace_decimate if trace_decimate > 0 else 1
     traces = np.zeros((targets.size, n_trace, 5))
-    out = np.zeros((targets.size, 4))
+    out = np.zeros((targets.size, 5))
     _run_batch(
         plant.vector(),
         n_sub,
@@ -345,6 +354,7 @@ def run_positioning(
         period,
         trace_decimate,
         out[:, 3] == core.PHASE_FAULT,
+        out[:, 4],
     )
 
 
