@@ -247,7 +247,7 @@ def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1, knock=None, 
 def test_a_trip_after_a_reach_that_landed_far_off_says_the_tables_do_not_fit():
     """The shipped tables on another plant (muscles a third softer: the open-loop
     reach lands 270 um past 1 mm at 1 kHz, beyond the following-error limit, where
-    the default plant's lands 1-55 um off): the trip's reason names the reach's
+    the default plant's lands 1-58 um off): the trip's reason names the reach's
     residual and what to do about it; on the default plant a trip (an unstable Kd)
     does not."""
     plant = PlantParams.default().replace(b0=-1.0e5)

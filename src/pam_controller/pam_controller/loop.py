@@ -192,7 +192,7 @@ class ControllerLoop:
         if cfg.variant != 'pid' and left > cfg.following_error_limit > 0.0:
             # what a new rig meets first: the shipped tables were measured on another
             # plant, the open-loop reach lands far off and the following phase starts
-            # beyond the trip's own limit (on the default plant, 1-55 um from the target)
+            # beyond the trip's own limit (on the default plant, 1-58 um from the target)
             reason += (
                 f'; the reaching phase left the mover {left * 1e6:.0f} um from the target: '
                 'the feed-forward table S does not fit this plant (measure it with calibrate)'
