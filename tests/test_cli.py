@@ -82,6 +82,10 @@ def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
     out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
     assert out.returncode == 0, out.stdout + out.stderr
     assert 'sent to /controller_node' in out.stdout and 'applied' in out.stdout
+    # the watch is on the graph's clock (lockstep runs faster or slower than the wall
+    # clock): its last second holds one second of states at 100 Hz
+    states = int(re.search(r'over the last second: [\d.]+ um \((\d+) states', out.stdout)[1])
+    assert 95 <= states <= 101, out.stdout
     out = pam('target', '5mm', '--watch', '0', env=ros_env)
     assert out.returncode == 1 and 'outside the working range' in out.stderr, out.stderr
     # the action's refusal reaches the client, with the reason
@@ -140,7 +144,7 @@ def test_a_controller_on_the_wall_clock_beside_a_lockstep_sim_says_so_and_holds(
     far behind the wall clock its stamps fall (they run at the graph's pace, not
     late), and settles the target, as it does in lockstep."""
     start_sim_and_controller(processes, ['rate:=10000'], ['sample_rate:=10000'])
-    out = pam('target', '0.3mm', '--watch', '4s', env=ros_env)
+    out = pam('target', '0.3mm', '--watch', '2s', env=ros_env)
     said = out.stdout + out.stderr
     assert out.returncode == 0, said
     assert 'FOLLOWING' in said and 'FAULT' not in said, said

@@ -247,20 +247,37 @@ def cmd_target(g: Graph, args) -> int:
     return watch(g, args.watch, args.position)
 
 
+def state_time(state) -> float:
+    """[s] a ControllerState's stamp: the graph's clock (the sim's time in lockstep)."""
+    return state.header.stamp.sec + 1e-9 * state.header.stamp.nanosec
+
+
 def watch(g: Graph, seconds: float, target: float) -> int:
-    """Print the error for ``seconds``; the max |error| over the last second."""
+    """Print the error for ``seconds`` of the graph's clock (the states' stamps: in
+    lockstep the sim's time, which runs slower than the wall's at 10 kHz and faster at
+    1 kHz; in real time the wall's), waiting at most ``seconds`` + --wait of wall time;
+    the max |error| over its last second."""
     if seconds <= 0:
         return EXIT_OK
-    end = time.monotonic() + seconds
-    tail = []
-    next_print = time.monotonic()
+    wall_start = time.monotonic()
+    wall_end = wall_start + seconds + g.wait
+    tail = []  # (the graph's time since the first state [s], error)
+    next_print = wall_start
     seen = g.states
-    while time.monotonic() < end:
+    watched, stamp = 0.0, None
+    while time.monotonic() < wall_end:
         g.spin_once(0.02)
+        s = g.state
         if g.states != seen:
             seen = g.states
-            tail.append((time.monotonic(), g.state.error))
-        s = g.state
+            # a step of the stamps counts when it is forward and short: a controller
+            # on another clock than its source stamps the states it publishes while
+            # no sample comes on its own clock, and such a jump is no time watched
+            t = state_time(s)
+            if stamp is not None and 0.0 < t - stamp < 1.0:
+                watched += t - stamp
+            stamp = t
+            tail.append((watched, s.error))
         if s.phase == 3:
             print(fault_text(s.message), file=sys.stderr)
             return EXIT_FAULT
@@ -268,7 +285,15 @@ def watch(g: Graph, seconds: float, target: float) -> int:
             next_print += 0.5
             g.warn_if_many()  # (a controller discovered after the first)
             print(f'  {PHASES.get(s.phase, s.phase):<9} error {um(s.error)}  u {s.voltage:+.3f} V')
-    last = [abs(e) for t, e in tail if t > end - 1.0]
+        if watched >= seconds:
+            break
+    if watched < seconds:
+        print(
+            f'the graph\'s clock advanced {watched:.3f} s of the {seconds:g} s watched in '
+            f'{time.monotonic() - wall_start:.1f} s of wall time',
+            file=sys.stderr,
+        )
+    last = [abs(e) for t, e in tail if t > watched - 1.0]
     worst = max(last) if last else float('nan')
     print(
         f'max |error| over the last second: {worst * 1e6:.2f} um '
@@ -616,7 +641,7 @@ def build_parser() -> argparse.ArgumentParser:
         '--watch',
         type=NONNEGATIVE_DURATION,
         default=3.0,
-        help='print the error this long after (3 s; 0: no)',
+        help="print the error this long after, on the graph's clock (3 s; 0: no)",
     )
     p.set_defaults(func=cmd_target)
 
