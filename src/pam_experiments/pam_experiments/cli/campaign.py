@@ -17,6 +17,8 @@ a re-run with the same seed skips what is there. The report (the
 distribution, the worst plants with their parameters, a figure) is printed
 and written as ``<out>/report.md`` and ``<out>/campaign.png``. Every figure
 is offline (compiled sim), no clock involved but the wall time printed.
+``--shipped`` runs the installed design for each rate instead of the procedure
+(what a rig that skips calibrate gets), into ``<out>/shipped_seed<S>``.
 """
 
 from __future__ import annotations
