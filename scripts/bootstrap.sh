@@ -24,8 +24,10 @@ if [ "$force" = "--force" ] || [ ! -x "$venv/bin/python" ] || [ "$(cat "$venv/.p
   say "creating $venv from requirements.txt (constraints: requirements.lock)"
   rm -rf "$venv"
   "$python" -m venv "$venv"
-  # (this machine's pip.conf names local indexes that may be absent: drop that noise)
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
+  # (this machine's pip.conf names local indexes that may be absent: drop that noise;
+  # --no-compile: byte-compiling every installed module took 28 of pip's 68 s here,
+  # and Python compiles the few a run imports on first use)
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-compile \
       -r requirements.txt -c requirements.lock 2> >(grep -v "^WARNING: Location 'file:" >&2)
   "$venv/bin/python" scripts/fix_wheel_cmake.py "$venv"
   echo "$req_sha" > "$venv/.pam-requirements.sha256"
