@@ -105,6 +105,9 @@ def test_pam_drives_the_sim_graph_and_prints_refusals(processes, ros_env):
     out = pam('knock', '6N', '--watch', '5s', env=ros_env)
     assert out.returncode == 0, out.stdout + out.stderr
     assert re.search(r'peak \|error\| [\d.]+ um; back within 1 um for good after', out.stdout)
+    # watched on the graph's clock: 5 s of states at 100 Hz, however fast lockstep runs
+    states = int(re.search(r'\((\d+) states\)', out.stdout)[1])
+    assert 490 <= states <= 502, out.stdout
     said = processes.output('sim')
     assert 'disturbance: 6 N on the mover' in said and 'disturbance: 0 N on the mover' in said
     out = pam('knock', '3 parsecs', env=ros_env)

@@ -247,16 +247,28 @@ def cmd_target(g: Graph, args) -> int:
     return watch(g, args.watch, args.position)
 
 
-def state_time(state) -> float:
-    """[s] a ControllerState's stamp: the graph's clock (the sim's time in lockstep)."""
-    return state.header.stamp.sec + 1e-9 * state.header.stamp.nanosec
+class GraphClock:
+    """The graph's time from the controller's states (their stamps: in lockstep the
+    sim's time, which runs slower than the wall's at 10 kHz and faster at 1 kHz; in
+    real time the wall's). A step of the stamps counts when it is forward and short:
+    a controller on another clock than its source stamps the states it publishes
+    while no sample comes on its own clock, and such a jump is no time passed."""
+
+    def __init__(self):
+        self.elapsed = 0.0  # [s] since the first state seen
+        self.stamp = None
+
+    def advance(self, state) -> float:
+        t = state.header.stamp.sec + 1e-9 * state.header.stamp.nanosec
+        if self.stamp is not None and 0.0 < t - self.stamp < 1.0:
+            self.elapsed += t - self.stamp
+        self.stamp = t
+        return self.elapsed
 
 
 def watch(g: Graph, seconds: float, target: float) -> int:
-    """Print the error for ``seconds`` of the graph's clock (the states' stamps: in
-    lockstep the sim's time, which runs slower than the wall's at 10 kHz and faster at
-    1 kHz; in real time the wall's), waiting at most ``seconds`` + --wait of wall time;
-    the max |error| over its last second."""
+    """Print the error for ``seconds`` of the graph's clock (GraphClock), waiting at
+    most ``seconds`` + --wait of wall time; the max |error| over its last second."""
     if seconds <= 0:
         return EXIT_OK
     wall_start = time.monotonic()
@@ -264,20 +276,13 @@ def watch(g: Graph, seconds: float, target: float) -> int:
     tail = []  # (the graph's time since the first state [s], error)
     next_print = wall_start
     seen = g.states
-    watched, stamp = 0.0, None
+    clock = GraphClock()
     while time.monotonic() < wall_end:
         g.spin_once(0.02)
         s = g.state
         if g.states != seen:
             seen = g.states
-            # a step of the stamps counts when it is forward and short: a controller
-            # on another clock than its source stamps the states it publishes while
-            # no sample comes on its own clock, and such a jump is no time watched
-            t = state_time(s)
-            if stamp is not None and 0.0 < t - stamp < 1.0:
-                watched += t - stamp
-            stamp = t
-            tail.append((watched, s.error))
+            tail.append((clock.advance(s), s.error))
         if s.phase == 3:
             print(fault_text(s.message), file=sys.stderr)
             return EXIT_FAULT
@@ -285,8 +290,9 @@ def watch(g: Graph, seconds: float, target: float) -> int:
             next_print += 0.5
             g.warn_if_many()  # (a controller discovered after the first)
             print(f'  {PHASES.get(s.phase, s.phase):<9} error {um(s.error)}  u {s.voltage:+.3f} V')
-        if watched >= seconds:
+        if clock.elapsed >= seconds:
             break
+    watched = clock.elapsed
     if watched < seconds:
         print(
             f'the graph\'s clock advanced {watched:.3f} s of the {seconds:g} s watched in '
@@ -304,8 +310,10 @@ def watch(g: Graph, seconds: float, target: float) -> int:
 
 def cmd_knock(g: Graph, args) -> int:
     """A force on the simulated mover (sim_node's /pam/disturbance) for ``--for``
-    (0: left on; `pam knock 0` takes it off), then how the controller took it: the
-    peak error, when it came back within ``--tolerance`` for good, the final error."""
+    (0: left on; `pam knock 0` takes it off; timed on this process's clock), then
+    how the controller took it over ``--watch`` of the graph's clock (GraphClock):
+    the peak error, when it came back within ``--tolerance`` for good (from the
+    first state after the force), the final error."""
     from std_msgs.msg import Float64
 
     name = g.controller()  # (once it publishes a state)
@@ -325,11 +333,12 @@ def cmd_knock(g: Graph, args) -> int:
     if args.watch <= 0:
         return EXIT_OK
     seen, after = g.states, []
-    while time.monotonic() < start + args.watch:
+    clock = GraphClock()
+    while time.monotonic() < start + args.watch + g.wait and clock.elapsed < args.watch:
         g.spin_once(0.01)
         if g.states != seen:
             seen = g.states
-            after.append((time.monotonic() - start, g.state.error, g.state.phase))
+            after.append((clock.advance(g.state), g.state.error, g.state.phase))
     if not after:
         print('no state of the controller after the force', file=sys.stderr)
         return EXIT_NO_GRAPH
@@ -698,10 +707,13 @@ def build_parser() -> argparse.ArgumentParser:
         dest='duration',
         type=NONNEGATIVE_DURATION,
         default=0.02,
-        help='how long (20 ms; 0: left on)',
+        help="how long (20 ms, on this process's clock; 0: left on)",
     )
     p.add_argument(
-        '--watch', type=NONNEGATIVE_DURATION, default=1.5, help='watch the error this long (1.5 s)'
+        '--watch',
+        type=NONNEGATIVE_DURATION,
+        default=1.5,
+        help="watch the error this long, on the graph's clock (1.5 s)",
     )
     p.add_argument('--tolerance', type=POSITIVE_LENGTH, default=1e-6, help='(1um)')
     p.set_defaults(func=cmd_knock)
