@@ -25,9 +25,9 @@ if [ "$force" = "--force" ] || [ ! -x "$venv/bin/python" ] || [ "$(cat "$venv/.p
   rm -rf "$venv"
   "$python" -m venv "$venv"
   # (this machine's pip.conf names local indexes that may be absent: drop that noise;
-  # --no-compile: byte-compiling every installed module took 28 of pip's 68 s here,
-  # and Python compiles the few a run imports on first use)
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-compile \
+  # pip byte-compiles: with PYTHONDONTWRITEBYTECODE=1, as set here, nothing is
+  # compiled later and every node start compiled its imports again, 5.4 s against 2 s)
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
       -r requirements.txt -c requirements.lock 2> >(grep -v "^WARNING: Location 'file:" >&2)
   "$venv/bin/python" scripts/fix_wheel_cmake.py "$venv"
   echo "$req_sha" > "$venv/.pam-requirements.sha256"
