@@ -434,21 +434,21 @@ def default_config_file(rate: float | None = None) -> Path:
         or rate <= 0
     ):
         return folder / 'controller.yaml'
-    designs = {1000.0: folder / 'controller.yaml'}
-    for path in folder.glob('controller_*hz.yaml'):
-        digits = path.name.removeprefix('controller_').removesuffix('hz.yaml')
-        if digits.isdigit():
-            designs[float(digits)] = path
+    designs = {r: path for r, path in _installed_files(folder) if path.name.endswith('hz.yaml')}
+    designs[1000.0] = folder / 'controller.yaml'
     nearest = min(designs, key=lambda r: (abs(math.log(rate / r)), r))
     return designs[nearest]
+
+
+def _installed_files(folder: Path):
+    """(rate [Hz], path) of every ``controller_<rate>hz[_<loop>].yaml`` in ``folder``."""
+    for path in sorted(folder.glob('controller_*hz*.yaml')):
+        digits = path.name.removeprefix('controller_').split('hz', 1)[0]
+        if digits.isdigit():
+            yield float(digits), path
 
 
 def installed_design_rates() -> list[float]:
     """The rates [Hz] an installed controller file was made for (the 1 kHz
     ``controller.yaml`` and every ``controller_<rate>hz[_<loop>].yaml``)."""
-    rates = {1000.0}
-    for path in config_dir().glob('controller_*hz*.yaml'):
-        digits = path.name.removeprefix('controller_').split('hz', 1)[0]
-        if digits.isdigit():
-            rates.add(float(digits))
-    return sorted(rates)
+    return sorted({1000.0} | {rate for rate, _ in _installed_files(config_dir())})

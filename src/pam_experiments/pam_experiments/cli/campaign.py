@@ -121,8 +121,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     import numba
 
     numba.set_num_threads(1)  # one core per task: the cluster's workers are the parallelism
-    import yaml
-
+    from pam_controller.calibration.design import base_parameters
     from pam_controller.calibration.tuning import TuningSettings
     from pam_controller.config import default_config_file, load_config_dict
     from pam_experiments.offline.closed_loop import run_positioning
@@ -142,8 +141,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
     if settings.shipped:
         designs, error = {}, None
         for rate in settings.rates:
-            params = yaml.safe_load(default_config_file(rate).read_text())
-            params = params['controller_node']['ros__parameters']
+            params = base_parameters(default_config_file(rate))
             params['provenance'] = dict(
                 params.get('provenance', {}),
                 tuning='the shipped design for the rate, not re-made on this plant',
