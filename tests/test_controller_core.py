@@ -244,21 +244,33 @@ def run_library_loop(cfg, rate, target=0.3e-3, seconds=3.0, seed=1, knock=None, 
     return np.array(rows), loop
 
 
-def test_a_trip_after_a_reach_that_landed_far_off_says_the_tables_do_not_fit():
+def test_a_reach_that_lands_far_off_reaches_again_with_s_corrected():
     """The shipped tables on another plant (muscles a third softer: the open-loop
-    reach lands 270 um past 1 mm at 1 kHz, beyond the following-error limit, where
-    the default plant's lands 1-58 um off): the trip's reason names the reach's
-    residual and what to do about it; on the default plant a trip (an unstable Kd)
-    does not."""
+    reach lands 279 um past 1 mm at 1 kHz, beyond the following-error limit, where
+    the default plant's lands 1-58 um off): the reach ends beyond
+    reach_correction_band, S(x_r) moves by its slope times the error and the mover
+    reaches again, within a micrometre of the target, then holds it without a trip;
+    the loop says what it did and why. With the paper's one reach
+    (reach_corrections 0) the following phase starts 279 um off and trips, and the
+    trip's reason names the reach's residual and what to do about it."""
+    import dataclasses
+
     plant = PlantParams.default().replace(b0=-1.0e5)
     cfg = load_config(default_config_file(1000.0))
-    trace, loop = run_library_loop(cfg, 1000.0, target=1e-3, plant=plant)
+    trace, loop = run_library_loop(cfg, 1000.0, target=1e-3, plant=plant, seconds=4.0)
+    s = loop.ctrl.state
+    assert loop.ctrl.phase == core.PHASE_FOLLOWING and loop.stats['trips'] == 0
+    assert s[core.K_REACH_CORRECTED] == 1 and loop.stats['corrected_reaches'] == 1
+    assert s[core.K_REACH_LEFT] < 5e-6, s[core.K_REACH_LEFT]
+    assert np.abs(1e-3 - trace[-500:, 0]).max() < 1.5e-6
+    assert s[core.K_REACH_DU] < -0.1  # [V]: the softer pair went past, it needs less
+
+    one_reach = dataclasses.replace(cfg, reach_corrections=0)
+    trace, loop = run_library_loop(one_reach, 1000.0, target=1e-3, plant=plant)
     assert loop.ctrl.phase == core.PHASE_FAULT
     said = re.search(r'the reaching phase left the mover (\d+) um from the target', loop.message)
     assert said and 150 < int(said.group(1)) < 400, loop.message
     assert 'measure it with calibrate' in loop.message
-    import dataclasses
-
     from pam_controller.config import Gains
 
     g = cfg.gains

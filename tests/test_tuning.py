@@ -608,11 +608,12 @@ def test_a_four_plant_campaign_on_a_local_cluster_resumes(tmp_path):
     assert campaign.draw_plant(3, 2)[1] == next(r for r in records if r['index'] == 2)['plant']
 
 
-def test_the_shipped_designs_on_random_plants_count_the_trips_a_reach_set_off(tmp_path):
+def test_the_shipped_designs_on_random_plants_count_the_reaches_they_corrected(tmp_path):
     """`campaign --shipped`: the installed design for the rate on a random plant, not
-    re-made. Plant 10 of seed 1 (valve edge 0.78x, supply 1.17x: the reach lands
-    300 um past the targets at 1 kHz) trips at every target but 0, each trip after
-    a reach beyond following_error_limit; plant 0 holds every target."""
+    re-made. Plant 10 of seed 1 (valve edge 0.78x, supply 1.17x: the open-loop reach
+    lands 300 um past the targets at 1 kHz, and tripped at every target but 0 before
+    the reach was corrected) reaches again with S corrected at every target but 0,
+    trips on none and holds every target within 1.5 um; plant 0 holds every target."""
     from pam_controller.config import default_config_file, load_config
 
     settings = campaign.CampaignSettings(rates=(1000.0,), table2_runs=1, shipped=True)
@@ -621,8 +622,8 @@ def test_the_shipped_designs_on_random_plants_count_the_trips_a_reach_set_off(tm
     result = far['rates']['1000']
     installed = load_config(default_config_file(1000.0)).gains
     assert result['gains']['kp'] == installed.kp and result['gains']['ki'] == installed.ki
-    assert result['trips'] == 6 and result['trips_after_far_reach'] == 6, result
-    assert result['worst_reach_left_um'] > 200.0
+    assert result['corrected_reach_runs'] == 6 and result['trips'] == 0, result
+    assert result['worst_reach_left_um'] < 100.0 and result['worst_mean_um'] < 1.5, result
     near = campaign.run_plant(1, 0, settings)['rates']['1000']
     assert near['trips'] == 0 and near['worst_mean_um'] < 2.0, near
     # a results file keeps the two kinds apart: a re-made campaign does not resume

@@ -98,6 +98,8 @@ class ControllerConfig:
     reach_time: float = CONTROLLER_SCHEMA['reach_time'].default
     reach_arrival_speed: float = CONTROLLER_SCHEMA['reach_arrival_speed'].default
     reach_time_max: float = CONTROLLER_SCHEMA['reach_time_max'].default
+    reach_corrections: int = CONTROLLER_SCHEMA['reach_corrections'].default
+    reach_correction_band: float = CONTROLLER_SCHEMA['reach_correction_band'].default
     switch_band: float = CONTROLLER_SCHEMA['switch_band'].default
     switch_count: int = CONTROLLER_SCHEMA['switch_count'].default
     derivative_cutoff: float = 300.0
@@ -137,6 +139,8 @@ class ControllerConfig:
             c[core.C_REACH_SAMPLES], round(self.reach_time_max / sample_period)
         )
         c[core.C_SLOW_POLE] = math.exp(-sample_period / core.ARRIVAL_SPEED_TIME)
+        c[core.C_REACH_CORRECTIONS] = self.reach_corrections
+        c[core.C_REACH_CORRECT_BAND] = self.reach_correction_band
         c[core.C_SWITCH_BAND] = self.switch_band
         c[core.C_SWITCH_COUNT] = self.switch_count
         c[core.C_USE_FEEDFORWARD] = 0.0 if self.variant == 'pid' else 1.0
@@ -338,6 +342,8 @@ def load_config_dict(params: Mapping, variant: str | None = None) -> ControllerC
         reach_time=v['reach_time'],
         reach_arrival_speed=v['reach_arrival_speed'],
         reach_time_max=v['reach_time_max'],
+        reach_corrections=v['reach_corrections'],
+        reach_correction_band=v['reach_correction_band'],
         switch_band=v['switch_band'],
         switch_count=v['switch_count'],
         derivative_cutoff=v['derivative_cutoff'],

@@ -74,8 +74,11 @@ C_CHATTER_REVERSALS = 28  # saturated-command reversals (decaying count) that re
 C_CHATTER_POLE = 29  # exp(-Ts / chatter_window): the reversal count's decay
 C_KD_TRACK = 30  # factor on Kd while tracking: a sliding mover has little damping of its own
 C_KI_TRACK = 31  # factor on Ki while tracking: the friction the reference's motion reverses
-N_CONFIG = 32
+C_REACH_CORRECTIONS = 32  # corrected reaches a target at most (0: the paper's one reach)
+C_REACH_CORRECT_BAND = 33  # [m] a reach that ends with |e| beyond this reaches again, corrected
+N_CONFIG = 34
 
+REACH_SLOPE_RANGE = 5.0  # a corrected reach trusts a plant's slope within this factor of S's
 ARRIVAL_SPEED_TIME = 0.02  # [s] the speed the switch reads is the encoder's, averaged over this
 
 TRIP_NONE = 0
@@ -133,7 +136,10 @@ K_CHATTERS = 36  # chatter recoveries (of K_RECOVERIES), since the reset
 K_CHATTER_SPENT = 37  # 1 after a chatter recovery, until the loop settles (or a new target)
 K_CHATTER_RUN = 38  # samples the command has chattered since its recovery was spent (the trip's)
 K_REACH_LEFT = 39  # |e| the reaching phase left this target with [m] (-1: not yet)
-N_STATE = 40
+K_REACH_CORRECTED = 40  # corrected reaches spent on this target
+K_REACH_X_AT = 41  # the position the last correction was made at [m]
+K_REACH_DU = 42  # the last correction of the open-loop command [V]
+N_STATE = 43
 
 PHASE_IDLE = 0
 PHASE_REACHING = 1
@@ -154,6 +160,20 @@ def pwl(xs, ys, x):
         i = n - 2
     x0 = xs[i]
     return ys[i] + (ys[i + 1] - ys[i]) * (x - x0) / (xs[i + 1] - x0)
+
+
+@numba.njit(cache=True)
+def pwl_slope(xs, ys, x):
+    """The slope of ``pwl`` at x (of its end segments beyond the ends)."""
+    n = xs.shape[0]
+    if n == 1:
+        return 0.0
+    i = np.searchsorted(xs, x) - 1
+    if i < 0:
+        i = 0
+    elif i > n - 2:
+        i = n - 2
+    return (ys[i + 1] - ys[i]) / (xs[i + 1] - xs[i])
 
 
 @numba.njit(cache=True)
@@ -192,6 +212,7 @@ def set_target(cfg, cs, target, s_x, s_u):
     cs[K_CHATTER_SPENT] = 0.0
     cs[K_CHATTER_RUN] = 0.0
     cs[K_REACH_LEFT] = -1.0
+    cs[K_REACH_CORRECTED] = 0.0
     if cfg[C_USE_FEEDFORWARD] > 0.5:
         cs[K_U_FF] = pwl(s_x, s_u, target)
         cs[K_PHASE] = PHASE_REACHING
@@ -454,6 +475,40 @@ def _still_arriving(cfg, cs, e):
     return e * cs[K_V_SLOW] > 0.0 and abs(cs[K_V_SLOW]) > speed
 
 
+@numba.njit(cache=True)
+def _corrects_reach(cfg, cs, e, x_now, s_x, s_u):
+    """True when the reach ended beyond C_REACH_CORRECT_BAND with a correction
+    left: S(x_r) was measured on another plant (or the plant has changed since),
+    and the following phase, tuned for the last tens of um, would start from
+    hundreds (bumpless, its integrator loaded with the PD of that error, it
+    overshoots into the trip). The open-loop command moves by S'(x_r) e, the
+    error read through the table's own slope, and the reaching phase runs again
+    from where the mover is."""
+    if (
+        cs[K_REACH_CORRECTED] >= cfg[C_REACH_CORRECTIONS]
+        or abs(e) <= cfg[C_REACH_CORRECT_BAND]
+        or cs[K_TRACKING] > 0.5
+    ):
+        return False
+    slope = pwl_slope(s_x, s_u, cs[K_TARGET])
+    if cs[K_REACH_CORRECTED] > 0.5:
+        # the secant: the slope the plant showed for the last correction, where it
+        # moved the way the table says (within REACH_SLOPE_RANGE of the table's)
+        moved = x_now - cs[K_REACH_X_AT]
+        if moved * cs[K_REACH_DU] * slope > 0.0:
+            seen = cs[K_REACH_DU] / moved
+            slope = min(max(seen, slope / REACH_SLOPE_RANGE), slope * REACH_SLOPE_RANGE)
+    du = slope * e
+    cs[K_REACH_X_AT] = x_now
+    cs[K_REACH_DU] = du
+    cs[K_U_FF] += du
+    cs[K_U_S] += du
+    cs[K_REACH_CORRECTED] += 1.0
+    cs[K_SAMPLES_IN_PHASE] = 0.0
+    cs[K_BAND_COUNT] = 0.0
+    return True
+
+
 @numba.njit(cache=True, nogil=True)
 def hold_voltage(cfg, cs, cpv_p, cpv_u):
     """What the valve should hold when the answers stop coming (a stalled
@@ -515,9 +570,13 @@ def step(cfg, cs, x, s_x, s_u, d_x, d_p, cpv_p, cpv_u):
             cs[K_BAND_COUNT] += 1.0
         else:
             cs[K_BAND_COUNT] = 0.0
-        if (
+        switch = (
             cs[K_SAMPLES_IN_PHASE] >= cfg[C_REACH_SAMPLES] and not _still_arriving(cfg, cs, e)
-        ) or (band > 0.0 and cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT]):
+        ) or (band > 0.0 and cs[K_BAND_COUNT] >= cfg[C_SWITCH_COUNT])
+        if switch and _corrects_reach(cfg, cs, e, x, s_x, s_u):
+            switch = False
+            u_ff = cs[K_U_FF]
+        if switch:
             # bumpless: the integrator takes up what PD and acceleration add now
             p_pd, p_a = _pressure_node(cfg, cs, e, d_x, d_p)
             cs[K_INTEGRAL] = -(p_pd - p_a) - cfg[C_KI] * e * ts

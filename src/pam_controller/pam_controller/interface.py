@@ -94,7 +94,7 @@ class ControllerInterface:
             self.goal_timer.cancel()
         # the loop's trips and recoveries already in the node's log (logged from the
         # diagnostics timer, never from the sample path)
-        self.logged_trips = self.logged_recoveries = 0
+        self.logged_trips = self.logged_recoveries = self.logged_corrected = 0
 
     def _do(self, fn) -> None:
         """Run fn in the loop's thread: now, or at the hosted loop's next sample."""
@@ -381,7 +381,12 @@ class ControllerInterface:
                 (last or 'recovered')
                 + (f' ({n} recoveries since the last report)' if n > 1 else '')
             )
+        corrected = st['corrected_reaches']
+        if corrected > self.logged_corrected:
+            last = self.loop.message if self.loop.message.startswith('reach corrected') else ''
+            log.warn(last or f'{corrected - self.logged_corrected} corrected reach(es)')
         self.logged_trips, self.logged_recoveries = trips, recoveries
+        self.logged_corrected = corrected
 
     def diagnostics(self, extra: dict | None = None, warning: str = ''):
         """The loop's DiagnosticStatus; ``warning``: the host's, WARN unless worse."""

@@ -44,12 +44,14 @@ class ControllerLoop:
             trips=0,
             saturated_samples=0,
             recoveries=0,
+            corrected_reaches=0,
         )
         self.last_stamp_ns = -1
         self.last_position: float | None = None
         self.stats['replayed_samples'] = 0
         self.core_recoveries = 0.0  # the core's count of knock recoveries, as last seen
         self.core_chatters = 0.0  # the core's count of chatter recoveries, as last seen
+        self.core_corrected = 0.0  # the core's corrected reaches of this target, as last seen
         # goal results not yet taken by the host (a deque: another thread takes them)
         self.finished: collections.deque[GoalResult] = collections.deque()
         self.finished_trajectories: collections.deque = collections.deque()
@@ -189,13 +191,17 @@ class ControllerLoop:
                 f'{cfg.oscillation_window * 1e3:g} ms (error {error * 1e6:+.1f} um)'
             )
         left = self.ctrl.state[core.K_REACH_LEFT]
-        if cfg.variant != 'pid' and left > cfg.following_error_limit > 0.0:
+        corrected = self.ctrl.state[core.K_REACH_CORRECTED]
+        if cfg.variant != 'pid' and (left > cfg.following_error_limit > 0.0 or corrected > 0):
             # what a new rig meets first: the shipped tables were measured on another
-            # plant, the open-loop reach lands far off and the following phase starts
-            # beyond the trip's own limit (on the default plant, 1-58 um from the target)
+            # plant, the open-loop reach lands far off (on the default plant, 1-58 um
+            # from the target) and the following phase, tuned for the last tens of um,
+            # starts from its corrected reaches' residual or beyond the trip's own limit
+            after = f' after {corrected:.0f} corrected reaches' if corrected > 0 else ''
             reason += (
-                f'; the reaching phase left the mover {left * 1e6:.0f} um from the target: '
-                'the feed-forward table S does not fit this plant (measure it with calibrate)'
+                f'; the reaching phase{after} left the mover {left * 1e6:.0f} um from the '
+                'target: the feed-forward table S does not fit this plant (measure it with '
+                'calibrate)'
             )
         self.stats['trips'] += 1
         self.fault(f'FAULT: {reason}{FAULT_SUFFIX}')
@@ -326,6 +332,18 @@ class ControllerLoop:
                         else 'holding on'
                     )
                 )
+        corrected = s[core.K_REACH_CORRECTED]
+        if corrected > self.core_corrected:
+            self.stats['corrected_reaches'] += int(corrected - self.core_corrected)
+            cfg = self.ctrl.config
+            self.message = (
+                f'reach corrected ({corrected:.0f} of {cfg.reach_corrections}): the open-loop '
+                f'reach ended {s[core.K_ERROR] * 1e6:+.1f} um from the target, beyond '
+                f'reach_correction_band {cfg.reach_correction_band * 1e6:g} um; S(x_r) '
+                f'{s[core.K_REACH_DU]:+.3f} V, reaching again (the feed-forward table S does '
+                'not fit this plant: measure it with calibrate)'
+            )
+        self.core_corrected = corrected  # a new target starts its count at 0
         self.stats['samples_answered'] += n
         self.stats['saturated_samples'] += saturated
         if run is not None and self.trajectory is run and run.after_step(self.ctrl):

@@ -232,6 +232,28 @@ CONTROLLER_SCHEMA = Schema(
             600.0,
         ),
         Param(
+            'reach_corrections',
+            int,
+            3,
+            'reaches',
+            'a reaching phase that ends with |e| beyond reach_correction_band reaches again '
+            'from where the mover is, its open-loop command S(x_r) corrected by the slope of S '
+            'times that error (S measured on another plant, or the plant changed since), at '
+            'most this many times a target; 0: the paper\'s one reach',
+            0,
+            10,
+        ),
+        Param(
+            'reach_correction_band',
+            float,
+            1.0e-4,
+            'm',
+            'the |e| beyond which a reaching phase reaches again (reach_corrections); '
+            'the following phase starts beyond it only after the last correction',
+            1.0e-6,
+            1.0e-2,
+        ),
+        Param(
             'switch_band',
             float,
             2.0e-6,

@@ -187,8 +187,10 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
         m = runs.max_abs_error.reshape(len(paper.TABLE2_TARGETS), n) * 1e6
         means = m.mean(axis=1)
         # the tripped runs whose open-loop reach had left the mover beyond the trip's
-        # own limit (the feed-forward table S not fitting the plant)
-        far = runs.faulted & (runs.reach_left > cfg.following_error_limit)
+        # own limit or needed a corrected reach (the feed-forward table S not fitting
+        # the plant)
+        misfit = (runs.reach_left > cfg.following_error_limit) | (runs.reach_corrections > 0)
+        far = runs.faulted & misfit
         trials = params['provenance']['tuning_trials']
         out.update(
             mean_um=[round(float(v), 4) for v in means],
@@ -196,6 +198,7 @@ def run_plant(seed: int, index: int, settings: CampaignSettings) -> dict:
             worst_run_um=round(float(m.max()), 4),
             trips=int(runs.faulted.sum()),
             trips_after_far_reach=int(far.sum()),
+            corrected_reach_runs=int((runs.reach_corrections > 0).sum()),
             worst_reach_left_um=round(float(runs.reach_left.max()) * 1e6, 1),
             stable=bool(runs.faulted.sum() == 0 and m.max() < STABLE_LIMIT_UM),
             below_goal=bool(means.max() < GOAL_UM),
@@ -373,24 +376,28 @@ def _report_shipped(records, settings, out: Path, summary, wall) -> str:
         'What a rig that skips calibrate gets.',
         '',
         '| rate [Hz] | below 1 um (all 7 means) | stable (no run > 5 um, no trip) | no trip | '
-        'tripped runs | of them after a reach beyond following_error_limit | '
+        'runs with a corrected reach | tripped runs | of them after a reach S did not fit | '
         'median worst mean [um] |',
-        '|---|---|---|---|---|---|---|',
+        '|---|---|---|---|---|---|---|---|',
     ]
     for key, s in summary.items():
         rs = [r['rates'].get(key, {}) for r in records]
         trips = sum(x.get('trips', 0) for x in rs)
         far = sum(x.get('trips_after_far_reach', 0) for x in rs)
+        corrected = sum(x.get('corrected_reach_runs', 0) for x in rs)
+        runs = sum(7 * settings.table2_runs for x in rs if 'mean_um' in x)
         lines.append(
             f'| {key} | {100 * s["below_goal"]:.1f} % | {100 * s["stable"]:.1f} % | '
-            f'{100 * s["no_trip"]:.1f} % | {trips} | {far} | {s["median_worst_mean_um"]:.3f} |'
+            f'{100 * s["no_trip"]:.1f} % | {corrected} of {runs} | {trips} | {far} | '
+            f'{s["median_worst_mean_um"]:.3f} |'
         )
     lines += [
         '',
-        'A trip after such a reach says so in its FAULT message (the feed-forward table S '
-        'does not fit the plant: measure it with calibrate); the campaign without --shipped '
-        'runs the procedure on each plant.'
-        + (f' Wall {wall:.0f} s for this run.' if wall else ''),
+        'A reach that ends beyond reach_correction_band reaches again with S(x_r) '
+        'corrected (reach_corrections); a trip after a reach S did not fit (one beyond '
+        'following_error_limit, or corrected) says so in its FAULT message (measure the '
+        'tables with calibrate); the campaign without --shipped runs the procedure on each '
+        'plant.' + (f' Wall {wall:.0f} s for this run.' if wall else ''),
     ]
     text = '\n'.join(lines) + '\n'
     (out / 'report.md').write_text(text)

@@ -108,7 +108,8 @@ def closed_loop(
     max |target - x| and half its range over [win_start, win_end); every
     ``decimate``-th sample into ``trace``; every sample's measured x and command
     into ``x_out``/``u_out`` when they are not empty. Returns (max |e|, half
-    range, target - x_true at the end, the final phase)."""
+    range, target - x_true at the end, the final phase, the reach's residual |e|
+    (K_REACH_LEFT), the corrected reaches of the target (K_REACH_CORRECTED))."""
     st = np.zeros(plant_model.N_STATE)
     rng = np.zeros(2, dtype=np.uint64)
     plant_model.reset(p, st, rng, x0, 0.0, seed)
@@ -203,6 +204,7 @@ def closed_loop(
         target - st[plant_model.S_X],
         cs[core.K_PHASE],
         cs[core.K_REACH_LEFT],
+        cs[core.K_REACH_CORRECTED],
     )
 
 
@@ -232,7 +234,7 @@ def _run_batch(
     no_ops = np.zeros(0, dtype=np.int64)
     none = np.zeros(0)
     for r in numba.prange(targets.shape[0]):
-        a, b, c, phase, reach_left = closed_loop(
+        a, b, c, phase, reach_left, corrected = closed_loop(
             p,
             n_sub,
             cfg,
@@ -264,6 +266,7 @@ def _run_batch(
         out[r, 2] = c
         out[r, 3] = phase
         out[r, 4] = reach_left
+        out[r, 5] = corrected
 
 
 @dataclass
@@ -279,6 +282,8 @@ class PositioningResult:
     faulted: np.ndarray | None = None  # True where the run ended in FAULT (a trip)
     # [m] how far from its target the open-loop reach left the mover (-1: no reach)
     reach_left: np.ndarray | None = None
+    # corrected reaches of the run's target (reach_corrections): S did not fit the plant
+    reach_corrections: np.ndarray | None = None
 
 
 def run_positioning(
@@ -326,7 +331,7 @@ def run_positioning(
     probe = make_probe(period, extra_delay, gain_scale, disturbance, stalls)
     n_trace = (n_samples + trace_decimate - 1) // trace_decimate if trace_decimate > 0 else 1
     traces = np.zeros((targets.size, n_trace, 5))
-    out = np.zeros((targets.size, 5))
+    out = np.zeros((targets.size, 6))
     _run_batch(
         plant.vector(),
         n_sub,
@@ -355,6 +360,7 @@ def run_positioning(
         trace_decimate,
         out[:, 3] == core.PHASE_FAULT,
         out[:, 4],
+        out[:, 5],
     )
 
 

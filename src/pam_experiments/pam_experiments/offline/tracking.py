@@ -89,7 +89,7 @@ def run_case(
     ops, rx, rv, ra = program(
         (ap_x, ap_v, ap_a), ref, n_pre, mode, max(1, int(round(rate / STREAM_RATE)))
     )
-    _, _, _, phase, _ = closed_loop(
+    _, _, _, phase, _, _ = closed_loop(
         plant.vector(), steps_per_period(plant, period), config.vector(period),
         *config.tables(), HOME, int(seed), n, 0.0, -1, ops, rx, rv, ra,
         make_probe(period, extra_delay), 0, 0, 0, np.zeros((1, 5)), x_meas, u,
