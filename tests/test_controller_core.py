@@ -65,6 +65,33 @@ def test_a_file_error_names_the_file(tmp_path, raw):
         load_config(path)
 
 
+def test_numbers_without_a_dot_load_as_ros_2_reads_them(tmp_path):
+    """`1e-4` is a double to rcl's parameter-file parser (what --params-file uses),
+    a string to YAML 1.1: a controller or plant file written so loads its numbers,
+    and a quoted one is still refused by name."""
+    text = default_config_file().read_text()
+    assert '    following_error_limit:' not in text  # the default, so the line below sets it
+    assert text.count('  ros__parameters:\n') == 1
+    text = text.replace(
+        '  ros__parameters:\n', '  ros__parameters:\n    following_error_limit: 5e-5\n'
+    )
+    path = tmp_path / 'c.yaml'
+    path.write_text(text)
+    assert load_config(path).following_error_limit == 5e-5
+    path.write_text(text.replace('5e-5', "'5e-5'"))
+    with pytest.raises(
+        ConfigError, match=r"following_error_limit must be a number \[m\], got '5e-5'"
+    ):
+        load_config(path)
+    plant = tmp_path / 'plant.yaml'
+    from pam_sim.params import default_plant_file
+
+    plant_text = default_plant_file().read_text()
+    assert 'mass: 1.75 ' in plant_text
+    plant.write_text(plant_text.replace('mass: 1.75 ', 'mass: 2E0 '))
+    assert PlantParams.from_yaml(plant).mass == 2.0
+
+
 def test_compensator_d_follows_eq_4():
     # eq. (4) with the paper's numbers, SI: 0.4 MPa/mm, 0.002 MPa, +/-0.1 um
     d = compensator_table(band=1e-7, slope=4e8, step=2000.0, span=1e-3)

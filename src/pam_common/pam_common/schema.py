@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from dataclasses import dataclass
 from typing import Any, Iterable, Mapping
 
@@ -266,13 +267,42 @@ def flatten(nested: Mapping, prefix: str = '') -> dict:
     return out
 
 
+class ParameterFileLoader(yaml.SafeLoader):
+    """yaml.SafeLoader that reads numbers as ROS 2 reads a parameter file.
+
+    PyYAML follows YAML 1.1, where a float needs a dot: ``1e-4`` and ``5E3`` load
+    as strings. rcl's parameter-file parser (rcl_yaml_param_parser, what
+    ``--params-file`` uses) takes them as doubles, so a file that a node accepts
+    from ``--params-file`` must not be refused when it comes as ``config_file``.
+    """
+
+
+ParameterFileLoader.add_implicit_resolver(
+    'tag:yaml.org,2002:float',
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.(?:inf|Inf|INF)
+        |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list('-+0123456789.'),
+)
+
+
+def load_parameter_yaml(text: str):
+    """A parameter file's YAML document, numbers read as ROS 2 reads them."""
+    return yaml.load(text, Loader=ParameterFileLoader)  # noqa: S506 (a SafeLoader)
+
+
 def read_parameter_file(path, node: str) -> dict:
     """The flat ``ros__parameters`` of ``node`` in a parameter file; SchemaError if absent."""
     from pathlib import Path
 
     path = Path(path)
     try:
-        doc = yaml.safe_load(path.read_text())
+        doc = load_parameter_yaml(path.read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise SchemaError(f'cannot read parameter file {path}: {exc}') from exc
     try:

@@ -27,7 +27,7 @@ from typing import Mapping
 import numpy as np
 import yaml
 
-from pam_common.schema import SchemaError, flatten, unflatten
+from pam_common.schema import SchemaError, flatten, load_parameter_yaml, unflatten
 
 from . import core
 from .schema import CONTROLLER_SCHEMA, VARIANTS  # noqa: F401  (VARIANTS: part of this API)
@@ -391,7 +391,7 @@ def load_config(
 ) -> ControllerConfig:
     path = Path(path)
     try:
-        doc = yaml.safe_load(path.read_text())
+        doc = load_parameter_yaml(path.read_text())
         params = doc[node]['ros__parameters']
     except (OSError, yaml.YAMLError) as exc:
         raise ConfigError(f'cannot read controller file {path}: {exc}') from exc

@@ -18,6 +18,8 @@ from typing import Mapping
 import numpy as np
 import yaml
 
+from pam_common.schema import load_parameter_yaml
+
 
 @dataclass(frozen=True)
 class ParamSpec:
@@ -204,7 +206,7 @@ class PlantParams:
     def from_yaml(cls, path: str | os.PathLike, node: str = 'sim_node') -> 'PlantParams':
         path = Path(path)
         try:
-            doc = yaml.safe_load(path.read_text())
+            doc = load_parameter_yaml(path.read_text())
         except (OSError, yaml.YAMLError) as exc:
             raise ParameterError(f'cannot read plant file {path}: {exc}') from exc
         try:

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from pam_common.schema import flatten, unflatten
+from pam_common.schema import flatten, load_parameter_yaml, unflatten
 
 from ..config import default_config_file, load_config
 from .fitting import (
@@ -369,7 +369,7 @@ def write_report(out, result: CalibrationResult, source: str, tuning_lines=()) -
 
 
 def base_parameters(path=None) -> dict:
-    doc = yaml.safe_load(Path(path or default_config_file()).read_text())
+    doc = load_parameter_yaml(Path(path or default_config_file()).read_text())
     return doc['controller_node']['ros__parameters']
 
 

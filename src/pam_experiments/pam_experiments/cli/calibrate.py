@@ -26,6 +26,7 @@ from pathlib import Path
 
 import yaml
 
+from pam_common.schema import load_parameter_yaml
 from pam_controller.calibration.design import parameters_yaml, write_controller_file
 from pam_controller.calibration.plan import QUICK, CalibrationPlan
 from pam_controller.calibration.trials import tracking_trial_seconds
@@ -103,7 +104,7 @@ def retune_tracking(path, output, plant, seed=0, margin_delay=1.0, progress=prin
     """The file's tracking trials again on ``plant``, at its design rates and the
     loop delay its tuning ran with; the file with the new shares to ``output``."""
     with open(path) as f:
-        params = yaml.safe_load(f)['controller_node']['ros__parameters']
+        params = load_parameter_yaml(f.read())['controller_node']['ros__parameters']
     config = load_config(path, 'proposed')
     settings = yaml.safe_load(params.get('provenance', {}).get('tuning_settings', '{}'))
     loop_delay = float(settings.get('loop_delay', 0.0))

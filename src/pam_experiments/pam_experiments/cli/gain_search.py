@@ -29,9 +29,9 @@ import sys
 import time
 
 import numpy as np
-import yaml
 
 from pam_common import paper
+from pam_common.schema import load_parameter_yaml
 from pam_controller.calibration.design import parameters_yaml
 from pam_controller.calibration.tuning import TuningSettings, start_values, with_values
 from pam_controller.config import default_config_file, load_config
@@ -315,7 +315,7 @@ def main(argv=None) -> int:
             )
             print(f'gain_search: {args.output} not written: {why}', file=sys.stderr)
             return 1
-        doc = yaml.safe_load(open(config_file))
+        doc = load_parameter_yaml(open(config_file).read())
         params = next(iter(doc.values()))['ros__parameters']
         for key, value in best_values.items():
             params['proposed'][key.split('.', 1)[1]] = value
