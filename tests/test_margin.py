@@ -226,19 +226,27 @@ def test_a_stalled_controller_is_ridden_out_on_the_hold_voltage(plant, proposed)
     assert worst[3] < 1.0e-6 < 2.0e-6 < worst[0], worst
 
 
-def test_a_rate_without_a_design_runs_the_nearest_installed_one(plant):
-    """No design was made for 250 Hz: the 1 kHz file there has four times the
-    delay it was designed for and trips; the nearest installed design (500 Hz)
-    holds every target. At 4 kHz the nearest is the 5 kHz design."""
+def test_a_rate_without_a_design_runs_the_fastest_design_below_it(plant):
+    """A rate no design was made for takes the fastest installed design below it:
+    there one sample of delay is shorter than the one its margin was checked with,
+    and it holds with that probe too (the 2 kHz design at 4 kHz, +1 sample). Below
+    the slowest design (500 Hz) the slowest: at 250 Hz it holds every target, where
+    the 1 kHz file, with four times the delay it was designed for, trips."""
+    assert load_config(default_config_file(4000.0)).design_rates == (2000.0,)
+    assert load_config(default_config_file(800.0)).design_rates == (500.0,)
+    assert load_config(default_config_file(20000.0)).design_rates == (10000.0,)
     assert load_config(default_config_file(250.0)).design_rates == (500.0,)
-    assert load_config(default_config_file(4000.0)).design_rates == (5000.0,)
-    assert load_config(default_config_file(800.0)).design_rates == (1000.0,)
     targets = np.array([-1e-3, 0.3e-3, 0.7e-3, 1e-3])
     seeds = [0, 1, 2, 3]
-    nearest = run_positioning(
+    faster = run_positioning(
+        plant, load_config(default_config_file(4000.0)), targets, seeds, sample_rate=4000.0,
+        extra_delay=1,
+    )  # fmt: skip
+    assert not faster.faulted.any() and faster.max_abs_error.max() < 2e-6
+    slowest = run_positioning(
         plant, load_config(default_config_file(250.0)), targets, seeds, sample_rate=250.0
     )
-    assert not nearest.faulted.any() and nearest.max_abs_error.max() < 5e-6
+    assert not slowest.faulted.any() and slowest.max_abs_error.max() < 5e-6
     one_khz = run_positioning(
         plant, load_config(default_config_file(1000.0)), targets, seeds, sample_rate=250.0
     )

@@ -468,12 +468,18 @@ def _file_designed_for(tmp_path, rates):
 
 
 @pytest.mark.graph
-def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
+def test_a_file_designed_for_1khz_is_refused_at_800hz_and_runs_at_10khz(tmp_path):
+    """Slower than designed, one sample of delay is longer than the margin was
+    checked with: controller_node refuses the file unless allow_other_rate; faster,
+    it runs (offline the 1 kHz design at 10 kHz holds with the margin's probes), and
+    the offline protocols say which it is."""
     path = _file_designed_for(tmp_path, [1000.0])
     cfg = load_config(path)
     assert cfg.rate_mismatch(1000.0) is None
     assert cfg.rate_mismatch(1005.0) is None  # within 1 %
-    assert 'designed for 1000 Hz, not 10000 Hz' in cfg.rate_mismatch(10000.0)
+    assert 'designed for 1000 Hz, not 800 Hz: slower' in cfg.rate_mismatch(800.0)
+    assert 'designed for 1000 Hz and runs at 10000 Hz, faster' in cfg.rate_mismatch(10000.0)
+    assert cfg.runs_faster_than_designed(10000.0) and not cfg.runs_faster_than_designed(800.0)
     node = subprocess.run(
         ros2run(
             'pam_controller',
@@ -482,35 +488,65 @@ def test_a_file_designed_for_1khz_is_refused_at_10khz(tmp_path):
             '-p',
             f'config_file:={path}',
             '-p',
-            'sample_rate:=10000.0',
+            'sample_rate:=800.0',
         ),
         capture_output=True,
         text=True,
         timeout=60,
     )
     assert node.returncode == 2, node.stdout + node.stderr
-    assert 'designed for 1000 Hz, not 10000 Hz' in node.stderr
+    assert 'designed for 1000 Hz, not 800 Hz' in node.stderr
     assert 'allow_other_rate' in node.stderr
-    offline = subprocess.run(
-        [
-            sys.executable,
-            '-m',
-            'pam_experiments.cli.table2',
-            '--config',
-            str(path),
-            '--runs',
-            '1',
-            '--rates',
-            '10000',
-            '--variants',
-            'proposed',
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert offline.returncode == 0
-    assert 'WARNING: the controller file was designed for 1000 Hz, not 10000 Hz' in offline.stdout
+    for rate, said in (
+        ('800', 'WARNING: the controller file was designed for 1000 Hz, not'),
+        ('10000', 'note: the controller file was designed for 1000 Hz and runs'),
+    ):
+        offline = subprocess.run(
+            [sys.executable, '-m', 'pam_experiments.cli.table2', '--config', str(path),
+             '--runs', '1', '--rates', rate, '--variants', 'proposed', '--targets', '0.3'],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )  # fmt: skip
+        assert offline.returncode == 0
+        assert said in offline.stdout, offline.stdout
+
+
+def test_a_design_runs_faster_than_it_was_made_for_and_not_slower():
+    """check_design_rate as the nodes call it: faster than designed, a line on the
+    log at info level; slower, refused unless allowed, then a warning."""
+    from pam_controller.config import check_design_rate
+
+    class Log:
+        def __init__(self):
+            self.lines = []
+
+        def info(self, text):
+            self.lines.append(('info', text))
+
+        def warning(self, text):
+            self.lines.append(('warning', text))
+
+    class Node:
+        def __init__(self):
+            self.log = Log()
+
+        def get_logger(self):
+            return self.log
+
+    cfg = load_config(default_config_file(1000.0))
+    node = Node()
+    check_design_rate(node, cfg, 2500.0, allow=False)
+    assert node.log.lines and node.log.lines[0][0] == 'info'
+    assert 'runs at 2500 Hz, faster' in node.log.lines[0][1]
+    with pytest.raises(ConfigError, match='slower than designed.*allow_other_rate'):
+        check_design_rate(Node(), cfg, 800.0, allow=False)
+    allowed = Node()
+    check_design_rate(allowed, cfg, 800.0, allow=True)
+    assert allowed.log.lines[0][0] == 'warning'
+    quiet = Node()
+    check_design_rate(quiet, cfg, 1000.0, allow=False)
+    assert quiet.log.lines == []
 
 
 @pytest.mark.graph

@@ -314,15 +314,16 @@ def host_params() -> tuple:
             '',
             '',
             'hosted: the controller file (empty: the installed design for rate, else the '
-            "nearest rate's)",
+            "fastest installed design below it)",
         ),
         Param(
             'allow_other_rate',
             bool,
             False,
             '',
-            'hosted: run a controller file at a rate it was not designed for (its '
-            'design_rates), with a warning, instead of refusing to start',
+            'hosted: run a controller file at a rate below the rates it was designed for '
+            '(its design_rates), with a warning, instead of refusing to start (faster '
+            'than designed it runs, said on the log)',
         ),
         Param(
             'block_period',

@@ -178,7 +178,7 @@ class ControllerConfig:
         )
 
     def rate_mismatch(self, rate: float) -> str | None:
-        """None if the file was designed for ``rate`` (within 1 %), else what is wrong:
+        """None if the file was designed for ``rate`` (within 1 %), else what differs:
         the gains, the filters and the margin depend on the sample rate."""
         if not self.design_rates:
             return (
@@ -188,11 +188,27 @@ class ControllerConfig:
         if any(abs(rate / r - 1.0) <= 0.01 for r in self.design_rates):
             return None
         rates = ', '.join(f'{r:g}' for r in self.design_rates)
-        return (
-            f'the controller file was designed for {rates} Hz, not {rate:g} Hz: its gains '
-            f'and filters may be unstable at {rate:g} Hz; design one with '
+        calibrate = (
             f'`make calibrate ARGS="--rate {rate:g}"` (or calibrate -p sample_rate:={rate:g})'
         )
+        if self.runs_faster_than_designed(rate):
+            return (
+                f'the controller file was designed for {rates} Hz and runs at {rate:g} Hz, '
+                'faster: its gains and filters are continuous-time and one sample of delay '
+                'here is shorter than the one its margin was checked with; a design for '
+                f'{rate:g} Hz may hold the mover closer: {calibrate}'
+            )
+        return (
+            f'the controller file was designed for {rates} Hz, not {rate:g} Hz: slower '
+            f'than designed, one sample of delay here is longer than its margin was '
+            f'checked with and its gains may be unstable; design one with {calibrate}'
+        )
+
+    def runs_faster_than_designed(self, rate: float) -> bool:
+        """True when ``rate`` is above a rate the file was designed for (by more than
+        1 %): offline every installed design holds there, the margin's probes (+1
+        sample, x1.5) included (docs/results/other-plants-and-rates-2026-12-25.md)."""
+        return any(rate > 1.01 * r for r in self.design_rates)
 
     def nyquist_problem(self, rate: float) -> str | None:
         """None if the filters lie below the Nyquist frequency of ``rate``, else why not."""
@@ -219,14 +235,18 @@ class ControllerConfig:
 
 
 def check_design_rate(node, config: ControllerConfig, rate: float, allow: bool) -> None:
-    """At start-up: refuse a file designed for other rates (ConfigError) unless
-    ``allow``; warn on the node's log when allowed or when no rate is recorded."""
+    """At start-up: refuse a file designed for faster rates only (ConfigError) unless
+    ``allow``, and say so on the node's log when it runs at another rate: faster
+    than designed (info), allowed slower, or no rate recorded (warnings)."""
     nyquist = config.nyquist_problem(rate)
     if nyquist:
         raise ConfigError(nyquist)
     problem = config.rate_mismatch(rate)
     if problem is None or config.variant == 'pid':
         return  # the procedure designs the proposed gains; the PID baseline's are Table 1's
+    if config.runs_faster_than_designed(rate):
+        node.get_logger().info(problem)
+        return
     if config.design_rates and not allow:
         raise ConfigError(problem + '; or set allow_other_rate:=true to run it anyway')
     node.get_logger().warning(problem)
@@ -419,18 +439,19 @@ def default_config_file(rate: float | None = None) -> Path:
     """The installed controller file for ``rate`` [Hz]: ``controller_<rate>hz.yaml``
     where the design procedure made one for that rate, ``controller.yaml`` (the 1 kHz
     design: the graph's default rate) for 1 kHz or no rate, and for a rate no design
-    was made for, the design of the nearest installed rate on a log scale (a tie
-    goes to the slower design, made for the longer period's delay): offline at 250 Hz
-    the 500 Hz design holds every Table 2 target (worst mean 1.6 um over 5 runs)
-    where the 1 kHz one trips in 19 of 35 runs, at 800 Hz the 1 kHz design holds
-    (0.82 um). A node still refuses a file made for another rate unless told
-    (``allow_other_rate``). One design per rate serves the hosted loop and
-    controller_node over the topics: at 1 kHz the answer over the topics comes
-    0.17-0.25 ms after its sample at the median (p99 0.4-0.7 ms), and the 1 kHz
-    design, checked stable to 1.3 samples of constant delay, held the mover better
-    there than ``controller_1000hz_half_sample.yaml``, the design made for half a
-    sample plus the margin (docs/calibration.md), which stays installed for a slower
-    loop (``config_file``)."""
+    was made for, the design of the fastest installed rate below it: a design runs
+    faster than it was made for with a shorter sample of delay than its margin was
+    checked with (offline, every installed design at 1.25-10 times its rate holds
+    every Table 2 target with the margin's probes too, worst mean 0.54-1.56 um), and
+    the nodes accept it so (``check_design_rate``); below the slowest design (500 Hz)
+    the slowest, which the nodes refuse unless told (``allow_other_rate``: at 250 Hz
+    it holds, worst mean 1.6 um over 5 runs, at 100 Hz it trips). One design per rate
+    serves the hosted loop and controller_node over the topics: at 1 kHz the answer
+    over the topics comes 0.17-0.25 ms after its sample at the median (p99 0.4-0.7
+    ms), and the 1 kHz design, checked stable to 1.3 samples of constant delay, held
+    the mover better there than ``controller_1000hz_half_sample.yaml``, the design
+    made for half a sample plus the margin (docs/calibration.md), which stays
+    installed for a slower loop (``config_file``)."""
     folder = config_dir()
     # not a rate (None, a string from -p sample_rate:=abc, ...): the parameter check refuses it
     if (
@@ -442,8 +463,8 @@ def default_config_file(rate: float | None = None) -> Path:
         return folder / 'controller.yaml'
     designs = {r: path for r, path in _installed_files(folder) if path.name.endswith('hz.yaml')}
     designs[1000.0] = folder / 'controller.yaml'
-    nearest = min(designs, key=lambda r: (abs(math.log(rate / r)), r))
-    return designs[nearest]
+    below = [r for r in designs if r <= 1.01 * rate]
+    return designs[max(below) if below else min(designs)]
 
 
 def _installed_files(folder: Path):

@@ -68,8 +68,9 @@ CONTROLLER_SCHEMA = Schema(
             bool,
             False,
             '',
-            'run a controller file at a sample_rate it was not designed for (design_rates) '
-            'with a warning instead of refusing to start',
+            'run a controller file at a sample_rate below the rates it was designed for '
+            '(design_rates) with a warning instead of refusing to start (faster than '
+            'designed it runs, said on the log)',
         ),
         Param(
             'command_ack_timeout',

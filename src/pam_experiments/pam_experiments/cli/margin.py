@@ -132,7 +132,8 @@ def main(argv=None):
         cfg = configs[rate]
         print(f'  {rate:g} Hz: {args.config or default_config_file(rate)} ({cfg.variant})')
         if cfg.rate_mismatch(rate):
-            print(f'  WARNING: {cfg.rate_mismatch(rate)}')
+            label = 'note' if cfg.runs_faster_than_designed(rate) else 'WARNING'
+            print(f'  {label}: {cfg.rate_mismatch(rate)}')
     print(f'{"rate [Hz]":>10}  {"probe":<16}{"worst [um]":>11}{"trips":>7}  verdict')
     for m in results:
         print(

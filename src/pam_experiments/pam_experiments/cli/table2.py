@@ -73,6 +73,8 @@ def offline_table2(
         trips=res.faulted.reshape(len(targets_mm), runs).sum(axis=1).tolist(),
         design_rates_hz=list(cfg.design_rates),
         rate_warning=rate_warning or '',
+        # faster than designed: said, not warned (the nodes run it so)
+        rate_faster=bool(not cfg.nyquist_problem(rate) and cfg.runs_faster_than_designed(rate)),
     )
 
 
@@ -154,7 +156,8 @@ def main(argv=None):
             results.append(r)
             print(f'{variant} at {rate:g} Hz')
             if r['rate_warning'] and variant.strip() != 'pid':
-                print(f'  WARNING: {r["rate_warning"]}')
+                label = 'note' if r.get('rate_faster') else 'WARNING'
+                print(f'  {label}: {r["rate_warning"]}')
             print(f'{"  mean":<24}' + ''.join(f'{v:8.3f}' for v in r['mean_um']))
             print(f'{"  std":<24}' + ''.join(f'{v:8.3f}' for v in r['std_um']))
             print(
