@@ -839,3 +839,29 @@ def test_late_arrivals_measure_a_backlog_against_the_transports_own_delay():
     assert worst < 4 * ms, worst
     late.reset()
     assert late.late_ns(0, 5 * ms) == 0
+
+
+def test_a_sample_that_is_not_a_position_latches_fault_and_leaves_the_filters_clean():
+    """A source that sends NaN or inf for the position (a faulty encoder or a bad
+    publisher on /pam/encoder): the loop latches FAULT at once with the sample
+    named, answers the safe command, and does not step the law (a NaN in its
+    filters stayed for good and, tripping, read as an error of nan um); after
+    ~/clear_fault the loop holds a target again."""
+    from pam_controller.loop import ControllerLoop
+
+    cfg = load_config(default_config_file(1000.0))
+    for bad in (float('nan'), float('inf')):
+        loop = ControllerLoop(cfg, 1e-3)
+        loop.offer_target(0, 0.3e-3)
+        for k in range(200):
+            u = loop.on_sample((k + 1) * 1_000_000, bad if k == 100 else 0.3e-3)
+            if k == 100:
+                assert u == cfg.safe_voltage and loop.ctrl.phase == core.PHASE_FAULT
+                assert f'is {bad!r}, not a finite position' in loop.message, loop.message
+        assert loop.stats['non_finite_samples'] == 1 and loop.stats['trips'] == 0
+        assert np.all(np.isfinite(loop.ctrl.state))
+        loop.clear_fault()
+        loop.offer_target(0, 0.3e-3)
+        for k in range(200, 300):
+            u = loop.on_sample((k + 1) * 1_000_000, 0.3e-3)
+        assert loop.ctrl.phase != core.PHASE_FAULT and np.isfinite(u) and u != cfg.safe_voltage

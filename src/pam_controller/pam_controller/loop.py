@@ -10,6 +10,7 @@ messages into calls and results into messages.
 from __future__ import annotations
 
 import collections
+import math
 
 from . import core
 from .config import ControllerConfig
@@ -49,6 +50,7 @@ class ControllerLoop:
         self.last_stamp_ns = -1
         self.last_position: float | None = None
         self.stats['replayed_samples'] = 0
+        self.stats['non_finite_samples'] = 0
         self.core_recoveries = 0.0  # the core's count of knock recoveries, as last seen
         self.core_chatters = 0.0  # the core's count of chatter recoveries, as last seen
         self.core_corrected = 0.0  # the core's corrected reaches of this target, as last seen
@@ -247,6 +249,18 @@ class ControllerLoop:
         if stamp_ns <= self.last_stamp_ns:
             self.stats['stale_samples'] += 1
             return None
+        if not math.isfinite(position):
+            # a source that sends no position is faulty: the mover is where nobody
+            # knows, so the valve goes safe; the core is not stepped (a NaN would stay
+            # in its filters and, tripping, read as an error of nan um)
+            self.stats['non_finite_samples'] += 1
+            self.last_stamp_ns = stamp_ns
+            if self.ctrl.phase != core.PHASE_FAULT:
+                self.fault(
+                    f'FAULT: the encoder sample at stamp {stamp_ns} ns is {position!r}, not a '
+                    f'finite position: its source is faulty{FAULT_SUFFIX}'
+                )
+            return self.ctrl.config.safe_voltage
         missed = min(int(missed), MAX_REPLAY) if self.last_position is not None else 0
         if missed > 0:
             x0, step_ns = self.last_position, int(round(self.period * 1e9))
