@@ -276,7 +276,7 @@ def test_a_reach_that_lands_far_off_reaches_again_with_s_corrected():
     reach lands 279 um past 1 mm at 1 kHz, beyond the following-error limit, where
     the default plant's lands 1-58 um off): the reach ends beyond
     reach_correction_band, S(x_r) moves by its slope times the error and the mover
-    reaches again, within a micrometre of the target, then holds it without a trip;
+    reaches again, to within 20 um of the target, then holds it without a trip;
     the loop says what it did and why. With the paper's one reach
     (reach_corrections 0) the following phase starts 279 um off and trips, and the
     trip's reason names the reach's residual and what to do about it."""
@@ -288,9 +288,13 @@ def test_a_reach_that_lands_far_off_reaches_again_with_s_corrected():
     s = loop.ctrl.state
     assert loop.ctrl.phase == core.PHASE_FOLLOWING and loop.stats['trips'] == 0
     assert s[core.K_REACH_CORRECTED] == 1 and loop.stats['corrected_reaches'] == 1
-    assert s[core.K_REACH_LEFT] < 5e-6, s[core.K_REACH_LEFT]
+    assert s[core.K_REACH_LEFT] < 20e-6, s[core.K_REACH_LEFT]
     assert np.abs(1e-3 - trace[-500:, 0]).max() < 1.5e-6
     assert s[core.K_REACH_DU] < -0.1  # [V]: the softer pair went past, it needs less
+    said = re.search(
+        r'reach corrected \(1 of 3\): the open-loop reach ended ([-+.\d]+) um', loop.message
+    )
+    assert said and -400 < float(said.group(1)) < -150, loop.message  # where it was corrected
 
     one_reach = dataclasses.replace(cfg, reach_corrections=0)
     trace, loop = run_library_loop(one_reach, 1000.0, target=1e-3, plant=plant)

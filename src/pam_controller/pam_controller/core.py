@@ -79,6 +79,7 @@ C_REACH_CORRECT_BAND = 33  # [m] a reach that ends with |e| beyond this reaches 
 N_CONFIG = 34
 
 REACH_SLOPE_RANGE = 5.0  # a corrected reach trusts a plant's slope within this factor of S's
+REACH_CORRECTION_TIME = 0.5  # share of reach_time a corrected reach runs (then the arrival rule)
 ARRIVAL_SPEED_TIME = 0.02  # [s] the speed the switch reads is the encoder's, averaged over this
 
 TRIP_NONE = 0
@@ -482,8 +483,10 @@ def _corrects_reach(cfg, cs, e, x_now, s_x, s_u):
     and the following phase, tuned for the last tens of um, would start from
     hundreds (bumpless, its integrator loaded with the PD of that error, it
     overshoots into the trip). The open-loop command moves by S'(x_r) e, the
-    error read through the table's own slope, and the reaching phase runs again
-    from where the mover is."""
+    error read through the table's own slope (after a first correction, through
+    the slope the plant showed for it), and the reaching phase runs again from
+    where the mover is for REACH_CORRECTION_TIME of reach_time, then as long as
+    the mover still arrives (the arrival rule)."""
     if (
         cs[K_REACH_CORRECTED] >= cfg[C_REACH_CORRECTIONS]
         or abs(e) <= cfg[C_REACH_CORRECT_BAND]
@@ -504,7 +507,8 @@ def _corrects_reach(cfg, cs, e, x_now, s_x, s_u):
     cs[K_U_FF] += du
     cs[K_U_S] += du
     cs[K_REACH_CORRECTED] += 1.0
-    cs[K_SAMPLES_IN_PHASE] = 0.0
+    # a correction is a short move: half of reach_time, then the arrival rule
+    cs[K_SAMPLES_IN_PHASE] = (1.0 - REACH_CORRECTION_TIME) * cfg[C_REACH_SAMPLES]
     cs[K_BAND_COUNT] = 0.0
     return True
 

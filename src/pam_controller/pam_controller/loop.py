@@ -350,9 +350,12 @@ class ControllerLoop:
         if corrected > self.core_corrected:
             self.stats['corrected_reaches'] += int(corrected - self.core_corrected)
             cfg = self.ctrl.config
+            # the error where the correction was made (a compiled host reports after
+            # its batch, when K_ERROR is the batch's last)
+            ended = s[core.K_TARGET] - s[core.K_REACH_X_AT]
             self.message = (
                 f'reach corrected ({corrected:.0f} of {cfg.reach_corrections}): the open-loop '
-                f'reach ended {s[core.K_ERROR] * 1e6:+.1f} um from the target, beyond '
+                f'reach ended {ended * 1e6:+.1f} um from the target, beyond '
                 f'reach_correction_band {cfg.reach_correction_band * 1e6:g} um; S(x_r) '
                 f'{s[core.K_REACH_DU]:+.3f} V, reaching again (the feed-forward table S does '
                 'not fit this plant: measure it with calibrate)'

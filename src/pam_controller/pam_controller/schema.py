@@ -247,10 +247,11 @@ CONTROLLER_SCHEMA = Schema(
         Param(
             'reach_correction_band',
             float,
-            1.0e-4,
+            7.0e-5,
             'm',
             'the |e| beyond which a reaching phase reaches again (reach_corrections); '
-            'the following phase starts beyond it only after the last correction',
+            'the following phase starts beyond it only after the last correction (the '
+            "default plant's reach ends 1-58 um off)",
             1.0e-6,
             1.0e-2,
         ),
