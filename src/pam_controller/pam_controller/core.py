@@ -33,6 +33,9 @@ and the following phase, saturated from tens of um with the mover sliding
 towards home (valve centre), falls into a limit cycle with a fraction of a
 millisecond of extra delay. Bumpless: at the switch the integrator is
 set so that the first following output equals the last reaching output.
+A reach that ends beyond reach_correction_band (S measured on another plant)
+reaches again with S(x_r) corrected, up to reach_corrections times
+(_corrects_reach); the paper's one reach is reach_corrections = 0.
 """
 
 from __future__ import annotations
