@@ -349,6 +349,7 @@ class ControllerLoop:
         corrected = s[core.K_REACH_CORRECTED]
         if corrected > self.core_corrected:
             self.stats['corrected_reaches'] += int(corrected - self.core_corrected)
+        if corrected > self.core_corrected and self.ctrl.phase != core.PHASE_FAULT:
             cfg = self.ctrl.config
             # the error where the correction was made (a compiled host reports after
             # its batch, when K_ERROR is the batch's last)
