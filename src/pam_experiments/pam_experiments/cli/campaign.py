@@ -385,7 +385,7 @@ def _report_shipped(records, settings, out: Path, summary, wall) -> str:
         trips = sum(x.get('trips', 0) for x in rs)
         far = sum(x.get('trips_after_far_reach', 0) for x in rs)
         corrected = sum(x.get('corrected_reach_runs', 0) for x in rs)
-        runs = sum(7 * settings.table2_runs for x in rs if 'mean_um' in x)
+        runs = len(paper.TABLE2_TARGETS) * settings.table2_runs * sum('mean_um' in x for x in rs)
         lines.append(
             f'| {key} | {100 * s["below_goal"]:.1f} % | {100 * s["stable"]:.1f} % | '
             f'{100 * s["no_trip"]:.1f} % | {corrected} of {runs} | {trips} | {far} | '
