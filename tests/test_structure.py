@@ -228,6 +228,10 @@ def test_the_parameter_tables_come_from_the_schemas():
     spec.loader.exec_module(param_docs)
     text = param_docs.README.read_text()
     assert param_docs.render(text) == text, 'run python scripts/param_docs.py'
+    # every row keeps its six cells: a '|' in a description (|e|) is escaped
+    for row in text.splitlines():
+        if row.startswith('| `'):
+            assert len(re.split(r'(?<!\\)\|', row)) == 8, row
 
 
 def test_the_readme_is_short_and_its_links_exist():

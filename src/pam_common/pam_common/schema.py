@@ -209,9 +209,11 @@ class Schema:
         ]
         for p in self.params:
             access = '' if p.read_only else ' (dynamic)'
+            # a '|' in a cell (|e|, a choice 'a' | 'b') would end it
+            choices, description = (t.replace('|', '\\|') for t in (p.range_text(), p.description))
             lines.append(
                 f'| `{p.name}` | {p.type.__name__} | {_default_text(p)} | {p.unit} | '
-                f'{p.range_text()} | {p.description}{access} |'
+                f'{choices} | {description}{access} |'
             )
         return '\n'.join(lines)
 
