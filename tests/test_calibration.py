@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import yaml
-from conftest import ros2run
+from conftest import ros2run, spin_until
 
 from pam_controller.calibration.design import analyse, base_parameters, controller_yaml
 from pam_controller.calibration.fitting import (
@@ -310,3 +310,43 @@ def test_calibrate_in_real_time_at_1khz_measures_through_the_valve(processes, tm
     cfg = load_config(out)
     assert cfg.feedforward.x[0] < -1.3e-3 and cfg.feedforward.x[-1] > 1.3e-3, log
     assert 0.3e9 < cfg.compensator.y[-1] / cfg.compensator.x[-1] < 0.6e9
+
+
+def test_calibrate_stops_safe_on_an_encoder_sample_that_is_not_a_position(
+    processes, ros_node, tmp_path
+):
+    """A source that sends NaN for the position mid-plan (a faulty encoder): what
+    it measures can go into no table, so calibrate stops with the valve safe, says
+    why, writes no controller file and exits non-zero. The source here is this
+    test's node at 1 kHz, acknowledging calibrate's answers as a valve does."""
+    from pam_common.node import PAM_QOS
+    from pam_msgs.msg import EncoderSample, ValveCommand
+
+    out = tmp_path / 'c.yaml'
+    cal = processes.start('calibrate', calibrate_command(1000.0, out, tmp_path / 'report'))
+    pub = ros_node.create_publisher(EncoderSample, '/pam/encoder', PAM_QOS)
+    answered = []
+    ros_node.create_subscription(
+        ValveCommand, '/pam/valve_command', lambda m: answered.append(m), PAM_QOS
+    )
+    sent = []
+
+    def tick():
+        if pub.get_subscription_count() == 0:
+            return
+        k = len(sent) + 1
+        position = float('nan') if k == 300 else 0.0
+        m = EncoderSample(sequence=k, position=position, resolution=1e-7)
+        m.header.stamp.sec, m.header.stamp.nanosec = k // 1000, (k % 1000) * 1_000_000
+        m.applied_sequence = answered[-1].answered_sequence if answered else 0
+        pub.publish(m)
+        sent.append(m)
+
+    ros_node.create_timer(0.001, tick)
+    spin_until(ros_node, lambda: cal.poll() is not None, 120, 'calibrate to stop')
+    log = processes.output('calibrate')
+    assert cal.returncode != 0, log
+    assert 'the encoder sample 300 is nan, not a finite position: its source is faulty' in log
+    assert not out.exists()
+    after = [m for m in answered if m.answered_sequence >= 300]
+    assert after and all(m.voltage == 0.0 for m in after), [m.voltage for m in after[:5]]

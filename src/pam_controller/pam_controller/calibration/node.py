@@ -420,6 +420,14 @@ class CalibrateNode(Node):
         if not self.follows_the_stream(msg):
             return
         self.last_sample_wall = time.monotonic()
+        if not math.isfinite(msg.position):
+            # a faulty source: nothing it measures now can go into a table or a score
+            self.halt(
+                f'the encoder sample {msg.sequence} is {msg.position!r}, not a finite '
+                'position: its source is faulty'
+            )
+            self._answer(msg, 0.0)
+            return
         self.resolution = msg.resolution
         if self.source_rate.add(msg.sequence, ns_of(msg.header.stamp)):
             rate = self.source_rate.measured_rate
