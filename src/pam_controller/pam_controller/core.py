@@ -152,16 +152,20 @@ PHASE_FAULT = 3
 
 
 @numba.njit(cache=True)
-def pwl(xs, ys, x):
-    """Piecewise-linear interpolation, extrapolated linearly beyond both ends."""
-    n = xs.shape[0]
-    if n == 1:
-        return ys[0]
+def _segment(xs, x):
+    """The table segment [i, i + 1] that holds x (an end segment beyond the ends)."""
     i = np.searchsorted(xs, x) - 1
     if i < 0:
-        i = 0
-    elif i > n - 2:
-        i = n - 2
+        return 0
+    return min(i, xs.shape[0] - 2)
+
+
+@numba.njit(cache=True)
+def pwl(xs, ys, x):
+    """Piecewise-linear interpolation, extrapolated linearly beyond both ends."""
+    if xs.shape[0] == 1:
+        return ys[0]
+    i = _segment(xs, x)
     x0 = xs[i]
     return ys[i] + (ys[i + 1] - ys[i]) * (x - x0) / (xs[i + 1] - x0)
 
@@ -169,14 +173,9 @@ def pwl(xs, ys, x):
 @numba.njit(cache=True)
 def pwl_slope(xs, ys, x):
     """The slope of ``pwl`` at x (of its end segments beyond the ends)."""
-    n = xs.shape[0]
-    if n == 1:
+    if xs.shape[0] == 1:
         return 0.0
-    i = np.searchsorted(xs, x) - 1
-    if i < 0:
-        i = 0
-    elif i > n - 2:
-        i = n - 2
+    i = _segment(xs, x)
     return (ys[i + 1] - ys[i]) / (xs[i + 1] - xs[i])
 
 
