@@ -204,6 +204,18 @@ class ControllerConfig:
             f'checked with and its gains may be unstable; design one with {calibrate}'
         )
 
+    def rate_notice(self, rate: float) -> tuple[str, str] | None:
+        """What running at ``rate`` deserves, or None (the rate it was designed for):
+        ('error', why) for a filter at or above Nyquist, ('note', what) faster than
+        designed (it holds there), ('warning', why) slower or no rate recorded."""
+        nyquist = self.nyquist_problem(rate)
+        if nyquist:
+            return 'error', nyquist
+        problem = self.rate_mismatch(rate)
+        if problem is None:
+            return None
+        return ('note' if self.runs_faster_than_designed(rate) else 'warning'), problem
+
     def runs_faster_than_designed(self, rate: float) -> bool:
         """True when ``rate`` is above a rate the file was designed for (by more than
         1 %): offline every installed design holds there, the margin's probes (+1
@@ -238,13 +250,15 @@ def check_design_rate(node, config: ControllerConfig, rate: float, allow: bool) 
     """At start-up: refuse a file designed for faster rates only (ConfigError) unless
     ``allow``, and say so on the node's log when it runs at another rate: faster
     than designed (info), allowed slower, or no rate recorded (warnings)."""
-    nyquist = config.nyquist_problem(rate)
-    if nyquist:
-        raise ConfigError(nyquist)
-    problem = config.rate_mismatch(rate)
-    if problem is None or config.variant == 'pid':
+    notice = config.rate_notice(rate)
+    if notice is None:
+        return
+    level, problem = notice
+    if level == 'error':
+        raise ConfigError(problem)
+    if config.variant == 'pid':
         return  # the procedure designs the proposed gains; the PID baseline's are Table 1's
-    if config.runs_faster_than_designed(rate):
+    if level == 'note':
         node.get_logger().info(problem)
         return
     if config.design_rates and not allow:

@@ -131,9 +131,9 @@ def main(argv=None):
     for rate in rates:
         cfg = configs[rate]
         print(f'  {rate:g} Hz: {args.config or default_config_file(rate)} ({cfg.variant})')
-        if cfg.rate_mismatch(rate):
-            label = 'note' if cfg.runs_faster_than_designed(rate) else 'WARNING'
-            print(f'  {label}: {cfg.rate_mismatch(rate)}')
+        notice = cfg.rate_mismatch(rate) and cfg.rate_notice(rate)
+        if notice:
+            print(f'  {"note" if notice[0] == "note" else "WARNING"}: {notice[1]}')
     print(f'{"rate [Hz]":>10}  {"probe":<16}{"worst [um]":>11}{"trips":>7}  verdict')
     for m in results:
         print(

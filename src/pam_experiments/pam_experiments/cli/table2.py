@@ -58,7 +58,7 @@ def offline_table2(
     )
     wall = time.perf_counter() - t0
     # a file designed for other rates is run all the same (people script this), and said so
-    rate_warning = cfg.nyquist_problem(rate) or cfg.rate_mismatch(rate)
+    notice = cfg.rate_notice(rate)
     m = res.max_abs_error.reshape(len(targets_mm), runs) * 1e6
     h = res.half_range.reshape(len(targets_mm), runs) * 1e6
     return dict(
@@ -72,9 +72,9 @@ def offline_table2(
         residual_half_range_um=h.mean(axis=1).tolist(),
         trips=res.faulted.reshape(len(targets_mm), runs).sum(axis=1).tolist(),
         design_rates_hz=list(cfg.design_rates),
-        rate_warning=rate_warning or '',
+        rate_warning=notice[1] if notice else '',
         # faster than designed: said, not warned (the nodes run it so)
-        rate_faster=bool(not cfg.nyquist_problem(rate) and cfg.runs_faster_than_designed(rate)),
+        rate_faster=bool(notice and notice[0] == 'note'),
     )
 
 
